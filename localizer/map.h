@@ -1,0 +1,43 @@
+// Map: the localizer's view of the world as something to ray-cast into and to stand on.
+// Implementations (MLS, elevation) answer exactly under their own model. Maps are immutable after loading,
+// so every const method is safe to call from several threads.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace simloc {
+
+struct Ray {
+  Eigen::Vector3f origin_m;   // world frame
+  Eigen::Vector3f direction;  // world frame, unit length
+};
+
+struct MapBounds {
+  double min_x_m = 0, min_y_m = 0, max_x_m = 0, max_y_m = 0;
+};
+
+class Map {
+ public:
+  virtual ~Map() = default;
+
+  // Range [m] along the unit direction to the first surface, or nullopt when none within max_range_m.
+  virtual std::optional<double> Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                     double max_range_m) const = 0;
+
+  // Casts every ray; ranges_m_out[i] = range or a negative value for "no hit". Results equal Cast() exactly,
+  // whatever the thread count (threads <= 0: all cores).
+  virtual void CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
+                         int threads) const = 0;
+
+  // Heights [m] of the drivable surfaces under (x, y), ascending; empty when unknown or not drivable.
+  virtual std::vector<double> GroundHeights(double x_m, double y_m) const = 0;
+
+  virtual MapBounds Bounds() const = 0;
+  virtual std::string Kind() const = 0;
+};
+
+}  // namespace simloc

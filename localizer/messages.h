@@ -1,0 +1,83 @@
+// The localizer's input and output contract: plain sensor messages in, pose estimate and sensing requests out.
+// Nothing here knows about the simulator; a real robot driver could fill the same structs. Every message is
+// stamped with the time it was taken (seconds, simulation or robot clock) and names the frame it is in.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+namespace simloc {
+
+// One 2-D scan of the tilting laser. Beam i points at angles_rad[i] about the laser's z axis, in the laser's
+// x-y plane (x forward). T_base_laser is the laser pose in the base frame at the moment of the scan, already
+// including the pan and tilt encoder readings; tilt_rad and pan_rad are those readings themselves.
+struct LaserScan {
+  double stamp_s = 0.0;
+  std::vector<float> angles_rad;
+  std::vector<float> ranges_m;     // max_range_m where max_range[i] is set
+  std::vector<uint8_t> max_range;  // 1: no return within max_range_m (or a dropout)
+  double max_range_m = 80.0;
+  double tilt_rad = 0.0;  // encoder reading; positive tilts the beam plane down (pitch about the laser's y axis)
+  double pan_rad = 0.0;   // encoder reading; positive turns left (yaw)
+  Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();
+};
+
+// IMU sample in the IMU (= base) frame.
+struct Imu {
+  double stamp_s = 0.0;
+  Eigen::Vector3d angular_velocity_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d linear_acceleration_mps2 = Eigen::Vector3d::Zero();  // specific force, +9.81 z at rest
+  double roll_rad = 0.0;   // absolute attitude from the IMU's own filter
+  double pitch_rad = 0.0;
+};
+
+// Wheel odometry: the dead-reckoned planar pose of the base in the odometry frame (z, roll, pitch are zero),
+// integrated from the wheel encoders, plus the velocities it measured. Increments between two messages are
+// T_odom_base(prev)^-1 * T_odom_base(now).
+struct Odometry {
+  double stamp_s = 0.0;
+  Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
+  double v_mps = 0.0;
+  double omega_rps = 0.0;
+};
+
+struct CameraIntrinsics {
+  int width_px = 720;
+  int height_px = 576;
+  double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
+  // Radial-tangential (plumb bob) distortion, OpenCV order k1 k2 p1 p2 k3.
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+};
+
+// One camera image. rgb is row-major, top row first, 3 bytes per pixel. depth_m (optional, may be empty) is
+// the metric z-depth along the optical axis per pixel, 0 where nothing was hit. The camera frame is the
+// optical frame: z forward, x right, y down.
+struct Image {
+  double stamp_s = 0.0;
+  CameraIntrinsics intrinsics;
+  std::vector<uint8_t> rgb;
+  std::vector<float> depth_m;
+  Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+};
+
+struct PoseEstimate {
+  double stamp_s = 0.0;
+  bool valid = false;
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  // Order x, y, z, roll, pitch, yaw (metres, radians).
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+// What the localizer wants the robot to sense next.
+struct SensingRequest {
+  enum class Kind { kNone, kTiltAngle, kTiltSweep, kCaptureImage };
+  Kind kind = Kind::kNone;
+  double tilt_rad = 0.0;             // kTiltAngle
+  double sweep_from_rad = 0.0;       // kTiltSweep: back and forth between these two tilts
+  double sweep_to_rad = 0.0;
+  double sweep_rate_rps = 0.0;
+};
+
+}  // namespace simloc

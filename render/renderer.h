@@ -1,0 +1,2 @@
+// render: placeholder header replaced by the renderer work.
+#pragma once

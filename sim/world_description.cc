@@ -1,0 +1,55 @@
+#include "sim/world_description.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace simloc::sim {
+
+double Heightfield::HeightAt(double x_m, double y_m) const {
+  if (cols < 2 || rows < 2) return heights_m.empty() ? 0.0 : heights_m.front();
+  const double u = std::clamp((x_m - origin_x_m) / cell_m, 0.0, static_cast<double>(cols - 1));
+  const double v = std::clamp((y_m - origin_y_m) / cell_m, 0.0, static_cast<double>(rows - 1));
+  const int i = std::min(static_cast<int>(u), cols - 2);
+  const int j = std::min(static_cast<int>(v), rows - 2);
+  const double fu = u - i;
+  const double fv = v - j;
+  const double h00 = At(i, j), h10 = At(i + 1, j), h01 = At(i, j + 1), h11 = At(i + 1, j + 1);
+  // Diagonal (i, j)-(i+1, j+1): the lower-right triangle has fu >= fv.
+  if (fu >= fv) return h00 + fu * (h10 - h00) + fv * (h11 - h10);
+  return h00 + fv * (h01 - h00) + fu * (h11 - h01);
+}
+
+int WorldDescription::FindMaterial(const std::string& material_name) const {
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    if (materials[i].name == material_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Eigen::AlignedBox3d ShapeBounds(const Shape& s) {
+  Eigen::Vector3d local_half = Eigen::Vector3d::Zero();
+  switch (s.kind) {
+    case ShapeKind::kBox: local_half = s.half_extents_m; break;
+    case ShapeKind::kCylinder: local_half = {s.radius_m, s.radius_m, s.half_height_m}; break;
+    case ShapeKind::kSphere: local_half = Eigen::Vector3d::Constant(s.radius_m); break;
+    case ShapeKind::kCapsule: local_half = {s.radius_m, s.radius_m, s.half_height_m + s.radius_m}; break;
+  }
+  const Eigen::Matrix3d absR = s.T_world_shape.linear().cwiseAbs();
+  const Eigen::Vector3d world_half = absR * local_half;
+  const Eigen::Vector3d c = s.T_world_shape.translation();
+  return Eigen::AlignedBox3d(c - world_half, c + world_half);
+}
+
+Eigen::AlignedBox3d WorldDescription::Bounds() const {
+  Eigen::AlignedBox3d box;
+  box.setEmpty();
+  if (terrain.cols > 0 && !terrain.heights_m.empty()) {
+    const auto [lo, hi] = std::minmax_element(terrain.heights_m.begin(), terrain.heights_m.end());
+    box.extend(Eigen::Vector3d(terrain.origin_x_m, terrain.origin_y_m, *lo));
+    box.extend(Eigen::Vector3d(terrain.max_x_m(), terrain.max_y_m(), *hi));
+  }
+  for (const Shape& s : shapes) box.extend(ShapeBounds(s));
+  return box;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,98 @@
+// WorldDescription: the one plain description of a world's geometry, materials and light, parsed from
+// worlds/*.yaml. The Bullet world, the exact ray caster, the render meshes, the map builders and the mesh
+// export are all built from it, so they agree by construction. Immutable after loading.
+//
+// Composite objects (tree, building, bridge, wall, pole, ramp) and scatter directives are expanded by the
+// loader into primitive shapes; each shape remembers the object it came from.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace simloc::sim {
+
+// Procedural texture kinds understood by the renderer's texture generator; kNone is a flat colour.
+enum class TextureKind { kNone, kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
+                         kPoster, kMetal, kTile };
+
+struct Material {
+  std::string name;
+  Eigen::Vector3d color_rgb{0.7, 0.7, 0.7};  // linear 0..1, the texture's mean tint
+  TextureKind texture = TextureKind::kNone;
+  double texture_scale_m = 1.0;  // world metres per texture repeat
+  uint32_t texture_seed = 0;     // posters with different seeds have different content
+  double roughness = 0.8;        // 0 mirror-like highlight .. 1 fully diffuse
+};
+
+// Terrain: a regular grid of heights. Sample (i, j) sits at x = origin_x_m + i * cell_m,
+// y = origin_y_m + j * cell_m; heights_m[j * cols + i]. Between samples the surface is two triangles per
+// quad, split along the diagonal from (i, j) to (i + 1, j + 1) (Bullet's btHeightfieldTerrainShape default),
+// so every consumer sees the same surface.
+struct Heightfield {
+  int cols = 0;  // samples along x
+  int rows = 0;  // samples along y
+  double cell_m = 1.0;
+  double origin_x_m = 0.0;
+  double origin_y_m = 0.0;
+  std::vector<float> heights_m;
+  int material = 0;
+
+  double max_x_m() const { return origin_x_m + (cols - 1) * cell_m; }
+  double max_y_m() const { return origin_y_m + (rows - 1) * cell_m; }
+  float At(int i, int j) const { return heights_m[static_cast<std::size_t>(j) * cols + i]; }
+  // Height of the triangulated surface at (x, y); clamps to the border outside the grid.
+  double HeightAt(double x_m, double y_m) const;
+};
+
+enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule };
+
+// A primitive centred at the origin of its own frame. Cylinders and capsules have their axis along local z.
+struct Shape {
+  ShapeKind kind = ShapeKind::kBox;
+  Eigen::Isometry3d T_world_shape = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Constant(0.5);  // box
+  double radius_m = 0.5;       // cylinder, sphere, capsule
+  double half_height_m = 0.5;  // cylinder: half its length; capsule: half the length of its straight part
+  int material = 0;
+  int object = -1;  // index into WorldDescription::objects
+};
+
+// Bookkeeping for the composite a group of shapes came from (for rendering, debugging and tests).
+struct WorldObject {
+  std::string kind;  // "box", "tree", "building", "bridge", "wall", "pole", "ramp", ...
+  std::string name;  // from the file, or kind + index
+  int first_shape = 0;
+  int num_shapes = 0;
+};
+
+struct Lighting {
+  Eigen::Vector3d sun_direction{-0.4, -0.3, -0.85};  // direction the light travels, world frame (normalised)
+  Eigen::Vector3d sun_color{1.0, 0.97, 0.9};
+  Eigen::Vector3d ambient{0.35, 0.37, 0.4};
+  Eigen::Vector3d sky_zenith{0.35, 0.55, 0.9};
+  Eigen::Vector3d sky_horizon{0.8, 0.87, 0.95};
+};
+
+struct WorldDescription {
+  std::string name;
+  std::filesystem::path source;  // the YAML it came from (empty when built in code)
+  uint32_t seed = 0;
+  Heightfield terrain;
+  std::vector<Material> materials;  // index 0 always exists
+  std::vector<Shape> shapes;
+  std::vector<WorldObject> objects;
+  Lighting lighting;
+
+  int FindMaterial(const std::string& name) const;  // -1 when absent
+  // Axis-aligned bounds of everything, world frame.
+  Eigen::AlignedBox3d Bounds() const;
+};
+
+// World-frame axis-aligned bounding box of one shape.
+Eigen::AlignedBox3d ShapeBounds(const Shape& shape);
+
+}  // namespace simloc::sim
