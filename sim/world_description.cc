@@ -26,6 +26,20 @@ int WorldDescription::FindMaterial(const std::string& material_name) const {
   return -1;
 }
 
+const WorldPath* WorldDescription::FindPath(const std::string& path_name) const {
+  for (const WorldPath& p : paths) {
+    if (p.name == path_name) return &p;
+  }
+  return nullptr;
+}
+
+double WorldPath::LengthM() const {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points_m.size(); ++i) length += (points_m[i] - points_m[i - 1]).norm();
+  if (closed && points_m.size() > 2) length += (points_m.front() - points_m.back()).norm();
+  return length;
+}
+
 Eigen::AlignedBox3d ShapeBounds(const Shape& s) {
   Eigen::Vector3d local_half = Eigen::Vector3d::Zero();
   switch (s.kind) {

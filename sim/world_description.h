@@ -69,6 +69,17 @@ struct WorldObject {
   int num_shapes = 0;
 };
 
+// A named polyline on the ground (a paved path, a corridor): rendered with its material over the terrain,
+// and usable by scenarios as a route (`route: {path: NAME}`). Points are (x, y) in the world frame.
+struct WorldPath {
+  std::string name;
+  std::vector<Eigen::Vector2d> points_m;
+  bool closed = false;
+  double width_m = 3.0;
+  int material = 0;
+  double LengthM() const;
+};
+
 struct Lighting {
   Eigen::Vector3d sun_direction{-0.4, -0.3, -0.85};  // direction the light travels, world frame (normalised)
   Eigen::Vector3d sun_color{1.0, 0.97, 0.9};
@@ -85,9 +96,11 @@ struct WorldDescription {
   std::vector<Material> materials;  // index 0 always exists
   std::vector<Shape> shapes;
   std::vector<WorldObject> objects;
+  std::vector<WorldPath> paths;
   Lighting lighting;
 
   int FindMaterial(const std::string& name) const;  // -1 when absent
+  const WorldPath* FindPath(const std::string& name) const;  // nullptr when absent
   // Axis-aligned bounds of everything, world frame.
   Eigen::AlignedBox3d Bounds() const;
 };
