@@ -1,1 +1,704 @@
+// OSMesa implementation of Renderer: one VBO/IBO for the static scene, an off-screen framebuffer with an
+// RGBA8 colour target and an R32F target that receives the optical-frame z of each fragment (exact metric
+// depth, no depth-buffer linearisation round trip), a sky pass, and a sun shadow map covering the whole scene
+// that is rendered once per sun direction (the scene is static), so shadows cost one lookup per fragment.
 #include "render/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "render/internal/gl_api.h"
+#include "render/internal/osmesa_context.h"
+
+namespace simloc::render {
+
+Eigen::Matrix4d GlProjectionFromCamera(const CameraModel& c) {
+  const double w = c.width_px, h = c.height_px, n = c.near_m, f = c.far_m;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  // Window x = u + 0.5 and window y = v + 0.5: GL pixel centres are at +0.5, and image row v is GL row v, so
+  // the GL framebuffer's bottom row is the image's top row and glReadPixels returns top-row-first.
+  if (c.projection == CameraModel::Projection::kPinhole) {
+    P(0, 0) = 2.0 * c.fx_px / w;
+    P(0, 2) = 2.0 * (c.cx_px + 0.5) / w - 1.0;
+    P(1, 1) = 2.0 * c.fy_px / h;
+    P(1, 2) = 2.0 * (c.cy_px + 0.5) / h - 1.0;
+    P(2, 2) = (f + n) / (f - n);
+    P(2, 3) = -2.0 * f * n / (f - n);
+    P(3, 2) = 1.0;
+  } else {
+    P(0, 0) = 2.0 * c.fx_px / w;
+    P(0, 3) = 2.0 * (c.cx_px + 0.5) / w - 1.0;
+    P(1, 1) = 2.0 * c.fy_px / h;
+    P(1, 3) = 2.0 * (c.cy_px + 0.5) / h - 1.0;
+    P(2, 2) = 2.0 / (f - n);
+    P(2, 3) = -(f + n) / (f - n);
+    P(3, 3) = 1.0;
+  }
+  return P;
+}
+
+void ValidateCamera(const CameraModel& c) {
+  if (c.width_px < 1 || c.height_px < 1 || c.width_px > 8192 || c.height_px > 8192) {
+    throw std::invalid_argument("image size must be 1..8192 pixels per side");
+  }
+  if (!(c.fx_px > 0) || !(c.fy_px > 0) || !std::isfinite(c.fx_px) || !std::isfinite(c.fy_px)) {
+    throw std::invalid_argument("focal lengths fx, fy must be positive and finite");
+  }
+  if (!std::isfinite(c.cx_px) || !std::isfinite(c.cy_px)) throw std::invalid_argument("cx, cy must be finite");
+  if (!(c.near_m > 0) || !(c.far_m > c.near_m) || !std::isfinite(c.far_m)) {
+    throw std::invalid_argument("need 0 < near_m < far_m");
+  }
+}
+
+namespace {
+
+using internal::GlApi;
+
+constexpr const char* kSceneVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_clip_from_world;
+uniform mat4 u_camera_from_world;
+out vec3 v_world;
+out vec3 v_normal;
+out vec2 v_uv;
+out float v_depth;
+void main() {
+  vec4 p = vec4(a_position, 1.0);
+  gl_Position = u_clip_from_world * p;
+  v_world = a_position;
+  v_normal = a_normal;
+  v_uv = a_uv;
+  v_depth = (u_camera_from_world * p).z;
+}
+)";
+
+constexpr const char* kSceneFragmentShader = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+in vec2 v_uv;
+in float v_depth;
+uniform sampler2D u_texture;
+uniform sampler2DShadow u_shadow_map;
+uniform int u_has_texture;
+uniform int u_has_shadow;
+uniform mat4 u_shadow_from_world;
+uniform float u_shadow_normal_offset_m;
+uniform vec3 u_base_color;
+uniform float u_roughness;
+uniform float u_specular;
+uniform vec3 u_to_sun;
+uniform vec3 u_sun_color;
+uniform vec3 u_ambient;
+uniform vec3 u_haze_color;
+uniform float u_haze_per_m;
+uniform vec3 u_camera_world;
+uniform int u_orthographic;
+uniform vec3 u_view_dir_world;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_depth;
+void main() {
+  vec3 albedo = u_base_color;
+  if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  float ndl = dot(n, u_to_sun);
+  float lit = ndl > 0.0 ? 1.0 : 0.0;
+  if (ndl > 0.0 && u_has_shadow != 0) {
+    // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
+    vec4 s = u_shadow_from_world * vec4(v_world + n * u_shadow_normal_offset_m, 1.0);
+    if (all(greaterThan(s.xy, vec2(0.0))) && all(lessThan(s.xy, vec2(1.0)))) lit = texture(u_shadow_map, s.xyz);
+  }
+  vec3 to_eye;
+  float dist;
+  if (u_orthographic != 0) {
+    to_eye = -u_view_dir_world;
+    dist = 0.0;
+  } else {
+    to_eye = u_camera_world - v_world;
+    dist = length(to_eye);
+    to_eye /= max(dist, 1e-6);
+  }
+  // Hemisphere ambient: faces turned to the sky see more of it than faces turned to the ground.
+  vec3 color = albedo * (u_ambient * (0.7 + 0.3 * n.z) + u_sun_color * max(ndl, 0.0) * lit);
+  if (ndl > 0.0) {
+    vec3 h = normalize(u_to_sun + to_eye);
+    float shininess = mix(256.0, 6.0, u_roughness);
+    color += u_sun_color * (u_specular * (1.0 - u_roughness) * pow(max(dot(n, h), 0.0), shininess) * lit);
+  }
+  color = mix(color, u_haze_color, 1.0 - exp(-u_haze_per_m * dist));
+  o_color = vec4(pow(clamp(color, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  o_depth = v_depth;
+}
+)";
+
+constexpr const char* kSkyVertexShader = R"(#version 330 core
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+// Sky colours are display (sRGB) values: they are what the user sees, with no light falling on them.
+constexpr const char* kSkyFragmentShader = R"(#version 330 core
+uniform mat3 u_world_from_pixel;
+uniform vec3 u_to_sun;
+uniform vec3 u_sun_color;
+uniform vec3 u_sky_zenith;
+uniform vec3 u_sky_horizon;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out float o_depth;
+void main() {
+  vec3 d = normalize(u_world_from_pixel * vec3(gl_FragCoord.xy - 0.5, 1.0));
+  vec3 c;
+  if (d.z >= 0.0) {
+    c = mix(u_sky_horizon, u_sky_zenith, pow(d.z, 0.55));
+  } else {
+    c = u_sky_horizon * mix(1.0, 0.75, min(-d.z * 3.0, 1.0));
+  }
+  float s = max(dot(d, u_to_sun), 0.0);
+  c += u_sun_color * (3.0 * pow(s, 1200.0) + 0.12 * pow(s, 12.0));
+  o_color = vec4(clamp(c, 0.0, 1.0), 1.0);
+  o_depth = 0.0;
+}
+)";
+
+constexpr const char* kShadowVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_clip_from_world;
+void main() { gl_Position = u_clip_from_world * vec4(a_position, 1.0); }
+)";
+
+constexpr const char* kShadowFragmentShader = R"(#version 330 core
+void main() {}
+)";
+
+Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+
+struct DrawRange {
+  int material = 0;
+  bool double_sided = false;
+  bool decal = false;
+  GLsizei index_count = 0;
+  std::size_t index_offset_bytes = 0;
+  Eigen::AlignedBox3d bounds_world;
+};
+
+class OsmesaRenderer final : public Renderer {
+ public:
+  explicit OsmesaRenderer(const RendererParams& params)
+      : params_(params), context_(params.threads), gl_(internal::LoadGlApi()) {
+    scene_program_ = LinkProgram(kSceneVertexShader, kSceneFragmentShader);
+    sky_program_ = LinkProgram(kSkyVertexShader, kSkyFragmentShader);
+    shadow_program_ = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
+    gl_.GenVertexArrays(1, &empty_vao_);
+    gl_.GenVertexArrays(1, &scene_vao_);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    EnsureFramebuffer(std::max(1, params.width_px), std::max(1, params.height_px));
+    CheckGl("initialisation");
+  }
+
+  ~OsmesaRenderer() override {
+    context_.MakeCurrent();
+    ReleaseScene();
+    ReleaseFramebuffer();
+    if (shadow_texture_ != 0) gl_.DeleteTextures(1, &shadow_texture_);
+    if (shadow_fbo_ != 0) gl_.DeleteFramebuffers(1, &shadow_fbo_);
+    gl_.DeleteVertexArrays(1, &empty_vao_);
+    gl_.DeleteVertexArrays(1, &scene_vao_);
+    gl_.DeleteProgram(scene_program_);
+    gl_.DeleteProgram(sky_program_);
+    gl_.DeleteProgram(shadow_program_);
+  }
+
+  std::string Description() const override {
+    auto str = [&](GLenum e) {
+      const GLubyte* s = gl_.GetString(e);
+      return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    return str(GL_RENDERER) + ", GL " + str(GL_VERSION);
+  }
+
+  void SetScene(const Scene& scene) override {
+    context_.MakeCurrent();
+    ValidateScene(scene);
+    ReleaseScene();
+    materials_ = scene.materials;
+
+    std::vector<float> vertices;
+    std::vector<uint32_t> indices;
+    std::size_t total_vertices = 0, total_indices = 0;
+    for (const RenderMesh& m : scene.meshes) {
+      total_vertices += m.positions_world_m.size();
+      total_indices += m.indices.size();
+    }
+    vertices.reserve(total_vertices * 8);
+    indices.reserve(total_indices);
+    // Draw order grouped by state (material, sidedness, decal last) so texture binds are few; decals after the
+    // surfaces they lie on.
+    std::vector<int> order(scene.meshes.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const RenderMesh& ma = scene.meshes[a];
+      const RenderMesh& mb = scene.meshes[b];
+      if (ma.decal != mb.decal) return !ma.decal;
+      if (ma.material != mb.material) return ma.material < mb.material;
+      return ma.double_sided < mb.double_sided;
+    });
+    scene_bounds_.setEmpty();
+    for (int mi : order) {
+      const RenderMesh& m = scene.meshes[mi];
+      if (m.indices.empty()) continue;
+      const uint32_t base = static_cast<uint32_t>(vertices.size() / 8);
+      DrawRange range;
+      range.material = m.material;
+      range.double_sided = m.double_sided;
+      range.decal = m.decal;
+      range.index_offset_bytes = indices.size() * sizeof(uint32_t);
+      range.index_count = static_cast<GLsizei>(m.indices.size());
+      range.bounds_world.setEmpty();
+      for (std::size_t v = 0; v < m.positions_world_m.size(); ++v) {
+        const Eigen::Vector3f& p = m.positions_world_m[v];
+        const Eigen::Vector3f n = m.normals_world.empty() ? Eigen::Vector3f::UnitZ() : m.normals_world[v];
+        const Eigen::Vector2f uv = m.uvs.empty() ? Eigen::Vector2f::Zero() : m.uvs[v];
+        vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
+        range.bounds_world.extend(p.cast<double>());
+      }
+      for (uint32_t idx : m.indices) indices.push_back(base + idx);
+      scene_bounds_.extend(range.bounds_world);
+      draws_.push_back(range);
+    }
+
+    gl_.BindVertexArray(scene_vao_);
+    gl_.GenBuffers(1, &vbo_);
+    gl_.GenBuffers(1, &ibo_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+                   GL_STATIC_DRAW);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+                   indices.data(), GL_STATIC_DRAW);
+    constexpr GLsizei kStride = 8 * sizeof(float);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(0));
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(3 * sizeof(float)));
+    gl_.EnableVertexAttribArray(2);
+    gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(6 * sizeof(float)));
+    gl_.BindVertexArray(0);
+
+    textures_.resize(scene.textures.size(), 0);
+    if (!textures_.empty()) gl_.GenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+      const TextureImage& img = scene.textures[t];
+      gl_.BindTexture(GL_TEXTURE_2D, textures_[t]);
+      // sRGB storage: sampling returns linear values, so lighting is computed in linear light.
+      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, img.width_px, img.height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                     img.rgb.data());
+      gl_.GenerateMipmap(GL_TEXTURE_2D);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    shadow_valid_ = false;
+    CheckGl("scene upload");
+  }
+
+  void SetLighting(const Lighting& lighting) override {
+    const bool sun_moved = !(lighting.sun_direction_world == lighting_.sun_direction_world);
+    if (sun_moved || lighting.shadows != lighting_.shadows) shadow_valid_ = false;
+    lighting_ = lighting;
+  }
+
+  RenderOutput Render(const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
+                      const RenderOptions& options) override {
+    ValidateCamera(camera);
+    context_.MakeCurrent();
+    const bool shadows = lighting_.shadows && params_.shadow_map_px > 0 && !draws_.empty();
+    if (shadows && !shadow_valid_) RenderShadowMap();
+    EnsureFramebuffer(camera.width_px, camera.height_px);
+
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    gl_.DrawBuffers(2, buffers);
+    gl_.Viewport(0, 0, camera.width_px, camera.height_px);
+    const float zero[4] = {0, 0, 0, 1};
+    gl_.ClearBufferfv(GL_COLOR, 0, zero);
+    gl_.ClearBufferfv(GL_COLOR, 1, zero);
+    gl_.ClearDepth(1.0);
+    gl_.Clear(GL_DEPTH_BUFFER_BIT);
+
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    const Eigen::Matrix4d P = GlProjectionFromCamera(camera);
+    const Eigen::Matrix4d clip_from_world = P * T_camera_world.matrix();
+    const Eigen::Vector3f to_sun = -lighting_.sun_direction_world.normalized();
+    const bool ortho = camera.projection == CameraModel::Projection::kOrthographic;
+
+    // Sky (perspective only; an overview looks at the ground).
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.DepthMask(GL_FALSE);
+    gl_.Disable(GL_CULL_FACE);
+    if (!ortho) {
+      gl_.UseProgram(sky_program_);
+      Eigen::Matrix3d K_inv = Eigen::Matrix3d::Identity();
+      K_inv(0, 0) = 1.0 / camera.fx_px;
+      K_inv(1, 1) = 1.0 / camera.fy_px;
+      K_inv(0, 2) = -camera.cx_px / camera.fx_px;
+      K_inv(1, 2) = -camera.cy_px / camera.fy_px;
+      const Eigen::Matrix3f world_from_pixel = (T_world_camera.linear() * K_inv).cast<float>();
+      gl_.UniformMatrix3fv(Loc(sky_program_, "u_world_from_pixel"), 1, GL_FALSE, world_from_pixel.data());
+      SetVec3(sky_program_, "u_to_sun", to_sun);
+      SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
+      SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
+      SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
+      gl_.BindVertexArray(empty_vao_);
+      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+
+    // Scene.
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.DepthMask(GL_TRUE);
+    // World-CCW triangles come out clockwise in the window because image rows run down GL's y axis.
+    gl_.FrontFace(GL_CW);
+    gl_.CullFace(GL_BACK);
+    gl_.UseProgram(scene_program_);
+    const Eigen::Matrix4f clip_from_world_f = ToFloat(clip_from_world);
+    const Eigen::Matrix4f camera_from_world_f = ToFloat(T_camera_world.matrix());
+    gl_.UniformMatrix4fv(Loc(scene_program_, "u_clip_from_world"), 1, GL_FALSE, clip_from_world_f.data());
+    gl_.UniformMatrix4fv(Loc(scene_program_, "u_camera_from_world"), 1, GL_FALSE, camera_from_world_f.data());
+    gl_.UniformMatrix4fv(Loc(scene_program_, "u_shadow_from_world"), 1, GL_FALSE, shadow_from_world_.data());
+    gl_.Uniform1i(Loc(scene_program_, "u_texture"), 0);
+    gl_.Uniform1i(Loc(scene_program_, "u_shadow_map"), 1);
+    gl_.Uniform1i(Loc(scene_program_, "u_has_shadow"), shadows ? 1 : 0);
+    gl_.Uniform1f(Loc(scene_program_, "u_shadow_normal_offset_m"), shadow_normal_offset_m_);
+    SetVec3(scene_program_, "u_to_sun", to_sun);
+    SetVec3(scene_program_, "u_sun_color", lighting_.sun_color);
+    SetVec3(scene_program_, "u_ambient", lighting_.ambient);
+    // Haze fades towards the horizon colour in linear light.
+    const Eigen::Vector3f haze_linear = lighting_.sky_horizon.array().max(0.0f).pow(2.2f).matrix();
+    SetVec3(scene_program_, "u_haze_color", haze_linear);
+    gl_.Uniform1f(Loc(scene_program_, "u_haze_per_m"), ortho ? 0.0f : lighting_.haze_per_m);
+    SetVec3(scene_program_, "u_camera_world", T_world_camera.translation().cast<float>());
+    gl_.Uniform1i(Loc(scene_program_, "u_orthographic"), ortho ? 1 : 0);
+    SetVec3(scene_program_, "u_view_dir_world", T_world_camera.linear().col(2).cast<float>());
+    const GLint loc_has_texture = Loc(scene_program_, "u_has_texture");
+    const GLint loc_base_color = Loc(scene_program_, "u_base_color");
+    const GLint loc_roughness = Loc(scene_program_, "u_roughness");
+    const GLint loc_specular = Loc(scene_program_, "u_specular");
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.BindTexture(GL_TEXTURE_2D, shadows ? shadow_texture_ : 0);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindVertexArray(scene_vao_);
+
+    int bound_material = -1;
+    int cull_state = -1;
+    int decal_state = -1;
+    for (const DrawRange& d : draws_) {
+      if (!BoxInFrustum(d.bounds_world, clip_from_world)) continue;
+      if (d.material != bound_material) {
+        const RenderMaterial& m = materials_[d.material];
+        const bool textured = m.texture >= 0;
+        gl_.Uniform1i(loc_has_texture, textured ? 1 : 0);
+        gl_.BindTexture(GL_TEXTURE_2D, textured ? textures_[m.texture] : 0);
+        gl_.Uniform3f(loc_base_color, m.base_color.x(), m.base_color.y(), m.base_color.z());
+        gl_.Uniform1f(loc_roughness, std::clamp(m.roughness, 0.0f, 1.0f));
+        gl_.Uniform1f(loc_specular, std::max(m.specular, 0.0f));
+        bound_material = d.material;
+      }
+      const int want_cull = d.double_sided ? 0 : 1;
+      if (want_cull != cull_state) {
+        want_cull ? gl_.Enable(GL_CULL_FACE) : gl_.Disable(GL_CULL_FACE);
+        cull_state = want_cull;
+      }
+      const int want_decal = d.decal ? 1 : 0;
+      if (want_decal != decal_state) {
+        if (want_decal) {
+          gl_.Enable(GL_POLYGON_OFFSET_FILL);
+          gl_.PolygonOffset(-2.0f, -4.0f);
+        } else {
+          gl_.Disable(GL_POLYGON_OFFSET_FILL);
+        }
+        decal_state = want_decal;
+      }
+      gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(d.index_offset_bytes));
+    }
+    gl_.Disable(GL_POLYGON_OFFSET_FILL);
+    gl_.BindVertexArray(0);
+
+    RenderOutput out;
+    out.width_px = camera.width_px;
+    out.height_px = camera.height_px;
+    const std::size_t pixels = static_cast<std::size_t>(camera.width_px) * camera.height_px;
+    if (options.color) {
+      // RGBA is the framebuffer's native layout and reads back on Mesa's fast path; packing to RGB here is
+      // cheaper than GL's generic conversion.
+      rgba_scratch_.resize(pixels * 4);
+      gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+      gl_.ReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_UNSIGNED_BYTE, rgba_scratch_.data());
+      out.rgb.resize(pixels * 3);
+      const uint8_t* src = rgba_scratch_.data();
+      uint8_t* dst = out.rgb.data();
+      for (std::size_t i = 0; i < pixels; ++i, src += 4, dst += 3) {
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
+      }
+    }
+    if (options.depth) {
+      out.depth_m.resize(pixels);
+      gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+      gl_.ReadPixels(0, 0, camera.width_px, camera.height_px, GL_RED, GL_FLOAT, out.depth_m.data());
+    }
+    if (!options.color && !options.depth) gl_.Finish();
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CheckGl("render");
+    return out;
+  }
+
+ private:
+  GLint Loc(GLuint program, const char* name) const { return gl_.GetUniformLocation(program, name); }
+  void SetVec3(GLuint program, const char* name, const Eigen::Vector3f& v) const {
+    gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
+  }
+
+  void CheckGl(const char* what) const {
+    const GLenum err = gl_.GetError();
+    if (err != GL_NO_ERROR) {
+      throw std::runtime_error(std::string("GL error ") + std::to_string(err) + " during " + what);
+    }
+  }
+
+  void ValidateScene(const Scene& scene) const {
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+      const TextureImage& img = scene.textures[t];
+      if (img.width_px < 1 || img.height_px < 1 ||
+          img.rgb.size() != static_cast<std::size_t>(img.width_px) * img.height_px * 3) {
+        throw std::invalid_argument("texture " + std::to_string(t) + ": size does not match its pixel data");
+      }
+    }
+    for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+      const int t = scene.materials[m].texture;
+      if (t >= static_cast<int>(scene.textures.size())) {
+        throw std::invalid_argument("material " + std::to_string(m) + ": texture index out of range");
+      }
+    }
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+      const RenderMesh& m = scene.meshes[i];
+      const std::string name = "mesh " + std::to_string(i);
+      if (m.material < 0 || m.material >= static_cast<int>(scene.materials.size())) {
+        throw std::invalid_argument(name + ": material index out of range");
+      }
+      const std::size_t n = m.positions_world_m.size();
+      if ((!m.normals_world.empty() && m.normals_world.size() != n) || (!m.uvs.empty() && m.uvs.size() != n)) {
+        throw std::invalid_argument(name + ": normals/uvs must match the positions");
+      }
+      if (m.indices.size() % 3 != 0) throw std::invalid_argument(name + ": index count is not a multiple of 3");
+      for (uint32_t idx : m.indices) {
+        if (idx >= n) throw std::invalid_argument(name + ": index out of range");
+      }
+    }
+  }
+
+  // Conservative: a box is dropped only when all its corners lie outside one clip plane.
+  static bool BoxInFrustum(const Eigen::AlignedBox3d& box, const Eigen::Matrix4d& clip_from_world) {
+    std::array<Eigen::Vector4d, 8> c;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+      c[i] = clip_from_world * corner.homogeneous();
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      bool all_below = true, all_above = true;
+      for (const Eigen::Vector4d& p : c) {
+        all_below = all_below && p[axis] < -p.w();
+        all_above = all_above && p[axis] > p.w();
+      }
+      if (all_below || all_above) return false;
+    }
+    return true;
+  }
+
+  void RenderShadowMap() {
+    const int size = params_.shadow_map_px;
+    if (shadow_texture_ == 0) {
+      gl_.GenTextures(1, &shadow_texture_);
+      gl_.BindTexture(GL_TEXTURE_2D, shadow_texture_);
+      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      gl_.GenFramebuffers(1, &shadow_fbo_);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+      gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture_, 0);
+      gl_.DrawBuffer(GL_NONE);
+      gl_.ReadBuffer(GL_NONE);
+      if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("shadow framebuffer incomplete");
+      }
+    }
+    // Light frame: z along the light's travel, x and y span the map; the map covers the scene bounds.
+    const Eigen::Vector3d z = lighting_.sun_direction_world.cast<double>().normalized();
+    const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d x = helper.cross(z).normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    Eigen::Matrix3d R_light_world;
+    R_light_world.row(0) = x.transpose();
+    R_light_world.row(1) = y.transpose();
+    R_light_world.row(2) = z.transpose();
+    Eigen::AlignedBox3d light_box;
+    light_box.setEmpty();
+    for (int i = 0; i < 8; ++i) {
+      light_box.extend(R_light_world * scene_bounds_.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+    }
+    const Eigen::Vector3d lo = light_box.min() - Eigen::Vector3d::Constant(1.0);
+    const Eigen::Vector3d hi = light_box.max() + Eigen::Vector3d::Constant(1.0);
+    Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+    for (int a = 0; a < 3; ++a) {
+      ortho(a, a) = 2.0 / (hi[a] - lo[a]);
+      ortho(a, 3) = -(hi[a] + lo[a]) / (hi[a] - lo[a]);
+    }
+    Eigen::Matrix4d light_from_world = Eigen::Matrix4d::Identity();
+    light_from_world.topLeftCorner<3, 3>() = R_light_world;
+    const Eigen::Matrix4d clip_from_world = ortho * light_from_world;
+    Eigen::Matrix4d bias = Eigen::Matrix4d::Identity() * 0.5;
+    bias(3, 3) = 1.0;
+    bias.col(3).head<3>().setConstant(0.5);
+    shadow_from_world_ = ToFloat(bias * clip_from_world);
+    const double texel_m = std::max(hi.x() - lo.x(), hi.y() - lo.y()) / size;
+    shadow_normal_offset_m_ = static_cast<float>(1.5 * texel_m);
+
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    gl_.Viewport(0, 0, size, size);
+    gl_.ClearDepth(1.0);
+    gl_.Clear(GL_DEPTH_BUFFER_BIT);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.Enable(GL_POLYGON_OFFSET_FILL);
+    gl_.PolygonOffset(1.5f, 2.0f);
+    gl_.UseProgram(shadow_program_);
+    const Eigen::Matrix4f clip_f = ToFloat(clip_from_world);
+    gl_.UniformMatrix4fv(Loc(shadow_program_, "u_clip_from_world"), 1, GL_FALSE, clip_f.data());
+    gl_.BindVertexArray(scene_vao_);
+    for (const DrawRange& d : draws_) {
+      if (d.decal) continue;  // decals lie on other surfaces and must not shadow them
+      gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(d.index_offset_bytes));
+    }
+    gl_.BindVertexArray(0);
+    gl_.Disable(GL_POLYGON_OFFSET_FILL);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    CheckGl("shadow map");
+    shadow_valid_ = true;
+  }
+
+  void EnsureFramebuffer(int width, int height) {
+    if (fbo_ != 0 && width == fbo_width_ && height == fbo_height_) return;
+    ReleaseFramebuffer();
+    gl_.GenFramebuffers(1, &fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl_.GenRenderbuffers(3, renderbuffers_.data());
+    const GLenum formats[3] = {GL_RGBA8, GL_R32F, GL_DEPTH_COMPONENT24};
+    const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
+    for (int i = 0; i < 3; ++i) {
+      gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i]);
+      gl_.RenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+      gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers_[i]);
+    }
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("off-screen framebuffer incomplete");
+    }
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    fbo_width_ = width;
+    fbo_height_ = height;
+  }
+
+  void ReleaseFramebuffer() {
+    if (fbo_ == 0) return;
+    gl_.DeleteRenderbuffers(3, renderbuffers_.data());
+    gl_.DeleteFramebuffers(1, &fbo_);
+    fbo_ = 0;
+  }
+
+  void ReleaseScene() {
+    if (vbo_ != 0) gl_.DeleteBuffers(1, &vbo_);
+    if (ibo_ != 0) gl_.DeleteBuffers(1, &ibo_);
+    vbo_ = ibo_ = 0;
+    if (!textures_.empty()) gl_.DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    textures_.clear();
+    draws_.clear();
+    materials_.clear();
+  }
+
+  GLuint LinkProgram(const char* vertex_src, const char* fragment_src) {
+    auto compile = [&](GLenum type, const char* src) {
+      const GLuint s = gl_.CreateShader(type);
+      gl_.ShaderSource(s, 1, &src, nullptr);
+      gl_.CompileShader(s);
+      GLint ok = 0;
+      gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        char log[2048] = {};
+        gl_.GetShaderInfoLog(s, sizeof(log), nullptr, log);
+        throw std::runtime_error(std::string("shader compile failed: ") + log);
+      }
+      return s;
+    };
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_src);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_src);
+    const GLuint program = gl_.CreateProgram();
+    gl_.AttachShader(program, vs);
+    gl_.AttachShader(program, fs);
+    gl_.LinkProgram(program);
+    gl_.DeleteShader(vs);
+    gl_.DeleteShader(fs);
+    GLint ok = 0;
+    gl_.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl_.GetProgramInfoLog(program, sizeof(log), nullptr, log);
+      throw std::runtime_error(std::string("shader link failed: ") + log);
+    }
+    return program;
+  }
+
+  RendererParams params_;
+  internal::OsmesaContext context_;
+  GlApi gl_;
+  GLuint scene_program_ = 0, sky_program_ = 0, shadow_program_ = 0;
+  GLuint empty_vao_ = 0, scene_vao_ = 0, vbo_ = 0, ibo_ = 0;
+  GLuint fbo_ = 0;
+  std::array<GLuint, 3> renderbuffers_{};
+  int fbo_width_ = 0, fbo_height_ = 0;
+  GLuint shadow_fbo_ = 0, shadow_texture_ = 0;
+  bool shadow_valid_ = false;
+  Eigen::Matrix4f shadow_from_world_ = Eigen::Matrix4f::Identity();
+  float shadow_normal_offset_m_ = 0.05f;
+  std::vector<GLuint> textures_;
+  std::vector<RenderMaterial> materials_;
+  std::vector<DrawRange> draws_;
+  Eigen::AlignedBox3d scene_bounds_;
+  Lighting lighting_;
+  std::vector<uint8_t> rgba_scratch_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> MakeOsmesaRenderer(const RendererParams& params) {
+  return std::make_unique<OsmesaRenderer>(params);
+}
+
+}  // namespace simloc::render

@@ -1,2 +1,131 @@
-// render: placeholder header replaced by the renderer work.
+// Renderer: off-screen rasterisation of a static scene of generic triangle meshes into RGB and metric depth
+// images, through OSMesa (software GL 4.5 core on llvmpipe; no display, no GPU). Knows nothing of worlds,
+// Bullet or sim/: sim/render_scene.h turns a world into the plain Scene below.
+//
+// Pixel convention (the OpenCV / ROS one): image pixel (col, row) has its centre at (u, v) = (col, row), top
+// row first, so a point X in the optical frame (z forward, x right, y down) lands at
+//   u = fx * X.x / X.z + cx,   v = fy * X.y / X.z + cy
+// and is drawn in pixel (round(u), round(v)). GL's window pixel centres sit at integer + 0.5; the projection
+// built from the intrinsics accounts for that half-pixel shift, and it also maps image rows top-down onto GL
+// rows bottom-up, so the read-back buffer is already top-row-first (no flip copy, see renderer.cc).
 #pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace simloc::render {
+
+struct RendererParams {
+  int width_px = 720;   // initial framebuffer size; Render() resizes to each camera's size as needed
+  int height_px = 576;
+  // llvmpipe rasteriser threads (LP_NUM_THREADS). Mesa reads it once per process, when the first renderer is
+  // created; an LP_NUM_THREADS already in the environment wins.
+  int threads = 2;
+  int shadow_map_px = 4096;  // edge of the sun's shadow map; 0 disables shadows
+};
+
+// An RGB8 image, row-major, top row first.
+struct TextureImage {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<uint8_t> rgb;
+};
+
+struct RenderMaterial {
+  Eigen::Vector3f base_color{0.7f, 0.7f, 0.7f};  // linear; multiplies the (sRGB-decoded) texture
+  int texture = -1;                               // index into Scene::textures; -1: flat colour
+  float roughness = 0.8f;                         // 0 sharp highlight .. 1 fully diffuse
+  float specular = 0.2f;                          // highlight strength
+};
+
+// One indexed triangle list in the world frame. Triangles wind counter-clockwise seen from the side the
+// normals point to. Each mesh is one draw call, culled against the view frustum by its bounds, so split
+// large surfaces (terrain) into chunks.
+struct RenderMesh {
+  std::vector<Eigen::Vector3f> positions_world_m;
+  std::vector<Eigen::Vector3f> normals_world;
+  std::vector<Eigen::Vector2f> uvs;  // texture coordinates; repeats wrap
+  std::vector<uint32_t> indices;
+  int material = 0;
+  bool double_sided = false;  // false: back faces are culled
+  bool decal = false;         // drawn with a depth offset so it wins over coplanar geometry (paths on terrain)
+};
+
+struct Scene {
+  std::vector<TextureImage> textures;
+  std::vector<RenderMaterial> materials;
+  std::vector<RenderMesh> meshes;
+};
+
+struct Lighting {
+  Eigen::Vector3f sun_direction_world{-0.4f, -0.3f, -0.85f};  // direction the light travels
+  Eigen::Vector3f sun_color{1.0f, 0.97f, 0.9f};
+  Eigen::Vector3f ambient{0.35f, 0.37f, 0.4f};
+  Eigen::Vector3f sky_zenith{0.35f, 0.55f, 0.9f};
+  Eigen::Vector3f sky_horizon{0.8f, 0.87f, 0.95f};
+  bool shadows = true;
+  float haze_per_m = 0.002f;  // aerial perspective: fraction of the horizon colour mixed in per metre
+};
+
+// A camera producing images of width x height pixels. kPinhole: the pinhole model in the header comment.
+// kOrthographic: u = fx * X.x + cx, v = fy * X.y + cy with fx, fy in pixels per metre (top-down overviews).
+// Depth is clipped to [near_m, far_m].
+struct CameraModel {
+  enum class Projection { kPinhole, kOrthographic };
+  Projection projection = Projection::kPinhole;
+  int width_px = 720;
+  int height_px = 576;
+  double fx_px = 623.5, fy_px = 623.5, cx_px = 359.5, cy_px = 287.5;
+  double near_m = 0.05;
+  double far_m = 500.0;
+};
+
+// Column-major GL clip-from-optical matrix for the camera (GL depth range [-1, 1], window rows = image rows).
+Eigen::Matrix4d GlProjectionFromCamera(const CameraModel& camera);
+
+// Throws std::invalid_argument for a camera the renderer cannot draw (sizes, focal lengths, near/far).
+void ValidateCamera(const CameraModel& camera);
+
+struct RenderOutput {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<uint8_t> rgb;    // 3 bytes per pixel, top row first; empty when not requested
+  std::vector<float> depth_m;  // z along the optical axis, 0 where nothing (sky) was hit; empty when not requested
+};
+
+struct RenderOptions {
+  bool color = true;
+  bool depth = true;
+};
+
+// Owns one OSMesa context. Not thread-safe: use one renderer per thread. The scene is uploaded once and
+// then drawn from as many poses as wanted.
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads the scene (vertex buffers, mip-mapped textures), replacing any previous one.
+  // Throws std::invalid_argument for inconsistent meshes (index out of range, array sizes, bad material).
+  virtual void SetScene(const Scene& scene) = 0;
+  // Sun, ambient and sky used by later Render() calls; the shadow map is rebuilt lazily when the sun moves.
+  virtual void SetLighting(const Lighting& lighting) = 0;
+  // T_world_camera: pose of the optical frame (z forward, x right, y down) in the world frame.
+  virtual RenderOutput Render(const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
+                              const RenderOptions& options = {}) = 0;
+  // Renderer and GL version strings, for logs and benchmarks.
+  virtual std::string Description() const = 0;
+
+ protected:
+  Renderer() = default;
+};
+
+// Throws std::runtime_error when no OSMesa GL 3.3+ core context can be created.
+std::unique_ptr<Renderer> MakeOsmesaRenderer(const RendererParams& params = {});
+
+}  // namespace simloc::render

@@ -1,0 +1,228 @@
+// Renderer: geometry lands where the pinhole model predicts, depth is metric z, and output is deterministic.
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+namespace simloc::render {
+namespace {
+
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+
+// An axis-aligned box as 12 outward-facing CCW triangles.
+RenderMesh MakeBox(const Eigen::Vector3f& center, const Eigen::Vector3f& half, int material) {
+  RenderMesh mesh;
+  mesh.material = material;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[axis] = static_cast<float>(sign);
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      Eigen::Vector3f ua = Eigen::Vector3f::Zero(), ub = Eigen::Vector3f::Zero();
+      ua[a] = half[a];
+      ub[b] = half[b];
+      if (sign < 0) std::swap(ua, ub);  // keep CCW seen from outside
+      const Eigen::Vector3f c = center + n.cwiseProduct(half);
+      const uint32_t base = static_cast<uint32_t>(mesh.positions_world_m.size());
+      const std::array<Eigen::Vector3f, 4> corners = {c - ua - ub, c + ua - ub, c + ua + ub, c - ua + ub};
+      for (const Eigen::Vector3f& p : corners) {
+        mesh.positions_world_m.push_back(p);
+        mesh.normals_world.push_back(n);
+        mesh.uvs.push_back(Eigen::Vector2f::Zero());
+      }
+      for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
+    }
+  }
+  return mesh;
+}
+
+CameraModel TestCamera() {
+  CameraModel cam;
+  cam.width_px = kWidth;
+  cam.height_px = kHeight;
+  cam.fx_px = 100.0;
+  cam.fy_px = 100.0;
+  cam.cx_px = 79.5;
+  cam.cy_px = 59.5;
+  return cam;
+}
+
+// Optical frame looking along world +x from the origin at height 1 m (z forward = world x, x right = -y).
+Eigen::Isometry3d CameraLookingAlongX(const Eigen::Vector3d& position) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T.translation() = position;
+  return T;
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { renderer_ = MakeOsmesaRenderer({kWidth, kHeight, 2, 512}).release(); }
+  static void TearDownTestSuite() { delete renderer_; }
+  static Renderer* renderer_;
+};
+Renderer* RendererTest::renderer_ = nullptr;
+
+TEST_F(RendererTest, SmallBoxAppearsAtProjectedPixel) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(1.0f, 0.0f, 0.0f), -1, 1.0f, 0.0f});
+  const Eigen::Vector3f center(6.0f, 0.8f, 1.4f);
+  scene.meshes.push_back(MakeBox(center, Eigen::Vector3f::Constant(0.05f), 0));
+  renderer_->SetScene(scene);
+  Lighting light;
+  light.shadows = false;
+  light.haze_per_m = 0.0f;
+  renderer_->SetLighting(light);
+  const CameraModel cam = TestCamera();
+  const Eigen::Isometry3d T_world_camera = CameraLookingAlongX({0, 0, 1});
+  const RenderOutput out = renderer_->Render(cam, T_world_camera);
+  ASSERT_EQ(out.rgb.size(), static_cast<std::size_t>(kWidth * kHeight * 3));
+
+  // Predicted pixel from the pinhole model.
+  const Eigen::Vector3d p_cam = T_world_camera.inverse() * center.cast<double>();
+  const double u = cam.fx_px * p_cam.x() / p_cam.z() + cam.cx_px;
+  const double v = cam.fy_px * p_cam.y() / p_cam.z() + cam.cy_px;
+  // Centroid of the red pixels.
+  double su = 0, sv = 0;
+  int count = 0;
+  for (int r = 0; r < kHeight; ++r) {
+    for (int c = 0; c < kWidth; ++c) {
+      const uint8_t* px = &out.rgb[(r * kWidth + c) * 3];
+      if (px[0] > 60 && px[1] < 30 && px[2] < 30) {
+        su += c;
+        sv += r;
+        ++count;
+      }
+    }
+  }
+  ASSERT_GT(count, 0);
+  EXPECT_NEAR(su / count, u, 0.6);
+  EXPECT_NEAR(sv / count, v, 0.6);
+  // The box is left of the optical axis (world +y) and above it (world +z): u < cx and v < cy.
+  EXPECT_LT(u, cam.cx_px);
+  EXPECT_LT(v, cam.cy_px);
+  // Depth at the predicted pixel is the z of the box's front face.
+  const int pc = static_cast<int>(std::lround(u)), pr = static_cast<int>(std::lround(v));
+  EXPECT_NEAR(out.depth_m[pr * kWidth + pc], 6.0 - 0.05, 1e-3);
+  // Sky is depth 0 and not black.
+  EXPECT_EQ(out.depth_m[0], 0.0f);
+  EXPECT_GT(out.rgb[2], 100);
+}
+
+TEST_F(RendererTest, DepthOfFrontoParallelPlane) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 0.9f, 0.1f});
+  constexpr float kDistance = 10.0f;
+  scene.meshes.push_back(MakeBox({kDistance + 0.5f, 0.0f, 1.0f}, {0.5f, 50.0f, 50.0f}, 0));
+  renderer_->SetScene(scene);
+  const RenderOutput out = renderer_->Render(TestCamera(), CameraLookingAlongX({0, 0, 1}));
+  for (float d : out.depth_m) ASSERT_NEAR(d, kDistance, 1e-4);
+}
+
+TEST_F(RendererTest, ObliquePlaneDepthMatchesRayIntersection) {
+  // Ground plane z = 0 seen from 1 m height, tilted camera: z-depth of pixel (u, v) from the ray.
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.4f, 0.6f, 0.3f), -1, 0.9f, 0.1f});
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {100.0f, 100.0f, 0.5f}, 0));
+  renderer_->SetScene(scene);
+  const CameraModel cam = TestCamera();
+  Eigen::Isometry3d T = CameraLookingAlongX({0, 0, 1});
+  T.linear() = T.linear() * Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();  // look down
+  const RenderOutput out = renderer_->Render(cam, T);
+  int checked = 0;
+  for (int r = 0; r < kHeight; r += 7) {
+    for (int c = 0; c < kWidth; c += 7) {
+      const Eigen::Vector3d ray_cam((c - cam.cx_px) / cam.fx_px, (r - cam.cy_px) / cam.fy_px, 1.0);
+      const Eigen::Vector3d ray_world = T.linear() * ray_cam;
+      const float d = out.depth_m[r * kWidth + c];
+      if (ray_world.z() >= -1e-3) {
+        EXPECT_EQ(d, 0.0f) << r << "," << c;
+        continue;
+      }
+      const double s = -T.translation().z() / ray_world.z();  // ray_cam has z = 1, so s is the z-depth
+      if (s > 100.0) continue;
+      EXPECT_NEAR(d, s, 2e-4 * s * s + 1e-3) << r << "," << c;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_F(RendererTest, SameSceneTwiceGivesIdenticalBytes) {
+  Scene scene;
+  TextureImage tex;
+  tex.width_px = tex.height_px = 8;
+  for (int i = 0; i < 64; ++i) {
+    for (int k = 0; k < 3; ++k) tex.rgb.push_back(static_cast<uint8_t>((i * 37 + k * 91) % 256));
+  }
+  scene.textures.push_back(tex);
+  scene.materials.push_back({Eigen::Vector3f(1.0f, 1.0f, 1.0f), 0, 0.3f, 0.5f});
+  scene.meshes.push_back(MakeBox({5.0f, 0.0f, 1.0f}, {1.0f, 1.0f, 1.0f}, 0));
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {30.0f, 30.0f, 0.5f}, 0));
+  Lighting light;
+  light.shadows = true;
+  auto render_once = [&] {
+    auto r = MakeOsmesaRenderer({kWidth, kHeight, 2, 512});
+    r->SetScene(scene);
+    r->SetLighting(light);
+    return r->Render(TestCamera(), CameraLookingAlongX({0, 0.3, 1.2}));
+  };
+  const RenderOutput a = render_once();
+  const RenderOutput b = render_once();
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(a.depth_m, b.depth_m);
+}
+
+TEST_F(RendererTest, BackFacesAreCulledFrontFacesDrawn) {
+  // Camera inside a single-sided box sees nothing (only back faces); outside, it sees the box.
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.9f, 0.9f, 0.1f), -1, 1.0f, 0.0f});
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, 1.0f}, {2.0f, 2.0f, 2.0f}, 0));
+  renderer_->SetScene(scene);
+  const RenderOutput inside = renderer_->Render(TestCamera(), CameraLookingAlongX({0, 0, 1}));
+  for (float d : inside.depth_m) ASSERT_EQ(d, 0.0f);
+  const RenderOutput outside = renderer_->Render(TestCamera(), CameraLookingAlongX({-10, 0, 1}));
+  EXPECT_NEAR(outside.depth_m[(kHeight / 2) * kWidth + kWidth / 2], 8.0, 1e-3);
+}
+
+TEST(GlProjectionTest, MatchesPinholeForRandomPoints) {
+  CameraModel cam;
+  cam.width_px = 640;
+  cam.height_px = 480;
+  cam.fx_px = 500;
+  cam.fy_px = 480;
+  cam.cx_px = 310.2;
+  cam.cy_px = 245.7;
+  const Eigen::Matrix4d P = GlProjectionFromCamera(cam);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector3d X = Eigen::Vector3d::Random() + Eigen::Vector3d(0, 0, 3);
+    const Eigen::Vector4d clip = P * X.homogeneous();
+    const double window_x = (clip.x() / clip.w() + 1.0) * 0.5 * cam.width_px;
+    const double window_y = (clip.y() / clip.w() + 1.0) * 0.5 * cam.height_px;
+    EXPECT_NEAR(window_x - 0.5, cam.fx_px * X.x() / X.z() + cam.cx_px, 1e-9);
+    EXPECT_NEAR(window_y - 0.5, cam.fy_px * X.y() / X.z() + cam.cy_px, 1e-9);
+  }
+}
+
+TEST(RendererValidationTest, RejectsImpossibleCamerasAndBadMeshes) {
+  CameraModel cam;
+  cam.fx_px = -1;
+  EXPECT_THROW(ValidateCamera(cam), std::invalid_argument);
+  cam = CameraModel{};
+  cam.far_m = cam.near_m;
+  EXPECT_THROW(ValidateCamera(cam), std::invalid_argument);
+  auto r = MakeOsmesaRenderer({32, 32, 2, 0});
+  Scene scene;
+  scene.materials.emplace_back();
+  RenderMesh mesh;
+  mesh.positions_world_m = {Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitY()};
+  mesh.indices = {0, 1, 3};
+  scene.meshes.push_back(mesh);
+  EXPECT_THROW(r->SetScene(scene), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace simloc::render
