@@ -1,0 +1,176 @@
+// MlsMap: CSR multi-level surface map, patch formation and exact ray casting (see mls_map.h).
+#include "localizer/mls_map.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "localizer/input_error.h"
+
+namespace simloc {
+
+std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, double gap_threshold_m) {
+  std::vector<MlsPatch> patches;
+  if (intervals.empty()) return patches;
+  std::sort(intervals.begin(), intervals.end(),
+            [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m || (a.bottom_m == b.bottom_m && a.top_m < b.top_m); });
+  std::size_t k = 0;
+  while (k < intervals.size()) {
+    double bottom = intervals[k].bottom_m, top = intervals[k].top_m;
+    double sum = intervals[k].top_m, sum_sq = intervals[k].top_m * intervals[k].top_m;
+    int n = 1;
+    std::size_t m = k + 1;
+    for (; m < intervals.size() && (intervals[m].bottom_m <= top || intervals[m].bottom_m - top < gap_threshold_m); ++m) {
+      top = std::max(top, intervals[m].top_m);
+      sum += intervals[m].top_m;
+      sum_sq += intervals[m].top_m * intervals[m].top_m;
+      ++n;
+    }
+    const double mean = sum / n;
+    const double variance = std::max(0.0, sum_sq / n - mean * mean);
+    patches.push_back({static_cast<float>(top), static_cast<float>(top - bottom), static_cast<float>(variance)});
+    k = m;
+  }
+  return patches;
+}
+
+MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
+               std::vector<MlsPatch> patches)
+    : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(std::move(patches)) {
+  if (!(grid_.cell_m > 0) || !std::isfinite(grid_.cell_m))
+    throw InputError("", 0, "cell_m", "MLS map cell size must be > 0");
+  if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "MLS map has no cells");
+  const std::size_t n = grid_.NumCells();
+  if (offsets_.size() != n + 1 || offsets_.front() != 0 || offsets_.back() != patches_.size())
+    throw InputError("", 0, "offsets", "MLS cell offsets do not match the cell and patch counts");
+  std::vector<float> bottom(n, std::numeric_limits<float>::infinity());
+  std::vector<float> top(n, -std::numeric_limits<float>::infinity());
+  for (std::size_t c = 0; c < n; ++c) {
+    if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
+    for (uint32_t p = offsets_[c]; p < offsets_[c + 1]; ++p) {
+      const MlsPatch& patch = patches_[p];
+      if (!std::isfinite(patch.z_m) || !std::isfinite(patch.depth_m) || !(patch.depth_m >= 0) ||
+          !(patch.variance_m2 >= 0))
+        throw InputError("", 0, "patches", "MLS patch " + std::to_string(p) + " has a non-finite or negative value");
+      if (p > offsets_[c] && patch.bottom_m() < patches_[p - 1].z_m)
+        throw InputError("", 0, "patches", "MLS patches of cell " + std::to_string(c) + " overlap or are unsorted");
+      bottom[c] = std::min(bottom[c], patch.bottom_m());
+      top[c] = std::max(top[c], patch.z_m);
+    }
+  }
+  pyramid_ = internal::BuildZRangePyramid(grid_, bottom, top, params_.pyramid_factor, params_.pyramid_levels);
+}
+
+MlsMap MlsMap::FromCells(const MapGrid& grid, const MlsMapParams& params,
+                         const std::vector<std::vector<MlsPatch>>& cells) {
+  std::vector<uint32_t> offsets;
+  offsets.reserve(cells.size() + 1);
+  offsets.push_back(0);
+  std::vector<MlsPatch> patches;
+  for (const auto& cell : cells) {
+    patches.insert(patches.end(), cell.begin(), cell.end());
+    offsets.push_back(static_cast<uint32_t>(patches.size()));
+  }
+  return MlsMap(grid, params, std::move(offsets), std::move(patches));
+}
+
+double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range_m,
+                        bool use_pyramid) const {
+  const auto ray = internal::PrepareRay(grid_, o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), max_range_m,
+                                        double(pyramid_.global_min_bottom_m) - internal::kSkipSlackM,
+                                        double(pyramid_.global_max_top_m) + internal::kSkipSlackM);
+  if (!ray) return -1.0;
+  const uint32_t* offsets = offsets_.data();
+  const MlsPatch* patches = patches_.data();
+  const int cols = grid_.cols;
+  const double oz = o.z(), dz = d.z();
+  const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
+  auto cell_hit = [=](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
+    const std::size_t c = static_cast<std::size_t>(j) * cols + i;
+    const uint32_t end = offsets[c + 1];
+    uint32_t p = offsets[c];
+    if (p == end) return -1.0;
+    const double z0 = oz + dz * t0, z1 = oz + dz * t1;
+    const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
+    double best = std::numeric_limits<double>::infinity();
+    for (; p < end; ++p) {
+      const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
+      if (z_hi < bottom || z_lo > top) continue;
+      // Starting inside a solid is not entering it.
+      if (origin_in_cell && bottom < oz && oz < top) continue;
+      double t = t0;
+      if (dz > 0) t = std::max(t0, (bottom - oz) * inv_dz);
+      else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
+      best = std::min(best, std::min(t, t1));
+    }
+    return best < std::numeric_limits<double>::infinity() ? best : -1.0;
+  };
+  return internal::WalkGrid(grid_, pyramid_, *ray, use_pyramid, cell_hit);
+}
+
+std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                   double max_range_m) const {
+  const double t = CastImpl(origin_m, direction, max_range_m, true);
+  if (t < 0) return std::nullopt;
+  return t;
+}
+
+std::optional<double> MlsMap::CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                        double max_range_m) const {
+  const double t = CastImpl(origin_m, direction, max_range_m, false);
+  if (t < 0) return std::nullopt;
+  return t;
+}
+
+void MlsMap::CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
+                       int threads) const {
+  const long n = static_cast<long>(std::min(rays.size(), ranges_m_out.size()));
+  const int num_threads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 256) num_threads(num_threads)
+  for (long k = 0; k < n; ++k) {
+    const Ray& ray = rays[k];
+    const double t = CastImpl(ray.origin_m.cast<double>(), ray.direction.cast<double>(), max_range_m, true);
+    ranges_m_out[k] = t < 0 ? -1.0f : static_cast<float>(t);
+  }
+}
+
+std::span<const MlsPatch> MlsMap::PatchesAt(double x_m, double y_m) const {
+  const auto cell = grid_.CellOf(x_m, y_m);
+  if (!cell) return {};
+  return Patches(cell->first, cell->second);
+}
+
+std::vector<double> MlsMap::GroundHeights(double x_m, double y_m) const {
+  std::vector<double> heights;
+  const auto patches = PatchesAt(x_m, y_m);
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const double free_above_m =
+        k + 1 < patches.size() ? double(patches[k + 1].bottom_m()) - patches[k].z_m : std::numeric_limits<double>::infinity();
+    if (free_above_m >= params_.clearance_m && patches[k].depth_m <= params_.max_ground_depth_m)
+      heights.push_back(patches[k].z_m);
+  }
+  return heights;
+}
+
+MapBounds MlsMap::Bounds() const { return {grid_.origin_x_m, grid_.origin_y_m, grid_.max_x_m(), grid_.max_y_m()}; }
+
+std::size_t MlsMap::OccupiedCells() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) n += offsets_[c + 1] > offsets_[c] ? 1 : 0;
+  return n;
+}
+
+std::size_t MlsMap::MultiLevelCells() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) n += offsets_[c + 1] - offsets_[c] > 1 ? 1 : 0;
+  return n;
+}
+
+std::size_t MlsMap::MemoryBytes() const {
+  return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
+         pyramid_.MemoryBytes();
+}
+
+}  // namespace simloc
