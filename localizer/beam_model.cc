@@ -1,0 +1,144 @@
+// Beam mixture model with batched ray casting.
+#include "localizer/beam_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include <omp.h>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+
+namespace simloc {
+
+void BeamModelParams::ValidateOrThrow() const {
+  auto fail = [](const char* key, const std::string& why) { throw InputError("", 0, key, why); };
+  if (!(sigma_m > 0.0)) fail("sigma_m", "must be > 0");
+  for (auto [v, k] : {std::pair{alpha_hit, "alpha_hit"}, {alpha_short, "alpha_short"}, {alpha_rand, "alpha_rand"},
+                      {alpha_max, "alpha_max"}})
+    if (!(v >= 0.0) || !std::isfinite(v)) fail(k, "must be a finite number >= 0");
+  if (alpha_hit + alpha_short + alpha_rand + alpha_max <= 0.0) fail("alpha_hit", "all mixture weights are 0");
+  if (alpha_rand <= 0.0 && alpha_max <= 0.0)
+    fail("alpha_rand", "alpha_rand or alpha_max must be > 0, or one bad beam vetoes a correct particle");
+  if (alpha_short > 0.0 && !(lambda_short_per_m > 0.0)) fail("lambda_short_per_m", "must be > 0");
+  if (max_beams < 0) fail("max_beams", "must be >= 0");
+  if (!(max_range_m > 0.0)) fail("max_range_m", "must be > 0");
+  if (!(min_range_m >= 0.0) || min_range_m >= max_range_m) fail("min_range_m", "must be in [0, max_range_m)");
+  if (!(log_likelihood_scale > 0.0)) fail("log_likelihood_scale", "must be > 0");
+  if (particles_per_chunk <= 0) fail("particles_per_chunk", "must be > 0");
+}
+
+BeamModelParams CoagBeamModelParams() {
+  BeamModelParams p;
+  p.sigma_m = 1.0;
+  p.alpha_hit = 0.05;
+  p.alpha_short = 0.0;
+  p.alpha_rand = 0.001;
+  p.alpha_max = 0.005;
+  return p;
+}
+
+double BeamLogLikelihood(const BeamModelParams& params, double measured_m, bool measured_max, double predicted_m,
+                         bool predicted_max, double z_max_m) {
+  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+  const double z = measured_max ? z_max_m : std::min(measured_m, z_max_m);
+  const double z_star = predicted_max ? z_max_m : std::min(predicted_m, z_max_m);
+  double terms[4] = {kNegInf, kNegInf, kNegInf, kNegInf};
+  if (params.alpha_hit > 0.0) {
+    const double d = (z - z_star) / params.sigma_m;
+    terms[0] = std::log(params.alpha_hit) - 0.5 * d * d - std::log(params.sigma_m * std::sqrt(2 * std::numbers::pi));
+  }
+  if (params.alpha_short > 0.0 && !measured_max && z < z_star)
+    terms[1] = std::log(params.alpha_short * params.lambda_short_per_m) - params.lambda_short_per_m * z;
+  if (params.alpha_rand > 0.0 && !measured_max) terms[2] = std::log(params.alpha_rand / z_max_m);
+  if (params.alpha_max > 0.0 && measured_max) terms[3] = std::log(params.alpha_max);
+  double m = kNegInf;
+  for (double t : terms) m = std::max(m, t);
+  if (m == kNegInf) return kNegInf;
+  double sum = 0.0;
+  for (double t : terms) sum += std::exp(t - m);
+  return m + std::log(sum);
+}
+
+std::vector<int> SelectBeams(int beam_count, int max_beams) {
+  std::vector<int> beams;
+  if (beam_count <= 0) return beams;
+  if (max_beams <= 0 || max_beams >= beam_count) {
+    for (int i = 0; i < beam_count; ++i) beams.push_back(i);
+    return beams;
+  }
+  if (max_beams == 1) return {beam_count / 2};
+  // Evenly spread, both ends included.
+  for (int k = 0; k < max_beams; ++k)
+    beams.push_back(static_cast<int>(std::lround(static_cast<double>(k) * (beam_count - 1) / (max_beams - 1))));
+  beams.erase(std::unique(beams.begin(), beams.end()), beams.end());
+  return beams;
+}
+
+BeamModel::BeamModel(std::shared_ptr<const Map> map, const BeamModelParams& params)
+    : map_(std::move(map)), params_(params) {
+  params_.ValidateOrThrow();
+}
+
+void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particles,
+                               std::span<double> log_likelihood_out) const {
+  const int n = static_cast<int>(particles.size());
+  const int beam_count = static_cast<int>(std::min(scan.angles_rad.size(), scan.ranges_m.size()));
+  const std::vector<int> all = SelectBeams(beam_count, params_.max_beams);
+  const double z_max = std::min(params_.max_range_m, scan.max_range_m);
+  // Beams shorter than min_range (self-hits) carry no information about the pose.
+  std::vector<int> beams;
+  for (int b : all) {
+    const bool is_max = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
+    if (is_max || scan.ranges_m[b] >= params_.min_range_m) beams.push_back(b);
+  }
+  const int k = static_cast<int>(beams.size());
+  std::fill(log_likelihood_out.begin(), log_likelihood_out.end(), 0.0);
+  if (k == 0 || n == 0) return;
+
+  std::vector<Eigen::Vector3d> dir_laser(k);
+  std::vector<double> measured(k);
+  std::vector<uint8_t> measured_max(k);
+  for (int j = 0; j < k; ++j) {
+    const int b = beams[j];
+    dir_laser[j] = Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0.0);
+    const bool flagged = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
+    measured[j] = scan.ranges_m[b];
+    measured_max[j] = flagged || scan.ranges_m[b] >= z_max;
+  }
+  const Eigen::Isometry3d T_base_laser = scan.T_base_laser;
+  const int chunk = params_.particles_per_chunk;
+  std::vector<Ray> rays(static_cast<std::size_t>(std::min(chunk, n)) * k);
+  std::vector<float> ranges(rays.size());
+  for (int first = 0; first < n; first += chunk) {
+    const int count = std::min(chunk, n - first);
+    const std::size_t num_rays = static_cast<std::size_t>(count) * k;
+#pragma omp parallel for schedule(static) num_threads(params_.threads > 0 ? params_.threads : omp_get_max_threads())
+    for (int p = 0; p < count; ++p) {
+      const Eigen::Isometry3d T_world_laser = particles.T_world_base(first + p) * T_base_laser;
+      const Eigen::Vector3f origin = T_world_laser.translation().cast<float>();
+      for (int j = 0; j < k; ++j) {
+        Ray& ray = rays[static_cast<std::size_t>(p) * k + j];
+        ray.origin_m = origin;
+        ray.direction = (T_world_laser.linear() * dir_laser[j]).normalized().cast<float>();
+      }
+    }
+    map_->CastBatch(std::span<const Ray>(rays.data(), num_rays), z_max, std::span<float>(ranges.data(), num_rays),
+                    params_.threads);
+#pragma omp parallel for schedule(static) num_threads(params_.threads > 0 ? params_.threads : omp_get_max_threads())
+    for (int p = 0; p < count; ++p) {
+      double sum = 0.0;
+      for (int j = 0; j < k; ++j) {
+        const float r = ranges[static_cast<std::size_t>(p) * k + j];
+        const bool predicted_max = !(r >= 0.0f) || r >= z_max;
+        sum += BeamLogLikelihood(params_, measured[j], measured_max[j], r, predicted_max, z_max);
+      }
+      log_likelihood_out[first + p] = params_.log_likelihood_scale * sum;
+    }
+  }
+}
+
+}  // namespace simloc

@@ -1,0 +1,107 @@
+// Passive MCL localizer: message handling, update scheduling and estimate propagation.
+#include "localizer/mcl_localizer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+
+namespace simloc {
+
+void MclParams::ValidateOrThrow() const {
+  filter.ValidateOrThrow();
+  beam.ValidateOrThrow();
+  if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
+  if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
+  if (global_region && !(global_region->max_x_m > global_region->min_x_m && global_region->max_y_m > global_region->min_y_m))
+    throw InputError("", 0, "init.region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+  if (!(update_min_trans_m >= 0.0) || !(update_min_rot_rad >= 0.0))
+    throw InputError("", 0, "update_min_trans_m", "update thresholds must be >= 0");
+}
+
+MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& params,
+                           std::unique_ptr<MeasurementModel> model)
+    : map_(std::move(map)), params_(params), model_(std::move(model)), filter_(map_, params.filter) {
+  params_.ValidateOrThrow();
+  if (!model_) model_ = std::make_unique<BeamModel>(map_, params_.beam);
+  if (params_.init == MclParams::InitMode::kTracking) {
+    filter_.InitGaussian(params_.T_world_base_init, params_.init_sigma_xy_m, params_.init_sigma_yaw_rad, imu_);
+  } else {
+    filter_.InitUniform(params_.global_region.value_or(map_->Bounds()), imu_);
+  }
+  estimate_at_update_ = filter_.Estimate(0.0);
+}
+
+void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) {
+  if (model) model_ = std::move(model);
+}
+
+void MclLocalizer::OnOdometry(const Odometry& odometry) { latest_odometry_ = odometry; }
+
+void MclLocalizer::OnImu(const Imu& imu) {
+  imu_.valid = true;
+  imu_.roll_rad = imu.roll_rad;
+  imu_.pitch_rad = imu.pitch_rad;
+}
+
+void MclLocalizer::OnLaserScan(const LaserScan& scan) {
+  // Motion is only known relative to an odometry reading, so the first update waits for one.
+  if (!latest_odometry_) return;
+  const Eigen::Isometry3d T_odom_now = latest_odometry_->T_odom_base;
+  OdometryIncrement increment;
+  if (updated_once_) {
+    increment = DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m);
+    const double rot = std::abs(WrapAngle(increment.rot1_rad + increment.rot2_rad));
+    const double turned = std::max(rot, std::abs(increment.rot1_rad));
+    if (std::abs(increment.trans_m) < params_.update_min_trans_m && turned < params_.update_min_rot_rad) return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (updated_once_) {
+    filter_.Predict(increment, imu_);
+  } else {
+    filter_.FollowTerrainOnly(imu_);
+  }
+  const CorrectionResult result = filter_.Correct(*model_, scan);
+  const auto end = std::chrono::steady_clock::now();
+
+  T_odom_base_at_update_ = T_odom_now;
+  updated_once_ = true;
+  estimate_at_update_ = result.estimate;
+  UpdateDiagnostics d;
+  d.stamp_s = scan.stamp_s;
+  d.update_index = update_index_++;
+  d.num_particles = static_cast<int>(filter_.particles().size());
+  d.effective_sample_size = result.effective_sample_size;
+  d.weight_entropy = result.weight_entropy;
+  d.resampled = result.resampled;
+  d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  diagnostics_.push_back(d);
+  if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
+}
+
+PoseEstimate MclLocalizer::Estimate() const {
+  PoseEstimate e = estimate_at_update_;
+  if (!updated_once_ || !latest_odometry_) return e;
+  // Carry the estimate forward by the planar odometry motion since the last update, in the estimate's heading.
+  const Eigen::Isometry3d T_delta = T_odom_base_at_update_->inverse() * latest_odometry_->T_odom_base;
+  const double dx = T_delta.translation().x(), dy = T_delta.translation().y();
+  const double dyaw = RpyFromRotation(T_delta.linear()).yaw_rad;
+  Rpy rpy = RpyFromRotation(e.T_world_base.linear());
+  const double c = std::cos(rpy.yaw_rad), s = std::sin(rpy.yaw_rad);
+  Eigen::Vector3d t = e.T_world_base.translation();
+  t.x() += c * dx - s * dy;
+  t.y() += s * dx + c * dy;
+  rpy.yaw_rad = WrapAngle(rpy.yaw_rad + dyaw);
+  e.T_world_base = MakePose(t, rpy);
+  e.stamp_s = latest_odometry_->stamp_s;
+  return e;
+}
+
+std::vector<UpdateDiagnostics> MclLocalizer::TakeDiagnostics() {
+  std::vector<UpdateDiagnostics> out;
+  out.swap(diagnostics_);
+  return out;
+}
+
+}  // namespace simloc

@@ -1,0 +1,24 @@
+// MeasurementModel: the pluggable seam for p(z | x). The particle filter asks it for the log-likelihood of
+// one laser scan for every particle at once, so implementations can batch their ray casts (the beam model),
+// look distances up in a field, or use only classified beams (COAG, later) without the filter changing.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "localizer/messages.h"
+#include "localizer/particle.h"
+
+namespace simloc {
+
+class MeasurementModel {
+ public:
+  virtual ~MeasurementModel() = default;
+  // log p(scan | particle i) -> log_likelihood_out[i]; log_likelihood_out.size() == particles.size().
+  // Implementations must give the same numbers whatever the thread count.
+  virtual void LogLikelihoods(const LaserScan& scan, const ParticleSet& particles,
+                              std::span<double> log_likelihood_out) const = 0;
+  virtual std::string Name() const = 0;
+};
+
+}  // namespace simloc

@@ -1,0 +1,139 @@
+// Particle filter core.
+#include "localizer/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+#include "localizer/resampling.h"
+#include "localizer/weights.h"
+
+namespace simloc {
+
+void ParticleFilterParams::ValidateOrThrow() const {
+  if (num_particles <= 0) throw InputError("", 0, "particles", "must be > 0");
+  if (!(resample_ess_fraction >= 0.0 && resample_ess_fraction <= 1.0))
+    throw InputError("", 0, "resample_ess_fraction", "must be in [0, 1]");
+  if (max_init_attempts_per_particle <= 0) throw InputError("", 0, "max_init_attempts_per_particle", "must be > 0");
+  motion.ValidateOrThrow();
+  clustering.ValidateOrThrow();
+}
+
+ParticleFilter::ParticleFilter(std::shared_ptr<const Map> map, const ParticleFilterParams& params)
+    : map_(std::move(map)), params_(params), rng_(params.seed) {
+  params_.ValidateOrThrow();
+}
+
+void ParticleFilter::InitGaussian(const Eigen::Isometry3d& T_world_base, double sigma_xy_m, double sigma_yaw_rad,
+                                  const ImuAttitude& imu) {
+  const std::size_t n = static_cast<std::size_t>(params_.num_particles);
+  particles_.Resize(n);
+  const Rpy rpy = RpyFromRotation(T_world_base.linear());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double log_w = -std::log(static_cast<double>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle p;
+    p.x_m = T_world_base.translation().x() + sigma_xy_m * normal(rng_);
+    p.y_m = T_world_base.translation().y() + sigma_xy_m * normal(rng_);
+    p.z_m = T_world_base.translation().z();
+    p.yaw_rad = WrapAngle(rpy.yaw_rad + sigma_yaw_rad * normal(rng_));
+    p.roll_rad = rpy.roll_rad;
+    p.pitch_rad = rpy.pitch_rad;
+    p.log_weight = log_w;
+    particles_.Set(i, p);
+  }
+  FollowTerrainOnly(imu);
+}
+
+void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu) {
+  const MapBounds mb = map_->Bounds();
+  const double x0 = std::max(region.min_x_m, mb.min_x_m), x1 = std::min(region.max_x_m, mb.max_x_m);
+  const double y0 = std::max(region.min_y_m, mb.min_y_m), y1 = std::min(region.max_y_m, mb.max_y_m);
+  if (!(x1 > x0 && y1 > y0))
+    throw InputError("", 0, "init.region", "the region does not overlap the map bounds");
+  const std::size_t n = static_cast<std::size_t>(params_.num_particles);
+  particles_.Resize(n);
+  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1), uyaw(-std::numbers::pi, std::numbers::pi);
+  const double log_w = -std::log(static_cast<double>(n));
+  const long long max_attempts = static_cast<long long>(params_.max_init_attempts_per_particle) * n;
+  long long attempts = 0;
+  for (std::size_t i = 0; i < n;) {
+    if (++attempts > max_attempts)
+      throw InputError("", 0, "init.region",
+                       "found drivable ground for only " + std::to_string(i) + " of " + std::to_string(n) +
+                           " particles (is the region inside the map's drivable area?)");
+    const double x = ux(rng_), y = uy(rng_);
+    const std::vector<double> levels = map_->GroundHeights(x, y);
+    if (levels.empty()) continue;
+    std::uniform_int_distribution<std::size_t> pick(0, levels.size() - 1);
+    Particle p;
+    p.x_m = x;
+    p.y_m = y;
+    p.z_m = levels[pick(rng_)];
+    p.yaw_rad = uyaw(rng_);
+    p.log_weight = log_w;
+    particles_.Set(i, p);
+    ++i;
+  }
+  FollowTerrainOnly(imu);
+}
+
+int ParticleFilter::FollowTerrainOnly(const ImuAttitude& imu) {
+  const int off = FollowTerrain(*map_, params_.terrain, imu, particles_, rng_);
+  pending_off_surface_ += off;
+  return off;
+}
+
+void ParticleFilter::Predict(const OdometryIncrement& increment, const ImuAttitude& imu) {
+  SampleOdometryMotion(params_.motion, increment, particles_, rng_);
+  FollowTerrainOnly(imu);
+}
+
+CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const LaserScan& scan) {
+  CorrectionResult result;
+  std::vector<double> log_likelihood(particles_.size());
+  model.LogLikelihoods(scan, particles_, log_likelihood);
+  for (std::size_t i = 0; i < particles_.size(); ++i) particles_.log_weight[i] += log_likelihood[i];
+  NormalizeLogWeights(particles_.log_weight);
+  const std::vector<double> w = Weights();
+  result.effective_sample_size = EffectiveSampleSize(w);
+  result.weight_entropy = WeightEntropy(w);
+  result.off_surface = pending_off_surface_;
+  pending_off_surface_ = 0;
+  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scan.stamp_s);
+  if (ShouldResample(result.effective_sample_size, particles_.size(), params_.resample_ess_fraction)) {
+    ApplyResampling(particles_, LowVarianceResampleIndices(w, particles_.size(), rng_));
+    result.resampled = true;
+  }
+  return result;
+}
+
+void ParticleFilter::Inject(std::span<const Particle> injected) {
+  const std::size_t n = particles_.size();
+  const std::size_t count = std::min(injected.size(), n);
+  if (count == 0) return;
+  NormalizeLogWeights(particles_.log_weight);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return particles_.log_weight[a] < particles_.log_weight[b]; });
+  const double log_w = -std::log(static_cast<double>(n));
+  for (std::size_t k = 0; k < count; ++k) {
+    Particle p = injected[k];
+    p.log_weight = log_w;
+    particles_.Set(order[k], p);
+  }
+  NormalizeLogWeights(particles_.log_weight);
+}
+
+std::vector<double> ParticleFilter::Weights() const { return NormalizedWeights(particles_.log_weight); }
+
+PoseEstimate ParticleFilter::Estimate(double stamp_s) const {
+  return EstimateFromBestCluster(particles_, Weights(), params_.clustering, stamp_s);
+}
+
+}  // namespace simloc

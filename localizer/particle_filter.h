@@ -1,0 +1,78 @@
+// ParticleFilter: the sampling-importance-resampling core of 6-DOF MCL on a 3-D map. It owns the particle set
+// and the one random generator (every draw is sequential, so a seed fixes the result whatever the thread
+// count; only the measurement model's ray casting runs in parallel). Steps: Predict (odometry motion +
+// terrain following), Correct (a MeasurementModel's log-likelihoods, log-space normalisation, ESS / entropy,
+// low-variance resampling when ESS < fraction * N), Inject (the hook for place recognition or COAG to drop
+// hypotheses in), and the estimate from the best cluster.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "localizer/clustering.h"
+#include "localizer/map.h"
+#include "localizer/measurement_model.h"
+#include "localizer/motion_model.h"
+#include "localizer/particle.h"
+
+namespace simloc {
+
+struct ParticleFilterParams {
+  int num_particles = 1000;
+  double resample_ess_fraction = 0.5;  // resample when ESS < this * N
+  uint64_t seed = 1;
+  OdometryMotionParams motion;
+  TerrainFollowParams terrain;
+  ClusteringParams clustering;
+  int max_init_attempts_per_particle = 1000;  // rejection sampling of the global init
+  void ValidateOrThrow() const;
+};
+
+struct CorrectionResult {
+  double effective_sample_size = 0.0;  // after weighting, before resampling
+  double weight_entropy = 0.0;
+  bool resampled = false;
+  int off_surface = 0;
+  PoseEstimate estimate;  // from the best cluster, before resampling
+};
+
+class ParticleFilter {
+ public:
+  ParticleFilter(std::shared_ptr<const Map> map, const ParticleFilterParams& params);
+  ParticleFilter(const ParticleFilter&) = delete;
+  ParticleFilter& operator=(const ParticleFilter&) = delete;
+
+  // Tracking: x, y, yaw Gaussian around T_world_base; z on the surface nearest its z; attitude as configured.
+  void InitGaussian(const Eigen::Isometry3d& T_world_base, double sigma_xy_m, double sigma_yaw_rad,
+                    const ImuAttitude& imu);
+  // Global: uniform over the drivable area inside region (clipped to the map), any heading; a cell with several
+  // drivable levels gets each level with equal probability. Throws InputError when the region holds no
+  // drivable surface.
+  void InitUniform(const MapBounds& region, const ImuAttitude& imu);
+
+  void Predict(const OdometryIncrement& increment, const ImuAttitude& imu);
+  // Re-snaps z and attitude without moving (first scan, attitude changes).
+  int FollowTerrainOnly(const ImuAttitude& imu);
+  CorrectionResult Correct(const MeasurementModel& model, const LaserScan& scan);
+
+  // Replaces the lowest-weight particles by `injected` (at most N of them); each gets the mean weight 1/N, then
+  // the set is renormalised. z and attitude of injected particles are taken as given.
+  void Inject(std::span<const Particle> injected);
+
+  PoseEstimate Estimate(double stamp_s) const;
+  std::vector<double> Weights() const;  // normalised linear weights
+  const ParticleSet& particles() const { return particles_; }
+  const ParticleFilterParams& params() const { return params_; }
+
+ private:
+  std::shared_ptr<const Map> map_;
+  ParticleFilterParams params_;
+  ParticleSet particles_;
+  std::mt19937_64 rng_;
+  int pending_off_surface_ = 0;
+};
+
+}  // namespace simloc

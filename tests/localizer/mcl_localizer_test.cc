@@ -1,0 +1,151 @@
+// MclLocalizer through its message interface: update scheduling by odometry distance, diagnostics, the
+// estimate carried forward by odometry, global localization in a small room, and byte-identical results for
+// any thread count.
+#include "localizer/mcl_localizer.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "localizer/pose.h"
+#include "tests/localizer/mcl_test_map.h"
+
+namespace simloc {
+namespace {
+
+using testing::BoxWorldMap;
+
+LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, double stamp_s, std::mt19937_64& rng) {
+  LaserScan scan;
+  scan.stamp_s = stamp_s;
+  scan.max_range_m = 80.0;
+  scan.T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Isometry3d T_world_laser = T_world_base * scan.T_base_laser;
+  for (int i = 0; i < 181; ++i) {
+    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
+    scan.angles_rad.push_back(static_cast<float>(a));
+    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
+    scan.ranges_m.push_back(r ? static_cast<float>(*r + noise(rng)) : static_cast<float>(scan.max_range_m));
+    scan.max_range.push_back(r ? 0 : 1);
+  }
+  return scan;
+}
+
+struct DriveResult {
+  std::vector<UpdateDiagnostics> diagnostics;
+  PoseEstimate estimate;
+  Eigen::Isometry3d truth;
+  ParticleSet particles;
+};
+
+// Drives a rectangle-ish loop in the room: 0.05 m per scan, turning at the corners.
+DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3d truth) {
+  std::mt19937_64 sim_rng(99);
+  Eigen::Isometry3d odom = Eigen::Isometry3d::Identity();
+  DriveResult out;
+  for (int k = 0; k < scans; ++k) {
+    const double t = 0.1 * k;
+    const double turn = (k % 60 == 59) ? std::numbers::pi / 2 : 0.0;
+    const Eigen::Isometry3d step = MakePose(0.05, 0, 0, 0, 0, turn);
+    truth = truth * step;
+    // Odometry: 2 % long and slightly curved.
+    odom = odom * MakePose(0.051, 0.0005, 0, 0, 0, turn * 1.02);
+    Odometry o;
+    o.stamp_s = t;
+    o.T_odom_base = odom;
+    mcl.OnOdometry(o);
+    mcl.OnLaserScan(SimulateScan(map, truth, t, sim_rng));
+    auto d = mcl.TakeDiagnostics();
+    out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
+  }
+  out.estimate = mcl.Estimate();
+  out.truth = truth;
+  out.particles = mcl.particles();
+  return out;
+}
+
+MclParams TrackingParams(const Eigen::Isometry3d& start) {
+  MclParams p;
+  p.filter.num_particles = 300;
+  p.filter.seed = 5;
+  p.filter.terrain.use_imu_attitude = false;
+  p.beam.max_beams = 30;
+  p.T_world_base_init = start;
+  p.init_sigma_xy_m = 0.2;
+  p.init_sigma_yaw_rad = DegToRad(5);
+  p.sensing.kind = SensingRequest::Kind::kTiltAngle;
+  p.sensing.tilt_rad = DegToRad(-3);
+  return p;
+}
+
+TEST(MclLocalizerTest, TracksARoomLoopAndSchedulesUpdatesByDistance) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  EXPECT_EQ(mcl.NextRequest().kind, SensingRequest::Kind::kTiltAngle);
+  const DriveResult r = Drive(mcl, *map, 200, start);
+  // 0.05 m per scan and update_min_trans 0.15 m: an update every third scan, plus the first scan.
+  EXPECT_NEAR(static_cast<double>(r.diagnostics.size()), 200 / 3.0, 3.0);
+  for (const auto& d : r.diagnostics) {
+    EXPECT_EQ(d.num_particles, 300);
+    EXPECT_GT(d.effective_sample_size, 0.0);
+    EXPECT_LE(d.weight_entropy, std::log(300.0) + 1e-9);
+  }
+  ASSERT_TRUE(r.estimate.valid);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.2);
+  const double yaw_err = WrapAngle(RpyFromRotation(r.estimate.T_world_base.linear()).yaw_rad -
+                                   RpyFromRotation(r.truth.linear()).yaw_rad);
+  EXPECT_LT(std::abs(yaw_err), DegToRad(3));
+}
+
+TEST(MclLocalizerTest, IdenticalForAnyThreadCount) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclParams p = TrackingParams(start);
+  p.beam.threads = 1;
+  MclLocalizer one(map, p);
+  p.beam.threads = 2;
+  MclLocalizer two(map, p);
+  const DriveResult a = Drive(one, *map, 40, start), b = Drive(two, *map, 40, start);
+  EXPECT_EQ(a.particles.x_m, b.particles.x_m);
+  EXPECT_EQ(a.particles.yaw_rad, b.particles.yaw_rad);
+  EXPECT_EQ(a.particles.log_weight, b.particles.log_weight);
+}
+
+TEST(MclLocalizerTest, GlobalLocalizationInTheRoom) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(Eigen::Isometry3d::Identity());
+  p.init = MclParams::InitMode::kGlobal;
+  p.filter.num_particles = 8000;
+  p.beam.max_beams = 20;
+  MclLocalizer mcl(map, p);
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  const DriveResult r = Drive(mcl, *map, 150, start);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.3);
+  int within = 0;
+  for (std::size_t i = 0; i < r.particles.size(); ++i)
+    within += std::hypot(r.particles.x_m[i] - r.truth.translation().x(), r.particles.y_m[i] - r.truth.translation().y()) < 1.0;
+  EXPECT_GT(within / 8000.0, 0.95);
+}
+
+TEST(MclLocalizerTest, ObserverSeesEveryUpdate) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  int seen = 0;
+  mcl.SetUpdateObserver([&](const UpdateDiagnostics& d, const ParticleSet& s, const PoseEstimate& e) {
+    EXPECT_EQ(d.update_index, seen++);
+    EXPECT_EQ(s.size(), 300u);
+    EXPECT_TRUE(e.valid);
+  });
+  Drive(mcl, *map, 30, start);
+  EXPECT_EQ(seen, mcl.update_count());
+  EXPECT_GT(seen, 5);
+}
+
+}  // namespace
+}  // namespace simloc

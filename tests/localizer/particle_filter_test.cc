@@ -1,0 +1,120 @@
+// Particle filter: global placement on multi-level cells, injection, and a tracking filter that converges
+// on a synthetic map with a simulated laser.
+#include "localizer/particle_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "localizer/beam_model.h"
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+#include "tests/localizer/mcl_test_map.h"
+
+namespace simloc {
+namespace {
+
+using testing::BoxWorldMap;
+
+TEST(ParticleFilterTest, GlobalInitSamplesAmongLevels) {
+  // Deck (top 2.2 m) over x in [5, 10]; elsewhere only the floor.
+  auto map = std::make_shared<BoxWorldMap>(
+      MapBounds{0, 0, 20, 10},
+      std::vector<BoxWorldMap::Box>{{Eigen::AlignedBox3d(Eigen::Vector3d(5, 0, 2.0), Eigen::Vector3d(10, 10, 2.2)), true}});
+  ParticleFilterParams params;
+  params.num_particles = 20000;
+  params.terrain.use_imu_attitude = false;
+  ParticleFilter filter(map, params);
+  filter.InitUniform(MapBounds{0, 0, 20, 10}, ImuAttitude{});
+  int under = 0, on = 0, elsewhere = 0;
+  const ParticleSet& s = filter.particles();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ASSERT_GE(s.x_m[i], 0.0);
+    ASSERT_LE(s.x_m[i], 20.0);
+    if (s.x_m[i] > 5 && s.x_m[i] < 10) {
+      if (s.z_m[i] == 2.2) ++on;
+      else if (s.z_m[i] == 0.0) ++under;
+    } else {
+      ASSERT_EQ(s.z_m[i], 0.0);
+      ++elsewhere;
+    }
+  }
+  // A quarter of the area, half of it on each level.
+  EXPECT_NEAR(on / 20000.0, 0.125, 0.01);
+  EXPECT_NEAR(under / 20000.0, 0.125, 0.01);
+  EXPECT_NEAR(elsewhere / 20000.0, 0.75, 0.015);
+}
+
+TEST(ParticleFilterTest, GlobalInitOutsideTheMapIsBadInput) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  ParticleFilter filter(map, ParticleFilterParams{});
+  EXPECT_THROW(filter.InitUniform(MapBounds{100, 100, 110, 110}, ImuAttitude{}), InputError);
+}
+
+TEST(ParticleFilterTest, InjectReplacesTheLowestWeights) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  ParticleFilterParams params;
+  params.num_particles = 10;
+  ParticleFilter filter(map, params);
+  filter.InitGaussian(MakePose(5, 5, 0, 0, 0, 0), 0.1, 0.01, ImuAttitude{});
+  const std::vector<Particle> injected = {Particle{15, 12, 0, 0, 0, 1.0, 0}, Particle{16, 12, 0, 0, 0, 1.0, 0}};
+  filter.Inject(injected);
+  int found = 0;
+  for (std::size_t i = 0; i < filter.particles().size(); ++i) found += filter.particles().y_m[i] == 12.0;
+  EXPECT_EQ(found, 2);
+  double sum = 0;
+  for (double w : filter.Weights()) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+}
+
+LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_laser,
+                       std::mt19937_64& rng) {
+  LaserScan scan;
+  scan.max_range_m = 80.0;
+  scan.T_base_laser = T_base_laser;
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Isometry3d T_world_laser = T_world_base * T_base_laser;
+  for (int i = 0; i < 181; ++i) {
+    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
+    scan.angles_rad.push_back(static_cast<float>(a));
+    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
+    scan.ranges_m.push_back(r ? static_cast<float>(*r + noise(rng)) : static_cast<float>(scan.max_range_m));
+    scan.max_range.push_back(r ? 0 : 1);
+  }
+  return scan;
+}
+
+TEST(ParticleFilterTest, TrackingConvergesOnASyntheticMap) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
+  ParticleFilterParams params;
+  params.num_particles = 500;
+  params.seed = 42;
+  params.terrain.use_imu_attitude = false;
+  ParticleFilter filter(map, params);
+  BeamModelParams beam;
+  beam.max_beams = 30;
+  const BeamModel model(map, beam);
+  // Truth drives a straight line along y = 7 from x = 2 to x = 17; the filter starts 0.6 m and 10 deg off.
+  Eigen::Isometry3d truth = MakePose(2, 7, 0, 0, 0, 0);
+  filter.InitGaussian(MakePose(2.5, 7.3, 0, 0, 0, DegToRad(10)), 0.5, DegToRad(10), ImuAttitude{});
+  std::mt19937_64 sim_rng(1);
+  double final_error = 1e9;
+  for (int step = 0; step < 50; ++step) {
+    const double step_m = 0.3;
+    truth = MakePose(truth.translation().x() + step_m, 7, 0, 0, 0, 0);
+    // Odometry overestimates distance by 3 %: the filter must correct it.
+    filter.Predict(OdometryIncrement{0.0, step_m * 1.03, 0.0}, ImuAttitude{});
+    filter.Correct(model, SimulateScan(*map, truth, T_base_laser, sim_rng));
+    const PoseEstimate e = filter.Estimate(0.0);
+    final_error = (e.T_world_base.translation() - truth.translation()).norm();
+  }
+  EXPECT_LT(final_error, 0.15);
+  const PoseEstimate e = filter.Estimate(0.0);
+  EXPECT_NEAR(RpyFromRotation(e.T_world_base.linear()).yaw_rad, 0.0, DegToRad(2));
+}
+
+}  // namespace
+}  // namespace simloc
