@@ -1,0 +1,7 @@
+name: bad_pan_tilt_mode
+world: ../scenarios/tiny_world.yaml
+duration_s: 5
+controller:
+  waypoints: {points: [[0, 0], [1, 0]]}
+pan_tilt:
+  mode: wiggle

@@ -1,0 +1,8 @@
+name: bad_point
+world: ../scenarios/tiny_world.yaml
+duration_s: 5
+controller:
+  waypoints:
+    points:
+      - [0, 0]
+      - [1, 0, 2]

@@ -1,0 +1,4 @@
+name: malformed
+world: ../scenarios/tiny_world.yaml
+duration_s: 5
+controller: {waypoints: {points: [[0, 0], [1, 0]]

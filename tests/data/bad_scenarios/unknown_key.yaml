@@ -1,0 +1,6 @@
+name: unknown_key
+world: ../scenarios/tiny_world.yaml
+duration_s: 5
+controller:
+  waypoints: {points: [[0, 0], [1, 0]]}
+turbo_mode: true
