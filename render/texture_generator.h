@@ -1,0 +1,24 @@
+// Procedural textures: deterministic RGB8 images from (kind, seed, size) for the surfaces of simulated worlds.
+// Everything comes from an integer hash of (x, y, seed), never from std:: distributions, so the same inputs
+// give the same bytes on every platform. Surface textures tile seamlessly (the noise lattices are periodic);
+// posters are one-off pictures with many corners, blobs and glyph-like marks, so feature detectors
+// (SIFT, ORB) find plenty of distinctive keypoints, and different seeds give different pictures.
+#pragma once
+
+#include <cstdint>
+
+#include "render/renderer.h"
+
+namespace simloc::render {
+
+enum class TextureKind { kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
+                         kMetal, kTile, kPoster };
+
+// Colours are sRGB display values in their natural hue (red brick, green grass); callers tint by multiplying.
+// size_px: edge length, 8..4096. Throws std::invalid_argument outside that range.
+TextureImage GenerateTexture(TextureKind kind, uint32_t seed, int size_px);
+
+// Mean colour of a texture in linear light (sRGB decoded), e.g. to tint it to a wanted mean.
+Eigen::Vector3f MeanLinearColor(const TextureImage& texture);
+
+}  // namespace simloc::render
