@@ -16,6 +16,7 @@
 #include "sim/expectations.h"
 #include "sim/physics_world.h"
 #include "sim/recorder.h"
+#include "sim/run_evaluation.h"
 #include "sim/scenario.h"
 #include "sim/scenario_runner.h"
 
@@ -155,11 +156,8 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
   ApplyOverrides(scenario, o.seed, o.duration_s);
   // Wiring point for the localizer: sim/localizer_config.h builds one from scenario.localizer_section and
   // sim/run_evaluation.h turns scenario.expect_section into more ExpectationResults.
-  Localizer* localizer = nullptr;
-  if (!o.quiet && (scenario.localizer_section || scenario.expect_section)) {
-    std::cerr << "note: " << scenario.source.string()
-              << ": the localizer: / expect: sections are not evaluated by this build\n";
-  }
+  std::unique_ptr<sim::ClosedLoopEvaluation> evaluation = sim::ClosedLoopEvaluation::Create(scenario, &std::cerr);
+  Localizer* localizer = evaluation ? evaluation->localizer() : nullptr;
 
   sim::RecorderOptions rec_options;
   rec_options.scans = scenario.outputs.scans;
@@ -172,6 +170,7 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
   params.laser_threads = o.threads;
   sim::ScenarioRunner runner(scenario, localizer, params);
   runner.AddSink(&recorder);
+  if (evaluation) runner.AddSink(evaluation.get());
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO);
   const double duration_s = scenario.duration_s;
   const sim::RunStats& st = runner.Run([&](const sim::RunStats& s) {
@@ -186,6 +185,10 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
                 st.sim_time_s, st.wall_time_s, st.real_time_factor(),
                 st.route_done ? "route finished" : "duration reached", st.route_progress_m);
   results.push_back({"run completed", true, msg, st.wall_time_s});
+  if (evaluation) {
+    const auto checks = evaluation->Finish(o.out_dir, &std::cerr);
+    results.insert(results.end(), checks.begin(), checks.end());
+  }
 
   nlohmann::json run = {{"scenario", ConfigJson(scenario)},
                         {"seed", scenario.seed},

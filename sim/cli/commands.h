@@ -15,5 +15,6 @@ void RegisterValidateCommands(CLI::App& app, CLI::App& bench, CliContext& ctx); 
 void RegisterRunCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // run, bench sim, bench mcl
 void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // map ..., bench raycast
 void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // render, world ..., dataset, bench render
+void RegisterMclCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // bench mcl
 
 }  // namespace simloc::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterRunCommands(app, *bench, ctx);
   simloc::cli::RegisterMapCommands(app, *bench, ctx);
   simloc::cli::RegisterRenderCommands(app, *bench, ctx);
+  simloc::cli::RegisterMclCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);
