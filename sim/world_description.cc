@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace simloc::sim {
 
@@ -38,6 +39,50 @@ double WorldPath::LengthM() const {
   for (std::size_t i = 1; i < points_m.size(); ++i) length += (points_m[i] - points_m[i - 1]).norm();
   if (closed && points_m.size() > 2) length += (points_m.front() - points_m.back()).norm();
   return length;
+}
+
+double WorldPath::DistanceM(const Eigen::Vector2d& point_m, double* arclength_m) const {
+  if (points_m.empty()) return std::numeric_limits<double>::infinity();
+  double best = (point_m - points_m.front()).norm();
+  double best_s = 0.0;
+  double s = 0.0;
+  const std::size_t n = points_m.size();
+  const std::size_t segments = (closed && n > 2) ? n : n - 1;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Eigen::Vector2d& a = points_m[k];
+    const Eigen::Vector2d& b = points_m[(k + 1) % n];
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double f = len2 > 0 ? std::clamp((point_m - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (point_m - (a + f * ab)).norm();
+    const double len = std::sqrt(len2);
+    if (d < best) {
+      best = d;
+      best_s = s + f * len;
+    }
+    s += len;
+  }
+  if (arclength_m) *arclength_m = best_s;
+  return best;
+}
+
+Eigen::Vector2d WorldPath::PointAt(double arclength_m) const {
+  if (points_m.empty()) return Eigen::Vector2d::Zero();
+  const double total = LengthM();
+  if (total <= 0) return points_m.front();
+  const std::size_t n = points_m.size();
+  const bool loop = closed && n > 2;
+  double s = loop ? std::fmod(arclength_m, total) : std::clamp(arclength_m, 0.0, total);
+  if (s < 0) s += total;
+  const std::size_t segments = loop ? n : n - 1;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Eigen::Vector2d& a = points_m[k];
+    const Eigen::Vector2d& b = points_m[(k + 1) % n];
+    const double len = (b - a).norm();
+    if (s <= len || k + 1 == segments) return len > 0 ? Eigen::Vector2d(a + (b - a) * std::min(1.0, s / len)) : a;
+    s -= len;
+  }
+  return points_m.back();
 }
 
 Eigen::AlignedBox3d ShapeBounds(const Shape& s) {

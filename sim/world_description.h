@@ -30,8 +30,10 @@ struct Material {
 
 // Terrain: a regular grid of heights. Sample (i, j) sits at x = origin_x_m + i * cell_m,
 // y = origin_y_m + j * cell_m; heights_m[j * cols + i]. Between samples the surface is two triangles per
-// quad, split along the diagonal from (i, j) to (i + 1, j + 1) (Bullet's btHeightfieldTerrainShape default),
-// so every consumer sees the same surface.
+// quad, split along the diagonal from (i, j) to (i + 1, j + 1), so every consumer sees the same surface.
+// In Bullet this is btHeightfieldTerrainShape with flipQuadEdges = true (its default, false, uses the other
+// diagonal; tests/sim/world_raycaster_test.cc checks both). Use the typed `const float*` constructor: the
+// legacy (void*, PHY_FLOAT) one reads doubles under BT_USE_DOUBLE_PRECISION.
 struct Heightfield {
   int cols = 0;  // samples along x
   int rows = 0;  // samples along y
@@ -78,6 +80,11 @@ struct WorldPath {
   double width_m = 3.0;
   int material = 0;
   double LengthM() const;
+  // Distance from `point_m` to the polyline (closing segment included when closed); when `arclength_m` is
+  // given it receives the arclength of the nearest point along the path.
+  double DistanceM(const Eigen::Vector2d& point_m, double* arclength_m = nullptr) const;
+  // The point at `arclength_m` along the path (wrapped for closed paths, clamped for open ones).
+  Eigen::Vector2d PointAt(double arclength_m) const;
 };
 
 struct Lighting {

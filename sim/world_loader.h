@@ -1,0 +1,22 @@
+// World loader: parses a world YAML file (format in docs/formats.md, "World files") into the one plain
+// WorldDescription. Composite objects (tree, building, bridge, wall, pole, ramp, desk, shelf, cabinet,
+// poster) and scatter directives are expanded here into primitives, terrain is always turned into a
+// Heightfield, so every consumer downstream sees only boxes, cylinders, spheres, capsules and one grid.
+// Strict: unknown keys, wrong types, bad sizes, unknown materials/kinds and missing files throw InputError.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sim/world_description.h"
+
+namespace simloc::sim {
+
+// Loads and expands a world file; relative file names inside it (heightmaps) are taken relative to it.
+WorldDescription LoadWorld(const std::filesystem::path& file);
+
+// Same, from text; `name` stands in for the file name in errors. Relative heightmap paths are taken
+// relative to the directory part of `name` (the current directory when it has none).
+WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name);
+
+}  // namespace simloc::sim
