@@ -84,7 +84,7 @@ struct WheelState {
   double spin_rps = 0.0;        // positive = rolling forward
   double angle_rad = 0.0;
   double target_rps = 0.0;
-  double friction_long_n = 0.0;  // last step's longitudinal ground force on the wheel (for the motor reaction)
+  int saturation = 0;            // 0: the motor holds target_rps; +1/-1: it pushes at +/- its torque limit
   double compression_m = 0.0;
   bool in_contact = false;
 };
@@ -294,7 +294,8 @@ void PhysicsWorld::Impl::ApplyWheelForces() {
   struct Contact {
     Eigen::Vector3d r;       // contact point relative to the COM, world frame
     Eigen::Matrix<double, 3, 2> tangent;  // columns: wheel forward, wheel lateral (in the contact plane)
-    Eigen::Matrix2d K_inv;   // inverse effective mass of the chassis at the contact, tangent plane
+    Eigen::Matrix2d K;       // inverse effective mass of the chassis at the contact, tangent plane
+    Eigen::Matrix2d K_inv;
     double max_impulse = 0;  // mu * load * dt
     Eigen::Vector2d impulse = Eigen::Vector2d::Zero();
     Eigen::Vector3d normal_force = Eigen::Vector3d::Zero();
@@ -305,12 +306,6 @@ void PhysicsWorld::Impl::ApplyWheelForces() {
 
   for (int w = 0; w < kNumWheels; ++w) {
     WheelState& ws = wheels[w];
-    // Motor: a speed servo limited by its torque, working against last step's ground reaction.
-    const double reaction_nm = -ws.friction_long_n * wp.radius_m;
-    const double motor_nm = std::clamp(wheel_inertia_kgm2 * (ws.target_rps - ws.spin_rps) / dt - reaction_nm,
-                                       -wp.max_torque_nm, wp.max_torque_nm);
-    ws.spin_rps += (motor_nm + reaction_nm) * dt / wheel_inertia_kgm2;
-
     // The tyre is a circle in the wheel plane: rays at several offsets along the rolling direction find the
     // ground point that compresses it most, so a wheel rolls up onto a kerb or a ramp's edge instead of
     // meeting it as a wall. The tyre is unloaded at radius + static deflection, so it carries the static load
@@ -358,39 +353,73 @@ void PhysicsWorld::Impl::ApplyWheelForces() {
     c.tangent.col(0) = fwd;
     c.tangent.col(1) = n.cross(fwd);
     const Eigen::Matrix3d K = inv_mass * Eigen::Matrix3d::Identity() - Skew(r) * I_inv * Skew(r);
-    c.K_inv = (c.tangent.transpose() * K * c.tangent).inverse();
+    c.K = c.tangent.transpose() * K * c.tangent;
     c.max_impulse = wp.friction * load * dt;
   }
 
-  // Velocity the Bullet step would integrate without friction: gravity and tyre loads included.
-  Eigen::Vector3d v = v_com + dt * (Eigen::Vector3d(0, 0, -kGravityMps2) + inv_mass * force_sum);
-  Eigen::Vector3d omega = w_com + dt * (I_inv * torque_sum);
-  for (int it = 0; it < kFrictionIterations; ++it) {
+  // Each wheel's motor either holds its speed set-point (the wheel is then kinematic for the contact) or is
+  // saturated at its torque limit (the wheel is then a free body driven by that torque and braked by the ground,
+  // solved implicitly with the friction). Start from last step's modes and switch until consistent.
+  const double I_w = wheel_inertia_kgm2;
+  const double tau_max = wp.max_torque_nm;
+  std::array<double, kNumWheels> spin{};
+  for (int pass = 0; pass < 4; ++pass) {
+    // Velocity the Bullet step would integrate without friction: gravity and tyre loads included.
+    Eigen::Vector3d v = v_com + dt * (Eigen::Vector3d(0, 0, -kGravityMps2) + inv_mass * force_sum);
+    Eigen::Vector3d omega = w_com + dt * (I_inv * torque_sum);
     for (int w = 0; w < kNumWheels; ++w) {
-      if (!active[w]) continue;
+      const WheelState& ws = wheels[w];
+      spin[w] = ws.saturation == 0 ? ws.target_rps : ws.spin_rps + ws.saturation * tau_max * dt / I_w;
       Contact& c = contacts[w];
-      const Eigen::Vector3d v_point = v + omega.cross(c.r);
-      Eigen::Vector2d slip = c.tangent.transpose() * v_point;
-      slip.x() -= wheels[w].spin_rps * wp.radius_m;
-      const Eigen::Vector2d old = c.impulse;
-      c.impulse -= c.K_inv * slip;
-      const double norm = c.impulse.norm();
-      if (norm > c.max_impulse) c.impulse *= c.max_impulse / norm;
-      const Eigen::Vector3d dJ = c.tangent * (c.impulse - old);
-      v += inv_mass * dJ;
-      omega += I_inv * c.r.cross(dJ);
+      c.impulse.setZero();
+      if (!active[w]) continue;
+      Eigen::Matrix2d K = c.K;
+      if (ws.saturation != 0) K(0, 0) += wp.radius_m * wp.radius_m / I_w;  // the free wheel yields too
+      c.K_inv = K.inverse();
     }
+    for (int it = 0; it < kFrictionIterations; ++it) {
+      for (int w = 0; w < kNumWheels; ++w) {
+        if (!active[w]) continue;
+        Contact& c = contacts[w];
+        const Eigen::Vector3d v_point = v + omega.cross(c.r);
+        Eigen::Vector2d slip = c.tangent.transpose() * v_point;
+        slip.x() -= spin[w] * wp.radius_m;
+        const Eigen::Vector2d old = c.impulse;
+        c.impulse -= c.K_inv * slip;
+        const double norm = c.impulse.norm();
+        if (norm > c.max_impulse) c.impulse *= c.max_impulse / norm;
+        const Eigen::Vector2d delta = c.impulse - old;
+        const Eigen::Vector3d dJ = c.tangent * delta;
+        v += inv_mass * dJ;
+        omega += I_inv * c.r.cross(dJ);
+        // The ground pushing the chassis forward pushes the tyre's bottom forward: it brakes the wheel.
+        if (wheels[w].saturation != 0) spin[w] -= delta.x() * wp.radius_m / I_w;
+      }
+    }
+    bool changed = false;
+    for (int w = 0; w < kNumWheels; ++w) {
+      WheelState& ws = wheels[w];
+      const double ground_torque_nm = contacts[w].impulse.x() * wp.radius_m / dt;
+      if (ws.saturation == 0) {
+        const double needed_nm = I_w * (ws.target_rps - ws.spin_rps) / dt + ground_torque_nm;
+        if (std::abs(needed_nm) > tau_max) {
+          ws.saturation = needed_nm > 0 ? 1 : -1;
+          changed = true;
+        }
+      } else if ((ws.target_rps - spin[w]) * ws.saturation < 0) {
+        ws.saturation = 0;  // the full torque would overshoot the set-point: the motor can hold it
+        changed = true;
+      }
+    }
+    if (!changed) break;
   }
 
   for (int w = 0; w < kNumWheels; ++w) {
     WheelState& ws = wheels[w];
-    if (!active[w]) {
-      ws.friction_long_n = 0.0;
-      continue;
-    }
+    ws.spin_rps = spin[w];
+    if (!active[w]) continue;
     const Contact& c = contacts[w];
     const Eigen::Vector3d friction = c.tangent * c.impulse / dt;
-    ws.friction_long_n = c.impulse.x() / dt;
     chassis->applyForce(ToBt(Eigen::Vector3d(c.normal_force + friction)), ToBt(c.r));
   }
 }

@@ -28,8 +28,9 @@ class PhysicsWorld {
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  // Wheel angular speed targets [rad/s] (positive drives forward), clamped to what max_speed_mps allows.
-  // The motors reach them within their torque limit (WheelParams::max_torque_nm).
+  // Wheel angular speed targets [rad/s] (positive drives forward), clamped to what max_speed_mps allows. The
+  // motor set-points ramp towards them at max_accel_mps2 (surface speed) and the motors follow within their
+  // torque limit (WheelParams::max_torque_nm); the left pair and the right pair share one command each.
   void SetWheelSpeedCommand(double left_rps, double right_rps);
   // Body velocity [m/s, rad/s] converted to wheel speeds with the nominal track and wheel radius, clamped by
   // DriveLimits (speed, yaw rate and acceleration).
@@ -48,7 +49,8 @@ class PhysicsWorld {
   Eigen::Vector3d linear_acceleration_world_mps2() const;  // of the base origin, finite difference over the last step
   // Cumulative wheel rotation [rad] about the wheel axle, positive when the wheel drives forward; for encoders.
   double wheel_angle_rad(int wheel) const;
-  // True when the chassis or a wheel touched a non-terrain shape during the last step.
+  // True when the chassis touched a non-terrain shape in the last step (wheels standing on a shape, e.g. a ramp,
+  // do not count; the chassis box covers the wheels in plan view, so running into something is a chassis contact).
   bool in_contact_with_obstacle() const;
 
   const RobotDescription& robot() const;
