@@ -41,26 +41,50 @@ BeamModelParams CoagBeamModelParams() {
   return p;
 }
 
+namespace {
+
+// The mixture's constant factors, computed once per scan instead of once per beam.
+struct BeamTerms {
+  double c_hit = 0, inv_two_sigma2 = 0, c_short = 0, lambda = 0, c_rand = 0, c_max = 0;
+  BeamTerms(const BeamModelParams& p, double z_max_m)
+      : c_hit(p.alpha_hit / (p.sigma_m * std::sqrt(2 * std::numbers::pi))),
+        inv_two_sigma2(0.5 / (p.sigma_m * p.sigma_m)),
+        c_short(p.alpha_short * p.lambda_short_per_m),
+        lambda(p.lambda_short_per_m),
+        c_rand(p.alpha_rand / z_max_m),
+        c_max(p.alpha_max) {}
+
+  // Linear-space sum, one log; when the sum underflows (only possible with alpha_rand = 0 or alpha_max = 0),
+  // the exact log-sum-exp of the parts.
+  double Log(double z, bool measured_max, double z_star) const {
+    const double d = z - z_star;
+    const double hit_exponent = -d * d * inv_two_sigma2;
+    double sum = c_hit > 0 ? c_hit * std::exp(hit_exponent) : 0.0;
+    const bool short_ok = c_short > 0 && !measured_max && z < z_star;
+    if (short_ok) sum += c_short * std::exp(-lambda * z);
+    sum += measured_max ? c_max : c_rand;
+    if (sum > 1e-300) return std::log(sum);
+    constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+    double terms[3] = {c_hit > 0 ? std::log(c_hit) + hit_exponent : kNegInf,
+                       short_ok ? std::log(c_short) - lambda * z : kNegInf, kNegInf};
+    const double floor_term = measured_max ? c_max : c_rand;
+    if (floor_term > 0) terms[2] = std::log(floor_term);
+    double m = kNegInf;
+    for (double t : terms) m = std::max(m, t);
+    if (m == kNegInf) return kNegInf;
+    double s = 0.0;
+    for (double t : terms) s += std::exp(t - m);
+    return m + std::log(s);
+  }
+};
+
+}  // namespace
+
 double BeamLogLikelihood(const BeamModelParams& params, double measured_m, bool measured_max, double predicted_m,
                          bool predicted_max, double z_max_m) {
-  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
   const double z = measured_max ? z_max_m : std::min(measured_m, z_max_m);
   const double z_star = predicted_max ? z_max_m : std::min(predicted_m, z_max_m);
-  double terms[4] = {kNegInf, kNegInf, kNegInf, kNegInf};
-  if (params.alpha_hit > 0.0) {
-    const double d = (z - z_star) / params.sigma_m;
-    terms[0] = std::log(params.alpha_hit) - 0.5 * d * d - std::log(params.sigma_m * std::sqrt(2 * std::numbers::pi));
-  }
-  if (params.alpha_short > 0.0 && !measured_max && z < z_star)
-    terms[1] = std::log(params.alpha_short * params.lambda_short_per_m) - params.lambda_short_per_m * z;
-  if (params.alpha_rand > 0.0 && !measured_max) terms[2] = std::log(params.alpha_rand / z_max_m);
-  if (params.alpha_max > 0.0 && measured_max) terms[3] = std::log(params.alpha_max);
-  double m = kNegInf;
-  for (double t : terms) m = std::max(m, t);
-  if (m == kNegInf) return kNegInf;
-  double sum = 0.0;
-  for (double t : terms) sum += std::exp(t - m);
-  return m + std::log(sum);
+  return BeamTerms(params, z_max_m).Log(z, measured_max, z_star);
 }
 
 std::vector<int> SelectBeams(int beam_count, int max_beams) {
@@ -110,6 +134,8 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
     measured_max[j] = flagged || scan.ranges_m[b] >= z_max;
   }
   const Eigen::Isometry3d T_base_laser = scan.T_base_laser;
+  const BeamTerms terms(params_, z_max);
+  for (int j = 0; j < k; ++j) measured[j] = measured_max[j] ? z_max : std::min(measured[j], z_max);
   const int chunk = params_.particles_per_chunk;
   std::vector<Ray> rays(static_cast<std::size_t>(std::min(chunk, n)) * k);
   std::vector<float> ranges(rays.size());
@@ -133,8 +159,8 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
       double sum = 0.0;
       for (int j = 0; j < k; ++j) {
         const float r = ranges[static_cast<std::size_t>(p) * k + j];
-        const bool predicted_max = !(r >= 0.0f) || r >= z_max;
-        sum += BeamLogLikelihood(params_, measured[j], measured_max[j], r, predicted_max, z_max);
+        const double z_star = (r >= 0.0f && r < z_max) ? static_cast<double>(r) : z_max;
+        sum += terms.Log(measured[j], measured_max[j], z_star);
       }
       log_likelihood_out[first + p] = params_.log_likelihood_scale * sum;
     }
