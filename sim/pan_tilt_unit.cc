@@ -15,7 +15,9 @@ bool StepAxis(double target_rad, double max_rate_rps, double max_accel_rps2, dou
               double& rate_rps) {
   const double d = target_rad - pos_rad;
   const double dv_max = max_accel_rps2 * dt_s;
-  if (std::abs(d) < 1e-12 && std::abs(rate_rps) <= dv_max) {
+  // Within one step's worth of the smallest motion (a dt^2, 7e-5 rad at 240 Hz, below the encoder resolution) and
+  // slow: stop on the target. Without this the discrete braking can dither around it forever.
+  if (std::abs(d) <= dv_max * dt_s + 1e-12 && std::abs(rate_rps) <= 2.0 * dv_max) {
     pos_rad = target_rad;
     rate_rps = 0.0;
     return true;

@@ -41,6 +41,26 @@ TEST(PanTiltUnitTest, MoveRespectsRateAndAccelerationLimitsAndTakesTheTrapezoidT
   EXPECT_NEAR(steps * kDt, 0.75, 3 * kDt);
 }
 
+TEST(PanTiltUnitTest, SettlesExactlyOnAnyTargetWithoutDithering) {
+  PanTiltParams p = Params();
+  p.max_rate_rps = 60.0 * std::numbers::pi / 180;  // the robot file's figures
+  p.max_accel_rps2 = 240.0 * std::numbers::pi / 180;
+  PanTiltUnit ptu(p, 1);
+  for (const double target : {0.3, -0.7, 0.05, 0.0001, -0.0001, 0.7}) {
+    ptu.CommandTilt(target);
+    int steps = 0;
+    while (!ptu.tilt_settled() && steps < 240 * 3) {
+      ptu.Step(kDt);
+      ++steps;
+    }
+    EXPECT_TRUE(ptu.tilt_settled()) << target;
+    EXPECT_EQ(ptu.state().tilt_rad, target);
+    for (int i = 0; i < 100; ++i) ptu.Step(kDt);
+    EXPECT_EQ(ptu.state().tilt_rad, target);
+    EXPECT_EQ(ptu.state().tilt_rate_rps, 0.0);
+  }
+}
+
 TEST(PanTiltUnitTest, ShortMoveIsTriangular) {
   PanTiltUnit ptu(Params(), 1);
   ptu.CommandTilt(0.04);  // too short to reach 1 rad/s: peak sqrt(a d) = 0.4 rad/s
