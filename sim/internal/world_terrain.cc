@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace simloc::sim::internal {
@@ -123,38 +124,55 @@ void FlattenAlongPath(const WorldPath& path, const FlattenParams& params, Height
     }
     profile[k] = sum / count;
   }
-  // Largest slope-limited profile below the smoothed one (cuts peaks): min-plus passes until stable.
+  // Slope-limit the profile: the mean of the largest limited profile below it (cuts peaks) and the smallest
+  // above it (fills hollows) is itself limited and stays closest to the natural ground on both sides.
   const double max_dh = step * std::tan(std::clamp(params.max_slope_deg, 0.0, 89.0) * kPi / 180.0);
-  for (int round = 0; round < 2 * n + 2; ++round) {
-    bool changed = false;
+  auto envelope = [&](std::vector<double> h, double sign) {
+    // sign +1: h[b] <= h[a] + max_dh (from below); sign -1: h[b] >= h[a] - max_dh (from above).
     const int last = loop ? n : n - 1;
-    for (int k = 1; k <= last; ++k) {
-      const int a = k - 1, b = k % n;
-      if (profile[b] > profile[a] + max_dh + 1e-12) { profile[b] = profile[a] + max_dh; changed = true; }
+    auto relax = [&](int a, int b) {
+      if (sign * (h[b] - h[a]) > max_dh + 1e-12) {
+        h[b] = h[a] + sign * max_dh;
+        return true;
+      }
+      return false;
+    };
+    for (int round = 0; round < 2 * n + 2; ++round) {
+      bool changed = false;
+      for (int k = 1; k <= last; ++k) changed = relax(k - 1, k % n) || changed;
+      for (int k = last; k >= 1; --k) changed = relax(k % n, k - 1) || changed;
+      if (!changed) break;
     }
-    for (int k = last; k >= 1; --k) {
-      const int a = k % n, b = k - 1;
-      if (profile[b] > profile[a] + max_dh + 1e-12) { profile[b] = profile[a] + max_dh; changed = true; }
-    }
-    if (!changed) break;
-  }
-  auto profile_at = [&](double s) {
-    double u = s / step;
-    if (loop) {
-      u = std::fmod(u, static_cast<double>(n));
-      if (u < 0) u += n;
-    } else {
-      u = std::clamp(u, 0.0, static_cast<double>(n - 1));
-    }
-    const int k0 = std::min(static_cast<int>(u), loop ? n - 1 : n - 2);
-    const int k1 = loop ? (k0 + 1) % n : k0 + 1;
-    const double f = u - k0;
-    return profile[k0] * (1 - f) + profile[k1] * f;
+    return h;
   };
+  const std::vector<double> below = envelope(profile, 1.0), above = envelope(profile, -1.0);
+  for (int k = 0; k < n; ++k) profile[k] = 0.5 * (below[k] + above[k]);
+  // The target height at a point is a weighted mean of the profile samples around it, with weights falling
+  // off with the extra distance beyond the nearest sample. Across a straight path that barely changes with
+  // the offset (no cross slope), and unlike "height of the nearest path point" it stays continuous where the
+  // nearest point jumps (inside corners, between neighbouring paths).
+  std::vector<Eigen::Vector2d> centres(n);
+  for (int k = 0; k < n; ++k) centres[k] = path.PointAt(k * step);
+  const double sigma = std::max(1.5, 2 * step);  // metres of extra distance per e-fold of weight
+  const double cutoff = 12.0 * sigma;
   const double flat_half = 0.5 * path.width_m + params.margin_m;
   const double reach = flat_half + params.blend_m;
   Eigen::AlignedBox2d bounds;
   for (const Eigen::Vector2d& p : path.points_m) bounds.extend(p);
+  const double bucket = std::max(2.0, sigma);
+  const Eigen::Vector2d b0 = bounds.min().array() - (reach + cutoff + bucket);
+  const int bnx = static_cast<int>(std::ceil((bounds.sizes().x() + 2 * (reach + cutoff + bucket)) / bucket)) + 1;
+  const int bny = static_cast<int>(std::ceil((bounds.sizes().y() + 2 * (reach + cutoff + bucket)) / bucket)) + 1;
+  std::vector<std::vector<int>> buckets(static_cast<std::size_t>(bnx) * bny);
+  auto bucket_of = [&](const Eigen::Vector2d& p, int* bx, int* by) {
+    *bx = std::clamp(static_cast<int>((p.x() - b0.x()) / bucket), 0, bnx - 1);
+    *by = std::clamp(static_cast<int>((p.y() - b0.y()) / bucket), 0, bny - 1);
+  };
+  for (int k = 0; k < n; ++k) {
+    int bx, by;
+    bucket_of(centres[k], &bx, &by);
+    buckets[static_cast<std::size_t>(by) * bnx + bx].push_back(k);
+  }
   const int i0 = std::max(0, static_cast<int>(std::floor((bounds.min().x() - reach - terrain->origin_x_m) / terrain->cell_m)));
   const int i1 = std::min(terrain->cols - 1, static_cast<int>(std::ceil((bounds.max().x() + reach - terrain->origin_x_m) / terrain->cell_m)));
   const int j0 = std::max(0, static_cast<int>(std::floor((bounds.min().y() - reach - terrain->origin_y_m) / terrain->cell_m)));
@@ -162,16 +180,37 @@ void FlattenAlongPath(const WorldPath& path, const FlattenParams& params, Height
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
       const Eigen::Vector2d p(terrain->origin_x_m + i * terrain->cell_m, terrain->origin_y_m + j * terrain->cell_m);
-      double s = 0.0;
-      const double d = path.DistanceM(p, &s);
+      const double d = path.DistanceM(p);
       if (d >= reach) continue;
+      // Samples within sqrt(d_nearest^2 + cutoff^2): gather the nearest first, then weight.
+      const double radius = d + step + cutoff;
+      int bx0, by0, bx1, by1;
+      bucket_of(p - Eigen::Vector2d::Constant(radius), &bx0, &by0);
+      bucket_of(p + Eigen::Vector2d::Constant(radius), &bx1, &by1);
+      double r_min = std::numeric_limits<double>::infinity();
+      for (int by = by0; by <= by1; ++by)
+        for (int bx = bx0; bx <= bx1; ++bx)
+          for (int k : buckets[static_cast<std::size_t>(by) * bnx + bx]) r_min = std::min(r_min, (centres[k] - p).norm());
+      double sum_w = 0.0, sum_h = 0.0;
+      for (int by = by0; by <= by1; ++by) {
+        for (int bx = bx0; bx <= bx1; ++bx) {
+          for (int k : buckets[static_cast<std::size_t>(by) * bnx + bx]) {
+            const double e = (centres[k] - p).norm() - r_min;
+            if (e > cutoff) continue;
+            const double wk = std::exp(-e / sigma);
+            sum_w += wk;
+            sum_h += wk * profile[k];
+          }
+        }
+      }
+      if (!(sum_w > 0)) continue;
       double w = 1.0;
       if (d > flat_half) {
         const double t = (d - flat_half) / std::max(1e-9, params.blend_m);
         w = 1.0 - t * t * (3.0 - 2.0 * t);
       }
       float& h = terrain->heights_m[static_cast<std::size_t>(j) * terrain->cols + i];
-      h = static_cast<float>(w * profile_at(s) + (1.0 - w) * h);
+      h = static_cast<float>(w * (sum_h / sum_w) + (1.0 - w) * h);
     }
   }
 }
