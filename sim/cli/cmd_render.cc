@@ -1,8 +1,363 @@
-// simloc render commands.
+// simloc render commands: `render` (one camera picture of a world), `world overview` (top-down orthographic
+// picture), `world export` (the render meshes as PLY), `dataset` (camera images along a scenario run) and
+// `bench render` (frames per second of the off-screen renderer).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+#include "render/renderer.h"
+#include "sim/camera_sensor.h"
 #include "sim/cli/commands.h"
+#include "sim/data_paths.h"
+#include "sim/dataset_writer.h"
+#include "sim/render_scene.h"
+#include "sim/scenario.h"
+#include "sim/scenario_runner.h"
+#include "sim/world_loader.h"
 
 namespace simloc::cli {
+namespace {
 
-void RegisterRenderCommands(CLI::App& /*app*/, CLI::App& /*bench*/, CliContext& /*ctx*/) {}
+using sim::WorldDescription;
+
+WorldDescription LoadWorldArgument(const std::string& value) {
+  return sim::LoadWorld(sim::ResolveDataFile(value, "worlds", std::filesystem::current_path()));
+}
+
+// "x,y,z,roll_deg,pitch_deg,yaw_deg" -> the camera body pose (REP-103: x forward, y left, z up).
+Isometry3 ParsePose(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("<command line>", 0, "--pose", "'" + item + "' is not a number");
+    }
+  }
+  if (v.size() != 6) {
+    throw InputError("<command line>", 0, "--pose", "expected x,y,z,roll_deg,pitch_deg,yaw_deg (6 numbers)");
+  }
+  for (double x : v) {
+    if (!std::isfinite(x)) throw InputError("<command line>", 0, "--pose", "values must be finite");
+  }
+  return MakePose(v[0], v[1], v[2], DegToRad(v[3]), DegToRad(v[4]), DegToRad(v[5]));
+}
+
+void CheckPoseInsideWorld(const WorldDescription& world, const Isometry3& T_world_body) {
+  const Eigen::AlignedBox3d box = world.Bounds();
+  const Eigen::Vector3d p = T_world_body.translation();
+  const std::string file = world.source.empty() ? world.name : world.source.string();
+  if (box.isEmpty() || p.x() < box.min().x() || p.x() > box.max().x() || p.y() < box.min().y() ||
+      p.y() > box.max().y()) {
+    std::ostringstream msg;
+    msg << "position (" << p.x() << ", " << p.y() << ") is outside the world (x " << box.min().x() << ".."
+        << box.max().x() << ", y " << box.min().y() << ".." << box.max().y() << ")";
+    throw InputError(file, 0, "--pose", msg.str());
+  }
+  if (world.terrain.cols >= 2 && p.z() < world.terrain.HeightAt(p.x(), p.y())) {
+    throw InputError(file, 0, "--pose", "the camera is below the terrain (ground height there is " +
+                                            std::to_string(world.terrain.HeightAt(p.x(), p.y())) + " m)");
+  }
+}
+
+std::unique_ptr<render::Renderer> MakeWorldRenderer(const WorldDescription& world, int width, int height,
+                                                    const render::Lighting& lighting) {
+  auto renderer = render::MakeOsmesaRenderer({width, height, 2, 4096});
+  renderer->SetScene(sim::BuildRenderScene(world));
+  renderer->SetLighting(lighting);
+  return renderer;
+}
+
+render::Lighting PickLighting(const WorldDescription& world, const std::string& light, bool shadows) {
+  render::Lighting l = light == "bad" ? sim::BadRenderLighting(world.lighting) : sim::RenderLightingFromWorld(world.lighting);
+  l.shadows = shadows;
+  return l;
+}
+
+// A camera pose looking along a world path at arclength s, `height_m` above the terrain.
+Isometry3 PathView(const WorldDescription& world, const sim::WorldPath& path, double s, double height_m,
+                   double pitch_rad) {
+  const Eigen::Vector2d p = path.PointAt(s);
+  const Eigen::Vector2d ahead = path.PointAt(s + 2.0);
+  const double yaw = std::atan2(ahead.y() - p.y(), ahead.x() - p.x());
+  const double z = (world.terrain.cols >= 2 ? world.terrain.HeightAt(p.x(), p.y()) : 0.0) + height_m;
+  return MakePose(p.x(), p.y(), z, 0.0, pitch_rad, yaw);
+}
+
+struct RenderOptions {
+  std::string world;
+  std::string pose;
+  std::string out;
+  std::string depth;
+  int width = 720;
+  int height = 576;
+  double hfov_deg = 60.0;
+  std::string light = "normal";
+  bool no_shadows = false;
+};
+
+void RunRender(const RenderOptions& o) {
+  const WorldDescription world = LoadWorldArgument(o.world);
+  const Isometry3 T_world_body = ParsePose(o.pose);
+  CheckPoseInsideWorld(world, T_world_body);
+  sim::CameraParams cp;
+  cp.width_px = o.width;
+  cp.height_px = o.height;
+  cp.hfov_rad = DegToRad(o.hfov_deg);
+  const CameraIntrinsics k = sim::CameraIntrinsicsFromParams(cp, "<command line>");
+  auto renderer = MakeWorldRenderer(world, o.width, o.height, PickLighting(world, o.light, !o.no_shadows));
+  const render::RenderOutput out =
+      renderer->Render(sim::CameraModelFromIntrinsics(k), T_world_body * sim::T_body_optical());
+  sim::WriteRgbPng(o.out, out.width_px, out.height_px, out.rgb);
+  if (!o.depth.empty()) sim::WriteDepthPng(o.depth, out.width_px, out.height_px, out.depth_m);
+  std::cout << "wrote " << o.out << (o.depth.empty() ? "" : " and " + o.depth) << " (" << o.width << "x"
+            << o.height << ", fx " << k.fx_px << " px)\n";
+}
+
+void RunOverview(const std::string& world_arg, const std::string& out_file, int size_px, const std::string& light) {
+  const WorldDescription world = LoadWorldArgument(world_arg);
+  const Eigen::AlignedBox3d box = world.Bounds();
+  if (box.isEmpty()) throw InputError(world.source.string(), 0, "world", "the world is empty");
+  const Eigen::Vector3d extent = box.sizes().cwiseMax(1e-3);
+  const double px_per_m = size_px / std::max(extent.x(), extent.y());
+  render::CameraModel cam;
+  cam.projection = render::CameraModel::Projection::kOrthographic;
+  cam.width_px = std::max(1, static_cast<int>(std::ceil(extent.x() * px_per_m)));
+  cam.height_px = std::max(1, static_cast<int>(std::ceil(extent.y() * px_per_m)));
+  cam.fx_px = cam.fy_px = px_per_m;
+  cam.cx_px = 0.5 * (cam.width_px - 1);
+  cam.cy_px = 0.5 * (cam.height_px - 1);
+  const double top = box.max().z() + 10.0;
+  cam.near_m = 1.0;
+  cam.far_m = top - box.min().z() + 10.0;
+  // Looking straight down: image right = world +x, image down = world -y (north up).
+  Isometry3 T_world_camera = Isometry3::Identity();
+  T_world_camera.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  T_world_camera.translation() = Eigen::Vector3d(box.center().x(), box.center().y(), top);
+  auto renderer = MakeWorldRenderer(world, cam.width_px, cam.height_px, PickLighting(world, light, true));
+  const render::RenderOutput out = renderer->Render(cam, T_world_camera, {true, false});
+  sim::WriteRgbPng(out_file, out.width_px, out.height_px, out.rgb);
+  std::cout << "wrote " << out_file << " (" << cam.width_px << "x" << cam.height_px << ", " << 1.0 / px_per_m
+            << " m per pixel)\n";
+}
+
+void RunExport(const std::string& world_arg, const std::string& out_file) {
+  const WorldDescription world = LoadWorldArgument(world_arg);
+  const render::Scene scene = sim::BuildRenderScene(world);
+  sim::ExportScenePly(scene, out_file);
+  std::size_t faces = 0;
+  for (const auto& m : scene.meshes) faces += m.indices.size() / 3;
+  std::cout << "wrote " << out_file << " (" << faces << " triangles)\n";
+}
+
+struct DatasetOptions {
+  std::string scenario;
+  std::string out;
+  double rate_hz = 0.0;
+  double duration_s = 0.0;
+  int width = 0;
+  int height = 0;
+};
+
+void RunDataset(const DatasetOptions& o) {
+  sim::Scenario scenario = sim::LoadScenario(o.scenario);
+  if (o.duration_s > 0) scenario.duration_s = o.duration_s;
+  sim::CameraParams cp = scenario.robot.camera;
+  if (o.width > 0) cp.width_px = o.width;
+  if (o.height > 0) cp.height_px = o.height;
+  double rate = o.rate_hz > 0 ? o.rate_hz : (cp.rate_hz > 0 ? cp.rate_hz : 2.0);
+  sim::RunnerParams runner_params;
+  if (!(rate > 0) || rate > runner_params.groundtruth_hz) {
+    throw InputError("<command line>", 0, "--rate", "camera rate must be in (0, ground-truth rate]");
+  }
+  auto renderer = MakeWorldRenderer(scenario.world, cp.width_px, cp.height_px,
+                                    sim::RenderLightingFromWorld(scenario.world.lighting));
+  sim::CameraSensor camera(cp, *renderer, sim::DeriveSeed(scenario.seed, "camera"),
+                           scenario.robot.source.empty() ? "robot" : scenario.robot.source);
+  sim::ScenarioRunner runner(scenario, nullptr, runner_params);
+  sim::DatasetInfo info;
+  info.scenario = scenario.source.string();
+  info.world = scenario.world_file.string();
+  info.seed = scenario.seed;
+  info.rate_hz = rate;
+  sim::DatasetWriter writer(o.out, info);
+  sim::CameraDatasetSink sink(runner, camera, scenario.robot.pan_tilt, writer, rate);
+  runner.AddSink(&sink);
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::RunStats& stats = runner.Run();
+  writer.Finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "wrote " << writer.count() << " images (" << cp.width_px << "x" << cp.height_px << " at " << rate
+            << " Hz over " << stats.sim_time_s << " s simulated, " << wall << " s wall) to " << o.out << "\n";
+}
+
+struct BenchResult {
+  std::string world;
+  int width = 0, height = 0, frames = 0;
+  double fps = 0, ms_per_frame = 0;
+  std::size_t triangles = 0;
+  double upload_s = 0, first_frame_s = 0;
+};
+
+BenchResult BenchOne(const std::string& world_name, const std::string& path_name, int width, int height, int frames) {
+  const WorldDescription world = LoadWorldArgument(world_name);
+  BenchResult r;
+  r.world = world_name;
+  r.width = width;
+  r.height = height;
+  r.frames = frames;
+  const auto t0 = std::chrono::steady_clock::now();
+  const render::Scene scene = sim::BuildRenderScene(world);
+  for (const auto& m : scene.meshes) r.triangles += m.indices.size() / 3;
+  auto renderer = render::MakeOsmesaRenderer({width, height, 2, 4096});
+  renderer->SetScene(scene);
+  renderer->SetLighting(sim::RenderLightingFromWorld(world.lighting));
+  r.upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sim::CameraParams cp;
+  cp.width_px = width;
+  cp.height_px = height;
+  const render::CameraModel cam = sim::CameraModelFromIntrinsics(sim::CameraIntrinsicsFromParams(cp));
+  const sim::WorldPath* path = world.FindPath(path_name);
+  sim::WorldPath fallback;
+  if (path == nullptr) {
+    // No route: circle the middle of the world.
+    const Eigen::Vector3d c = world.Bounds().center();
+    for (int i = 0; i < 16; ++i) {
+      const double a = 2 * std::numbers::pi * i / 16;
+      fallback.points_m.emplace_back(c.x() + 3 * std::cos(a), c.y() + 3 * std::sin(a));
+    }
+    fallback.closed = true;
+    path = &fallback;
+  }
+  auto view = [&](int i) { return PathView(world, *path, 0.5 * i, 0.6, 0.05) * sim::T_body_optical(); };
+  const auto tf = std::chrono::steady_clock::now();
+  renderer->Render(cam, view(0));  // builds the shadow map once
+  r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
+  for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
+  const auto t1 = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) {
+    const render::RenderOutput out = renderer->Render(cam, view(4 + i));
+    if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  r.fps = frames / s;
+  r.ms_per_frame = 1000.0 * s / frames;
+  return r;
+}
+
+void RunBench(bool json, int frames) {
+  std::vector<BenchResult> results;
+  for (const auto& [world, path] : {std::pair<std::string, std::string>{"campus", "main_loop"}, {"office", "office_tour"}}) {
+    for (const auto& [w, h] : {std::pair<int, int>{720, 576}, {640, 480}}) results.push_back(BenchOne(world, path, w, h, frames));
+  }
+  std::string description;
+  {
+    auto r = render::MakeOsmesaRenderer({16, 16, 2, 0});
+    description = r->Description();
+  }
+  const char* threads_env = std::getenv("LP_NUM_THREADS");
+  const std::string threads = threads_env ? threads_env : "2";
+  if (json) {
+    nlohmann::json j;
+    j["benchmark"] = "render";
+    j["renderer"] = description;
+    j["llvmpipe_threads"] = threads;
+    j["readback"] = "rgb8 + float depth";
+    j["target_fps_720x576"] = 30;
+    for (const BenchResult& r : results) {
+      j["results"].push_back({{"world", r.world}, {"width", r.width}, {"height", r.height}, {"frames", r.frames},
+                              {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"triangles", r.triangles},
+                              {"scene_build_upload_s", r.upload_s}, {"first_frame_with_shadow_map_s", r.first_frame_s}});
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "renderer: " << description << ", " << threads << " llvmpipe threads; colour + depth read back\n";
+    for (const BenchResult& r : results) {
+      std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
+                  r.world.c_str(), r.width, r.height, r.triangles, r.fps, r.ms_per_frame, r.upload_s, r.first_frame_s);
+    }
+  }
+}
+
+}  // namespace
+
+void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
+  auto render_opts = std::make_shared<RenderOptions>();
+  CLI::App* render = app.add_subcommand(
+      "render", "Render one camera image of a world. The pose is the camera BODY frame (REP-103: x forward, "
+                "y left, z up; angles in degrees); the optical frame is derived from it.");
+  render->add_option("world", render_opts->world, "World name or file")->required();
+  render->add_option("--pose", render_opts->pose, "x,y,z,roll_deg,pitch_deg,yaw_deg of the camera body frame")->required();
+  render->add_option("--out", render_opts->out, "Output PNG (RGB)")->required();
+  render->add_option("--depth", render_opts->depth, "Output 16-bit PNG of z-depth in millimetres");
+  render->add_option("--width", render_opts->width, "Image width in pixels")->check(CLI::Range(2, 8192));
+  render->add_option("--height", render_opts->height, "Image height in pixels")->check(CLI::Range(2, 8192));
+  render->add_option("--hfov", render_opts->hfov_deg, "Horizontal field of view in degrees");
+  render->add_option("--light", render_opts->light, "normal | bad (low, dim, strongly directional)")
+      ->check(CLI::IsMember({"normal", "bad"}));
+  render->add_flag("--no-shadows", render_opts->no_shadows, "Disable sun shadows");
+  render->callback([render_opts, &ctx] {
+    RunRender(*render_opts);
+    ctx.exit_code = 0;
+  });
+
+  CLI::App* world = app.add_subcommand("world", "World tools: overview picture, mesh export");
+  world->require_subcommand(1);
+  auto ov_world = std::make_shared<std::string>();
+  auto ov_out = std::make_shared<std::string>();
+  auto ov_size = std::make_shared<int>(1200);
+  auto ov_light = std::make_shared<std::string>("normal");
+  CLI::App* overview = world->add_subcommand("overview", "Top-down orthographic picture of the whole world (north up)");
+  overview->add_option("world", *ov_world, "World name or file")->required();
+  overview->add_option("--out", *ov_out, "Output PNG")->required();
+  overview->add_option("--size", *ov_size, "Pixels along the longer side")->check(CLI::Range(16, 8192));
+  overview->add_option("--light", *ov_light, "normal | bad")->check(CLI::IsMember({"normal", "bad"}));
+  overview->callback([=, &ctx] {
+    RunOverview(*ov_world, *ov_out, *ov_size, *ov_light);
+    ctx.exit_code = 0;
+  });
+  auto ex_world = std::make_shared<std::string>();
+  auto ex_out = std::make_shared<std::string>();
+  CLI::App* exporter = world->add_subcommand("export", "All render triangles in the world frame as binary PLY with colours");
+  exporter->add_option("world", *ex_world, "World name or file")->required();
+  exporter->add_option("--out", *ex_out, "Output .ply")->required();
+  exporter->callback([=, &ctx] {
+    RunExport(*ex_world, *ex_out);
+    ctx.exit_code = 0;
+  });
+
+  auto ds = std::make_shared<DatasetOptions>();
+  CLI::App* dataset = app.add_subcommand("dataset", "Run a scenario and write the camera's images, depth and poses");
+  dataset->add_option("scenario", ds->scenario, "Scenario file")->required();
+  dataset->add_option("--out", ds->out, "Output folder")->required();
+  dataset->add_option("--rate", ds->rate_hz, "Images per second (default: the camera's rate_hz, else 2)");
+  dataset->add_option("--duration", ds->duration_s, "Override the scenario duration (s)");
+  dataset->add_option("--width", ds->width, "Override the image width")->check(CLI::Range(2, 8192));
+  dataset->add_option("--height", ds->height, "Override the image height")->check(CLI::Range(2, 8192));
+  dataset->callback([ds, &ctx] {
+    RunDataset(*ds);
+    ctx.exit_code = 0;
+  });
+
+  auto bench_json = std::make_shared<bool>(false);
+  auto bench_frames = std::make_shared<int>(60);
+  CLI::App* bench_render = bench.add_subcommand("render", "Off-screen rendering fps (campus and office views)");
+  bench_render->add_flag("--json", *bench_json, "Machine-readable output");
+  bench_render->add_option("--frames", *bench_frames, "Timed frames per case")->check(CLI::Range(1, 10000));
+  bench_render->callback([=, &ctx] {
+    RunBench(*bench_json, *bench_frames);
+    ctx.exit_code = 0;
+  });
+}
 
 }  // namespace simloc::cli

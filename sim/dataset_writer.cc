@@ -1,0 +1,163 @@
+#include "sim/dataset_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/core/persistence.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+#include "sim/pan_tilt_unit.h"
+
+namespace simloc::sim {
+namespace {
+
+// "name.png" -> "name.tmp.png": OpenCV picks the encoder from the extension, so keep it last.
+std::filesystem::path TempName(const std::filesystem::path& path) {
+  std::filesystem::path tmp = path;
+  tmp.replace_filename(path.stem().string() + ".tmp" + path.extension().string());
+  return tmp;
+}
+
+void Commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(path.string(), 0, "--out", "cannot rename the temporary file: " + ec.message());
+}
+
+void WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
+  const std::filesystem::path tmp = TempName(path);
+  bool ok = false;
+  try {
+    ok = cv::imwrite(tmp.string(), image);
+  } catch (const cv::Exception& e) {
+    throw InputError(path.string(), 0, "--out", std::string("cannot write the image: ") + e.what());
+  }
+  if (!ok) throw InputError(path.string(), 0, "--out", "cannot write the image (missing folder or bad extension?)");
+  Commit(tmp, path);
+}
+
+std::string FrameName(int index, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%06d%s", index, ext);
+  return buf;
+}
+
+}  // namespace
+
+void WriteRgbPng(const std::filesystem::path& path, int width_px, int height_px, const std::vector<uint8_t>& rgb) {
+  const cv::Mat view(height_px, width_px, CV_8UC3, const_cast<uint8_t*>(rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
+  WriteImage(path, bgr);
+}
+
+void WriteDepthPng(const std::filesystem::path& path, int width_px, int height_px, const std::vector<float>& depth_m) {
+  cv::Mat mm(height_px, width_px, CV_16U);
+  for (int r = 0; r < height_px; ++r) {
+    for (int c = 0; c < width_px; ++c) {
+      const double d = depth_m[static_cast<std::size_t>(r) * width_px + c] * 1000.0;
+      mm.at<uint16_t>(r, c) = (d > 0.0 && d < 65535.5) ? static_cast<uint16_t>(std::lround(d)) : 0;
+    }
+  }
+  WriteImage(path, mm);
+}
+
+void WriteCalibrationYaml(const std::filesystem::path& path, const CameraIntrinsics& k,
+                          const Eigen::Isometry3d& T_base_camera) {
+  const std::filesystem::path tmp = TempName(path);
+  try {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) throw InputError(path.string(), 0, "--out", "cannot open the calibration file");
+    fs << "image_width" << k.width_px << "image_height" << k.height_px;
+    fs << "camera_matrix" << cv::Mat(cv::Matx33d(k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1));
+    fs << "distortion_model" << "plumb_bob";
+    fs << "distortion_coefficients" << cv::Mat(cv::Matx<double, 1, 5>(k.k1, k.k2, k.p1, k.p2, k.k3));
+    cv::Mat T(4, 4, CV_64F);
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) T.at<double>(r, c) = T_base_camera.matrix()(r, c);
+    }
+    fs << "T_base_camera" << T;
+    fs << "pixel_centre_convention" << "integer (OpenCV): pixel (col,row) has its centre at u=col, v=row";
+    fs.release();
+  } catch (const cv::Exception& e) {
+    throw InputError(path.string(), 0, "--out", std::string("cannot write the calibration: ") + e.what());
+  }
+  Commit(tmp, path);
+}
+
+DatasetWriter::DatasetWriter(const std::filesystem::path& dir, const DatasetInfo& info) : dir_(dir), info_(info) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_ / "camera" / "rgb", ec);
+  std::filesystem::create_directories(dir_ / "camera" / "depth", ec);
+  if (ec || !std::filesystem::is_directory(dir_ / "camera" / "depth")) {
+    throw InputError(dir_.string(), 0, "--out", "cannot create the dataset folders");
+  }
+  poses_.open(dir_ / "camera" / "poses.tum.tmp");
+  if (!poses_) throw InputError(dir_.string(), 0, "--out", "cannot write camera/poses.tum");
+  poses_ << "# timestamp tx ty tz qx qy qz qw (T_world_camera, optical frame: z forward, x right, y down)\n";
+}
+
+DatasetWriter::~DatasetWriter() {
+  if (!finished_) {
+    try {
+      Finish();
+    } catch (...) {
+      // Destructors must not throw; an explicit Finish() reports the error.
+    }
+  }
+}
+
+void DatasetWriter::Add(const Image& image, const Eigen::Isometry3d& T_world_base) {
+  const int w = image.intrinsics.width_px, h = image.intrinsics.height_px;
+  if (!calibration_written_) {
+    WriteCalibrationYaml(dir_ / "camera" / "calibration.yaml", image.intrinsics, image.T_base_camera);
+    calibration_written_ = true;
+  }
+  WriteRgbPng(dir_ / "camera" / "rgb" / FrameName(count_, ".png"), w, h, image.rgb);
+  if (!image.depth_m.empty()) WriteDepthPng(dir_ / "camera" / "depth" / FrameName(count_, ".png"), w, h, image.depth_m);
+  poses_ << TumLine(image.stamp_s, T_world_base * image.T_base_camera);
+  poses_.flush();
+  ++count_;
+}
+
+void DatasetWriter::Finish() {
+  if (finished_) return;
+  finished_ = true;
+  poses_.close();
+  Commit(dir_ / "camera" / "poses.tum.tmp", dir_ / "camera" / "poses.tum");
+  const std::filesystem::path meta = dir_ / "meta.yaml";
+  const std::filesystem::path tmp = dir_ / "meta.yaml.tmp";
+  {
+    std::ofstream out(tmp);
+    out << "# simloc camera dataset (docs/formats.md, Images/Datasets)\n"
+        << "format: simloc-camera-dataset\nversion: 1\n"
+        << "scenario: \"" << info_.scenario << "\"\n"
+        << "world: \"" << info_.world << "\"\n"
+        << "seed: " << info_.seed << "\n"
+        << "rate_hz: " << info_.rate_hz << "\n"
+        << "images: " << count_ << "\n"
+        << "rgb: camera/rgb\ndepth: camera/depth\ndepth_scale_m_per_unit: 0.001\n"
+        << "poses: camera/poses.tum\ncalibration: camera/calibration.yaml\n";
+    if (!out) throw InputError(meta.string(), 0, "--out", "cannot write meta.yaml");
+  }
+  Commit(tmp, meta);
+}
+
+CameraDatasetSink::CameraDatasetSink(const ScenarioRunner& runner, CameraSensor& camera,
+                                     const PanTiltParams& pan_tilt, DatasetWriter& writer, double rate_hz)
+    : runner_(runner), camera_(camera), pan_tilt_(pan_tilt), writer_(writer), period_s_(1.0 / rate_hz) {}
+
+void CameraDatasetSink::OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) {
+  // Capture k is due at k * period; comparing with a small tolerance keeps the schedule on the ground-truth
+  // grid without float drift (k is counted, never accumulated).
+  if (stamp_s + 1e-9 < next_index_ * period_s_) return;
+  while ((next_index_ + 1) * period_s_ <= stamp_s + 1e-9) ++next_index_;
+  ++next_index_;
+  const PanTiltState& s = runner_.pan_tilt().state();
+  const Eigen::Isometry3d T_base_camera = CameraMount(camera_.params(), pan_tilt_, s.tilt_rad, s.pan_rad);
+  writer_.Add(camera_.Capture(stamp_s, T_world_base, T_base_camera), T_world_base);
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,98 @@
+// Datasets: what the writer puts on disk, the loader reads back (bytes, millimetre depth, poses, calibration).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "localizer/input_error.h"
+#include "localizer/pose.h"
+#include "sim/camera_sensor.h"
+#include "sim/dataset_loader.h"
+#include "sim/dataset_writer.h"
+
+namespace simloc::sim {
+namespace {
+
+Image SyntheticImage(int index) {
+  Image img;
+  img.stamp_s = 0.5 * index;
+  img.intrinsics.width_px = 32;
+  img.intrinsics.height_px = 24;
+  img.intrinsics.fx_px = 30.5;
+  img.intrinsics.fy_px = 31.25;
+  img.intrinsics.cx_px = 15.5;
+  img.intrinsics.cy_px = 11.5;
+  img.intrinsics.k1 = -0.1;
+  img.intrinsics.p2 = 0.001;
+  img.T_base_camera = MakePose(0.2, 0.0, 0.5, 0.0, 0.1, 0.0) * T_body_optical();
+  for (int i = 0; i < 32 * 24; ++i) {
+    for (int c = 0; c < 3; ++c) img.rgb.push_back(static_cast<uint8_t>((i * 7 + c * 50 + index * 13) % 256));
+    img.depth_m.push_back(i % 11 == 0 ? 0.0f : 0.5f + 0.0123f * i + index);
+  }
+  return img;
+}
+
+class DatasetTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("simloc_dataset_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(DatasetTest, RoundTrip) {
+  DatasetInfo info{"scenarios/x.yaml", "worlds/y.yaml", 17, 2.0};
+  std::vector<Isometry3> truth;
+  {
+    DatasetWriter writer(dir_, info);
+    for (int i = 0; i < 3; ++i) {
+      truth.push_back(MakePose(i, 2.0 * i, 0.1, 0.01 * i, 0.02, 0.3 * i));
+      writer.Add(SyntheticImage(i), truth.back());
+    }
+    writer.Finish();
+    EXPECT_EQ(writer.count(), 3);
+  }
+  // No temporary files left behind.
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  }
+  const Dataset ds = LoadDataset(dir_);
+  EXPECT_EQ(ds.info.seed, 17u);
+  EXPECT_EQ(ds.info.world, "worlds/y.yaml");
+  ASSERT_EQ(ds.frames.size(), 3u);
+  const Image ref = SyntheticImage(0);
+  EXPECT_EQ(ds.intrinsics.fx_px, ref.intrinsics.fx_px);
+  EXPECT_EQ(ds.intrinsics.fy_px, ref.intrinsics.fy_px);
+  EXPECT_EQ(ds.intrinsics.cx_px, ref.intrinsics.cx_px);
+  EXPECT_EQ(ds.intrinsics.k1, ref.intrinsics.k1);
+  EXPECT_EQ(ds.intrinsics.p2, ref.intrinsics.p2);
+  EXPECT_TRUE(ds.T_base_camera.isApprox(ref.T_base_camera, 1e-12));
+  for (int i = 0; i < 3; ++i) {
+    const Image want = SyntheticImage(i);
+    const Image got = LoadDatasetImage(ds, i);
+    EXPECT_EQ(got.rgb, want.rgb);
+    ASSERT_EQ(got.depth_m.size(), want.depth_m.size());
+    for (std::size_t p = 0; p < want.depth_m.size(); ++p) ASSERT_NEAR(got.depth_m[p], want.depth_m[p], 0.0005 + 1e-6);  // millimetre rounding
+    EXPECT_NEAR(ds.frames[i].stamp_s, want.stamp_s, 1e-6);
+    const Isometry3 T_world_camera = truth[i] * want.T_base_camera;
+    EXPECT_TRUE(ds.frames[i].T_world_camera.translation().isApprox(T_world_camera.translation(), 1e-6));
+    EXPECT_TRUE(ds.frames[i].T_world_camera.linear().isApprox(T_world_camera.linear(), 1e-6));
+  }
+}
+
+TEST_F(DatasetTest, MissingOrInconsistentFilesAreInputErrors) {
+  EXPECT_THROW(LoadDataset(dir_), InputError);
+  {
+    DatasetWriter writer(dir_, DatasetInfo{});
+    writer.Add(SyntheticImage(0), Isometry3::Identity());
+    writer.Finish();
+  }
+  std::filesystem::remove(dir_ / "camera" / "calibration.yaml");
+  EXPECT_THROW(LoadDataset(dir_), InputError);
+}
+
+}  // namespace
+}  // namespace simloc::sim
