@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <system_error>
+#include <unistd.h>
 #include <vector>
 
 #include "localizer/elevation_map.h"
@@ -100,8 +101,9 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   if (bytes_b) crc = crc32_z(crc, payload_b, bytes_b);
   Put<uint32_t>(header, kCrcOffset, static_cast<uint32_t>(crc));
 
+  // A per-process temporary name, so two processes filling the same cache entry do not interleave.
   std::filesystem::path tmp = path;
-  tmp += ".tmp";
+  tmp += ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) Fail(path, "", "cannot open for writing");

@@ -1,8 +1,579 @@
-// simloc map commands.
+// simloc map build | info | render: building localizer maps from worlds, inspecting and previewing map files;
+// simloc bench raycast: map ray-casting speed on 181-beam fans from ground poses;
+// simloc bench map-agreement: how well map ray casts agree with the simulator's exact laser.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "localizer/elevation_map.h"
+#include "localizer/input_error.h"
+#include "localizer/map_io.h"
+#include "localizer/mls_map.h"
+#include "localizer/pose.h"
 #include "sim/cli/commands.h"
+#include "sim/data_paths.h"
+#include "sim/localizer_config.h"
+#include "sim/map_builder.h"
+#include "sim/map_cache.h"
+#include "sim/scenario.h"
+#include "sim/scenario_runner.h"
+#include "sim/world_loader.h"
+#include "sim/world_raycaster.h"
 
 namespace simloc::cli {
+namespace {
 
-void RegisterMapCommands(CLI::App& /*app*/, CLI::App& /*bench*/, CliContext& /*ctx*/) {}
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr int kFanBeams = 181;
+constexpr double kFanRangeM = 30.0;
+constexpr double kSensorHeightM = 0.5;
+constexpr double kMaxTiltRad = 45.0 * M_PI / 180.0;
+
+[[noreturn]] void BadOption(const std::string& option, const std::string& reason) {
+  throw InputError("<command line>", 0, option, reason);
+}
+
+double CheckedCell(const std::optional<double>& cell, double fallback) {
+  if (!cell) return fallback;
+  if (!std::isfinite(*cell) || !(*cell > 0)) {
+    std::ostringstream s;
+    s << "cell size must be > 0 m, got " << *cell;
+    BadOption("--cell", s.str());
+  }
+  if (*cell < 0.01) BadOption("--cell", "cell size below 0.01 m is not supported");
+  return *cell;
+}
+
+std::filesystem::path ResolveWorld(const std::string& value) {
+  return sim::ResolveDataFile(value, "worlds", std::filesystem::current_path());
+}
+
+std::string Mb(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f MB", bytes / 1e6);
+  return buf;
+}
+
+// --- the map's facts, for info and build ---------------------------------------------------------------------
+nlohmann::json MapJson(const Map& map) {
+  nlohmann::json j;
+  j["kind"] = map.Kind();
+  const MapBounds b = map.Bounds();
+  j["bounds_m"] = {b.min_x_m, b.min_y_m, b.max_x_m, b.max_y_m};
+  j["memory_bytes"] = MapMemoryBytes(map);
+  if (const auto* mls = dynamic_cast<const MlsMap*>(&map)) {
+    const MapGrid& g = mls->grid();
+    j["cell_m"] = g.cell_m;
+    j["cols"] = g.cols;
+    j["rows"] = g.rows;
+    j["cells"] = g.NumCells();
+    j["occupied_cells"] = mls->OccupiedCells();
+    j["multi_level_cells"] = mls->MultiLevelCells();
+    j["patches"] = mls->patches().size();
+    j["gap_threshold_m"] = mls->params().gap_threshold_m;
+    j["clearance_m"] = mls->params().clearance_m;
+    j["max_ground_depth_m"] = mls->params().max_ground_depth_m;
+  } else if (const auto* el = dynamic_cast<const ElevationMap*>(&map)) {
+    const MapGrid& g = el->grid();
+    j["cell_m"] = g.cell_m;
+    j["cols"] = g.cols;
+    j["rows"] = g.rows;
+    j["cells"] = g.NumCells();
+    j["known_cells"] = el->KnownCells();
+  }
+  return j;
+}
+
+void PrintMap(const nlohmann::json& j) {
+  std::printf("kind:        %s\n", j["kind"].get<std::string>().c_str());
+  std::printf("grid:        %d x %d cells of %.3f m (%zu cells)\n", j["cols"].get<int>(), j["rows"].get<int>(),
+              j["cell_m"].get<double>(), j["cells"].get<std::size_t>());
+  const auto& b = j["bounds_m"];
+  std::printf("bounds:      x %.2f .. %.2f m, y %.2f .. %.2f m\n", b[0].get<double>(), b[2].get<double>(),
+              b[1].get<double>(), b[3].get<double>());
+  if (j.contains("patches")) {
+    std::printf("patches:     %zu in %zu occupied cells, %zu cells with several levels\n",
+                j["patches"].get<std::size_t>(), j["occupied_cells"].get<std::size_t>(),
+                j["multi_level_cells"].get<std::size_t>());
+    std::printf("levels:      gap threshold %.2f m, clearance %.2f m, max ground depth %.2f m\n",
+                j["gap_threshold_m"].get<double>(), j["clearance_m"].get<double>(),
+                j["max_ground_depth_m"].get<double>());
+  } else {
+    std::printf("known cells: %zu\n", j["known_cells"].get<std::size_t>());
+  }
+  std::printf("memory:      %s\n", Mb(j["memory_bytes"].get<std::size_t>()).c_str());
+}
+
+// --- map build ----------------------------------------------------------------------------------------------
+struct BuildOptions {
+  std::string world;
+  std::string kind;
+  std::string source;
+  std::string scenario;
+  std::string points;
+  std::optional<double> cell_m;
+  uint64_t seed = 0;
+  bool exact = false;
+  int samples = 0;
+  int threads = 0;
+  std::string out;
+  std::string png;
+  bool json = false;
+};
+
+// Collects the world-frame points of every scan at its ground-truth pose.
+class PointCollector : public sim::RunSink {
+ public:
+  void OnLaserScan(const LaserScan& scan, const sim::ScanTruth& truth) override {
+    const Eigen::Isometry3d T_world_laser = truth.T_world_base * truth.T_base_laser;
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+      if (i < scan.max_range.size() && scan.max_range[i]) continue;
+      const double r = scan.ranges_m[i], a = scan.angles_rad[i];
+      points.push_back((T_world_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0)).cast<float>());
+    }
+    ++scans;
+  }
+  std::vector<Eigen::Vector3f> points;
+  int64_t scans = 0;
+};
+
+void BuildCommand(const BuildOptions& o) {
+  const double cell_m = CheckedCell(o.cell_m, o.kind == "elevation" ? 0.25 : 0.1);
+  if (o.kind == "mls" && o.source == "aerial")
+    BadOption("--source", "an aerial survey sees only the highest surface: use --kind elevation");
+  if (o.kind == "elevation" && o.source == "scans") BadOption("--source", "scans build MLS maps: use --kind mls");
+  if (o.source == "scans" && o.scenario.empty() && o.points.empty())
+    BadOption("--source", "scans need --scenario S (its mapping run) or --points FILE.ply");
+  if (o.samples < 0 || o.samples > 16) BadOption("--samples", "must be in 1..16");
+  const std::filesystem::path world_file = ResolveWorld(o.world);
+  const sim::WorldDescription world = sim::LoadWorld(world_file);
+  const sim::WorldRaycaster caster(world);
+
+  const auto t0 = Clock::now();
+  std::unique_ptr<Map> map;
+  nlohmann::json extra;
+  if (o.source == "geometry" && o.kind == "mls") {
+    sim::GeometryMlsParams params;
+    params.cell_m = cell_m;
+    if (o.samples) params.samples_per_axis = std::max(2, o.samples);
+    map = std::make_unique<MlsMap>(sim::BuildMlsFromGeometry(caster, params, o.threads));
+  } else if (o.kind == "elevation") {
+    sim::AerialSurveyParams params =
+        (o.source == "geometry" || o.exact) ? sim::AerialSurveyParams::Exact() : sim::AerialSurveyParams{};
+    params.cell_m = cell_m;
+    params.seed = o.seed;
+    if (o.samples) params.samples_per_axis = o.samples;
+    extra["aerial"] = {{"height_noise_sigma_m", params.height_noise_sigma_m},
+                       {"offset_m", {params.offset_x_m, params.offset_y_m}},
+                       {"miss_thin_probability", params.miss_thin_probability},
+                       {"seed", params.seed}};
+    map = std::make_unique<ElevationMap>(sim::BuildAerialElevationMap(caster, params, o.threads));
+  } else {  // mls from scans
+    std::vector<Eigen::Vector3f> points;
+    if (!o.points.empty()) {
+      points = sim::ReadPlyPoints(o.points);
+      extra["points_file"] = o.points;
+    } else {
+      sim::Scenario scenario =
+          sim::LoadScenario(sim::ResolveDataFile(o.scenario, "scenarios", std::filesystem::current_path()));
+      if (o.seed) scenario.seed = o.seed;
+      PointCollector collector;
+      sim::ScenarioRunner runner(scenario);
+      runner.AddSink(&collector);
+      runner.Run();
+      points = std::move(collector.points);
+      extra["mapping_run"] = {{"scenario", o.scenario}, {"scans", collector.scans}, {"sim_time_s", runner.time_s()}};
+    }
+    extra["points"] = points.size();
+    sim::PointsMlsParams params;
+    params.cell_m = cell_m;
+    params.grid = sim::GridCoveringWorld(world, cell_m);
+    map = std::make_unique<MlsMap>(sim::BuildMlsFromPoints(points, params));
+  }
+  const double build_s = SecondsSince(t0);
+  SaveMap(*map, o.out);
+  if (!o.png.empty()) WriteMapPreviewPng(*map, o.png);
+
+  nlohmann::json j = MapJson(*map);
+  j["world"] = world_file.string();
+  j["source"] = o.source;
+  j["build_time_s"] = build_s;
+  j["threads"] = o.threads > 0 ? o.threads : omp_get_max_threads();
+  j["file"] = o.out;
+  j["file_bytes"] = std::filesystem::file_size(o.out);
+  j.update(extra);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("world:       %s\n", world_file.string().c_str());
+  std::printf("source:      %s\n", o.source.c_str());
+  PrintMap(j);
+  std::printf("build time:  %.2f s (%d threads)\n", build_s, j["threads"].get<int>());
+  std::printf("written:     %s (%s)\n", o.out.c_str(), Mb(j["file_bytes"].get<std::size_t>()).c_str());
+}
+
+// --- map info / render --------------------------------------------------------------------------------------
+void InfoCommand(const std::string& file, bool json) {
+  const auto t0 = Clock::now();
+  const LoadedMap loaded = LoadMapWithInfo(file);
+  const double load_s = SecondsSince(t0);
+  nlohmann::json j = MapJson(*loaded.map);
+  j["file"] = file;
+  j["version"] = loaded.info.version;
+  j["file_bytes"] = loaded.info.file_bytes;
+  char crc[16];
+  std::snprintf(crc, sizeof(crc), "%08x", loaded.info.crc32);
+  j["crc32"] = crc;
+  j["checksum_ok"] = true;  // a bad checksum throws before we get here
+  j["load_time_s"] = load_s;
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("file:        %s (%s, format version %u)\n", file.c_str(), Mb(loaded.info.file_bytes).c_str(),
+              loaded.info.version);
+  PrintMap(j);
+  std::printf("checksum:    ok (crc32 %s)\n", crc);
+  std::printf("load time:   %.3f s\n", load_s);
+}
+
+void RenderCommand(const std::string& file, const std::string& out) {
+  const auto map = LoadMap(file);
+  WriteMapPreviewPng(*map, out);
+  std::printf("wrote %s\n", out.c_str());
+}
+
+// --- fans of beams ----------------------------------------------------------------------------------------
+// 181 beams over 180 deg in the sensor's x-y plane (x forward), in the world frame.
+void AppendFan(const Eigen::Isometry3d& T_world_sensor, std::vector<Ray>& rays) {
+  const Eigen::Vector3f origin = T_world_sensor.translation().cast<float>();
+  for (int b = 0; b < kFanBeams; ++b) {
+    const double a = -M_PI / 2 + M_PI * b / (kFanBeams - 1);
+    const Eigen::Vector3d d = T_world_sensor.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    rays.push_back({origin, d.normalized().cast<float>()});
+  }
+}
+
+// Random sensor poses 0.5 m over the drivable surfaces of `ground`, random yaw, tilt -45..+45 deg.
+std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const MapBounds b = ground.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uyaw(-M_PI, M_PI),
+      utilt(-kMaxTiltRad, kMaxTiltRad);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int attempt = 0; static_cast<int>(poses.size()) < count; ++attempt) {
+    if (attempt > 1000 * count + 10000) throw InputError("<map>", 0, "", "the map has almost no drivable ground");
+    const double x = ux(rng), y = uy(rng);
+    const std::vector<double> heights = ground.GroundHeights(x, y);
+    if (heights.empty()) continue;
+    const double h = heights[std::uniform_int_distribution<std::size_t>(0, heights.size() - 1)(rng)];
+    const double yaw = uyaw(rng), tilt = utilt(rng);
+    poses.push_back(MakePose(x, y, h + kSensorHeightM, 0.0, tilt, yaw));
+  }
+  return poses;
+}
+
+std::vector<Eigen::Isometry3d> ReadTumPoses(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, 0, "", "cannot open the pose file");
+  std::vector<Eigen::Isometry3d> poses;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    if (!(s >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
+      throw InputError(file, line_no, "", "expected 't x y z qx qy qz qw'");
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    if (!(std::abs(q.norm() - 1.0) < 1e-3)) throw InputError(file, line_no, "", "quaternion is not unit length");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(x, y, z);
+    poses.push_back(T);
+  }
+  if (poses.empty()) throw InputError(file, 0, "", "no poses in the file");
+  return poses;
+}
+
+// --- bench raycast ----------------------------------------------------------------------------------------
+struct RaycastOptions {
+  std::string map;
+  bool json = false;
+  std::string poses;
+  std::string dump;
+  int threads = 0;
+  int fans = 2000;
+  uint64_t seed = 1;
+  double min_seconds = 1.0;
+};
+
+void BenchRaycast(const RaycastOptions& o) {
+  if (o.fans < 1) BadOption("--fans", "must be >= 1");
+  if (o.threads < 0) BadOption("--threads", "must be >= 1");
+  const auto t_load = Clock::now();
+  const auto map = LoadMap(o.map);
+  const double load_s = SecondsSince(t_load);
+  const std::vector<Eigen::Isometry3d> poses =
+      o.poses.empty() ? RandomGroundPoses(*map, o.fans, o.seed) : ReadTumPoses(o.poses);
+  std::vector<Ray> rays;
+  rays.reserve(poses.size() * kFanBeams);
+  for (const auto& T : poses) AppendFan(T, rays);
+
+  const std::vector<int> thread_counts = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
+  std::vector<float> reference;
+  nlohmann::json runs = nlohmann::json::array();
+  bool identical = true;
+  for (int threads : thread_counts) {
+    std::vector<float> ranges(rays.size());
+    map->CastBatch(rays, kFanRangeM, ranges, threads);  // warm-up
+    int passes = 0;
+    const auto t0 = Clock::now();
+    double elapsed = 0;
+    do {
+      map->CastBatch(rays, kFanRangeM, ranges, threads);
+      ++passes;
+      elapsed = SecondsSince(t0);
+    } while (elapsed < o.min_seconds);
+    if (reference.empty()) reference = ranges;
+    else identical = identical && reference == ranges;
+    runs.push_back({{"threads", threads}, {"rays_per_s", passes * double(rays.size()) / elapsed}, {"passes", passes}});
+  }
+  std::size_t hits = 0;
+  for (float r : reference) hits += r >= 0 ? 1 : 0;
+
+  if (!o.dump.empty()) {
+    std::ofstream out(o.dump);
+    if (!out) BadOption("--dump", "cannot write " + o.dump);
+    out << "# simloc bench raycast dump: one ray per line; range_m -1 = no hit within " << kFanRangeM << " m\n";
+    out << "ox_m,oy_m,oz_m,dx,dy,dz,range_m\n";
+    char line[256];
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      const Ray& r = rays[k];
+      std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.6f\n", r.origin_m.x(), r.origin_m.y(),
+                    r.origin_m.z(), r.direction.x(), r.direction.y(), r.direction.z(), reference[k]);
+      out << line;
+    }
+  }
+
+  nlohmann::json j = {{"map", o.map},
+                      {"kind", map->Kind()},
+                      {"memory_bytes", MapMemoryBytes(*map)},
+                      {"load_time_s", load_s},
+                      {"poses", poses.size()},
+                      {"rays", rays.size()},
+                      {"beams_per_fan", kFanBeams},
+                      {"max_range_m", kFanRangeM},
+                      {"hit_fraction", double(hits) / rays.size()},
+                      {"identical_across_threads", identical},
+                      {"runs", runs}};
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("map:        %s (%s, %s in memory, loaded in %.3f s)\n", o.map.c_str(), map->Kind().c_str(),
+              Mb(MapMemoryBytes(*map)).c_str(), load_s);
+  std::printf("rays:       %zu (%zu fans of %d beams, %.0f m, %s poses), %.1f%% hit\n", rays.size(), poses.size(),
+              kFanBeams, kFanRangeM, o.poses.empty() ? "random ground" : "given", 100.0 * hits / rays.size());
+  for (const auto& r : runs)
+    std::printf("threads %d:  %.2f M rays/s\n", r["threads"].get<int>(), r["rays_per_s"].get<double>() / 1e6);
+  std::printf("identical across thread counts: %s\n", identical ? "yes" : "NO");
+}
+
+// --- bench map-agreement --------------------------------------------------------------------------------------
+struct AgreementOptions {
+  std::string world = "campus";
+  bool json = false;
+  int poses = 1000;
+  uint64_t seed = 1;
+  std::string cache;
+  double mls_cell_m = 0.1;
+  double elevation_cell_m = 0.25;
+};
+
+struct Agreement {
+  std::string name;
+  double median_m = 0, p95_m = 0, within_10cm = 0, truth_hits = 0, both_miss = 0;
+  double map_time_s = 0;
+  bool built = false;
+};
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+void BenchMapAgreement(const AgreementOptions& o) {
+  if (o.poses < 1) BadOption("--poses", "must be >= 1");
+  CheckedCell(o.mls_cell_m, 0.1);
+  CheckedCell(o.elevation_cell_m, 0.25);
+  const std::filesystem::path world_file = ResolveWorld(o.world);
+  const std::filesystem::path cache = o.cache.empty() ? sim::DefaultMapCacheDir() : std::filesystem::path(o.cache);
+  const sim::WorldDescription world = sim::LoadWorld(world_file);
+  const sim::WorldRaycaster caster(world);
+
+  struct Entry {
+    std::string name, kind, source;
+    double cell;
+  };
+  const std::vector<Entry> entries = {{"mls_geometry", "mls", "geometry", o.mls_cell_m},
+                                      {"elevation_aerial", "elevation", "aerial", o.elevation_cell_m},
+                                      {"elevation_exact", "elevation", "geometry", o.elevation_cell_m}};
+  std::vector<std::shared_ptr<const Map>> maps;
+  std::vector<Agreement> results;
+  for (const Entry& e : entries) {
+    Agreement a;
+    a.name = e.name;
+    a.built = !std::filesystem::exists(sim::MapCachePath(world_file, e.kind, e.source, e.cell, cache));
+    const auto t0 = Clock::now();
+    maps.push_back(sim::LoadOrBuildMap(world_file, e.kind, e.source, e.cell, cache));
+    a.map_time_s = SecondsSince(t0);
+    results.push_back(a);
+  }
+
+  // Poses on the exact multi-level ground, shared by every map.
+  const std::vector<Eigen::Isometry3d> poses = RandomGroundPoses(*maps[0], o.poses, o.seed);
+  std::vector<Ray> rays;
+  for (const auto& T : poses) AppendFan(T, rays);
+  std::vector<double> truth(rays.size());
+  const long n = static_cast<long>(rays.size());
+#pragma omp parallel for schedule(dynamic, 181)
+  for (long k = 0; k < n; ++k) {
+    const auto hit = caster.CastFirst(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), kFanRangeM);
+    truth[k] = hit ? hit->range_m : -1.0;
+  }
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    std::vector<float> ranges(rays.size());
+    maps[m]->CastBatch(rays, kFanRangeM, ranges, 0);
+    std::vector<double> errors;
+    std::size_t misses = 0, both_miss = 0;
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      if (truth[k] < 0) {
+        ++misses;
+        both_miss += ranges[k] < 0 ? 1 : 0;
+        continue;
+      }
+      const double r = ranges[k] < 0 ? kFanRangeM : ranges[k];
+      errors.push_back(std::abs(r - truth[k]));
+    }
+    Agreement& a = results[m];
+    a.median_m = Quantile(errors, 0.5);
+    a.p95_m = Quantile(errors, 0.95);
+    a.within_10cm = errors.empty() ? 0 : double(std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.1; })) / errors.size();
+    a.truth_hits = double(errors.size()) / rays.size();
+    a.both_miss = misses ? double(both_miss) / misses : 1.0;
+  }
+
+  nlohmann::json j = {{"world", world_file.string()}, {"poses", poses.size()}, {"beams", rays.size()},
+                      {"max_range_m", kFanRangeM}, {"tilt_deg", {-45, 45}}, {"sensor_height_m", kSensorHeightM},
+                      {"seed", o.seed}, {"maps", nlohmann::json::array()}};
+  for (std::size_t m = 0; m < results.size(); ++m) {
+    const Agreement& a = results[m];
+    nlohmann::json mj = MapJson(*maps[m]);
+    mj["name"] = a.name;
+    mj["median_abs_error_m"] = a.median_m;
+    mj["p95_abs_error_m"] = a.p95_m;
+    mj["share_within_0_1m"] = a.within_10cm;
+    mj["share_truth_hits"] = a.truth_hits;
+    mj["share_misses_agreeing"] = a.both_miss;
+    mj[a.built ? "build_time_s" : "load_time_s"] = a.map_time_s;
+    j["maps"].push_back(mj);
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("world %s: %zu random ground poses, %zu beams (181-beam fans, tilt -45..+45 deg, %.0f m)\n",
+              world_file.string().c_str(), poses.size(), rays.size(), kFanRangeM);
+  std::printf("error |map - exact laser| over beams whose exact ray hits (%.1f%% of beams); a map miss counts as %.0f m\n",
+              100 * results[0].truth_hits, kFanRangeM);
+  std::printf("%-18s %7s %10s %9s %10s %12s %s\n", "map", "cell_m", "median_m", "p95_m", "<=0.1m", "misses_agree",
+              "map time");
+  for (std::size_t m = 0; m < results.size(); ++m) {
+    const Agreement& a = results[m];
+    std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", a.name.c_str(), entries[m].cell, a.median_m,
+                a.p95_m, 100 * a.within_10cm, 100 * a.both_miss, a.map_time_s, a.built ? "built" : "cache");
+  }
+}
+
+}  // namespace
+
+void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& /*ctx*/) {
+  CLI::App* map = app.add_subcommand("map", "Build, inspect and preview localizer maps");
+  map->require_subcommand(1);
+
+  auto build = std::make_shared<BuildOptions>();
+  CLI::App* b = map->add_subcommand("build", "Build an MLS or elevation map from a world");
+  b->add_option("world", build->world, "World name (worlds/NAME.yaml) or file")->required();
+  b->add_option("--kind", build->kind, "mls | elevation")->required()->check(CLI::IsMember({"mls", "elevation"}));
+  b->add_option("--source", build->source, "geometry (exact) | aerial (survey with errors) | scans (mapping run)")
+      ->required()
+      ->check(CLI::IsMember({"geometry", "aerial", "scans"}));
+  b->add_option("--scenario", build->scenario, "Scenario whose run provides the scans (--source scans)");
+  b->add_option("--points", build->points, "PLY of world-frame points instead of a run (--source scans)");
+  b->add_option("--cell", build->cell_m, "Cell size [m] (default 0.1 for mls, 0.25 for elevation)");
+  b->add_option("--seed", build->seed, "Seed of the aerial errors (and of the mapping run when given)");
+  b->add_flag("--exact", build->exact, "Aerial survey without errors");
+  b->add_option("--samples", build->samples, "Probes per cell side");
+  b->add_option("--threads", build->threads, "OpenMP threads (default all cores; the map does not depend on it)");
+  b->add_option("--out", build->out, "Map file to write")->required();
+  b->add_option("--png", build->png, "Also write a PNG preview");
+  b->add_flag("--json", build->json, "Machine-readable output");
+  b->callback([build] { BuildCommand(*build); });
+
+  auto info_file = std::make_shared<std::string>();
+  auto info_json = std::make_shared<bool>(false);
+  CLI::App* i = map->add_subcommand("info", "Kind, cells, patches, memory, bounds and checksum of a map file");
+  i->add_option("file", *info_file, "Map file")->required();
+  i->add_flag("--json", *info_json, "Machine-readable output");
+  i->callback([info_file, info_json] { InfoCommand(*info_file, *info_json); });
+
+  auto render_file = std::make_shared<std::string>();
+  auto render_out = std::make_shared<std::string>();
+  CLI::App* r = map->add_subcommand("render", "Height-coloured PNG preview of a map file");
+  r->add_option("file", *render_file, "Map file")->required();
+  r->add_option("--out", *render_out, "PNG to write")->required();
+  r->callback([render_file, render_out] { RenderCommand(*render_file, *render_out); });
+
+  auto rc = std::make_shared<RaycastOptions>();
+  CLI::App* br = bench.add_subcommand("raycast", "Map ray casting: rays/s for 181-beam fans from ground poses");
+  br->add_option("--map", rc->map, "Map file")->required();
+  br->add_flag("--json", rc->json, "Machine-readable output");
+  br->add_option("--poses", rc->poses, "TUM file of sensor poses to cast from (default: random ground poses)");
+  br->add_option("--dump", rc->dump, "Write every ray's origin, direction and range (CSV)");
+  br->add_option("--threads", rc->threads, "Only this thread count (default: 1 and 2)");
+  br->add_option("--fans", rc->fans, "Number of random poses (default 2000)");
+  br->add_option("--seed", rc->seed, "Seed of the random poses");
+  br->add_option("--min-seconds", rc->min_seconds, "Minimum timing per thread count (default 1 s)");
+  br->callback([rc] { BenchRaycast(*rc); });
+
+  auto ag = std::make_shared<AgreementOptions>();
+  CLI::App* ba = bench.add_subcommand("map-agreement", "Map ray casts against the exact simulated laser");
+  ba->add_option("--world", ag->world, "World (default campus)");
+  ba->add_flag("--json", ag->json, "Machine-readable output");
+  ba->add_option("--poses", ag->poses, "Random ground poses (default 1000)");
+  ba->add_option("--seed", ag->seed, "Seed of the poses");
+  ba->add_option("--cache", ag->cache, "Map cache folder (default $SIMLOC_MAP_CACHE or build/map_cache)");
+  ba->add_option("--mls-cell", ag->mls_cell_m, "MLS cell [m] (default 0.1)");
+  ba->add_option("--elevation-cell", ag->elevation_cell_m, "Elevation cell [m] (default 0.25)");
+  ba->callback([ag] { BenchMapAgreement(*ag); });
+}
 
 }  // namespace simloc::cli
