@@ -16,5 +16,6 @@ void RegisterRunCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      
 void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // map ..., bench raycast
 void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // render, world ..., dataset, bench render
 void RegisterMclCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // bench mcl
+void RegisterPhysicsCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench physics
 
 }  // namespace simloc::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterMapCommands(app, *bench, ctx);
   simloc::cli::RegisterRenderCommands(app, *bench, ctx);
   simloc::cli::RegisterMclCommands(app, *bench, ctx);
+  simloc::cli::RegisterPhysicsCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);

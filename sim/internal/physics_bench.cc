@@ -2,6 +2,7 @@
 #include "sim/internal/physics_bench.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <random>
 
@@ -9,6 +10,15 @@
 #include "sim/physics_world.h"
 
 namespace simloc::sim {
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
 
 WorldDescription MakeCampusLikeWorld(int objects, uint32_t seed) {
   WorldDescription w;
@@ -83,9 +93,16 @@ WorldDescription MakeCampusLikeWorld(int objects, uint32_t seed) {
 
 PhysicsBenchResult RunPhysicsBench(const WorldDescription& world, double sim_seconds, const RobotDescription& robot,
                                    double step_hz) {
-  PhysicsWorld physics(world, robot, MakePose(0.0, 0.0, 0.0, 0, 0, 0), step_hz);
+  // Start on the first path (paths are kept free of obstacles), facing along it; else at the origin.
+  Eigen::Isometry3d start_pose = MakePose(0.0, 0.0, 0.0, 0, 0, 0);
+  if (!world.paths.empty() && world.paths.front().points_m.size() >= 2) {
+    const Eigen::Vector2d a = world.paths.front().points_m[0], b = world.paths.front().points_m[1];
+    start_pose = MakePose(a.x(), a.y(), 0.0, 0, 0, std::atan2(b.y() - a.y(), b.x() - a.x()));
+  }
+  PhysicsWorld physics(world, robot, start_pose, step_hz);
   const Eigen::Vector3d start = physics.T_world_base().translation();
   const int steps = static_cast<int>(std::lround(sim_seconds * step_hz));
+  const double cpu0 = ThreadCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
     const double t = physics.time_s();
@@ -93,11 +110,14 @@ PhysicsBenchResult RunPhysicsBench(const WorldDescription& world, double sim_sec
     physics.Step();
   }
   const auto t1 = std::chrono::steady_clock::now();
+  const double cpu1 = ThreadCpuSeconds();
   PhysicsBenchResult r;
   r.sim_seconds = physics.time_s();
   r.wall_seconds = std::chrono::duration<double>(t1 - t0).count();
   r.steps_per_s = steps / std::max(r.wall_seconds, 1e-9);
   r.real_time_factor = r.sim_seconds / std::max(r.wall_seconds, 1e-9);
+  r.cpu_seconds = cpu1 - cpu0;
+  r.cpu_real_time_factor = r.sim_seconds / std::max(r.cpu_seconds, 1e-9);
   r.shapes = static_cast<int>(world.shapes.size());
   r.terrain_samples = world.terrain.cols * world.terrain.rows;
   r.distance_m = (physics.T_world_base().translation() - start).norm();

@@ -15,6 +15,8 @@ struct PhysicsBenchResult {
   double wall_seconds = 0.0;
   double steps_per_s = 0.0;
   double real_time_factor = 0.0;  // sim seconds per wall second
+  double cpu_seconds = 0.0;       // CPU time of the stepping thread (robust on a loaded machine)
+  double cpu_real_time_factor = 0.0;
   int shapes = 0;
   int terrain_samples = 0;
   double distance_m = 0.0;  // how far the robot got (sanity: it really drove)

@@ -295,7 +295,8 @@ TEST(PhysicsWorldTest, RejectsTooLowStepRate) {
 // Prints the physics real-time factor on a campus-sized world; run with --gtest_also_run_disabled_tests.
 TEST(PhysicsWorldTest, DISABLED_CampusRealTimeFactor) {
   const PhysicsBenchResult r = RunPhysicsBench(MakeCampusLikeWorld(300, 1), 20.0);
-  std::printf("steps/s %.0f  real-time factor %.1f  shapes %d\n", r.steps_per_s, r.real_time_factor, r.shapes);
+  std::printf("steps/s %.0f  real-time factor %.1f (wall) %.1f (thread CPU)  shapes %d  driven %.1f m\n",
+              r.steps_per_s, r.real_time_factor, r.cpu_real_time_factor, r.shapes, r.distance_m);
   EXPECT_GT(r.real_time_factor, 1.0);
 }
 
