@@ -30,7 +30,7 @@ namespace simloc::sim {
 namespace {
 
 constexpr double kGravityMps2 = 9.81;
-// Collision groups: rays and the chassis see terrain and obstacles; the chassis is excluded from wheel rays.
+// Collision groups: the chassis and the wheel rays see terrain and obstacles; rays never see the chassis.
 constexpr int kGroupTerrain = 1 << 6;
 constexpr int kGroupObstacle = 1 << 7;
 constexpr int kGroupRobot = 1 << 8;
@@ -85,8 +85,6 @@ struct WheelState {
   double angle_rad = 0.0;
   double target_rps = 0.0;
   int saturation = 0;            // 0: the motor holds target_rps; +1/-1: it pushes at +/- its torque limit
-  double compression_m = 0.0;
-  bool in_contact = false;
 };
 
 }  // namespace
@@ -108,7 +106,6 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::unique_ptr<btRigidBody> chassis;
-  btCollisionShape* chassis_shape = nullptr;
 
   // Robot model constants derived from the description.
   double mass_kg = 0.0;
@@ -118,7 +115,6 @@ struct PhysicsWorld::Impl {
   double tyre_damping_nspm = 0.0;
   double max_wheel_speed_rps = 0.0;
   std::array<WheelState, kNumWheels> wheels;
-  bool velocity_mode = false;
   double cmd_left_rps = 0.0, cmd_right_rps = 0.0;
 
   Eigen::Vector3d last_velocity_mps = Eigen::Vector3d::Zero();
@@ -223,7 +219,6 @@ void PhysicsWorld::Impl::BuildRobot(const Eigen::Isometry3d& T_world_base_start)
 
   auto box = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * d)));
   box->setMargin(0.01);
-  chassis_shape = box.get();
 
   // Place the robot on whatever lies below the start position: its four wheel contacts give height and tilt.
   const Eigen::Vector3d start = T_world_base_start.translation();
@@ -331,16 +326,12 @@ void PhysicsWorld::Impl::ApplyWheelForces() {
       // Off-centre contacts are edges: the tyre pushes back along the radius through the hub.
       n = offset == 0.0 ? surface_normal : Eigen::Vector3d(hub - p).normalized();
     }
-    ws.in_contact = false;
-    ws.compression_m = 0.0;
     if (compression <= 0.0) continue;
     const Eigen::Vector3d r = p - com;
     // Compression rate from the chassis velocity at the contact (the ground is static): smooth even when the
     // deciding ray changes.
     const double rate = -(v_com + w_com.cross(r)).dot(n);
     const double load = std::max(0.0, tyre_stiffness_npm * compression + tyre_damping_nspm * rate);
-    ws.in_contact = true;
-    ws.compression_m = compression;
 
     Contact& c = contacts[w];
     active[w] = true;

@@ -195,6 +195,49 @@ TEST(PhysicsWorldTest, IsStoppedByAWall) {
   EXPECT_NEAR(rpy.yaw_rad, 0.0, 0.02);
 }
 
+TEST(PhysicsWorldTest, RollsUpAFiveCentimetreKerb) {
+  WorldDescription w = FlatWorld();
+  const double kerb_m = 0.05;
+  w.shapes.push_back(Box(Eigen::Vector3d(4.0, 0.0, 0.5 * kerb_m), Eigen::Vector3d(2.0, 3.0, 0.5 * kerb_m)));
+  PhysicsWorld physics(w, Pioneer(), MakePose(0.0, 0.0, 0.0, 0, 0, 0));
+  Drive(physics, 0.4, 0.0, 10.0);
+  const Eigen::Isometry3d T = physics.T_world_base();
+  EXPECT_GT(T.translation().x(), 3.0);
+  EXPECT_NEAR(T.translation().z(), kerb_m, 0.005);
+  EXPECT_NEAR(RpyFromRotation(T.linear()).pitch_rad, 0.0, 0.01);
+}
+
+TEST(PhysicsWorldTest, WheelSpeedCommandsDriveEachSide) {
+  const WorldDescription w = FlatWorld();
+  PhysicsWorld physics(w, Pioneer(), MakePose(0.0, 0.0, 0.0, 0, 0, 0));
+  // Right side faster: a left (counter-clockwise) arc.
+  for (int i = 0; i < 4 * 240; ++i) {
+    physics.SetWheelSpeedCommand(2.0, 4.0);
+    physics.Step();
+  }
+  const Eigen::Isometry3d T = physics.T_world_base();
+  EXPECT_GT(T.translation().x(), 0.5);
+  EXPECT_GT(T.translation().y(), 0.05);
+  EXPECT_GT(Yaw(T), 0.1);
+  EXPECT_GT(physics.angular_velocity_world_rps().z(), 0.0);
+  // Encoders follow the commands (held motors, set-points ramped at max_accel_mps2) and are cumulative.
+  const double duration_s = 4.0;
+  const double accel_rps2 = physics.robot().limits.max_accel_mps2 / physics.robot().wheels.radius_m;
+  auto expected_angle = [&](double rps) { return rps * duration_s - 0.5 * rps * rps / accel_rps2; };
+  EXPECT_NEAR(physics.wheel_angle_rad(0), expected_angle(2.0), 0.02);
+  EXPECT_NEAR(physics.wheel_angle_rad(1), expected_angle(4.0), 0.02);
+  // Each side shares one command; a motor may briefly hit its torque limit, so the pairs agree only closely.
+  EXPECT_NEAR(physics.wheel_angle_rad(2), physics.wheel_angle_rad(0), 0.01);
+  EXPECT_NEAR(physics.wheel_angle_rad(3), physics.wheel_angle_rad(1), 0.01);
+  // Commands beyond max_speed_mps are clamped.
+  for (int i = 0; i < 3 * 240; ++i) {
+    physics.SetWheelSpeedCommand(100.0, 100.0);
+    physics.Step();
+  }
+  EXPECT_NEAR(physics.linear_velocity_world_mps().norm(), physics.robot().limits.max_speed_mps, 0.02);
+  EXPECT_THROW(physics.wheel_angle_rad(4), std::out_of_range);
+}
+
 TEST(PhysicsWorldTest, TurnsInPlaceWithSkidAndStaysPut) {
   const WorldDescription w = FlatWorld();
   PhysicsWorld physics(w, Pioneer(), MakePose(0.0, 0.0, 0.0, 0, 0, 0));
