@@ -1,0 +1,4 @@
+# expect-key: materials[0].texture
+name: unknown_texture
+materials:
+  - {name: odd, texture: plaid}
