@@ -203,8 +203,11 @@ struct ScenarioRunner::Impl {
   std::vector<RunSink*> sinks;
 };
 
-ScenarioRunner::ScenarioRunner(const Scenario& scenario, Localizer* localizer, RunnerParams params)
-    : impl_(std::make_unique<Impl>(scenario, localizer, params)) {}
+ScenarioRunner::ScenarioRunner(const Scenario& scenario, Localizer* localizer, RunnerParams params) {
+  const Clock::time_point t0 = Clock::now();
+  impl_ = std::make_unique<Impl>(scenario, localizer, params);
+  stats_.setup_wall_s = Seconds(Clock::now() - t0);
+}
 
 ScenarioRunner::~ScenarioRunner() = default;
 

@@ -53,6 +53,7 @@ struct RunnerParams {
 
 struct RunStats {
   int64_t steps = 0;
+  double setup_wall_s = 0.0;  // building the physics world (with settling) and the ray caster; not in wall_time_s
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double physics_wall_s = 0.0;

@@ -110,6 +110,7 @@ nlohmann::json ConfigJson(const sim::Scenario& s) {
 nlohmann::json StatsJson(const sim::RunStats& st) {
   return {{"sim_time_s", st.sim_time_s},
           {"wall_time_s", st.wall_time_s},
+          {"setup_wall_s", st.setup_wall_s},
           {"real_time_factor", st.real_time_factor()},
           {"steps", st.steps},
           {"scans", st.scans},
@@ -248,7 +249,8 @@ void BenchSimCommand(const BenchOptions& o) {
   std::printf("bench sim: %s, %.1f s simulated (physics %.0f Hz, laser %.0f Hz x %d beams, IMU %.0f Hz, odometry %.0f Hz, no camera), laser threads %d\n",
               s.name.c_str(), st.sim_time_s, s.physics_hz, s.robot.laser.rate_hz, s.robot.laser.beams,
               s.robot.imu.rate_hz, s.robot.odometry.rate_hz, o.threads);
-  std::printf("real_time_factor: %.1f (%.3f s wall)\n", st.real_time_factor(), st.wall_time_s);
+  std::printf("real_time_factor: %.1f (%.3f s wall; setup %.3f s not counted: world build, physics settling)\n",
+              st.real_time_factor(), st.wall_time_s, st.setup_wall_s);
   std::printf("laser_rays_per_s: %.0f (%lld rays)\n", st.laser_rays_per_s(), static_cast<long long>(st.rays));
   std::printf("time split: physics %.1f%% (%.3f s), laser %.1f%% (%.3f s), other %.1f%% (%.3f s)\n",
               100.0 * st.physics_wall_s / wall, st.physics_wall_s, 100.0 * st.laser_wall_s / wall, st.laser_wall_s,
