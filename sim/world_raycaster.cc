@@ -243,6 +243,7 @@ struct WorldRaycaster::Impl {
     Eigen::Vector3d half;
     double radius;
     double half_height;
+    Eigen::Vector3d lo, hi;  // world-frame bounds, a cheap reject before the exact test
   };
 
   // Shapes.
@@ -282,8 +283,10 @@ struct WorldRaycaster::Impl {
       p.half = s.half_extents_m;
       p.radius = s.radius_m;
       p.half_height = s.half_height_m;
-      prims.push_back(p);
       bounds.push_back(ShapeBounds(s));
+      p.lo = bounds.back().min();
+      p.hi = bounds.back().max();
+      prims.push_back(p);
       all.extend(bounds.back());
     }
     has_shapes = !prims.empty();
@@ -367,6 +370,13 @@ struct WorldRaycaster::Impl {
         }
       }
     }
+  }
+
+  // Whether the ray can meet shape k's bounds within [0, t_limit].
+  bool MayHit(int k, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_limit) const {
+    const Prim& p = prims[k];
+    double t0 = 0.0, t1 = t_limit;
+    return ClipToBox(o, d, p.lo, p.hi, &t0, &t1);
   }
 
   bool ShapeInterval(int k, const Eigen::Vector3d& o_world, const Eigen::Vector3d& d_world, Interval* iv) const {
@@ -472,7 +482,7 @@ std::optional<RayHit> WorldRaycaster::CastFirst(const Eigen::Vector3d& origin_wo
     RayHit* best;
     void operator()(int k) const {
       Interval iv;
-      if (!impl->ShapeInterval(k, o, d, &iv)) return;
+      if (!impl->MayHit(k, o, d, best->range_m) || !impl->ShapeInterval(k, o, d, &iv)) return;
       double t;
       Eigen::Vector3d n;
       if (iv.t_in >= 0) {
@@ -524,7 +534,7 @@ std::vector<RayCrossing> WorldRaycaster::CastAll(const Eigen::Vector3d& origin_w
     std::vector<RayCrossing>* out;
     void operator()(int k) const {
       Interval iv;
-      if (!impl->ShapeInterval(k, o, d, &iv)) return;
+      if (!impl->MayHit(k, o, d, max_range) || !impl->ShapeInterval(k, o, d, &iv)) return;
       if (iv.t_in >= 0 && iv.t_in <= max_range) out->push_back({iv.t_in, true, k});
       if (iv.t_out >= 0 && iv.t_out <= max_range) out->push_back({iv.t_out, false, k});
     }
