@@ -111,6 +111,16 @@ TEST(PhysicsWorldTest, RestsOnFlatGroundWithBaseOnContactPlane) {
   EXPECT_NEAR(physics.time_s(), 1.0 / 240.0, 1e-12);
 }
 
+TEST(PhysicsWorldTest, StartHeightPicksTheSurfaceBelowIt) {
+  WorldDescription w = FlatWorld();
+  const double deck_top_m = 2.0;
+  w.shapes.push_back(Box(Eigen::Vector3d(0.0, 0.0, deck_top_m - 0.1), Eigen::Vector3d(3.0, 2.0, 0.1)));
+  PhysicsWorld on_deck(w, Pioneer(), MakePose(0.0, 0.0, deck_top_m, 0, 0, 0));
+  EXPECT_NEAR(on_deck.T_world_base().translation().z(), deck_top_m, 0.003);
+  PhysicsWorld under_deck(w, Pioneer(), MakePose(0.0, 0.0, 0.0, 0, 0, 0));
+  EXPECT_NEAR(under_deck.T_world_base().translation().z(), 0.0, 0.003);
+}
+
 TEST(PhysicsWorldTest, StraightDriveOfTenMetresIsWithinTwoPercent) {
   const WorldDescription w = FlatWorld();
   PhysicsWorld physics(w, Pioneer(), MakePose(-8.0, 0.0, 0.0, 0, 0, 0));
@@ -160,6 +170,7 @@ TEST(PhysicsWorldTest, ClimbsATenDegreeRampOntoAPlatform) {
     max_pitch = std::min(max_pitch, pitch);
     // Mid-ramp: nose up (negative pitch about y, REP-103) by the ramp angle; the tyres add a little.
     if (std::abs(T.translation().x() - 0.5 * run) < 0.5) {
+      EXPECT_FALSE(physics.in_contact_with_obstacle());  // standing on a shape is not running into it
       EXPECT_NEAR(pitch, -slope, 0.015);
       EXPECT_NEAR(T.translation().z(), T.translation().x() * std::tan(slope), 0.02);
     }
