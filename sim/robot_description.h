@@ -22,7 +22,7 @@ struct WheelParams {
   double track_m = 0.40;      // lateral distance between left and right wheel centres
   double wheelbase_m = 0.26;  // longitudinal distance between front and rear axles
   double friction = 0.9;      // Coulomb friction coefficient with the ground
-  double max_torque_nm = 12.0;
+  double max_torque_nm = 3.0;  // above the tyres' grip the chassis rears up against walls
 };
 
 struct DriveLimits {
