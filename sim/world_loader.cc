@@ -18,7 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr long kMaxTerrainSamples = 40'000'000;  // ~160 MB of floats: refuse larger grids instead of dying
-constexpr int kMaxScatterCount = 100'000;
+constexpr int kMaxScatterCount = 20'000;
 constexpr int kMaxRepeat = 1000;  // boards in a shelf, pillars per side, canopy spheres, ...
 
 const std::vector<std::string> kTextureNames = {"none",   "brick",  "concrete", "bark",   "foliage",
@@ -242,9 +242,9 @@ class Loader {
       world_.terrain = internal::GenerateProceduralTerrain(params);
       if (auto f = p.OptionalChild("flatten_paths")) {
         internal::FlattenParams fp;
-        fp.margin_m = f->GetNonNegative("margin_m", fp.margin_m);
-        fp.blend_m = f->GetNonNegative("blend_m", fp.blend_m);
-        fp.smooth_m = f->GetNonNegative("smooth_m", fp.smooth_m);
+        fp.margin_m = f->GetInRange("margin_m", 0.0, 100.0, fp.margin_m);
+        fp.blend_m = f->GetInRange("blend_m", 0.0, 100.0, fp.blend_m);
+        fp.smooth_m = f->GetInRange("smooth_m", 0.0, 1000.0, fp.smooth_m);
         fp.max_slope_deg = f->GetInRange("max_slope_deg", 0.0, 89.0, fp.max_slope_deg);
         std::vector<std::string> names;
         if (f->Has("paths")) {
@@ -677,13 +677,32 @@ class Loader {
         obstacles.emplace_back(b.min().head<2>(), b.max().head<2>());
       }
     }
+    // Buckets over the region so each attempt checks only nearby trunks and obstacles (large counts stay fast).
+    const double max_radius = templ == "tree" ? trunk_r.hi : pole_r.hi;
+    const double bucket = std::max({spacing, 2.0, std::sqrt(box.volume() / std::max(1, count))});
+    const Eigen::Vector2d b0 = box.min();
+    const int bnx = std::min(2048, static_cast<int>(std::ceil(box.sizes().x() / bucket)) + 1);
+    const int bny = std::min(2048, static_cast<int>(std::ceil(box.sizes().y() / bucket)) + 1);
+    auto bucket_index = [&](double v, double origin, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - origin) / bucket)), 0, n - 1);
+    };
+    std::vector<std::vector<Eigen::Vector2d>> placed_in(static_cast<std::size_t>(bnx) * bny);
+    std::vector<std::vector<int>> obstacles_in(static_cast<std::size_t>(bnx) * bny);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const double grow = object_clearance + max_radius;
+      const Eigen::AlignedBox2d& ob = obstacles[k];
+      if (ob.exteriorDistance(box.center()) > box.diagonal().norm() / 2 + grow) continue;
+      for (int by = bucket_index(ob.min().y() - grow, b0.y(), bny); by <= bucket_index(ob.max().y() + grow, b0.y(), bny); ++by)
+        for (int bx = bucket_index(ob.min().x() - grow, b0.x(), bnx); bx <= bucket_index(ob.max().x() + grow, b0.x(), bnx); ++bx)
+          obstacles_in[static_cast<std::size_t>(by) * bnx + bx].push_back(static_cast<int>(k));
+    }
     std::mt19937_64 rng(seed);
-    std::vector<Eigen::Vector2d> placed;
-    const long max_attempts = 1000L * std::max(1, count);
+    int placed_count = 0;
+    const long max_attempts = 200L * std::max(1, count) + 10000;
     long attempts = 0;
-    while (static_cast<int>(placed.size()) < count) {
+    while (placed_count < count) {
       if (++attempts > max_attempts) {
-        r.Fail("count", "could place only " + std::to_string(placed.size()) + " of " + std::to_string(count) +
+        r.Fail("count", "could place only " + std::to_string(placed_count) + " of " + std::to_string(count) +
                             " objects in the region with the given spacing and clearances");
       }
       const Eigen::Vector2d p(Draw(rng, {box.min().x(), box.max().x()}), Draw(rng, {box.min().y(), box.max().y()}));
@@ -691,16 +710,22 @@ class Loader {
       const double yaw = Draw(rng, {0, 2 * kPi});
       const double size_u = Uniform01(rng), size_v = Uniform01(rng), size_w = Uniform01(rng);
       if (!polygon.empty() && !InsidePolygon(polygon, p)) continue;
+      const int bx = bucket_index(p.x(), b0.x(), bnx), by = bucket_index(p.y(), b0.y(), bny);
       bool ok = true;
-      for (const Eigen::Vector2d& q : placed) ok = ok && (p - q).norm() >= spacing;
+      for (int y = std::max(0, by - 1); ok && y <= std::min(bny - 1, by + 1); ++y)
+        for (int x = std::max(0, bx - 1); ok && x <= std::min(bnx - 1, bx + 1); ++x)
+          for (const Eigen::Vector2d& q : placed_in[static_cast<std::size_t>(y) * bnx + x]) ok = ok && (p - q).norm() >= spacing;
+      for (int k : obstacles_in[static_cast<std::size_t>(by) * bnx + bx]) {
+        ok = ok && obstacles[k].exteriorDistance(p) - radius >= object_clearance;
+      }
       for (const WorldPath& path : world_.paths) ok = ok && path.DistanceM(p) - path.width_m / 2 - radius >= path_clearance;
-      for (const Eigen::AlignedBox2d& b : obstacles) ok = ok && b.exteriorDistance(p) - radius >= object_clearance;
       if (!ok) continue;
-      placed.push_back(p);
+      placed_in[static_cast<std::size_t>(by) * bnx + bx].push_back(p);
+      const int k = placed_count++;
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.linear() = RotationFromRpy({0, 0, yaw});
       T.translation() = Eigen::Vector3d(p.x(), p.y(), world_.terrain.HeightAt(p.x(), p.y()));
-      BeginObject(templ, templ + "_s" + std::to_string(index) + "_" + std::to_string(placed.size() - 1));
+      BeginObject(templ, templ + "_s" + std::to_string(index) + "_" + std::to_string(k));
       Emitter e{this, T, true, static_cast<int>(world_.objects.size()) - 1};
       if (templ == "tree") {
         TreeParams t = tree;

@@ -137,7 +137,7 @@ void FlattenAlongPath(const WorldPath& path, const FlattenParams& params, Height
       }
       return false;
     };
-    for (int round = 0; round < 2 * n + 2; ++round) {
+    for (int round = 0; round < 16; ++round) {  // a decrease travels at most once around: a few rounds suffice
       bool changed = false;
       for (int k = 1; k <= last; ++k) changed = relax(k - 1, k % n) || changed;
       for (int k = last; k >= 1; --k) changed = relax(k % n, k - 1) || changed;
