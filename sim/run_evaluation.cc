@@ -288,7 +288,7 @@ void ClosedLoopEvaluation::WriteTrajectoryPng(const std::filesystem::path& file)
   const MapBounds b = map_->Bounds();
   const double w_m = b.max_x_m - b.min_x_m, h_m = b.max_y_m - b.min_y_m;
   if (!(w_m > 0 && h_m > 0)) return;
-  const double px_per_m = std::min(8.0, 1600.0 / std::max(w_m, h_m));
+  const double px_per_m = std::clamp(1600.0 / std::max(w_m, h_m), 2.0, 50.0);
   const int cols = std::max(1, static_cast<int>(w_m * px_per_m)), rows = std::max(1, static_cast<int>(h_m * px_per_m));
   // Background: the map's drivable surfaces shaded by height, non-drivable cells dark, multi-level cells blue.
   std::vector<double> top(static_cast<std::size_t>(cols) * rows, std::nan(""));

@@ -1,0 +1,24 @@
+# Global localization in the office: 20,000 particles spread uniformly over the whole room (about 145 m^2,
+# ~140 particles per m^2, any heading) on the exact MLS map at 0.05 m, while the robot drives the
+# office_tour loop. Success is the COAG test: every particle within 1 m of the true position (R = 1.0) within
+# 15 resampling steps. The room has repeated identical furniture and the same poster twice, so some seeds
+# need the robot to drive before the symmetry breaks.
+name: office_global
+world: office
+robot: pioneer2at
+seed: 1
+duration_s: 60
+controller:
+  waypoints: {path: office_tour, speed_mps: 0.4, loop: true, laps: 1, lookahead_m: 0.8}
+pan_tilt: {mode: localizer, tilt_deg: 0}
+outputs: {points_ply: false, scans: false}
+localizer:
+  map: {build: {kind: mls, source: geometry, cell_m: 0.05}}
+  algorithm: {kind: passive, sweep: {from_deg: 10, to_deg: -20, rate_deg_s: 30}}
+  particles: 20000
+  init: {global: {region: [0, 0, 15.3, 9.5]}}
+  noise: {beam: {sigma_m: 0.1, max_beams: 40}}
+expect:
+  global_success: {equals: true}
+  converged_within_updates: {max: 15}
+  position_error_mean_converged_m: {max: 0.15}
