@@ -128,6 +128,7 @@ Scenario ParseScenario(const YamlReader& r) {
   s.name = r.Get<std::string>("name", std::filesystem::path(r.file()).stem().string());
   s.seed = r.Get<uint64_t>("seed", 0);
   s.duration_s = r.GetPositive("duration_s");
+  if (s.duration_s > kMaxScenarioDurationS) r.Fail("duration_s", "must be at most 1e6 s (about 11 days)");
   s.physics_hz = r.Get<double>("physics_hz", 240.0);
   if (!(s.physics_hz >= 240.0 && s.physics_hz <= 5000.0)) r.Fail("physics_hz", "must be in [240, 5000] Hz");
 

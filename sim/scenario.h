@@ -35,6 +35,9 @@ struct OutputSpec {
   bool scans_csv = false;
 };
 
+// Longest accepted duration_s: keeps the tick count far from integer overflow and a typo from running for years.
+inline constexpr double kMaxScenarioDurationS = 1e6;
+
 struct Scenario {
   std::string name;
   std::filesystem::path source;  // the scenario file (empty when built in code)

@@ -36,7 +36,9 @@ struct RunOptions {
 void ApplyOverrides(sim::Scenario& s, std::optional<uint64_t> seed, std::optional<double> duration_s) {
   if (seed) s.seed = *seed;
   if (duration_s) {
-    if (!(*duration_s > 0)) throw InputError("--duration", 0, "", "must be positive");
+    if (!(*duration_s > 0 && *duration_s <= sim::kMaxScenarioDurationS)) {
+      throw InputError("--duration", 0, "", "must be positive and at most 1e6 s");
+    }
     s.duration_s = *duration_s;
   }
 }
@@ -224,7 +226,9 @@ void BenchSimCommand(const BenchOptions& o) {
       o.scenario.empty() ? sim::DataDirectory() / "scenarios" / "campus_loop.yaml" : std::filesystem::path(o.scenario);
   sim::Scenario s = sim::LoadScenario(file);
   s.duration_s = o.duration_s.value_or(60.0);
-  if (!(s.duration_s > 0)) throw InputError("--duration", 0, "", "must be positive");
+  if (!(s.duration_s > 0 && s.duration_s <= sim::kMaxScenarioDurationS)) {
+    throw InputError("--duration", 0, "", "must be positive and at most 1e6 s");
+  }
   // The benchmark's fixed configuration, whatever the scenario says.
   s.physics_hz = 240.0;
   s.robot.laser.rate_hz = 75.0;

@@ -126,6 +126,10 @@ TEST(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(RunBinary("run " + (kDataDir / "scenarios" / "short_drive.yaml").string()).exit_code, 2);  // no --out
   EXPECT_EQ(RunBinary("run /no/such/scenario.yaml --out /tmp/x").exit_code, 2);
   EXPECT_EQ(RunBinary("validate /no/such/file.yaml").exit_code, 2);
+  const std::string good = (kDataDir / "scenarios" / "short_drive.yaml").string();
+  EXPECT_EQ(RunBinary("run " + good + " --out /tmp/simloc_never_written --duration -1").exit_code, 2);
+  EXPECT_EQ(RunBinary("run " + good + " --out /tmp/simloc_never_written --seed minus").exit_code, 2);
+  EXPECT_EQ(RunBinary("bench sim --scenario " + good + " --duration 0").exit_code, 2);
 }
 
 TEST(CliTest, RunWritesTheOutputsAndAJUnitReport) {

@@ -135,6 +135,7 @@ TEST(ScenarioTest, StrictErrorsNameLineAndKey) {
       {kHeader + ctl + "colour: red\n", "colour", 5},
       {"world: tiny_world.yaml\nduration_s: 0\n" + ctl, "duration_s", 2},
       {"world: tiny_world.yaml\n" + ctl, "duration_s", 0},
+      {"world: tiny_world.yaml\nduration_s: 1e300\n" + ctl, "duration_s", 2},
       {kHeader + ctl + "physics_hz: 100\n", "physics_hz", 5},
       {kHeader + ctl + "seed: -3\n", "seed", 5},
       {kHeader + "controller:\n  waypoints: {path: square, laps: 2, loop: false}\n", "controller.waypoints.laps", 4},
