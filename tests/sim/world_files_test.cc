@@ -6,7 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
+#include <random>
+#include <typeinfo>
 
 #include "localizer/input_error.h"
 #include "sim/internal/world_terrain.h"
@@ -159,7 +162,8 @@ TEST(WorldFilesTest, OfficeRoomFurnitureAndTour) {
   const WorldPath* tour = w.FindPath("office_tour");
   ASSERT_NE(tour, nullptr);
   EXPECT_TRUE(tour->closed);
-  const Clearance c = RouteClearance(w, *tour, 0.8 + kRobotHalfWidthM);
+  const Clearance c = RouteClearance(w, *tour, 2.0);
+  std::cout << "office: office_tour " << tour->LengthM() << " m, nearest obstacle " << c.min_m << " m from its centre line\n";
   EXPECT_GE(c.min_m, 0.8 + kRobotHalfWidthM) << "at " << c.where.transpose() << " shape " << c.shape << " ("
                                              << w.objects[w.shapes[std::max(0, c.shape)].object].name << ")";
 }
@@ -192,8 +196,11 @@ TEST(WorldFilesTest, CampusSizeContentAndMainLoop) {
   ASSERT_NE(loop, nullptr);
   EXPECT_TRUE(loop->closed);
   EXPECT_NEAR(loop->LengthM(), 284, 3);
-  EXPECT_LE(MaxRouteSlopeDeg(w, *loop), 10.0);
-  const Clearance c = RouteClearance(w, *loop, 1.0 + kRobotHalfWidthM);
+  const double route_slope = MaxRouteSlopeDeg(w, *loop);
+  EXPECT_LE(route_slope, 10.0);
+  const Clearance c = RouteClearance(w, *loop, 3.0);
+  std::cout << "campus: terrain max slope " << slope << " deg, main_loop " << loop->LengthM() << " m, max slope along it "
+            << route_slope << " deg, nearest obstacle " << c.min_m << " m from its centre line\n";
   EXPECT_GE(c.min_m, 1.0 + kRobotHalfWidthM) << "at " << c.where.transpose() << " shape " << c.shape << " ("
                                              << w.objects[w.shapes[std::max(0, c.shape)].object].name << ")";
 
@@ -251,6 +258,48 @@ TEST(WorldFilesTest, BadWorldCorpus) {
     ++count;
   }
   EXPECT_GE(count, 7);
+}
+
+// Damaged copies of a real world file (values replaced by wrong ones, lines dropped) either load or throw
+// InputError: never another exception, a crash or a hang.
+TEST(WorldFilesTest, DamagedWorldsFailCleanly) {
+  std::ifstream in(kWorlds / "office.yaml");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::vector<std::string> replacements = {"-1", "0", "1e9", "abc", "[1, 2]", "{a: 1}", "", "nan", "true", "[]"};
+  std::mt19937_64 rng(42);
+  int input_errors = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<std::string> damaged = lines;
+    std::string& line = damaged[rng() % damaged.size()];
+    if (trial % 7 == 0) {
+      line.clear();
+    } else {
+      // Replace one number (a run of digits, '.', '-') by a wrong value.
+      std::vector<std::size_t> starts;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        if (std::isdigit(static_cast<unsigned char>(line[i])) && (i == 0 || !std::isdigit(static_cast<unsigned char>(line[i - 1])))) {
+          starts.push_back(i);
+        }
+      }
+      if (starts.empty()) continue;
+      const std::size_t a = starts[rng() % starts.size()];
+      std::size_t b = a;
+      while (b < line.size() && (std::isdigit(static_cast<unsigned char>(line[b])) || line[b] == '.')) ++b;
+      line.replace(a, b - a, replacements[rng() % replacements.size()]);
+    }
+    std::string text;
+    for (const std::string& l : damaged) text += l + "\n";
+    try {
+      LoadWorldFromString(text, "damaged.yaml");
+    } catch (const InputError& e) {
+      ++input_errors;
+      EXPECT_EQ(e.file(), "damaged.yaml");
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "trial " << trial << ": " << typeid(e).name() << ": " << e.what() << "\n" << line;
+    }
+  }
+  EXPECT_GT(input_errors, 100);
 }
 
 }  // namespace
