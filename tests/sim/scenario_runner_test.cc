@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "localizer/pose.h"
@@ -140,6 +141,21 @@ TEST_F(RunnerFilesTest, ScanFileHasTheDocumentedLayout) {
   const long vertices = std::stol(ply.substr(at + 15));
   EXPECT_GT(vertices, 1000);
   EXPECT_EQ(ply.size() - (end + 11), static_cast<std::size_t>(vertices) * 16);
+}
+
+TEST_F(RunnerFilesTest, GroundTruthIsLoggedAtFiftyHertzAndAtEveryScan) {
+  std::set<int64_t> gt_ticks;
+  std::ifstream gt(Dir("a") / "groundtruth.tum");
+  std::string line;
+  while (std::getline(gt, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const int64_t tick = std::llround(std::stod(line.substr(0, line.find(' '))) * 240.0);
+    EXPECT_TRUE(gt_ticks.insert(tick).second) << "tick logged twice: " << tick;
+  }
+  for (int64_t k = 0; k <= 150; ++k) EXPECT_TRUE(gt_ticks.count(k * 240 / 50 + (k * 240 % 50 ? 1 : 0))) << k;
+  for (int64_t k = 0; k < 226; ++k) {
+    EXPECT_TRUE(gt_ticks.count(static_cast<int64_t>(std::ceil(k * 3.2 - 1e-9)))) << "scan " << k;
+  }
 }
 
 // Counts the messages it gets, checks their order and asks for a fixed tilt once it has seen a few scans.
