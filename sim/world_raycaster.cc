@@ -372,11 +372,17 @@ struct WorldRaycaster::Impl {
     }
   }
 
-  // Whether the ray can meet shape k's bounds within [0, t_limit].
-  bool MayHit(int k, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_limit) const {
+  // Whether the ray can meet shape k's bounds within [0, t_limit]; inv_d = 1 / d per component. Branch-free
+  // slabs: a NaN from 0 * inf loses every min/max below, which only makes the test more permissive.
+  bool MayHit(int k, const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, double t_limit) const {
     const Prim& p = prims[k];
     double t0 = 0.0, t1 = t_limit;
-    return ClipToBox(o, d, p.lo, p.hi, &t0, &t1);
+    for (int a = 0; a < 3; ++a) {
+      const double ta = (p.lo[a] - o[a]) * inv_d[a], tb = (p.hi[a] - o[a]) * inv_d[a];
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
+    }
+    return t0 <= t1;
   }
 
   bool ShapeInterval(int k, const Eigen::Vector3d& o_world, const Eigen::Vector3d& d_world, Interval* iv) const {
@@ -478,11 +484,12 @@ std::optional<RayHit> WorldRaycaster::CastFirst(const Eigen::Vector3d& origin_wo
     const WorldRaycaster::Impl* impl;
     const Eigen::Vector3d& o;
     const Eigen::Vector3d& d;
+    Eigen::Vector3d inv_d;
     double max_range;
     RayHit* best;
     void operator()(int k) const {
       Interval iv;
-      if (!impl->MayHit(k, o, d, best->range_m) || !impl->ShapeInterval(k, o, d, &iv)) return;
+      if (!impl->MayHit(k, o, inv_d, best->range_m) || !impl->ShapeInterval(k, o, d, &iv)) return;
       double t;
       Eigen::Vector3d n;
       if (iv.t_in >= 0) {
@@ -502,7 +509,7 @@ std::optional<RayHit> WorldRaycaster::CastFirst(const Eigen::Vector3d& origin_wo
     }
     bool Continue(double t_exit) const { return best->range_m > t_exit; }
   };
-  impl_->WalkShapes(o, d, std::min(max_range_m, best.range_m), Visitor{impl_.get(), o, d, max_range_m, &best});
+  impl_->WalkShapes(o, d, std::min(max_range_m, best.range_m), Visitor{impl_.get(), o, d, d.cwiseInverse(), max_range_m, &best});
   if (!(best.range_m <= max_range_m)) return std::nullopt;
   if (best.normal_world.dot(d) > 0) best.normal_world = -best.normal_world;
   return best;
@@ -530,17 +537,18 @@ std::vector<RayCrossing> WorldRaycaster::CastAll(const Eigen::Vector3d& origin_w
     const WorldRaycaster::Impl* impl;
     const Eigen::Vector3d& o;
     const Eigen::Vector3d& d;
+    Eigen::Vector3d inv_d;
     double max_range;
     std::vector<RayCrossing>* out;
     void operator()(int k) const {
       Interval iv;
-      if (!impl->MayHit(k, o, d, max_range) || !impl->ShapeInterval(k, o, d, &iv)) return;
+      if (!impl->MayHit(k, o, inv_d, max_range) || !impl->ShapeInterval(k, o, d, &iv)) return;
       if (iv.t_in >= 0 && iv.t_in <= max_range) out->push_back({iv.t_in, true, k});
       if (iv.t_out >= 0 && iv.t_out <= max_range) out->push_back({iv.t_out, false, k});
     }
     bool Continue(double) const { return true; }
   };
-  impl_->WalkShapes(o, d, max_range_m, Visitor{impl_.get(), o, d, max_range_m, &out});
+  impl_->WalkShapes(o, d, max_range_m, Visitor{impl_.get(), o, d, d.cwiseInverse(), max_range_m, &out});
   // Shapes spanning several grid cells were tested once per cell: keep one crossing of each kind per shape.
   auto shape_begin = out.begin() + static_cast<std::ptrdiff_t>(terrain_count);
   std::sort(shape_begin, out.end(), [](const RayCrossing& a, const RayCrossing& b) {
