@@ -63,6 +63,22 @@ Clearance RouteClearance(const WorldDescription& w, const WorldPath& path, doubl
   return c;
 }
 
+// Conservative cross-check without rays: distance from the route centre line to the xy bounds of every shape
+// that reaches into the robot's height band there (bounds are never farther than the shape).
+double BoundsClearance(const WorldDescription& w, const WorldPath& path) {
+  double min_m = 1e9;
+  for (double s = 0; s < path.LengthM(); s += 0.25) {
+    const Eigen::Vector2d p = path.PointAt(s);
+    const double ground = w.terrain.HeightAt(p.x(), p.y());
+    for (const Shape& shape : w.shapes) {
+      const Eigen::AlignedBox3d b = ShapeBounds(shape);
+      if (b.min().z() > ground + kRobotHeightM || b.max().z() < ground) continue;
+      min_m = std::min(min_m, Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>()).exteriorDistance(p));
+    }
+  }
+  return min_m;
+}
+
 double MaxRouteSlopeDeg(const WorldDescription& w, const WorldPath& path) {
   double max_slope = 0;
   constexpr double kStep = 0.5;
@@ -164,6 +180,7 @@ TEST(WorldFilesTest, OfficeRoomFurnitureAndTour) {
   EXPECT_TRUE(tour->closed);
   const Clearance c = RouteClearance(w, *tour, 2.0);
   std::cout << "office: office_tour " << tour->LengthM() << " m, nearest obstacle " << c.min_m << " m from its centre line\n";
+  EXPECT_GE(BoundsClearance(w, *tour), 0.8 + kRobotHalfWidthM);
   EXPECT_GE(c.min_m, 0.8 + kRobotHalfWidthM) << "at " << c.where.transpose() << " shape " << c.shape << " ("
                                              << w.objects[w.shapes[std::max(0, c.shape)].object].name << ")";
 }
@@ -199,6 +216,7 @@ TEST(WorldFilesTest, CampusSizeContentAndMainLoop) {
   const double route_slope = MaxRouteSlopeDeg(w, *loop);
   EXPECT_LE(route_slope, 10.0);
   const Clearance c = RouteClearance(w, *loop, 3.0);
+  EXPECT_GE(BoundsClearance(w, *loop), 1.0 + kRobotHalfWidthM);
   std::cout << "campus: terrain max slope " << slope << " deg, main_loop " << loop->LengthM() << " m, max slope along it "
             << route_slope << " deg, nearest obstacle " << c.min_m << " m from its centre line\n";
   EXPECT_GE(c.min_m, 1.0 + kRobotHalfWidthM) << "at " << c.where.transpose() << " shape " << c.shape << " ("
