@@ -20,6 +20,7 @@ void ParticleFilterParams::ValidateOrThrow() const {
     throw InputError("", 0, "resample_ess_fraction", "must be in [0, 1]");
   if (max_init_attempts_per_particle <= 0) throw InputError("", 0, "max_init_attempts_per_particle", "must be > 0");
   motion.ValidateOrThrow();
+  kld.ValidateOrThrow();
   clustering.ValidateOrThrow();
 }
 
@@ -106,7 +107,18 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const La
   pending_off_surface_ = 0;
   result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scan.stamp_s);
   if (ShouldResample(result.effective_sample_size, particles_.size(), params_.resample_ess_fraction)) {
-    ApplyResampling(particles_, LowVarianceResampleIndices(w, particles_.size(), rng_));
+    std::vector<std::size_t> indices = LowVarianceResampleIndices(w, particles_.size(), rng_);
+    if (params_.kld.enabled) {
+      // Size the set by the bins the resampled set occupies, between min_particles and num_particles.
+      ParticleSet trial = particles_;
+      ApplyResampling(trial, indices);
+      const std::size_t wanted = std::clamp<std::size_t>(
+          KldParticleCount(CountOccupiedBins(trial, params_.kld), params_.kld.epsilon, params_.kld.z),
+          static_cast<std::size_t>(std::min(params_.kld.min_particles, params_.num_particles)),
+          static_cast<std::size_t>(params_.num_particles));
+      if (wanted != particles_.size()) indices = LowVarianceResampleIndices(w, wanted, rng_);
+    }
+    ApplyResampling(particles_, indices);
     result.resampled = true;
   }
   return result;

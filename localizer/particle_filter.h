@@ -17,6 +17,7 @@
 #include "localizer/measurement_model.h"
 #include "localizer/motion_model.h"
 #include "localizer/particle.h"
+#include "localizer/resampling.h"
 
 namespace simloc {
 
@@ -27,6 +28,7 @@ struct ParticleFilterParams {
   OdometryMotionParams motion;
   TerrainFollowParams terrain;
   ClusteringParams clustering;
+  KldParams kld;  // adaptive particle count after resampling (off by default)
   int max_init_attempts_per_particle = 1000;  // rejection sampling of the global init
   void ValidateOrThrow() const;
 };

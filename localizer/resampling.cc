@@ -2,6 +2,9 @@
 #include "localizer/resampling.h"
 
 #include <cmath>
+#include <unordered_set>
+
+#include "localizer/input_error.h"
 
 namespace simloc {
 
@@ -35,6 +38,36 @@ void ApplyResampling(ParticleSet& particles, const std::vector<std::size_t>& ind
     out.Set(m, p);
   }
   particles = std::move(out);
+}
+
+void KldParams::ValidateOrThrow() const {
+  if (!(epsilon > 0.0)) throw InputError("", 0, "kld.epsilon", "must be > 0");
+  if (!(z > 0.0)) throw InputError("", 0, "kld.z", "must be > 0");
+  if (!(bin_xy_m > 0.0) || !(bin_z_m > 0.0) || !(bin_yaw_rad > 0.0)) throw InputError("", 0, "kld.bin_xy_m", "bins must be > 0");
+  if (min_particles < 1) throw InputError("", 0, "kld.min_particles", "must be >= 1");
+}
+
+std::size_t KldParticleCount(std::size_t occupied_bins, double epsilon, double z) {
+  if (occupied_bins <= 1) return 1;
+  const double k1 = static_cast<double>(occupied_bins - 1);
+  const double a = 2.0 / (9.0 * k1);
+  const double cube = 1.0 - a + std::sqrt(a) * z;
+  return static_cast<std::size_t>(std::ceil(k1 / (2.0 * epsilon) * cube * cube * cube));
+}
+
+std::size_t CountOccupiedBins(const ParticleSet& particles, const KldParams& params) {
+  std::unordered_set<uint64_t> bins;
+  bins.reserve(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto bx = static_cast<int64_t>(std::floor(particles.x_m[i] / params.bin_xy_m));
+    const auto by = static_cast<int64_t>(std::floor(particles.y_m[i] / params.bin_xy_m));
+    const auto bz = static_cast<int64_t>(std::floor(particles.z_m[i] / params.bin_z_m));
+    const auto byaw = static_cast<int64_t>(std::floor(particles.yaw_rad[i] / params.bin_yaw_rad));
+    const uint64_t key = (static_cast<uint64_t>(bx & 0xFFFFF) << 44) | (static_cast<uint64_t>(by & 0xFFFFF) << 24) |
+                         (static_cast<uint64_t>(bz & 0xFFF) << 12) | static_cast<uint64_t>(byaw & 0xFFF);
+    bins.insert(key);
+  }
+  return bins.size();
 }
 
 bool ShouldResample(double effective_sample_size, std::size_t n, double threshold_fraction) {

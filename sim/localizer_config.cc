@@ -145,6 +145,17 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     p.update_min_rot_rad = DegToRad(u->GetNonNegative("min_rot_deg", RadToDeg(p.update_min_rot_rad)));
     u->Finish();
   }
+  if (auto k = section.OptionalChild("kld")) {
+    KldParams& kld = p.filter.kld;
+    kld.enabled = k->Get<bool>("enabled", true);
+    kld.min_particles = k->Get<int>("min_particles", kld.min_particles);
+    kld.epsilon = k->GetPositive("epsilon", kld.epsilon);
+    kld.z = k->GetPositive("z", kld.z);
+    kld.bin_xy_m = k->GetPositive("bin_xy_m", kld.bin_xy_m);
+    kld.bin_yaw_rad = DegToRad(k->GetPositive("bin_yaw_deg", RadToDeg(kld.bin_yaw_rad)));
+    ValidateAt(*k, [&] { kld.ValidateOrThrow(); });
+    k->Finish();
+  }
   p.beam.threads = section.Get<int>("threads", 0);
   section.Finish();
 

@@ -44,5 +44,20 @@ TEST(ResamplingTest, EssThreshold) {
   EXPECT_FALSE(ShouldResample(500.0, 1000, 0.5));
 }
 
+TEST(ResamplingTest, KldCountMatchesFoxsBound) {
+  // n = (k - 1) / (2 eps) * (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3
+  EXPECT_EQ(KldParticleCount(2, 0.05, 2.33), 67u);
+  EXPECT_EQ(KldParticleCount(100, 0.05, 2.33), 1348u);
+  EXPECT_EQ(KldParticleCount(1, 0.05, 2.33), 1u);
+}
+
+TEST(ResamplingTest, CountsOccupiedBins) {
+  ParticleSet s;
+  s.Resize(4);
+  s.x_m = {0.1, 0.2, 0.7, 0.1};
+  s.yaw_rad = {0.0, 0.05, 0.0, 1.0};
+  EXPECT_EQ(CountOccupiedBins(s, KldParams{}), 3u);  // the first two share a bin
+}
+
 }  // namespace
 }  // namespace simloc
