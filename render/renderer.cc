@@ -58,81 +58,88 @@ namespace {
 
 using internal::GlApi;
 
+// Lighting is evaluated per vertex (diffuse, specular, haze) and only texture, shadow and the final mix per
+// fragment: on llvmpipe the fragment shader dominates the frame time, and this keeps it to two texture
+// lookups and a few multiply-adds. Terrain vertices are 0.25-1 m apart and box faces are flat, so the
+// interpolated lighting is indistinguishable from per-pixel diffuse; highlights on large flat faces are lost.
 constexpr const char* kSceneVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_clip_from_world;
 uniform mat4 u_camera_from_world;
-out vec3 v_world;
-out vec3 v_normal;
-out vec2 v_uv;
-out float v_depth;
-void main() {
-  vec4 p = vec4(a_position, 1.0);
-  gl_Position = u_clip_from_world * p;
-  v_world = a_position;
-  v_normal = a_normal;
-  v_uv = a_uv;
-  v_depth = (u_camera_from_world * p).z;
-}
-)";
-
-constexpr const char* kSceneFragmentShader = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
-in vec2 v_uv;
-in float v_depth;
-uniform sampler2D u_texture;
-uniform sampler2DShadow u_shadow_map;
-uniform int u_has_texture;
-uniform int u_has_shadow;
 uniform mat4 u_shadow_from_world;
 uniform float u_shadow_normal_offset_m;
-uniform vec3 u_base_color;
 uniform float u_roughness;
 uniform float u_specular;
 uniform vec3 u_to_sun;
 uniform vec3 u_sun_color;
 uniform vec3 u_ambient;
-uniform vec3 u_haze_color;
 uniform float u_haze_per_m;
 uniform vec3 u_camera_world;
 uniform int u_orthographic;
 uniform vec3 u_view_dir_world;
+out vec2 v_uv;
+out float v_depth;
+out vec3 v_ambient;
+out vec3 v_sun;
+out vec3 v_specular;
+out vec3 v_shadow;
+out float v_haze;
+void main() {
+  vec4 p = vec4(a_position, 1.0);
+  gl_Position = u_clip_from_world * p;
+  v_uv = a_uv;
+  v_depth = (u_camera_from_world * p).z;
+  vec3 n = normalize(a_normal);
+  float ndl = dot(n, u_to_sun);
+  // Hemisphere ambient: faces turned to the sky see more of it than faces turned to the ground.
+  v_ambient = u_ambient * (0.7 + 0.3 * n.z);
+  v_sun = u_sun_color * max(ndl, 0.0);
+  vec3 to_eye = -u_view_dir_world;
+  float dist = 0.0;
+  if (u_orthographic == 0) {
+    to_eye = u_camera_world - a_position;
+    dist = length(to_eye);
+    to_eye /= max(dist, 1e-6);
+  }
+  v_specular = vec3(0.0);
+  if (ndl > 0.0 && u_specular > 0.0) {
+    vec3 h = normalize(u_to_sun + to_eye);
+    float shininess = mix(256.0, 6.0, u_roughness);
+    v_specular = u_sun_color * (u_specular * (1.0 - u_roughness) * pow(max(dot(n, h), 0.0), shininess));
+  }
+  // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
+  v_shadow = (u_shadow_from_world * vec4(a_position + n * u_shadow_normal_offset_m, 1.0)).xyz;
+  v_haze = 1.0 - exp(-u_haze_per_m * dist);
+}
+)";
+
+constexpr const char* kSceneFragmentShader = R"(#version 330 core
+in vec2 v_uv;
+in float v_depth;
+in vec3 v_ambient;
+in vec3 v_sun;
+in vec3 v_specular;
+in vec3 v_shadow;
+in float v_haze;
+uniform sampler2D u_texture;
+uniform sampler2DShadow u_shadow_map;
+uniform int u_has_texture;
+uniform int u_has_shadow;
+uniform vec3 u_base_color;
+uniform vec3 u_haze_color;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
 void main() {
   vec3 albedo = u_base_color;
   if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  float ndl = dot(n, u_to_sun);
-  float lit = ndl > 0.0 ? 1.0 : 0.0;
-  if (ndl > 0.0 && u_has_shadow != 0) {
-    // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
-    vec4 s = u_shadow_from_world * vec4(v_world + n * u_shadow_normal_offset_m, 1.0);
-    if (all(greaterThan(s.xy, vec2(0.0))) && all(lessThan(s.xy, vec2(1.0)))) lit = texture(u_shadow_map, s.xyz);
-  }
-  vec3 to_eye;
-  float dist;
-  if (u_orthographic != 0) {
-    to_eye = -u_view_dir_world;
-    dist = 0.0;
-  } else {
-    to_eye = u_camera_world - v_world;
-    dist = length(to_eye);
-    to_eye /= max(dist, 1e-6);
-  }
-  // Hemisphere ambient: faces turned to the sky see more of it than faces turned to the ground.
-  vec3 color = albedo * (u_ambient * (0.7 + 0.3 * n.z) + u_sun_color * max(ndl, 0.0) * lit);
-  if (ndl > 0.0) {
-    vec3 h = normalize(u_to_sun + to_eye);
-    float shininess = mix(256.0, 6.0, u_roughness);
-    color += u_sun_color * (u_specular * (1.0 - u_roughness) * pow(max(dot(n, h), 0.0), shininess) * lit);
-  }
-  color = mix(color, u_haze_color, 1.0 - exp(-u_haze_per_m * dist));
-  o_color = vec4(pow(clamp(color, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  float lit = 1.0;
+  if (u_has_shadow != 0) lit = texture(u_shadow_map, v_shadow);
+  vec3 color = albedo * (v_ambient + v_sun * lit) + v_specular * lit;
+  color = mix(color, u_haze_color, v_haze);
+  // Display encoding with gamma 2 (sqrt): close to sRGB and much cheaper than pow() on llvmpipe.
+  o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0);
   o_depth = v_depth;
 }
 )";
@@ -140,7 +147,7 @@ void main() {
 constexpr const char* kSkyVertexShader = R"(#version 330 core
 void main() {
   vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);  // on the far plane: drawn only where the scene left the depth clear
 }
 )";
 
@@ -180,12 +187,19 @@ void main() {}
 
 Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
+struct LodRange {
+  double min_distance_m = 0.0;
+  GLsizei index_count = 0;
+  std::size_t index_offset_bytes = 0;
+};
+
 struct DrawRange {
   int material = 0;
   bool double_sided = false;
   bool decal = false;
   GLsizei index_count = 0;
   std::size_t index_offset_bytes = 0;
+  std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
 };
 
@@ -237,6 +251,7 @@ class OsmesaRenderer final : public Renderer {
     for (const RenderMesh& m : scene.meshes) {
       total_vertices += m.positions_world_m.size();
       total_indices += m.indices.size();
+      for (const MeshLod& lod : m.lods) total_indices += lod.indices.size();
     }
     vertices.reserve(total_vertices * 8);
     indices.reserve(total_indices);
@@ -271,6 +286,14 @@ class OsmesaRenderer final : public Renderer {
         range.bounds_world.extend(p.cast<double>());
       }
       for (uint32_t idx : m.indices) indices.push_back(base + idx);
+      for (const MeshLod& lod : m.lods) {
+        LodRange lr;
+        lr.min_distance_m = lod.min_distance_m;
+        lr.index_offset_bytes = indices.size() * sizeof(uint32_t);
+        lr.index_count = static_cast<GLsizei>(lod.indices.size());
+        for (uint32_t idx : lod.indices) indices.push_back(base + idx);
+        range.lods.push_back(lr);
+      }
       scene_bounds_.extend(range.bounds_world);
       draws_.push_back(range);
     }
@@ -302,10 +325,14 @@ class OsmesaRenderer final : public Renderer {
       gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, img.width_px, img.height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
                      img.rgb.data());
       gl_.GenerateMipmap(GL_TEXTURE_2D);
-      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+      // Nearest-mip filtering (half the texel fetches of trilinear on llvmpipe) blurs by up to a level; a
+      // negative bias gives that sharpness back at the cost of slight shimmer on distant ground.
+      const float lod_bias = -0.5f;
+      gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, &lod_bias);
     }
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     shadow_valid_ = false;
@@ -331,7 +358,9 @@ class OsmesaRenderer final : public Renderer {
     gl_.DrawBuffers(2, buffers);
     gl_.Viewport(0, 0, camera.width_px, camera.height_px);
     const float zero[4] = {0, 0, 0, 1};
-    gl_.ClearBufferfv(GL_COLOR, 0, zero);
+    // Overviews have no sky pass: whatever lies outside the world shows the horizon colour, not black.
+    const float background[4] = {lighting_.sky_horizon.x(), lighting_.sky_horizon.y(), lighting_.sky_horizon.z(), 1};
+    gl_.ClearBufferfv(GL_COLOR, 0, camera.projection == CameraModel::Projection::kOrthographic ? background : zero);
     gl_.ClearBufferfv(GL_COLOR, 1, zero);
     gl_.ClearDepth(1.0);
     gl_.Clear(GL_DEPTH_BUFFER_BIT);
@@ -341,27 +370,6 @@ class OsmesaRenderer final : public Renderer {
     const Eigen::Matrix4d clip_from_world = P * T_camera_world.matrix();
     const Eigen::Vector3f to_sun = -lighting_.sun_direction_world.normalized();
     const bool ortho = camera.projection == CameraModel::Projection::kOrthographic;
-
-    // Sky (perspective only; an overview looks at the ground).
-    gl_.Disable(GL_DEPTH_TEST);
-    gl_.DepthMask(GL_FALSE);
-    gl_.Disable(GL_CULL_FACE);
-    if (!ortho) {
-      gl_.UseProgram(sky_program_);
-      Eigen::Matrix3d K_inv = Eigen::Matrix3d::Identity();
-      K_inv(0, 0) = 1.0 / camera.fx_px;
-      K_inv(1, 1) = 1.0 / camera.fy_px;
-      K_inv(0, 2) = -camera.cx_px / camera.fx_px;
-      K_inv(1, 2) = -camera.cy_px / camera.fy_px;
-      const Eigen::Matrix3f world_from_pixel = (T_world_camera.linear() * K_inv).cast<float>();
-      gl_.UniformMatrix3fv(Loc(sky_program_, "u_world_from_pixel"), 1, GL_FALSE, world_from_pixel.data());
-      SetVec3(sky_program_, "u_to_sun", to_sun);
-      SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
-      SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
-      SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
-      gl_.BindVertexArray(empty_vao_);
-      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
 
     // Scene.
     gl_.Enable(GL_DEPTH_TEST);
@@ -384,7 +392,7 @@ class OsmesaRenderer final : public Renderer {
     SetVec3(scene_program_, "u_sun_color", lighting_.sun_color);
     SetVec3(scene_program_, "u_ambient", lighting_.ambient);
     // Haze fades towards the horizon colour in linear light.
-    const Eigen::Vector3f haze_linear = lighting_.sky_horizon.array().max(0.0f).pow(2.2f).matrix();
+    const Eigen::Vector3f haze_linear = lighting_.sky_horizon.array().max(0.0f).square().matrix();
     SetVec3(scene_program_, "u_haze_color", haze_linear);
     gl_.Uniform1f(Loc(scene_program_, "u_haze_per_m"), ortho ? 0.0f : lighting_.haze_per_m);
     SetVec3(scene_program_, "u_camera_world", T_world_camera.translation().cast<float>());
@@ -402,8 +410,19 @@ class OsmesaRenderer final : public Renderer {
     int bound_material = -1;
     int cull_state = -1;
     int decal_state = -1;
-    for (const DrawRange& d : draws_) {
+    // Visible draws front to back, so early depth rejection skips most hidden fragments.
+    visible_.clear();
+    const Eigen::Vector3d eye = T_world_camera.translation();
+    for (std::size_t i = 0; i < draws_.size(); ++i) {
+      const DrawRange& d = draws_[i];
       if (!BoxInFrustum(d.bounds_world, clip_from_world)) continue;
+      const double dist = ortho ? (T_camera_world * d.bounds_world.center()).z()
+                                : d.bounds_world.squaredExteriorDistance(eye);
+      visible_.emplace_back(dist, static_cast<int>(i));
+    }
+    std::sort(visible_.begin(), visible_.end());
+    for (const auto& [dist, index] : visible_) {
+      const DrawRange& d = draws_[index];
       if (d.material != bound_material) {
         const RenderMaterial& m = materials_[d.material];
         const bool textured = m.texture >= 0;
@@ -429,11 +448,46 @@ class OsmesaRenderer final : public Renderer {
         }
         decal_state = want_decal;
       }
-      gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(d.index_offset_bytes));
+      GLsizei count = d.index_count;
+      std::size_t offset = d.index_offset_bytes;
+      if (!ortho) {
+        for (const LodRange& lod : d.lods) {
+          if (dist < lod.min_distance_m * lod.min_distance_m) break;
+          count = lod.index_count;
+          offset = lod.index_offset_bytes;
+        }
+      }
+      gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
     }
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
     gl_.BindVertexArray(0);
+
+    // Sky (perspective only; an overview looks at the ground).
+    // After the scene, on the far plane with depth test LEQUAL: early depth rejection skips every pixel the
+    // scene covers, so the sky costs only what is visible of it.
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LEQUAL);
+    gl_.DepthMask(GL_FALSE);
+    gl_.Disable(GL_CULL_FACE);
+    if (!ortho) {
+      gl_.UseProgram(sky_program_);
+      Eigen::Matrix3d K_inv = Eigen::Matrix3d::Identity();
+      K_inv(0, 0) = 1.0 / camera.fx_px;
+      K_inv(1, 1) = 1.0 / camera.fy_px;
+      K_inv(0, 2) = -camera.cx_px / camera.fx_px;
+      K_inv(1, 2) = -camera.cy_px / camera.fy_px;
+      const Eigen::Matrix3f world_from_pixel = (T_world_camera.linear() * K_inv).cast<float>();
+      gl_.UniformMatrix3fv(Loc(sky_program_, "u_world_from_pixel"), 1, GL_FALSE, world_from_pixel.data());
+      SetVec3(sky_program_, "u_to_sun", to_sun);
+      SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
+      SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
+      SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
+      gl_.BindVertexArray(empty_vao_);
+      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+
+    gl_.BindVertexArray(0);
+    gl_.DepthMask(GL_TRUE);
 
     RenderOutput out;
     out.width_px = camera.width_px;
@@ -505,6 +559,12 @@ class OsmesaRenderer final : public Renderer {
       if (m.indices.size() % 3 != 0) throw std::invalid_argument(name + ": index count is not a multiple of 3");
       for (uint32_t idx : m.indices) {
         if (idx >= n) throw std::invalid_argument(name + ": index out of range");
+      }
+      for (const MeshLod& lod : m.lods) {
+        if (lod.indices.size() % 3 != 0) throw std::invalid_argument(name + ": LOD index count is not a multiple of 3");
+        for (uint32_t idx : lod.indices) {
+          if (idx >= n) throw std::invalid_argument(name + ": LOD index out of range");
+        }
       }
     }
   }
@@ -693,6 +753,7 @@ class OsmesaRenderer final : public Renderer {
   Eigen::AlignedBox3d scene_bounds_;
   Lighting lighting_;
   std::vector<uint8_t> rgba_scratch_;
+  std::vector<std::pair<double, int>> visible_;
 };
 
 }  // namespace

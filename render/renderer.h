@@ -45,11 +45,19 @@ struct RenderMaterial {
 // One indexed triangle list in the world frame. Triangles wind counter-clockwise seen from the side the
 // normals point to. Each mesh is one draw call, culled against the view frustum by its bounds, so split
 // large surfaces (terrain) into chunks.
+// A coarser index list over the same vertices, used when the camera is at least min_distance_m from the
+// mesh's bounding box (perspective views only; overviews and the shadow map use the full mesh).
+struct MeshLod {
+  double min_distance_m = 0.0;
+  std::vector<uint32_t> indices;
+};
+
 struct RenderMesh {
   std::vector<Eigen::Vector3f> positions_world_m;
   std::vector<Eigen::Vector3f> normals_world;
   std::vector<Eigen::Vector2f> uvs;  // texture coordinates; repeats wrap
   std::vector<uint32_t> indices;
+  std::vector<MeshLod> lods;  // optional, by increasing min_distance_m
   int material = 0;
   bool double_sided = false;  // false: back faces are culled
   bool decal = false;         // drawn with a depth offset so it wins over coplanar geometry (paths on terrain)

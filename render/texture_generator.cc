@@ -168,7 +168,7 @@ void Asphalt(Canvas& cv, uint32_t seed) {
     const uint32_t h = Hash(static_cast<uint32_t>(px), static_cast<uint32_t>(py), seed + 1);
     const float grain = Unit(h);
     float v = 0.22f + 0.08f * (base - 0.5f) + 0.08f * (grain - 0.5f);
-    if (grain > 0.97f) v += 0.25f;  // light aggregate stones
+    if (grain > 0.985f) v += 0.1f;  // light aggregate stones
     if (Fbm(x, y, 16, 3, seed + 2) > 0.72f) v *= 0.8f;  // patched / stained areas
     return Rgb(v, v, v * 1.02f);
   });
@@ -193,11 +193,13 @@ void Wood(Canvas& cv, uint32_t seed) {
 
 void Carpet(Canvas& cv, uint32_t seed) {
   cv.Fill([&](float x, float y, int px, int py) -> Rgb {
+    // Loop pile: fine per-fibre speckle on a tight weave, with only a faint large-scale mottle.
     const float fibre = Unit(Hash(static_cast<uint32_t>(px), static_cast<uint32_t>(py), seed));
-    const float mottle = Fbm(x, y, 8, 4, seed + 1);
+    const float tufts = Fbm(x, y, 64, 2, seed + 2);
+    const float mottle = Fbm(x, y, 4, 3, seed + 1);
     const bool weave = ((px / 2) + (py / 2)) % 2 == 0;
-    const Rgb base = Mix(Rgb(0.22f, 0.26f, 0.36f), Rgb(0.32f, 0.34f, 0.42f), mottle);
-    return base * (0.8f + 0.3f * fibre + (weave ? 0.05f : -0.05f));
+    const Rgb base = Mix(Rgb(0.26f, 0.29f, 0.38f), Rgb(0.30f, 0.32f, 0.40f), mottle);
+    return base * (0.7f + 0.25f * fibre + 0.3f * tufts + (weave ? 0.06f : -0.06f));
   });
 }
 

@@ -22,18 +22,18 @@ CameraIntrinsics CameraIntrinsicsFromParams(const CameraParams& p, const std::st
   auto fail = [&](const std::string& key, const std::string& reason) {
     throw InputError(source, 0, "camera." + key, reason);
   };
-  if (p.width_px < 2 || p.width_px > 8192) fail("width_px", "must be 2..8192 pixels");
-  if (p.height_px < 2 || p.height_px > 8192) fail("height_px", "must be 2..8192 pixels");
+  if (p.width_px < 2 || p.width_px > 8192) fail("width", "must be 2..8192 pixels");
+  if (p.height_px < 2 || p.height_px > 8192) fail("height", "must be 2..8192 pixels");
   CameraIntrinsics k;
   k.width_px = p.width_px;
   k.height_px = p.height_px;
   const bool explicit_focal = p.fx_px != 0 || p.fy_px != 0;
   if (explicit_focal) {
-    if (!(p.fx_px > 0) || !std::isfinite(p.fx_px)) fail("fx_px", "must be positive");
-    if (!(p.fy_px > 0) || !std::isfinite(p.fy_px)) fail("fy_px", "must be positive (give both fx_px and fy_px)");
+    if (!(p.fx_px > 0) || !std::isfinite(p.fx_px)) fail("fx", "must be positive");
+    if (!(p.fy_px > 0) || !std::isfinite(p.fy_px)) fail("fy", "must be positive (give fx, fy, cx and cy together)");
     // A focal length below a tenth of a pixel per unit, or a field of view of more than ~179 deg, is not a
     // pinhole camera any more.
-    if (p.fx_px < 0.01 * p.width_px || p.fy_px < 0.01 * p.height_px) fail("fx_px", "field of view too wide for a pinhole camera");
+    if (p.fx_px < 0.01 * p.width_px || p.fy_px < 0.01 * p.height_px) fail("fx", "field of view too wide for a pinhole camera");
     k.fx_px = p.fx_px;
     k.fy_px = p.fy_px;
   } else {
@@ -44,8 +44,8 @@ CameraIntrinsics CameraIntrinsicsFromParams(const CameraParams& p, const std::st
   }
   const bool explicit_centre = p.cx_px != 0 || p.cy_px != 0;
   if (explicit_centre) {
-    if (!(p.cx_px >= 0 && p.cx_px <= p.width_px - 1)) fail("cx_px", "principal point must lie inside the image");
-    if (!(p.cy_px >= 0 && p.cy_px <= p.height_px - 1)) fail("cy_px", "principal point must lie inside the image");
+    if (!(p.cx_px >= 0 && p.cx_px <= p.width_px - 1)) fail("cx", "principal point must lie inside the image");
+    if (!(p.cy_px >= 0 && p.cy_px <= p.height_px - 1)) fail("cy", "principal point must lie inside the image");
     k.cx_px = p.cx_px;
     k.cy_px = p.cy_px;
   } else {
@@ -53,9 +53,9 @@ CameraIntrinsics CameraIntrinsicsFromParams(const CameraParams& p, const std::st
     k.cy_px = 0.5 * (p.height_px - 1);
   }
   const double coeffs[5] = {p.k1, p.k2, p.p1, p.p2, p.k3};
-  const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
+  const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};  // reported as camera.distortion
   for (int i = 0; i < 5; ++i) {
-    if (!std::isfinite(coeffs[i]) || std::abs(coeffs[i]) > 10.0) fail(names[i], "distortion coefficient out of range");
+    if (!std::isfinite(coeffs[i]) || std::abs(coeffs[i]) > 10.0) fail("distortion", std::string(names[i]) + " out of range (|value| <= 10)");
   }
   if (!(p.pixel_noise >= 0) || p.pixel_noise > 100) fail("pixel_noise", "must be 0..100 (8-bit units)");
   if (!(p.rate_hz >= 0) || p.rate_hz > 1000) fail("rate_hz", "must be 0..1000");
@@ -119,7 +119,7 @@ CameraSensor::CameraSensor(const CameraParams& params, render::Renderer& rendere
   float min_x = 0, min_y = 0, max_x = static_cast<float>(k.width_px - 1), max_y = static_cast<float>(k.height_px - 1);
   for (const cv::Point2f& p : ideal) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-      throw InputError(source, 0, "camera.k1", "distortion is not invertible over the image");
+      throw InputError(source, 0, "camera.distortion", "distortion is not invertible over the image");
     }
     min_x = std::min(min_x, p.x);
     min_y = std::min(min_y, p.y);
@@ -130,7 +130,7 @@ CameraSensor::CameraSensor(const CameraParams& params, render::Renderer& rendere
   const int width = static_cast<int>(std::ceil(max_x)) + pad_left + 2;
   const int height = static_cast<int>(std::ceil(max_y)) + pad_top + 2;
   if (width > 4 * k.width_px || height > 4 * k.height_px) {
-    throw InputError(source, 0, "camera.k1", "distortion too strong (the ideal view would exceed 4x the image)");
+    throw InputError(source, 0, "camera.distortion", "distortion too strong (the ideal view would exceed 4x the image)");
   }
   lens_->ideal = CameraModelFromIntrinsics(k);
   lens_->ideal.width_px = width;

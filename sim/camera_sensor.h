@@ -26,7 +26,8 @@ Eigen::Isometry3d T_body_optical();
 
 // Intrinsics from CameraParams: fx/fy/cx/cy when given, else from the resolution and hfov with square
 // pixels and the principal point at the image centre ((W - 1) / 2 in the pixel-centre convention of
-// render/renderer.h). Throws InputError(source, 0, "camera.<key>", ...) for impossible values.
+// render/renderer.h). Throws InputError(source, 0, "camera.<key>", ...) for impossible values, with the
+// robot file's key names (camera.width, camera.fx, camera.hfov_deg, camera.distortion, ...).
 CameraIntrinsics CameraIntrinsicsFromParams(const CameraParams& params, const std::string& source = "robot");
 
 // The renderer's pinhole model for the given (ideal, undistorted) intrinsics.

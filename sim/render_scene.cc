@@ -168,6 +168,13 @@ void AddTerrain(render::Scene& scene, const WorldDescription& world, const std::
     const double dzdy = (t.At(i, j1) - t.At(i, j0)) / ((j1 - j0) * t.cell_m);
     return Eigen::Vector3f(static_cast<float>(-dzdx), static_cast<float>(-dzdy), 1.0f).normalized();
   };
+  // Sample ticks 0, step, 2 step, ... n (the last one always included) of a chunk side with n cells.
+  auto ticks = [](int n, int step) {
+    std::vector<int> out;
+    for (int i = 0; i < n; i += step) out.push_back(i);
+    out.push_back(n);
+    return out;
+  };
   for (int cj = 0; cj < t.rows - 1; cj += chunk) {
     for (int ci = 0; ci < t.cols - 1; ci += chunk) {
       const int ni = std::min(chunk, t.cols - 1 - ci), nj = std::min(chunk, t.rows - 1 - cj);
@@ -182,13 +189,51 @@ void AddTerrain(render::Scene& scene, const WorldDescription& world, const std::
         }
       }
       const uint32_t stride = static_cast<uint32_t>(ni + 1);
-      for (int j = 0; j < nj; ++j) {
-        for (int i = 0; i < ni; ++i) {
-          const uint32_t v00 = j * stride + i, v10 = v00 + 1, v01 = v00 + stride, v11 = v01 + 1;
-          // Diagonal from (i, j) to (i + 1, j + 1), as world_description.h fixes it.
-          for (uint32_t idx : {v00, v10, v11, v00, v11, v01}) mesh.indices.push_back(idx);
+      auto vertex = [&](int i, int j) { return static_cast<uint32_t>(j) * stride + static_cast<uint32_t>(i); };
+      // Skirt vertices: copies of the border samples, terrain_skirt_m lower.
+      std::map<uint32_t, uint32_t> skirt_of;
+      auto skirt = [&](uint32_t v) {
+        auto it = skirt_of.find(v);
+        if (it != skirt_of.end()) return it->second;
+        const uint32_t s_index = static_cast<uint32_t>(mesh.positions_world_m.size());
+        Eigen::Vector3f p = mesh.positions_world_m[v];
+        p.z() -= static_cast<float>(params.terrain_skirt_m);
+        mesh.positions_world_m.push_back(p);
+        mesh.normals_world.push_back(mesh.normals_world[v]);
+        mesh.uvs.push_back(mesh.uvs[v]);
+        skirt_of.emplace(v, s_index);
+        return s_index;
+      };
+      auto grid = [&](int step, std::vector<uint32_t>& out) {
+        const std::vector<int> ti = ticks(ni, step), tj = ticks(nj, step);
+        for (std::size_t b = 0; b + 1 < tj.size(); ++b) {
+          for (std::size_t a = 0; a + 1 < ti.size(); ++a) {
+            const uint32_t v00 = vertex(ti[a], tj[b]), v10 = vertex(ti[a + 1], tj[b]);
+            const uint32_t v01 = vertex(ti[a], tj[b + 1]), v11 = vertex(ti[a + 1], tj[b + 1]);
+            // Diagonal from (i, j) to (i + 1, j + 1), as world_description.h fixes it.
+            for (uint32_t idx : {v00, v10, v11, v00, v11, v01}) out.push_back(idx);
+          }
         }
-      }
+        if (step == 1) return;  // the full-resolution mesh needs no skirts: it is the exact surface
+        // Skirts along the four borders, both windings, hanging under the border edges.
+        auto edge = [&](uint32_t a, uint32_t b) {
+          const uint32_t sa = skirt(a), sb = skirt(b);
+          for (uint32_t idx : {a, b, sb, a, sb, sa, a, sb, b, a, sa, sb}) out.push_back(idx);
+        };
+        for (std::size_t a = 0; a + 1 < ti.size(); ++a) {
+          edge(vertex(ti[a], 0), vertex(ti[a + 1], 0));
+          edge(vertex(ti[a], nj), vertex(ti[a + 1], nj));
+        }
+        for (std::size_t b = 0; b + 1 < tj.size(); ++b) {
+          edge(vertex(0, tj[b]), vertex(0, tj[b + 1]));
+          edge(vertex(ni, tj[b]), vertex(ni, tj[b + 1]));
+        }
+      };
+      grid(1, mesh.indices);
+      render::MeshLod lod1{params.terrain_lod1_distance_m, {}}, lod2{params.terrain_lod2_distance_m, {}};
+      grid(2, lod1.indices);
+      grid(4, lod2.indices);
+      mesh.lods = {std::move(lod1), std::move(lod2)};
       scene.meshes.push_back(std::move(mesh));
     }
   }
@@ -353,7 +398,35 @@ render::Scene BuildRenderScene(const WorldDescription& world, const RenderSceneP
       AddRound(mesh, s, materials[m], std::max(6, params.round_segments));
     }
   }
-  for (auto& [key, mesh] : buckets) scene.meshes.push_back(std::move(mesh));
+  for (auto& [key, mesh] : buckets) {
+    // The coarse level: the same boxes, round shapes with fewer segments, appended after the fine vertices.
+    RenderMesh coarse;
+    for (const Shape& s : world.shapes) {
+      const int m = material_of(s.material);
+      const Eigen::Vector3d c = s.T_world_shape.translation();
+      if (m != std::get<0>(key) || static_cast<int>(std::floor(c.x() / params.object_tile_m)) != std::get<1>(key) ||
+          static_cast<int>(std::floor(c.y() / params.object_tile_m)) != std::get<2>(key)) {
+        continue;
+      }
+      if (s.kind == ShapeKind::kBox) {
+        AddBox(coarse, s, materials[m]);
+      } else {
+        AddRound(coarse, s, materials[m], std::max(6, params.coarse_round_segments));
+      }
+    }
+    if (coarse.indices.size() < mesh.indices.size()) {
+      const uint32_t base = static_cast<uint32_t>(mesh.positions_world_m.size());
+      mesh.positions_world_m.insert(mesh.positions_world_m.end(), coarse.positions_world_m.begin(),
+                                    coarse.positions_world_m.end());
+      mesh.normals_world.insert(mesh.normals_world.end(), coarse.normals_world.begin(), coarse.normals_world.end());
+      mesh.uvs.insert(mesh.uvs.end(), coarse.uvs.begin(), coarse.uvs.end());
+      render::MeshLod lod{params.shape_lod_distance_m, {}};
+      lod.indices.reserve(coarse.indices.size());
+      for (uint32_t idx : coarse.indices) lod.indices.push_back(base + idx);
+      mesh.lods.push_back(std::move(lod));
+    }
+    scene.meshes.push_back(std::move(mesh));
+  }
 
   for (const WorldPath& p : world.paths) {
     const int m = material_of(p.material);

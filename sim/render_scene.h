@@ -20,6 +20,14 @@ struct RenderSceneParams {
   int terrain_chunk_cells = 32;  // terrain is split into chunks of this many cells per side for culling
   double object_tile_m = 20.0;   // shapes of one material are merged per square tile of this size
   int round_segments = 24;       // cylinder, sphere and capsule segments around the axis
+  // Level of detail (perspective views): terrain chunks every 2nd / 4th sample beyond these distances, with
+  // underground skirts along chunk borders that hide the cracks between levels; round shapes with
+  // coarse_round_segments beyond shape_lod_distance_m. Nearer than the first distance everything is exact.
+  double terrain_lod1_distance_m = 35.0;
+  double terrain_lod2_distance_m = 80.0;
+  double terrain_skirt_m = 1.0;
+  double shape_lod_distance_m = 40.0;
+  int coarse_round_segments = 8;
   double path_lift_m = 0.02;     // paths float this high over the terrain (plus a depth offset)
   double path_sample_m = 0.5;    // longest step along a path before re-sampling the terrain
 };

@@ -173,6 +173,10 @@ void RunDataset(const DatasetOptions& o) {
   sim::Scenario scenario = sim::LoadScenario(o.scenario);
   if (o.duration_s > 0) scenario.duration_s = o.duration_s;
   sim::CameraParams cp = scenario.robot.camera;
+  if (!cp.enabled) {
+    throw InputError(scenario.robot.source.empty() ? scenario.source.string() : scenario.robot.source, 0,
+                     "camera.enabled", "the robot's camera is disabled; enable it (or override it in sensors:)");
+  }
   if (o.width > 0) cp.width_px = o.width;
   if (o.height > 0) cp.height_px = o.height;
   double rate = o.rate_hz > 0 ? o.rate_hz : (cp.rate_hz > 0 ? cp.rate_hz : 2.0);

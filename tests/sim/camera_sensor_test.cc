@@ -100,15 +100,15 @@ TEST(CameraSensorTest, ImpossibleIntrinsicsAreInputErrorsNamingTheKey) {
   expect_key(p, "camera.hfov_deg");
   p = SmallCamera();
   p.width_px = 0;
-  expect_key(p, "camera.width_px");
+  expect_key(p, "camera.width");
   p = SmallCamera();
   p.fx_px = -100;
   p.fy_px = 100;
-  expect_key(p, "camera.fx_px");
+  expect_key(p, "camera.fx");
   p = SmallCamera();
   p.cx_px = 500;
   p.cy_px = 60;
-  expect_key(p, "camera.cx_px");
+  expect_key(p, "camera.cx");
   p = SmallCamera();
   p.pixel_noise = -1;
   expect_key(p, "camera.pixel_noise");

@@ -171,9 +171,18 @@ TEST(RenderSceneTest, TerrainMeshIsTheHeightfieldAndPathsDrapeOverIt) {
       }
     } else if (m.material == 0) {
       terrain_vertices += m.positions_world_m.size();
-      for (const Eigen::Vector3f& p : m.positions_world_m) {
+      // Full-resolution triangles use only heightfield samples; the extra vertices are the LOD skirts.
+      for (uint32_t idx : m.indices) {
+        const Eigen::Vector3f& p = m.positions_world_m[idx];
         ASSERT_NEAR(p.z(), world.terrain.HeightAt(p.x(), p.y()), 1e-5);
       }
+      for (const Eigen::Vector3f& p : m.positions_world_m) {
+        const double dz = world.terrain.HeightAt(p.x(), p.y()) - p.z();
+        ASSERT_TRUE(std::abs(dz) < 1e-5 || std::abs(dz - params.terrain_skirt_m) < 1e-5) << dz;
+      }
+      ASSERT_EQ(m.lods.size(), 2u);
+      EXPECT_LT(m.lods[1].indices.size(), m.lods[0].indices.size());
+      EXPECT_LT(m.lods[0].indices.size(), m.indices.size());
     }
   }
   EXPECT_EQ(path_meshes, 1);
