@@ -63,14 +63,18 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   std::size_t bytes_b = 0;
   uint64_t num_patches = 0;
   float gap = 0, clearance = 0, max_ground_depth = 0;
+  std::vector<uint32_t> mls_offsets;  // row-major copies of an MLS map's storage
+  std::vector<MlsPatch> mls_patches;
   if (const auto* mls = dynamic_cast<const MlsMap*>(&map)) {
     header[6] = kKindMls;
     grid = &mls->grid();
-    payload_a = reinterpret_cast<const unsigned char*>(mls->cell_offsets().data());
-    bytes_a = mls->cell_offsets().size() * sizeof(uint32_t);
-    payload_b = reinterpret_cast<const unsigned char*>(mls->patches().data());
-    bytes_b = mls->patches().size() * sizeof(MlsPatch);
-    num_patches = mls->patches().size();
+    mls_offsets = mls->cell_offsets();
+    mls_patches = mls->patches();
+    payload_a = reinterpret_cast<const unsigned char*>(mls_offsets.data());
+    bytes_a = mls_offsets.size() * sizeof(uint32_t);
+    payload_b = reinterpret_cast<const unsigned char*>(mls_patches.data());
+    bytes_b = mls_patches.size() * sizeof(MlsPatch);
+    num_patches = mls_patches.size();
     gap = static_cast<float>(mls->params().gap_threshold_m);
     clearance = static_cast<float>(mls->params().clearance_m);
     max_ground_depth = static_cast<float>(mls->params().max_ground_depth_m);

@@ -47,7 +47,14 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     throw InputError("", 0, "offsets", "MLS cell offsets do not match the cell and patch counts");
   std::vector<float> bottom(n, std::numeric_limits<float>::infinity());
   std::vector<float> top(n, -std::numeric_limits<float>::infinity());
+  // Free band of a cell: between its lowest patch and the next one (everything when empty).
+  std::vector<float> band_lo(n, -std::numeric_limits<float>::infinity());
+  std::vector<float> band_hi(n, std::numeric_limits<float>::infinity());
   for (std::size_t c = 0; c < n; ++c) {
+    if (offsets_[c + 1] > offsets_[c] && offsets_[c + 1] <= patches_.size()) {
+      band_lo[c] = patches_[offsets_[c]].z_m;
+      if (offsets_[c + 1] - offsets_[c] > 1) band_hi[c] = patches_[offsets_[c] + 1].bottom_m();
+    }
     if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
     for (uint32_t p = offsets_[c]; p < offsets_[c + 1]; ++p) {
       const MlsPatch& patch = patches_[p];
@@ -60,7 +67,52 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
       top[c] = std::max(top[c], patch.z_m);
     }
   }
-  pyramid_ = internal::BuildZRangePyramid(grid_, bottom, top, params_.pyramid_factor, params_.pyramid_levels);
+  pyramid_ = internal::BuildZRangePyramid(grid_, bottom, top, params_.pyramid_factor, params_.pyramid_levels, band_lo,
+                                          band_hi);
+
+  // Row-major CSR -> tiled CSR.
+  tiles_x_ = static_cast<std::size_t>((grid_.cols + kTile - 1) / kTile);
+  const std::size_t tiles_y = static_cast<std::size_t>((grid_.rows + kTile - 1) / kTile);
+  const std::size_t slots = tiles_x_ * tiles_y * kTile * kTile;
+  std::vector<uint32_t> tiled_offsets(slots + 1, 0);
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t c = grid_.Index(i, j);
+      tiled_offsets[Slot(i, j) + 1] = offsets_[c + 1] - offsets_[c];
+    }
+  for (std::size_t k = 0; k < slots; ++k) tiled_offsets[k + 1] += tiled_offsets[k];
+  std::vector<MlsPatch> tiled_patches(patches_.size());
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t c = grid_.Index(i, j);
+      std::copy(patches_.begin() + offsets_[c], patches_.begin() + offsets_[c + 1],
+                tiled_patches.begin() + tiled_offsets[Slot(i, j)]);
+    }
+  offsets_ = std::move(tiled_offsets);
+  patches_ = std::move(tiled_patches);
+}
+
+std::vector<uint32_t> MlsMap::cell_offsets() const {
+  std::vector<uint32_t> out;
+  out.reserve(grid_.NumCells() + 1);
+  out.push_back(0);
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t s = Slot(i, j);
+      out.push_back(out.back() + offsets_[s + 1] - offsets_[s]);
+    }
+  return out;
+}
+
+std::vector<MlsPatch> MlsMap::patches() const {
+  std::vector<MlsPatch> out;
+  out.reserve(patches_.size());
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const auto cell = Patches(i, j);
+      out.insert(out.end(), cell.begin(), cell.end());
+    }
+  return out;
 }
 
 MlsMap MlsMap::FromCells(const MapGrid& grid, const MlsMapParams& params,
@@ -84,11 +136,10 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   if (!ray) return -1.0;
   const uint32_t* offsets = offsets_.data();
   const MlsPatch* patches = patches_.data();
-  const int cols = grid_.cols;
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
-  auto cell_hit = [=](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
-    const std::size_t c = static_cast<std::size_t>(j) * cols + i;
+  auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
+    const std::size_t c = Slot(i, j);
     const uint32_t end = offsets[c + 1];
     uint32_t p = offsets[c];
     if (p == end) return -1.0;

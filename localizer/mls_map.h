@@ -70,7 +70,7 @@ class MlsMap final : public Map {
                                   double max_range_m) const;
 
   std::span<const MlsPatch> Patches(int i, int j) const {
-    const std::size_t c = grid_.Index(i, j);
+    const std::size_t c = Slot(i, j);
     return {patches_.data() + offsets_[c], patches_.data() + offsets_[c + 1]};
   }
   // Patches of the cell containing (x, y); empty outside the map.
@@ -78,8 +78,10 @@ class MlsMap final : public Map {
 
   const MapGrid& grid() const { return grid_; }
   const MlsMapParams& params() const { return params_; }
-  const std::vector<uint32_t>& cell_offsets() const { return offsets_; }
-  const std::vector<MlsPatch>& patches() const { return patches_; }
+  // The storage in row-major CSR (as the constructor takes it and map files hold it); copies.
+  std::vector<uint32_t> cell_offsets() const;
+  std::vector<MlsPatch> patches() const;
+  std::size_t NumPatches() const { return patches_.size(); }
   std::size_t OccupiedCells() const;
   std::size_t MultiLevelCells() const;  // cells with more than one patch
   std::size_t MemoryBytes() const;
@@ -88,10 +90,19 @@ class MlsMap final : public Map {
   double CastImpl(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction, double max_range_m,
                   bool use_pyramid) const;
 
+  // In memory the cells are stored in 4 x 4 tiles (slot = tile * 16 + cell in tile), so the cells a fan of
+  // beams touches near each other share cache lines; the grid is padded to whole tiles with empty cells.
+  static constexpr int kTile = 4;
+  std::size_t Slot(int i, int j) const {
+    return ((static_cast<std::size_t>(j / kTile) * tiles_x_ + i / kTile) * (kTile * kTile)) + (j % kTile) * kTile +
+           i % kTile;
+  }
+
   MapGrid grid_;
   MlsMapParams params_;
-  std::vector<uint32_t> offsets_;
-  std::vector<MlsPatch> patches_;
+  std::size_t tiles_x_ = 0;
+  std::vector<uint32_t> offsets_;  // per slot, NumSlots + 1
+  std::vector<MlsPatch> patches_;  // in slot order
   internal::ZRangePyramid pyramid_;
 };
 

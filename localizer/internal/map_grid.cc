@@ -4,15 +4,20 @@
 namespace simloc::internal {
 
 ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& min_bottom_m,
-                                 const std::vector<float>& max_top_m, int factor, int num_levels) {
+                                 const std::vector<float>& max_top_m, int factor, int num_levels,
+                                 const std::vector<float>& band_lo_m, const std::vector<float>& band_hi_m) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const bool bands = band_lo_m.size() == min_bottom_m.size() && band_hi_m.size() == min_bottom_m.size();
   ZRangePyramid pyramid;
   pyramid.factor = std::max(2, factor);
+  std::vector<ZRangePyramid::Block> cells(min_bottom_m.size());
   for (std::size_t c = 0; c < min_bottom_m.size(); ++c) {
     pyramid.global_min_bottom_m = std::min(pyramid.global_min_bottom_m, min_bottom_m[c]);
     pyramid.global_max_top_m = std::max(pyramid.global_max_top_m, max_top_m[c]);
+    // Without bands, an empty band (+inf, -inf) never lets a ray skip.
+    cells[c] = {min_bottom_m[c], max_top_m[c], bands ? band_lo_m[c] : kInf, bands ? band_hi_m[c] : -kInf};
   }
-  const std::vector<float>* child_lo = &min_bottom_m;
-  const std::vector<float>* child_hi = &max_top_m;
+  const std::vector<ZRangePyramid::Block>* child = &cells;
   int child_cols = grid.cols, child_rows = grid.rows;
   double block_m = grid.cell_m;
   for (int l = 0; l < num_levels; ++l) {
@@ -24,19 +29,19 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     level.rows = (child_rows + f - 1) / f;
     block_m *= f;
     level.block_m = block_m;
-    level.min_bottom_m.assign(static_cast<std::size_t>(level.cols) * level.rows, std::numeric_limits<float>::infinity());
-    level.max_top_m.assign(level.min_bottom_m.size(), -std::numeric_limits<float>::infinity());
+    level.blocks.assign(static_cast<std::size_t>(level.cols) * level.rows, {kInf, -kInf, -kInf, kInf});
     for (int cj = 0; cj < child_rows; ++cj) {
       for (int ci = 0; ci < child_cols; ++ci) {
-        const std::size_t c = static_cast<std::size_t>(cj) * child_cols + ci;
-        const std::size_t b = static_cast<std::size_t>(cj / f) * level.cols + ci / f;
-        level.min_bottom_m[b] = std::min(level.min_bottom_m[b], (*child_lo)[c]);
-        level.max_top_m[b] = std::max(level.max_top_m[b], (*child_hi)[c]);
+        const ZRangePyramid::Block& c = (*child)[static_cast<std::size_t>(cj) * child_cols + ci];
+        ZRangePyramid::Block& b = level.blocks[static_cast<std::size_t>(cj / f) * level.cols + ci / f];
+        b.min_bottom_m = std::min(b.min_bottom_m, c.min_bottom_m);
+        b.max_top_m = std::max(b.max_top_m, c.max_top_m);
+        b.band_lo_m = std::max(b.band_lo_m, c.band_lo_m);
+        b.band_hi_m = std::min(b.band_hi_m, c.band_hi_m);
       }
     }
     pyramid.levels.push_back(std::move(level));
-    child_lo = &pyramid.levels.back().min_bottom_m;
-    child_hi = &pyramid.levels.back().max_top_m;
+    child = &pyramid.levels.back().blocks;
     child_cols = pyramid.levels.back().cols;
     child_rows = pyramid.levels.back().rows;
   }

@@ -41,10 +41,16 @@ namespace internal {
 // Per-block occupied height range [min_bottom, max_top] at levels 1..n (level l blocks cover factor^l cells per
 // axis). Empty blocks hold min_bottom = +inf, max_top = -inf, so every ray skips them.
 struct ZRangePyramid {
+  // One block's occupied range and its free band (a height band free in every cell of the block; empty when
+  // band_lo_m >= band_hi_m): a ray between the ground and an overhang (under a canopy or a deck) skips the block
+  // although it is inside its height range. Packed, so a block costs one cache line fetch.
+  struct Block {
+    float min_bottom_m, max_top_m, band_lo_m, band_hi_m;
+  };
   struct Level {
     int cols = 0, rows = 0;
     double block_m = 0.0;
-    std::vector<float> min_bottom_m, max_top_m;
+    std::vector<Block> blocks;
   };
   int factor = 4;
   std::vector<Level> levels;  // levels[0] is level 1
@@ -53,14 +59,16 @@ struct ZRangePyramid {
 
   std::size_t MemoryBytes() const {
     std::size_t bytes = 0;
-    for (const Level& level : levels) bytes += (level.min_bottom_m.size() + level.max_top_m.size()) * sizeof(float);
+    for (const Level& level : levels) bytes += level.blocks.size() * sizeof(Block);
     return bytes;
   }
 };
 
-// Builds the pyramid from per-cell ranges (grid order); num_levels == 0 gives only the global range.
+// Builds the pyramid from per-cell ranges (grid order); num_levels == 0 gives only the global range. band_lo_m and
+// band_hi_m (optional, empty or one per cell) give each cell's free band; blocks keep the intersection.
 ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& min_bottom_m,
-                                 const std::vector<float>& max_top_m, int factor, int num_levels);
+                                 const std::vector<float>& max_top_m, int factor, int num_levels,
+                                 const std::vector<float>& band_lo_m = {}, const std::vector<float>& band_hi_m = {});
 
 // A ray prepared for traversal, clipped to the grid box and to the map's height range.
 struct GridRay {
@@ -112,15 +120,27 @@ inline std::optional<GridRay> PrepareRay(const MapGrid& grid, double ox, double 
 // [j_lo, j_hi] of that level. At level 0 it calls cell_hit(i, j, t0, t1, origin_in_cell) with the cell's own
 // clipped interval and returns the first range the test reports (>= 0); at higher levels it descends into the
 // blocks whose height range the ray segment can touch. Returns a negative value when nothing is hit.
+// floor(v) clamped to [lo, hi], without a libm call (baseline x86-64 has no rounding instruction).
+inline int ClampedFloor(double v, int lo, int hi) {
+  if (!(v > lo)) return lo;  // also NaN
+  if (v >= hi) return hi;
+  const int k = static_cast<int>(v);  // truncation == floor for v > lo >= 0
+  return k;
+}
+
+#ifdef SIMLOC_MAP_STATS
+inline thread_local long g_walk_steps[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+#endif
+
 template <typename CellHit>
 double WalkLevel(const MapGrid& grid, const ZRangePyramid* pyramid, const GridRay& r, int level, int i_lo, int i_hi,
                  int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const ZRangePyramid::Level* blocks = level > 0 ? &pyramid->levels[level - 1] : nullptr;
   const double s = level > 0 ? blocks->block_m : grid.cell_m;
-  const double x_mid = r.ox + r.dx * ta, y_mid = r.oy + r.dy * ta;
-  int i = static_cast<int>(std::clamp(std::floor((x_mid - grid.origin_x_m) / s), double(i_lo), double(i_hi)));
-  int j = static_cast<int>(std::clamp(std::floor((y_mid - grid.origin_y_m) / s), double(j_lo), double(j_hi)));
+  const double x_start = r.ox + r.dx * ta, y_start = r.oy + r.dy * ta;
+  int i = ClampedFloor((x_start - grid.origin_x_m) / s, i_lo, i_hi);
+  int j = ClampedFloor((y_start - grid.origin_y_m) / s, j_lo, j_hi);
   double t_cur = ta;
   for (;;) {
     const double tx = r.step_x > 0   ? (grid.origin_x_m + (i + 1) * s - r.ox) * r.inv_dx
@@ -130,6 +150,9 @@ double WalkLevel(const MapGrid& grid, const ZRangePyramid* pyramid, const GridRa
                       : r.step_y < 0 ? (grid.origin_y_m + j * s - r.oy) * r.inv_dy
                                      : kInf;
     const double t_exit = std::min(tx, ty);
+#ifdef SIMLOC_MAP_STATS
+    ++g_walk_steps[level];
+#endif
     if (level == 0) {
       const double ex = r.step_x > 0   ? (grid.origin_x_m + i * s - r.ox) * r.inv_dx
                         : r.step_x < 0 ? (grid.origin_x_m + (i + 1) * s - r.ox) * r.inv_dx
@@ -145,10 +168,12 @@ double WalkLevel(const MapGrid& grid, const ZRangePyramid* pyramid, const GridRa
       }
     } else {
       const double t_end = std::min(t_exit, tb);
-      const std::size_t b = static_cast<std::size_t>(j) * blocks->cols + i;
-      const double lo = blocks->min_bottom_m[b] - kSkipSlackM, hi = blocks->max_top_m[b] + kSkipSlackM;
+      const ZRangePyramid::Block& block = blocks->blocks[static_cast<std::size_t>(j) * blocks->cols + i];
       const double za = r.oz + r.dz * t_cur, zb = r.oz + r.dz * t_end;
-      if (std::max(za, zb) >= lo && std::min(za, zb) <= hi) {
+      const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
+      const bool touches = z_hi >= block.min_bottom_m - kSkipSlackM && z_lo <= block.max_top_m + kSkipSlackM &&
+                           !(z_lo > block.band_lo_m + kSkipSlackM && z_hi < block.band_hi_m - kSkipSlackM);
+      if (touches) {
         const int f = pyramid->factor;
         const int child_cols = level > 1 ? pyramid->levels[level - 2].cols : grid.cols;
         const int child_rows = level > 1 ? pyramid->levels[level - 2].rows : grid.rows;

@@ -2,6 +2,9 @@
 // simloc bench raycast: map ray-casting speed on 181-beam fans from ground poses;
 // simloc bench map-agreement: how well map ray casts agree with the simulator's exact laser.
 #include <omp.h>
+#include <time.h>
+
+#include <cstdlib>
 
 #include <algorithm>
 #include <chrono>
@@ -36,6 +39,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// CPU seconds of the whole process: with other jobs on the machine, rays per CPU second is the figure that does
+// not depend on how much of the cores we were given.
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+double LoadAverage() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
 
 constexpr int kFanBeams = 181;
 constexpr double kFanRangeM = 30.0;
@@ -82,7 +96,7 @@ nlohmann::json MapJson(const Map& map) {
     j["cells"] = g.NumCells();
     j["occupied_cells"] = mls->OccupiedCells();
     j["multi_level_cells"] = mls->MultiLevelCells();
-    j["patches"] = mls->patches().size();
+    j["patches"] = mls->NumPatches();
     j["gap_threshold_m"] = mls->params().gap_threshold_m;
     j["clearance_m"] = mls->params().clearance_m;
     j["max_ground_depth_m"] = mls->params().max_ground_depth_m;
@@ -214,7 +228,7 @@ void BuildCommand(const BuildOptions& o) {
   j["threads"] = o.threads > 0 ? o.threads : omp_get_max_threads();
   j["file"] = o.out;
   j["file_bytes"] = std::filesystem::file_size(o.out);
-  j.update(extra);
+  if (extra.is_object()) j.update(extra);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return;
@@ -344,15 +358,22 @@ void BenchRaycast(const RaycastOptions& o) {
     map->CastBatch(rays, kFanRangeM, ranges, threads);  // warm-up
     int passes = 0;
     const auto t0 = Clock::now();
+    const double cpu0 = ProcessCpuSeconds();
     double elapsed = 0;
     do {
       map->CastBatch(rays, kFanRangeM, ranges, threads);
       ++passes;
       elapsed = SecondsSince(t0);
     } while (elapsed < o.min_seconds);
+    const double cpu = ProcessCpuSeconds() - cpu0;
     if (reference.empty()) reference = ranges;
     else identical = identical && reference == ranges;
-    runs.push_back({{"threads", threads}, {"rays_per_s", passes * double(rays.size()) / elapsed}, {"passes", passes}});
+    const double rays_cast = passes * double(rays.size());
+    runs.push_back({{"threads", threads},
+                    {"rays_per_s", rays_cast / elapsed},
+                    {"rays_per_cpu_s", cpu > 0 ? rays_cast / cpu : 0.0},
+                    {"cpu_per_wall", cpu / elapsed},
+                    {"passes", passes}});
   }
   std::size_t hits = 0;
   for (float r : reference) hits += r >= 0 ? 1 : 0;
@@ -381,6 +402,7 @@ void BenchRaycast(const RaycastOptions& o) {
                       {"max_range_m", kFanRangeM},
                       {"hit_fraction", double(hits) / rays.size()},
                       {"identical_across_threads", identical},
+                      {"load_average_1min", LoadAverage()},
                       {"runs", runs}};
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -391,7 +413,10 @@ void BenchRaycast(const RaycastOptions& o) {
   std::printf("rays:       %zu (%zu fans of %d beams, %.0f m, %s poses), %.1f%% hit\n", rays.size(), poses.size(),
               kFanBeams, kFanRangeM, o.poses.empty() ? "random ground" : "given", 100.0 * hits / rays.size());
   for (const auto& r : runs)
-    std::printf("threads %d:  %.2f M rays/s\n", r["threads"].get<int>(), r["rays_per_s"].get<double>() / 1e6);
+    std::printf("threads %d:  %.2f M rays/s wall clock (%.2f M rays per CPU second, %.2f cores busy)\n",
+                r["threads"].get<int>(), r["rays_per_s"].get<double>() / 1e6, r["rays_per_cpu_s"].get<double>() / 1e6,
+                r["cpu_per_wall"].get<double>());
+  std::printf("load average: %.2f (other jobs on the machine lower the wall-clock figures)\n", LoadAverage());
   std::printf("identical across thread counts: %s\n", identical ? "yes" : "NO");
 }
 

@@ -79,8 +79,9 @@ TEST(MapIoTest, MlsRoundTripsExactly) {
   EXPECT_EQ(back.grid().cols, map.grid().cols);
   EXPECT_EQ(back.grid().rows, map.grid().rows);
   EXPECT_EQ(back.cell_offsets(), map.cell_offsets());
-  ASSERT_EQ(back.patches().size(), map.patches().size());
-  EXPECT_EQ(std::memcmp(back.patches().data(), map.patches().data(), map.patches().size() * sizeof(MlsPatch)), 0);
+  const std::vector<MlsPatch> back_patches = back.patches(), patches = map.patches();
+  ASSERT_EQ(back_patches.size(), patches.size());
+  EXPECT_EQ(std::memcmp(back_patches.data(), patches.data(), patches.size() * sizeof(MlsPatch)), 0);
   EXPECT_FLOAT_EQ(back.params().clearance_m, 0.7);
   EXPECT_FLOAT_EQ(back.params().gap_threshold_m, 0.25);
   EXPECT_EQ(loaded.info.num_patches, map.patches().size());

@@ -128,10 +128,11 @@ TEST_F(MapBuilderTest, GeometryMlsIsThreadIndependent) {
   const MlsMap a = BuildMlsFromGeometry(caster_, params, 1);
   const MlsMap b = BuildMlsFromGeometry(caster_, params, 2);
   EXPECT_EQ(a.cell_offsets(), b.cell_offsets());
-  ASSERT_EQ(a.patches().size(), b.patches().size());
-  for (std::size_t k = 0; k < a.patches().size(); ++k) {
-    EXPECT_EQ(a.patches()[k].z_m, b.patches()[k].z_m);
-    EXPECT_EQ(a.patches()[k].depth_m, b.patches()[k].depth_m);
+  const std::vector<MlsPatch> pa = a.patches(), pb = b.patches();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    EXPECT_EQ(pa[k].z_m, pb[k].z_m);
+    EXPECT_EQ(pa[k].depth_m, pb[k].depth_m);
   }
 }
 
