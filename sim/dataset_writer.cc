@@ -30,7 +30,8 @@ void WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
   const std::filesystem::path tmp = TempName(path);
   bool ok = false;
   try {
-    ok = cv::imwrite(tmp.string(), image);
+    // zlib level 4: most of level 9's size at a fraction of its time (OpenCV's default is 1).
+    ok = cv::imwrite(tmp.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 4});
   } catch (const cv::Exception& e) {
     throw InputError(path.string(), 0, "--out", std::string("cannot write the image: ") + e.what());
   }
