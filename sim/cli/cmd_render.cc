@@ -2,6 +2,9 @@
 // picture), `world export` (the render meshes as PLY), `dataset` (camera images along a scenario run) and
 // `bench render` (frames per second of the off-screen renderer).
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <thread>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -110,6 +113,9 @@ void RunRender(const RenderOptions& o) {
   const WorldDescription world = LoadWorldArgument(o.world);
   const Isometry3 T_world_body = ParsePose(o.pose);
   CheckPoseInsideWorld(world, T_world_body);
+  if (!(o.hfov_deg > 0.0 && o.hfov_deg < 170.0)) {
+    throw InputError("<command line>", 0, "--hfov", "must be between 0 and 170 degrees");
+  }
   sim::CameraParams cp;
   cp.width_px = o.width;
   cp.height_px = o.height;
@@ -209,6 +215,7 @@ struct BenchResult {
   std::string world;
   int width = 0, height = 0, frames = 0;
   double fps = 0, ms_per_frame = 0;
+  double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame: load-independent cost
   std::size_t triangles = 0;
   double upload_s = 0, first_frame_s = 0;
 };
@@ -249,6 +256,7 @@ BenchResult BenchOne(const std::string& world_name, const std::string& path_name
   r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
   for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
   const auto t1 = std::chrono::steady_clock::now();
+  const std::clock_t c1 = std::clock();
   for (int i = 0; i < frames; ++i) {
     const render::RenderOutput out = renderer->Render(cam, view(4 + i));
     if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
@@ -256,6 +264,7 @@ BenchResult BenchOne(const std::string& world_name, const std::string& path_name
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   r.fps = frames / s;
   r.ms_per_frame = 1000.0 * s / frames;
+  r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC / frames;
   return r;
 }
 
@@ -269,6 +278,8 @@ void RunBench(bool json, int frames) {
     auto r = render::MakeOsmesaRenderer({16, 16, 2, 0});
     description = r->Description();
   }
+  double load[1] = {0.0};
+  if (getloadavg(load, 1) != 1) load[0] = -1.0;
   const char* threads_env = std::getenv("LP_NUM_THREADS");
   const std::string threads = threads_env ? threads_env : "2";
   if (json) {
@@ -278,17 +289,21 @@ void RunBench(bool json, int frames) {
     j["llvmpipe_threads"] = threads;
     j["readback"] = "rgb8 + float depth";
     j["target_fps_720x576"] = 30;
+    j["load_average_1min"] = load[0];  // other processes on the machine lower the wall-clock fps
+    j["cores"] = std::thread::hardware_concurrency();
     for (const BenchResult& r : results) {
       j["results"].push_back({{"world", r.world}, {"width", r.width}, {"height", r.height}, {"frames", r.frames},
-                              {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"triangles", r.triangles},
+                              {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"cpu_ms_per_frame", r.cpu_ms_per_frame}, {"triangles", r.triangles},
                               {"scene_build_upload_s", r.upload_s}, {"first_frame_with_shadow_map_s", r.first_frame_s}});
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "renderer: " << description << ", " << threads << " llvmpipe threads; colour + depth read back\n";
+    std::cout << "renderer: " << description << ", " << threads << " llvmpipe threads; colour + depth read back; load average "
+              << load[0] << " on " << std::thread::hardware_concurrency() << " cores\n";
     for (const BenchResult& r : results) {
-      std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
-                  r.world.c_str(), r.width, r.height, r.triangles, r.fps, r.ms_per_frame, r.upload_s, r.first_frame_s);
+      std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
+                  r.world.c_str(), r.width, r.height, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame, r.upload_s,
+                  r.first_frame_s);
     }
   }
 }

@@ -13,6 +13,10 @@
 #include <opencv2/imgproc.hpp>
 #include <iostream>
 #include <string>
+#include <cstdio>
+#include <array>
+
+#include <sys/wait.h>
 
 #include "localizer/input_error.h"
 #include "localizer/pose.h"
@@ -244,6 +248,44 @@ TEST(RenderSceneTest, PlyExportHoldsEveryTriangle) {
   EXPECT_EQ(std::filesystem::file_size(file), body_start + vertices * 15 + faces * 13);
   std::filesystem::remove(file);
   EXPECT_THROW(ExportScenePly(scene, "/nonexistent_dir/x.ply"), simloc::InputError);
+}
+
+// Runs the real binary; returns the exit code and stderr.
+std::pair<int, std::string> RunSimloc(const std::string& args) {
+  const std::string cmd = std::string(SIMLOC_BINARY) + " " + args + " 2>&1 >/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string err;
+  std::array<char, 512> buf;
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) err += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WEXITSTATUS(status), err};
+}
+
+TEST(RenderCliTest, BadInputExitsTwoNamingFileAndKey) {
+  if (!std::filesystem::exists(SIMLOC_BINARY)) GTEST_SKIP() << "simloc binary not built";
+  const std::string world = std::string(SIMLOC_DATA_DIR) + "/worlds/flat_box.yaml";
+  const std::string out = (std::filesystem::temp_directory_path() / "simloc_render_cli_test.png").string();
+  struct Case {
+    std::string args, must_contain;
+  } cases[] = {
+      {"render " + world + " --pose 1e6,0,1,0,0,0 --out " + out, "'--pose'"},       // outside the world
+      {"render " + world + " --pose 0,0,-50,0,0,0 --out " + out, "below the terrain"},
+      {"render " + world + " --pose 0,0,1,0,0 --out " + out, "'--pose'"},           // five numbers
+      {"render " + world + " --pose 0,0,1,0,0,0 --hfov 0 --out " + out, "'--hfov'"},  // impossible intrinsics
+      {"render " + world + " --pose 0,0,1,0,0,0 --out /nonexistent_dir/x.png", "'--out'"},
+      {"render no_such_world --pose 0,0,1,0,0,0 --out " + out, "no_such_world.yaml"},
+  };
+  for (const Case& c : cases) {
+    const auto [code, err] = RunSimloc(c.args);
+    EXPECT_EQ(code, 2) << c.args << "\n" << err;
+    EXPECT_NE(err.find(c.must_contain), std::string::npos) << c.args << "\n" << err;
+  }
+  EXPECT_NE(RunSimloc("render " + world + " --pose 1e6,0,1,0,0,0 --out " + out).second.find(world),
+            std::string::npos);  // the world file is named
+  const auto [ok_code, ok_err] = RunSimloc("render " + world + " --pose 0,0,1,0,0,0 --width 64 --height 48 --out " + out);
+  EXPECT_EQ(ok_code, 0) << ok_err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  std::filesystem::remove(out);
 }
 
 }  // namespace
