@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 #include "localizer/input_error.h"
@@ -92,6 +94,39 @@ TEST_F(DatasetTest, MissingOrInconsistentFilesAreInputErrors) {
   }
   std::filesystem::remove(dir_ / "camera" / "calibration.yaml");
   EXPECT_THROW(LoadDataset(dir_), InputError);
+}
+
+std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// End to end through the real binary and the scenario runner: a short drive, twice with the same seed.
+TEST_F(DatasetTest, SimlocDatasetIsDeterministicAndLoadsBack) {
+  if (!std::filesystem::exists(SIMLOC_BINARY)) GTEST_SKIP() << "simloc binary not built";
+  const std::string scenario = std::string(SIMLOC_DATA_DIR) + "/tests/data/scenarios/short_drive.yaml";
+  auto run = [&](const std::filesystem::path& out, const std::string& threads) {
+    const std::string cmd = "LP_NUM_THREADS=" + threads + " " + std::string(SIMLOC_BINARY) + " dataset " + scenario +
+                            " --out " + out.string() + " --rate 5 --duration 1 --width 96 --height 72 >/dev/null 2>&1";
+    return std::system(cmd.c_str());
+  };
+  ASSERT_EQ(run(dir_ / "a", "2"), 0);
+  ASSERT_EQ(run(dir_ / "b", "1"), 0);  // another llvmpipe thread count must not change a byte
+  const Dataset a = LoadDataset(dir_ / "a");
+  ASSERT_EQ(a.frames.size(), 6u);  // t = 0, 0.2, ..., 1.0
+  EXPECT_EQ(a.intrinsics.width_px, 96);
+  for (std::size_t i = 0; i < a.frames.size(); ++i) {
+    EXPECT_NEAR(a.frames[i].stamp_s, 0.2 * i, 1e-6);
+    const Image img = LoadDatasetImage(a, i);
+    EXPECT_EQ(img.rgb.size(), 96u * 72u * 3u);
+    EXPECT_EQ(img.depth_m.size(), 96u * 72u);
+    const std::string name = a.frames[i].rgb_file.filename().string();
+    EXPECT_EQ(ReadFile(dir_ / "a" / "camera" / "rgb" / name), ReadFile(dir_ / "b" / "camera" / "rgb" / name)) << name;
+    EXPECT_EQ(ReadFile(dir_ / "a" / "camera" / "depth" / name), ReadFile(dir_ / "b" / "camera" / "depth" / name)) << name;
+  }
+  EXPECT_EQ(ReadFile(dir_ / "a" / "camera" / "poses.tum"), ReadFile(dir_ / "b" / "camera" / "poses.tum"));
+  // The robot drives forward: the camera moves.
+  EXPECT_GT((a.frames.back().T_world_camera.translation() - a.frames.front().T_world_camera.translation()).norm(), 0.05);
 }
 
 }  // namespace
