@@ -11,6 +11,10 @@
 
 namespace simloc {
 
+// A cluster whose tops differ by less than this is one smooth surface (terrain, a slab): its mean height is the
+// better estimate. Larger spreads mean an edge (a wall over the ground): keep the highest so nothing sticks out.
+constexpr double kSmoothSurfaceM = 0.05;
+
 std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, double gap_threshold_m) {
   std::vector<MlsPatch> patches;
   if (intervals.empty()) return patches;
@@ -18,18 +22,20 @@ std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, dou
             [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m || (a.bottom_m == b.bottom_m && a.top_m < b.top_m); });
   std::size_t k = 0;
   while (k < intervals.size()) {
-    double bottom = intervals[k].bottom_m, top = intervals[k].top_m;
+    double bottom = intervals[k].bottom_m, top = intervals[k].top_m, lowest_top = top;
     double sum = intervals[k].top_m, sum_sq = intervals[k].top_m * intervals[k].top_m;
     int n = 1;
     std::size_t m = k + 1;
     for (; m < intervals.size() && (intervals[m].bottom_m <= top || intervals[m].bottom_m - top < gap_threshold_m); ++m) {
       top = std::max(top, intervals[m].top_m);
+      lowest_top = std::min(lowest_top, intervals[m].top_m);
       sum += intervals[m].top_m;
       sum_sq += intervals[m].top_m * intervals[m].top_m;
       ++n;
     }
     const double mean = sum / n;
     const double variance = std::max(0.0, sum_sq / n - mean * mean);
+    if (top - lowest_top < kSmoothSurfaceM) top = mean;
     patches.push_back({static_cast<float>(top), static_cast<float>(top - bottom), static_cast<float>(variance)});
     k = m;
   }

@@ -42,9 +42,10 @@ struct ZInterval {
   double top_m = 0.0;
 };
 
-// Merges intervals whose gaps are below gap_threshold_m into patches, ascending: top = highest top of the
-// cluster (nothing in the cell sticks out above the patch), depth down to its lowest bottom, variance of the
-// contributing tops.
+// Merges intervals whose gaps are below gap_threshold_m into patches, ascending. top: the mean of the
+// contributing tops when they differ by less than 5 cm (one smooth surface such as sloped terrain, where the
+// mean is the unbiased height), else the highest (an edge, e.g. a wall over the ground: nothing may stick out
+// above the patch); depth down to the lowest bottom; variance of the contributing tops.
 std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, double gap_threshold_m);
 
 class MlsMap final : public Map {

@@ -181,6 +181,11 @@ TEST(MlsMapTest, PatchesFromIntervalsMergesGapsBelowTheThreshold) {
   // Zero-depth intervals and a zero threshold keep distinct heights apart.
   EXPECT_EQ(PatchesFromIntervals({{1, 1}, {1, 1}, {2, 2}}, 0.0).size(), 2u);
   EXPECT_TRUE(PatchesFromIntervals({}, 0.3).empty());
+  // A smooth surface (tops within 5 cm) takes the mean top.
+  const auto smooth = PatchesFromIntervals({{-0.1, 0.0}, {-0.08, 0.02}, {-0.06, 0.04}}, 0.3);
+  ASSERT_EQ(smooth.size(), 1u);
+  EXPECT_NEAR(smooth[0].z_m, 0.02, 1e-6);
+  EXPECT_NEAR(smooth[0].depth_m, 0.12, 1e-6);
 }
 
 TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {

@@ -171,8 +171,9 @@ TEST(MapBuilderPointsTest, PointsClusterIntoLevelsByTheGapThreshold) {
   const MlsMap map = BuildMlsFromPoints(points, params);
   const auto under = map.PatchesAt(0.1, 0.05);
   ASSERT_EQ(under.size(), 2u);
-  EXPECT_NEAR(under[0].z_m, 0.02, 1e-6);
-  EXPECT_NEAR(under[1].z_m, 3.02, 1e-6);
+  // Smooth surfaces take the mean height of their points.
+  EXPECT_NEAR(under[0].z_m, 0.01, 2e-3);
+  EXPECT_NEAR(under[1].z_m, 3.01, 2e-3);
   EXPECT_EQ(map.PatchesAt(0.9, 0.45).size(), 1u);
   EXPECT_EQ(map.GroundHeights(0.1, 0.05).size(), 2u);
 }
