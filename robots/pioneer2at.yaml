@@ -51,12 +51,17 @@ imu:
   accel_bias_walk_mps2: 0.001
   attitude_noise_deg: 0.17
 
+# Odometry calibrated the way a Pioneer's firmware is, to its effective skid-steer track: the simulated robot's
+# wheels slip sideways in turns, so it turns ~1.3x less than its wheels say (measured on the campus loop).
+# track_error 0.33 is that effective track plus a 3% residual error; the radius errors differ by 0.05%.
+# Result: ~13 m / 22 deg off after the 284 m campus loop (4.7% of the distance). With the nominal track the
+# odometry ended 73 m / 89 deg off, far worse than a real, calibrated Pioneer.
 odometry:
   rate_hz: 50
   encoder_ticks_per_rev: 500
   scale_error_left: 0.01
-  scale_error_right: -0.008
-  track_error: 0.03
+  scale_error_right: 0.0095
+  track_error: 0.33
   noise_per_tick: 0.5
 
 camera:
