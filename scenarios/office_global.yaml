@@ -2,7 +2,8 @@
 # ~140 particles per m^2, any heading) on the exact MLS map at 0.05 m, while the robot drives the
 # office_tour loop. Success is the COAG test: every particle within 1 m of the true position (R = 1.0) within
 # 15 resampling steps. The room has repeated identical furniture and the same poster twice, so some seeds
-# need the robot to drive before the symmetry breaks.
+# need the robot to drive before the symmetry breaks. KLD-sampling shrinks the set to >= 1,000 once converged.
+# Tempered likelihood (sigma 0.3 m, log-likelihood x 0.1) so the first scans keep several hypotheses.
 name: office_global
 world: office
 robot: pioneer2at
@@ -17,7 +18,8 @@ localizer:
   algorithm: {kind: passive, sweep: {from_deg: 10, to_deg: -20, rate_deg_s: 30}}
   particles: 20000
   init: {global: {region: [0, 0, 15.3, 9.5]}}
-  noise: {beam: {sigma_m: 0.1, max_beams: 40}}
+  noise: {beam: {sigma_m: 0.3, max_beams: 40, log_likelihood_scale: 0.1}}
+  kld: {min_particles: 1000}
 expect:
   global_success: {equals: true}
   converged_within_updates: {max: 15}
