@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "localizer/input_error.h"
+#include "sim/render_scene.h"
 
 namespace simloc::sim {
 
@@ -190,5 +191,16 @@ Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_bas
   }
   return image;
 }
+
+WorldCamera::WorldCamera(const WorldDescription& world, const CameraParams& params, uint64_t seed,
+                         const std::string& source) {
+  const CameraIntrinsics k = CameraIntrinsicsFromParams(params, source);  // validate before the heavy work
+  renderer_ = render::MakeOsmesaRenderer({k.width_px, k.height_px, 2, 4096});
+  renderer_->SetScene(BuildRenderScene(world));
+  renderer_->SetLighting(RenderLightingFromWorld(world.lighting));
+  sensor_ = std::make_unique<CameraSensor>(params, *renderer_, seed, source);
+}
+
+WorldCamera::~WorldCamera() = default;
 
 }  // namespace simloc::sim

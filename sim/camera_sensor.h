@@ -18,6 +18,7 @@
 #include "localizer/messages.h"
 #include "render/renderer.h"
 #include "sim/robot_description.h"
+#include "sim/world_description.h"
 
 namespace simloc::sim {
 
@@ -66,6 +67,24 @@ class CameraSensor {
   std::mt19937_64 rng_;
   bool requested_ = false;
   std::unique_ptr<Lens> lens_;  // null when there is no distortion
+};
+
+// A camera with its own off-screen renderer holding the world's scene and light: everything a scenario runner
+// needs to take pictures (construct once per run; scene upload takes ~0.5 s on the campus).
+class WorldCamera {
+ public:
+  WorldCamera(const WorldDescription& world, const CameraParams& params, uint64_t seed,
+              const std::string& source = "robot");
+  ~WorldCamera();
+  WorldCamera(const WorldCamera&) = delete;
+  WorldCamera& operator=(const WorldCamera&) = delete;
+
+  CameraSensor& sensor() { return *sensor_; }
+  render::Renderer& renderer() { return *renderer_; }
+
+ private:
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<CameraSensor> sensor_;
 };
 
 }  // namespace simloc::sim

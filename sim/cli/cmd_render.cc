@@ -190,10 +190,9 @@ void RunDataset(const DatasetOptions& o) {
   if (!(rate > 0) || rate > runner_params.groundtruth_hz) {
     throw InputError("<command line>", 0, "--rate", "camera rate must be in (0, ground-truth rate]");
   }
-  auto renderer = MakeWorldRenderer(scenario.world, cp.width_px, cp.height_px,
-                                    sim::RenderLightingFromWorld(scenario.world.lighting));
-  sim::CameraSensor camera(cp, *renderer, sim::DeriveSeed(scenario.seed, "camera"),
-                           scenario.robot.source.empty() ? "robot" : scenario.robot.source);
+  sim::WorldCamera world_camera(scenario.world, cp, sim::DeriveSeed(scenario.seed, "camera"),
+                                scenario.robot.source.empty() ? "robot" : scenario.robot.source);
+  sim::CameraSensor& camera = world_camera.sensor();
   sim::ScenarioRunner runner(scenario, nullptr, runner_params);
   sim::DatasetInfo info;
   info.scenario = scenario.source.string();
