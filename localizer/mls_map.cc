@@ -96,6 +96,13 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     }
   offsets_ = std::move(tiled_offsets);
   patches_ = std::move(tiled_patches);
+  cast_cells_.resize(slots);
+  for (std::size_t k = 0; k < slots; ++k) {
+    const uint32_t count = offsets_[k + 1] - offsets_[k];
+    if (count == 0) cast_cells_[k] = {-std::numeric_limits<float>::infinity(), 0.0f};
+    else if (count == 1) cast_cells_[k] = {patches_[offsets_[k]].z_m, patches_[offsets_[k]].depth_m};
+    else cast_cells_[k] = {0.0f, std::numeric_limits<float>::quiet_NaN()};
+  }
 }
 
 std::vector<uint32_t> MlsMap::cell_offsets() const {
@@ -144,23 +151,32 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   const MlsPatch* patches = patches_.data();
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
+  const CastCell* cast_cells = cast_cells_.data();
+  // Where the ray, inside the cell over [t0, t1] at heights [z_lo, z_hi], enters [bottom, top]; +inf if never.
+  auto interval_hit = [oz, dz, inv_dz](double bottom, double top, double t0, double t1, double z_lo, double z_hi,
+                                       bool origin_in_cell) -> double {
+    if (z_hi < bottom || z_lo > top) return std::numeric_limits<double>::infinity();
+    // Starting inside a solid is not entering it.
+    if (origin_in_cell && bottom < oz && oz < top) return std::numeric_limits<double>::infinity();
+    double t = t0;
+    if (dz > 0) t = std::max(t0, (bottom - oz) * inv_dz);
+    else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
+    return std::min(t, t1);
+  };
   auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
     const std::size_t c = Slot(i, j);
-    const uint32_t end = offsets[c + 1];
-    uint32_t p = offsets[c];
-    if (p == end) return -1.0;
+    const CastCell cell = cast_cells[c];
     const double z0 = oz + dz * t0, z1 = oz + dz * t1;
     const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
     double best = std::numeric_limits<double>::infinity();
-    for (; p < end; ++p) {
-      const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
-      if (z_hi < bottom || z_lo > top) continue;
-      // Starting inside a solid is not entering it.
-      if (origin_in_cell && bottom < oz && oz < top) continue;
-      double t = t0;
-      if (dz > 0) t = std::max(t0, (bottom - oz) * inv_dz);
-      else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
-      best = std::min(best, std::min(t, t1));
+    if (!std::isnan(cell.depth_m)) {
+      const double top = cell.top_m;
+      best = interval_hit(top - double(cell.depth_m), top, t0, t1, z_lo, z_hi, origin_in_cell);
+    } else {
+      for (uint32_t p = offsets[c]; p < offsets[c + 1]; ++p) {
+        const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
+        best = std::min(best, interval_hit(bottom, top, t0, t1, z_lo, z_hi, origin_in_cell));
+      }
     }
     return best < std::numeric_limits<double>::infinity() ? best : -1.0;
   };
@@ -227,7 +243,7 @@ std::size_t MlsMap::MultiLevelCells() const {
 
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
-         pyramid_.MemoryBytes();
+         cast_cells_.capacity() * sizeof(CastCell) + pyramid_.MemoryBytes();
 }
 
 }  // namespace simloc

@@ -104,6 +104,12 @@ class MlsMap final : public Map {
   std::size_t tiles_x_ = 0;
   std::vector<uint32_t> offsets_;  // per slot, NumSlots + 1
   std::vector<MlsPatch> patches_;  // in slot order
+  // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
+  // -inf for empty cells, or depth NaN for cells with several patches (then the CSR is walked).
+  struct CastCell {
+    float top_m, depth_m;
+  };
+  std::vector<CastCell> cast_cells_;
   internal::ZRangePyramid pyramid_;
 };
 
