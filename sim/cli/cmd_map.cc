@@ -429,6 +429,7 @@ struct AgreementOptions {
   std::string cache;
   double mls_cell_m = 0.1;
   double elevation_cell_m = 0.25;
+  std::vector<std::string> extra_maps;  // further map files to compare (e.g. an MLS map from scans)
 };
 
 struct Agreement {
@@ -471,6 +472,17 @@ void BenchMapAgreement(const AgreementOptions& o) {
     maps.push_back(sim::LoadOrBuildMap(world_file, e.kind, e.source, e.cell, cache));
     a.map_time_s = SecondsSince(t0);
     results.push_back(a);
+  }
+  std::vector<double> cells;
+  for (const Entry& e : entries) cells.push_back(e.cell);
+  for (const std::string& file : o.extra_maps) {
+    Agreement a;
+    a.name = std::filesystem::path(file).filename().string();
+    const auto t0 = Clock::now();
+    maps.push_back(LoadMap(file));
+    a.map_time_s = SecondsSince(t0);
+    results.push_back(a);
+    cells.push_back(MapJson(*maps.back()).value("cell_m", 0.0));
   }
 
   // Poses on the exact multi-level ground, shared by every map.
@@ -533,8 +545,9 @@ void BenchMapAgreement(const AgreementOptions& o) {
               "map time");
   for (std::size_t m = 0; m < results.size(); ++m) {
     const Agreement& a = results[m];
-    std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", a.name.c_str(), entries[m].cell, a.median_m,
-                a.p95_m, 100 * a.within_10cm, 100 * a.both_miss, a.map_time_s, a.built ? "built" : "cache");
+    std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", a.name.c_str(), cells[m], a.median_m,
+                a.p95_m, 100 * a.within_10cm, 100 * a.both_miss, a.map_time_s,
+                m >= entries.size() ? "file" : a.built ? "built" : "cache");
   }
 }
 
@@ -598,6 +611,7 @@ void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& /*ctx*/) {
   ba->add_option("--cache", ag->cache, "Map cache folder (default $SIMLOC_MAP_CACHE or build/map_cache)");
   ba->add_option("--mls-cell", ag->mls_cell_m, "MLS cell [m] (default 0.1)");
   ba->add_option("--elevation-cell", ag->elevation_cell_m, "Elevation cell [m] (default 0.25)");
+  ba->add_option("--map", ag->extra_maps, "Also compare this map file (repeatable), e.g. an MLS map from scans");
   ba->callback([ag] { BenchMapAgreement(*ag); });
 }
 
