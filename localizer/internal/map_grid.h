@@ -88,6 +88,10 @@ inline std::optional<GridRay> PrepareRay(const MapGrid& grid, double ox, double 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   GridRay r{ox, oy, oz, dx, dy, dz, 0, 0, 0, 0, 0.0, max_range_m};
   if (!(max_range_m > 0)) return std::nullopt;
+  // A NaN would make the walk step nowhere forever.
+  if (!std::isfinite(ox) || !std::isfinite(oy) || !std::isfinite(oz) || !std::isfinite(dx) || !std::isfinite(dy) ||
+      !std::isfinite(dz) || std::isnan(max_range_m))
+    return std::nullopt;
   auto slab = [&](double o, double d, double lo, double hi, double& inv, int& step) {
     if (d == 0.0) {
       inv = kInf;

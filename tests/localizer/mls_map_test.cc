@@ -209,6 +209,16 @@ TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {
   }
 }
 
+TEST(MlsMapTest, NonFiniteRaysMissInsteadOfHanging) {
+  const MlsMap map = RandomMap(20, 20, 0.1, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {nan, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({nan, 0.0, 1.0}, {1.0, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {inf, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, nan));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, -1.0));
+}
+
 TEST(MlsMapTest, RejectsInconsistentStorage) {
   const MapGrid grid{0.1, 0, 0, 2, 1};
   EXPECT_THROW(MlsMap(grid, {}, {0, 1}, {{0, 0, 0}}), InputError);               // too few offsets
