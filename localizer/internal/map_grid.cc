@@ -18,6 +18,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     cells[c] = {min_bottom_m[c], max_top_m[c], bands ? band_lo_m[c] : kInf, bands ? band_hi_m[c] : -kInf};
   }
   const std::vector<ZRangePyramid::Block>* child = &cells;
+  const ZRangePyramid::Level* child_level = nullptr;  // null: the row-major cells
   int child_cols = grid.cols, child_rows = grid.rows;
   double block_m = grid.cell_m;
   for (int l = 0; l < num_levels; ++l) {
@@ -29,11 +30,13 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     level.rows = (child_rows + f - 1) / f;
     block_m *= f;
     level.block_m = block_m;
-    level.blocks.assign(static_cast<std::size_t>(level.cols) * level.rows, {kInf, -kInf, -kInf, kInf});
+    level.tiles_x = static_cast<std::size_t>((level.cols + 3) / 4);
+    level.blocks.assign(level.tiles_x * static_cast<std::size_t>((level.rows + 3) / 4) * 16, {kInf, -kInf, -kInf, kInf});
     for (int cj = 0; cj < child_rows; ++cj) {
       for (int ci = 0; ci < child_cols; ++ci) {
-        const ZRangePyramid::Block& c = (*child)[static_cast<std::size_t>(cj) * child_cols + ci];
-        ZRangePyramid::Block& b = level.blocks[static_cast<std::size_t>(cj / f) * level.cols + ci / f];
+        const ZRangePyramid::Block& c =
+            (*child)[child_level ? child_level->Index(ci, cj) : static_cast<std::size_t>(cj) * child_cols + ci];
+        ZRangePyramid::Block& b = level.blocks[level.Index(ci / f, cj / f)];
         b.min_bottom_m = std::min(b.min_bottom_m, c.min_bottom_m);
         b.max_top_m = std::max(b.max_top_m, c.max_top_m);
         b.band_lo_m = std::max(b.band_lo_m, c.band_lo_m);
@@ -42,6 +45,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     }
     pyramid.levels.push_back(std::move(level));
     child = &pyramid.levels.back().blocks;
+    child_level = &pyramid.levels.back();
     child_cols = pyramid.levels.back().cols;
     child_rows = pyramid.levels.back().rows;
   }

@@ -47,10 +47,16 @@ struct ZRangePyramid {
   struct Block {
     float min_bottom_m, max_top_m, band_lo_m, band_hi_m;
   };
+  // Blocks are stored in 4 x 4 tiles, so that a ray's neighbouring blocks in any direction share cache lines.
   struct Level {
     int cols = 0, rows = 0;
+    std::size_t tiles_x = 0;
     double block_m = 0.0;
     std::vector<Block> blocks;
+    std::size_t Index(int i, int j) const {
+      return ((static_cast<std::size_t>(j >> 2) * tiles_x + static_cast<std::size_t>(i >> 2)) << 4) +
+             static_cast<std::size_t>(((j & 3) << 2) | (i & 3));
+    }
   };
   int factor = 4;
   std::vector<Level> levels;  // levels[0] is level 1
@@ -172,7 +178,7 @@ double WalkLevel(const MapGrid& grid, const ZRangePyramid* pyramid, const GridRa
       }
     } else {
       const double t_end = std::min(t_exit, tb);
-      const ZRangePyramid::Block& block = blocks->blocks[static_cast<std::size_t>(j) * blocks->cols + i];
+      const ZRangePyramid::Block& block = blocks->blocks[blocks->Index(i, j)];
       const double za = r.oz + r.dz * t_cur, zb = r.oz + r.dz * t_end;
       const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
       const bool touches = z_hi >= block.min_bottom_m - kSkipSlackM && z_lo <= block.max_top_m + kSkipSlackM &&
