@@ -9,8 +9,11 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <unistd.h>
 
 #include "localizer/pose.h"
+#include "localizer/input_error.h"
+#include "sim/map_cache.h"
 #include "sim/world_loader.h"
 #include "sim/world_raycaster.h"
 
@@ -206,6 +209,29 @@ void CheckElevatedShapes(const std::string& name) {
     ++checked;
   }
   EXPECT_GE(checked, 1) << name << " has no elevated shape with free space under it";
+}
+
+TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {
+  const std::filesystem::path world = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / ("simloc_map_cache_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(cache);
+  const auto path = MapCachePath(world, "elevation", "aerial", 0.5, cache);
+  {
+    const auto a = LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache);
+    ASSERT_TRUE(std::filesystem::exists(path));
+    EXPECT_EQ(a->Kind(), "elevation");
+    EXPECT_EQ(a.get(), LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache).get());  // shared in-process
+  }
+  EXPECT_NE(path, MapCachePath(world, "elevation", "aerial", 0.5, cache, 7));  // the seed is part of the key
+  EXPECT_NE(path, MapCachePath(world, "mls", "geometry", 0.5, cache));
+  std::filesystem::resize_file(path, 100);  // damaged: rebuilt, not an error
+  EXPECT_EQ(LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache)->Kind(), "elevation");
+  EXPECT_GT(std::filesystem::file_size(path), 100u);
+  EXPECT_THROW(LoadOrBuildMap(world, "mls", "aerial", 0.1, cache), InputError);
+  EXPECT_THROW(LoadOrBuildMap(world, "mls", "geometry", 0.0, cache), InputError);
+  EXPECT_THROW(LoadOrBuildMap(world, "voxel", "geometry", 0.1, cache), InputError);
+  std::filesystem::remove_all(cache);
 }
 
 TEST(MapBuilderWorldsTest, BridgeCellsHoldRoadAndDeck) { CheckElevatedShapes("bridge"); }
