@@ -9,6 +9,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
+#include <unistd.h>
 
 #include "localizer/elevation_map.h"
 #include "localizer/input_error.h"
@@ -19,11 +20,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+fs::path TempDir() { return fs::temp_directory_path() / ("simloc_map_io_test_" + std::to_string(::getpid())); }
+
 fs::path TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("simloc_map_io_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  fs::create_directories(TempDir());
+  return TempDir() / name;
 }
+
+class RemoveTempDir : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(TempDir()); }
+};
+const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
 
 MlsMap SmallMls() {
   MapGrid grid{0.2, -3.0, 4.0, 7, 5};
