@@ -7,6 +7,7 @@
 # COAG test: every particle within 1 m of the true position (R = 1.0) within 15 resampling steps.
 # Tempered likelihood (sigma 0.5 m, log-likelihood x 0.1): with the tracking model (sigma 0.2 m) one scan
 # leaves a single surviving hypothesis, often 1-2 m off, and KLD then shrinks the set around it.
+# Measured (docs/localizer.md): success for seeds 1 and 2; seed 3 reaches R = 1.0 one resampling step late.
 name: campus_global
 world: campus
 robot: pioneer2at
