@@ -36,6 +36,7 @@ struct ControllerSpec {
   RouteSpec route;                       // waypoints, stop_scan_go
   std::vector<VelocitySegment> script;   // velocity_script
   double every_m = 5.0;                  // stop_scan_go: distance between stops
+  bool follow_estimate = false;          // steer on the localizer's estimate (scenario `follow: estimate`)
 };
 
 const char* ControllerKindName(ControllerSpec::Kind kind);

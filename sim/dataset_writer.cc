@@ -8,7 +8,6 @@
 
 #include "localizer/input_error.h"
 #include "localizer/pose.h"
-#include "sim/pan_tilt_unit.h"
 
 namespace simloc::sim {
 namespace {
@@ -111,6 +110,10 @@ DatasetWriter::~DatasetWriter() {
 }
 
 void DatasetWriter::Add(const Image& image, const Eigen::Isometry3d& T_world_base) {
+  AddWithCameraPose(image, T_world_base * image.T_base_camera);
+}
+
+void DatasetWriter::AddWithCameraPose(const Image& image, const Eigen::Isometry3d& T_world_camera) {
   const int w = image.intrinsics.width_px, h = image.intrinsics.height_px;
   if (!calibration_written_) {
     WriteCalibrationYaml(dir_ / "camera" / "calibration.yaml", image.intrinsics, image.T_base_camera);
@@ -118,7 +121,7 @@ void DatasetWriter::Add(const Image& image, const Eigen::Isometry3d& T_world_bas
   }
   WriteRgbPng(dir_ / "camera" / "rgb" / FrameName(count_, ".png"), w, h, image.rgb);
   if (!image.depth_m.empty()) WriteDepthPng(dir_ / "camera" / "depth" / FrameName(count_, ".png"), w, h, image.depth_m);
-  poses_ << TumLine(image.stamp_s, T_world_base * image.T_base_camera);
+  poses_ << TumLine(image.stamp_s, T_world_camera);
   poses_.flush();
   ++count_;
 }
@@ -146,19 +149,8 @@ void DatasetWriter::Finish() {
   Commit(tmp, meta);
 }
 
-CameraDatasetSink::CameraDatasetSink(const ScenarioRunner& runner, CameraSensor& camera,
-                                     const PanTiltParams& pan_tilt, DatasetWriter& writer, double rate_hz)
-    : runner_(runner), camera_(camera), pan_tilt_(pan_tilt), writer_(writer), period_s_(1.0 / rate_hz) {}
-
-void CameraDatasetSink::OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) {
-  // Capture k is due at k * period; comparing with a small tolerance keeps the schedule on the ground-truth
-  // grid without float drift (k is counted, never accumulated).
-  if (stamp_s + 1e-9 < next_index_ * period_s_) return;
-  while ((next_index_ + 1) * period_s_ <= stamp_s + 1e-9) ++next_index_;
-  ++next_index_;
-  const PanTiltState& s = runner_.pan_tilt().state();
-  const Eigen::Isometry3d T_base_camera = CameraMount(camera_.params(), pan_tilt_, s.tilt_rad, s.pan_rad);
-  writer_.Add(camera_.Capture(stamp_s, T_world_base, T_base_camera), T_world_base);
+void CameraDatasetSink::OnImage(const Image& image, const Eigen::Isometry3d& T_world_camera) {
+  writer_.AddWithCameraPose(image, T_world_camera);
 }
 
 }  // namespace simloc::sim

@@ -45,6 +45,8 @@ class DatasetWriter {
 
   // T_world_base: ground truth at image.stamp_s.
   void Add(const Image& image, const Eigen::Isometry3d& T_world_base);
+  // The same with the optical frame's true pose given directly (what RunSink::OnImage receives).
+  void AddWithCameraPose(const Image& image, const Eigen::Isometry3d& T_world_camera);
   void Finish();
   int count() const { return count_; }
 
@@ -57,22 +59,15 @@ class DatasetWriter {
   bool finished_ = false;
 };
 
-// A RunSink that captures the camera along a scenario run: at `rate_hz` (on the ground-truth samples, so the
-// rate should divide the runner's ground-truth rate) it renders the camera from the true pose, with the camera
-// mount following the pan/tilt unit's true angles when the camera sits on it.
+// A RunSink that writes every camera image of a scenario run (the runner renders them at the camera's rate_hz
+// from the true pose, the mount following the pan/tilt unit's true angles when the camera sits on it).
 class CameraDatasetSink : public RunSink {
  public:
-  CameraDatasetSink(const ScenarioRunner& runner, CameraSensor& camera, const PanTiltParams& pan_tilt,
-                    DatasetWriter& writer, double rate_hz);
-  void OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) override;
+  explicit CameraDatasetSink(DatasetWriter& writer) : writer_(writer) {}
+  void OnImage(const Image& image, const Eigen::Isometry3d& T_world_camera) override;
 
  private:
-  const ScenarioRunner& runner_;
-  CameraSensor& camera_;
-  PanTiltParams pan_tilt_;
   DatasetWriter& writer_;
-  double period_s_;
-  int64_t next_index_ = 0;
 };
 
 }  // namespace simloc::sim

@@ -58,9 +58,14 @@ RouteSpec ParseRoute(const YamlReader& r, const WorldDescription& world) {
 ControllerSpec ParseController(const YamlReader& c, const WorldDescription& world) {
   ControllerSpec spec;
   if (!c.IsMap()) c.FailHere("expected one of: waypoints, velocity_script, stop_scan_go");
-  const std::vector<std::string> keys = c.Keys();
+  std::vector<std::string> keys = c.Keys();
+  std::erase(keys, std::string("follow"));
   if (keys.size() != 1) c.FailHere("give exactly one controller: waypoints, velocity_script or stop_scan_go");
   const std::string& kind = keys.front();
+  spec.follow_estimate = c.GetEnum("follow", {"ground_truth", "estimate"}, "ground_truth") == "estimate";
+  if (spec.follow_estimate && kind == "velocity_script") {
+    c.Fail("follow", "a velocity_script does not steer on a pose (follow: estimate needs waypoints or stop_scan_go)");
+  }
   if (kind == "waypoints" || kind == "stop_scan_go") {
     const YamlReader r = c.Child(kind);
     spec.kind = kind == "waypoints" ? ControllerSpec::Kind::kWaypoints : ControllerSpec::Kind::kStopScanGo;
@@ -191,6 +196,10 @@ Scenario ParseScenario(const YamlReader& r) {
     out->Finish();
   }
   s.localizer_section = r.OptionalChild("localizer");
+  if (s.controller.follow_estimate && !s.localizer_section) {
+    r.Child("controller").Fail("follow", "follow: estimate needs a `localizer:` section (there is no estimate)");
+  }
+  if (s.robot.camera.enabled) CheckRate(r, "camera", s.robot.camera.rate_hz, s.physics_hz);
   s.expect_section = r.OptionalChild("expect");
   r.Finish();
   return s;

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "localizer/pose.h"
+#include "sim/camera_sensor.h"
 #include "sim/imu_sensor.h"
 #include "sim/laser_scanner.h"
 #include "sim/pan_tilt_unit.h"
@@ -86,7 +88,12 @@ struct ScenarioRunner::Impl {
         imu_schedule(s.robot.imu.rate_hz, s.physics_hz),
         odometry_schedule(s.robot.odometry.rate_hz, s.physics_hz),
         groundtruth_schedule(p.groundtruth_hz, s.physics_hz),
+        camera_wanted(s.robot.camera.enabled && (s.robot.camera.rate_hz > 0 || loc != nullptr)),
+        camera_schedule(camera_wanted ? s.robot.camera.rate_hz : 0.0, s.physics_hz),
+        follow_estimate(p.controller_uses_estimate || s.controller.follow_estimate),
         end_tick(std::llround(s.duration_s * s.physics_hz)) {
+    // Bad camera parameters are input errors before the run, not in the middle of it.
+    if (camera_wanted) CameraIntrinsicsFromParams(s.robot.camera, CameraSource());
     const Eigen::Isometry3d T0 = physics.T_world_base();
     T_world_odom = MakePose(T0.translation().x(), T0.translation().y(), T0.translation().z(), 0.0, 0.0, YawOf(T0));
     switch (s.pan_tilt.mode) {
@@ -111,13 +118,47 @@ struct ScenarioRunner::Impl {
     for (RunSink* sink : sinks) sink->OnGroundTruth(stamp_s, T);
   }
 
+  std::string CameraSource() const {
+    return scenario.robot.source.empty() ? std::string("robot") : scenario.robot.source;
+  }
+
+  // Renders the camera at the current tick from the true pose and hands the image to the localizer and sinks.
+  void CaptureImage(RunStats& stats) {
+    const Clock::time_point t0 = Clock::now();
+    if (!camera) {
+      camera = std::make_unique<WorldCamera>(scenario.world, scenario.robot.camera, DeriveSeed(scenario.seed, "camera"),
+                                             CameraSource());
+    }
+    // The true joint angles: the camera has no encoder stream of its own, and reading the laser's encoders here
+    // would shift their noise sequence.
+    const PanTiltState& joints = pan_tilt.state();
+    const Eigen::Isometry3d T_base_camera =
+        CameraMount(scenario.robot.camera, scenario.robot.pan_tilt, joints.tilt_rad, joints.pan_rad);
+    const Eigen::Isometry3d T_world_base = physics.T_world_base();
+    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera);
+    stats.camera_wall_s += Seconds(Clock::now() - t0);
+    ++stats.images;
+    last_image_tick = tick;
+    const Eigen::Isometry3d T_world_camera = T_world_base * T_base_camera;
+    for (RunSink* sink : sinks) sink->OnImage(image, T_world_camera);
+    if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnImage(image); });
+  }
+
   void ApplyLocalizerRequest(RunStats& stats) {
-    if (localizer == nullptr || scenario.pan_tilt.mode != PanTiltSpec::Mode::kLocalizer) return;
+    if (localizer == nullptr) return;
+    const bool follow_tilt = scenario.pan_tilt.mode == PanTiltSpec::Mode::kLocalizer;
+    if (!follow_tilt && !scenario.robot.camera.enabled) return;
     const SensingRequest req = localizer->NextRequest();
     if (req.kind == SensingRequest::Kind::kCaptureImage) {
-      ++stats.ignored_image_requests;
+      if (!scenario.robot.camera.enabled) {
+        ++stats.ignored_image_requests;
+      } else if (last_image_tick != tick) {  // at most one picture per tick; a standing request gets the next
+        ++stats.requested_images;
+        CaptureImage(stats);
+      }
       return;
     }
+    if (!follow_tilt) return;
     if (req.kind == SensingRequest::Kind::kNone || SameRequest(req, last_request)) return;
     last_request = req;
     if (req.kind == SensingRequest::Kind::kTiltAngle) pan_tilt.CommandTilt(req.tilt_rad);
@@ -134,6 +175,7 @@ struct ScenarioRunner::Impl {
       std::array<double, 4> wheels{};
       for (int w = 0; w < PhysicsWorld::kNumWheels; ++w) wheels[w] = physics.wheel_angle_rad(w);
       const Odometry odo = odometry.Update(t, wheels);
+      T_odom_base_latest = odo.T_odom_base;
       ++stats.odometry_samples;
       for (RunSink* sink : sinks) sink->OnOdometry(odo, T_world_odom);
       if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnOdometry(odo); });
@@ -167,10 +209,23 @@ struct ScenarioRunner::Impl {
       if (localizer != nullptr) {
         TimedLocalizer(stats, [&] { localizer->OnLaserScan(scan); });
         last_estimate = localizer->Estimate();
+        if (last_estimate.valid) {
+          last_valid_estimate = last_estimate;
+          T_odom_base_at_estimate = T_odom_base_latest;
+        }
         for (RunSink* sink : sinks) sink->OnEstimate(last_estimate);
       }
     }
+    if (camera_schedule.Due(tick)) CaptureImage(stats);
     ApplyLocalizerRequest(stats);
+  }
+
+  // The pose the controller steers on: truth, or what the robot knows (see RunnerParams).
+  Eigen::Isometry3d ControllerPose() const {
+    if (!follow_estimate) return physics.T_world_base();
+    if (!last_valid_estimate) return T_world_odom * T_odom_base_latest;
+    // Odometry increments are planar in the odometry frame; applied in the estimate's frame as the robot moved.
+    return last_valid_estimate->T_world_base * (T_odom_base_at_estimate.inverse() * T_odom_base_latest);
   }
 
   template <typename F>
@@ -191,6 +246,11 @@ struct ScenarioRunner::Impl {
   WheelOdometry odometry;
   std::unique_ptr<Controller> controller;
   TickSchedule laser_schedule, imu_schedule, odometry_schedule, groundtruth_schedule;
+  bool camera_wanted;
+  TickSchedule camera_schedule;  // rate 0 unless the camera is wanted
+  std::unique_ptr<WorldCamera> camera;  // created by the first capture
+  int64_t last_image_tick = -1;
+  bool follow_estimate;
   int64_t end_tick;
   int64_t tick = 0;
   int64_t last_groundtruth_tick = -1;
@@ -199,6 +259,9 @@ struct ScenarioRunner::Impl {
   std::optional<double> last_imu_s;
   SensingRequest last_request;
   PoseEstimate last_estimate;
+  std::optional<PoseEstimate> last_valid_estimate;
+  Eigen::Isometry3d T_odom_base_latest = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_odom_base_at_estimate = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();
   std::vector<RunSink*> sinks;
 };
@@ -231,8 +294,7 @@ bool ScenarioRunner::Step() {
   ControllerInput in;
   in.t_s = m.TickTime(m.tick);
   in.dt_s = dt;
-  in.T_world_base = m.physics.T_world_base();
-  if (m.params.controller_uses_estimate && m.last_estimate.valid) in.T_world_base = m.last_estimate.T_world_base;
+  in.T_world_base = m.ControllerPose();
   in.speed_mps = m.physics.T_world_base().linear().col(0).dot(m.physics.linear_velocity_world_mps());
   in.scan_complete = m.scan_sweep_requested && !m.pan_tilt.sweeping();
   const ControllerOutput cmd = m.controller->Update(in);

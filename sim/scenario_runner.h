@@ -5,6 +5,10 @@
 // to the optional Localizer (odometry, IMU, then the scan) and to every sink; the localizer's SensingRequest
 // drives the pan/tilt unit when pan_tilt.mode is `localizer`, and its Estimate() is recorded after each scan.
 // Ground truth goes to the sinks at a fixed rate and at every scan time.
+// The camera (when the robot's is enabled and it has a rate or a localizer that may ask for pictures) renders
+// through its own off-screen renderer, created on the first capture so laser-only runs never open one: at
+// camera.rate_hz on the same exact tick schedule, and once per kCaptureImage request. Images go to the
+// localizer (OnImage) and the sinks; they never change any other sensor's output or the robot's motion.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -43,12 +47,18 @@ class RunSink {
   // T_world_odom: the odometry frame (the settled start pose, planar) in the world, for plotting.
   virtual void OnOdometry(const Odometry& /*odometry*/, const Eigen::Isometry3d& /*T_world_odom*/) {}
   virtual void OnEstimate(const PoseEstimate& /*estimate*/) {}
+  // T_world_camera: the TRUE optical-frame pose the image was rendered from (image.T_base_camera is the mount
+  // at the unit's true joint angles, so T_world_camera = T_world_base(truth) * image.T_base_camera).
+  virtual void OnImage(const Image& /*image*/, const Eigen::Isometry3d& /*T_world_camera*/) {}
 };
 
 struct RunnerParams {
   double groundtruth_hz = 50.0;
   int laser_threads = 1;                  // OpenMP threads for the beams; results do not depend on it
-  bool controller_uses_estimate = false;  // drive on the localizer's estimate (once valid) instead of truth
+  // Steer on what the robot knows instead of ground truth: the localizer's last valid estimate carried forward
+  // by wheel odometry, and dead reckoning from the start pose before the first valid one. True forces it; the
+  // scenario's `controller: {follow: estimate}` turns it on as well.
+  bool controller_uses_estimate = false;
 };
 
 struct RunStats {
@@ -64,11 +74,16 @@ struct RunStats {
   int64_t odometry_samples = 0;
   int64_t rays = 0;
   int64_t obstacle_contact_steps = 0;
-  int64_t ignored_image_requests = 0;  // kCaptureImage requests (no camera in the runner yet)
+  int64_t images = 0;                  // camera images delivered (periodic and requested)
+  int64_t requested_images = 0;        // of which taken for a localizer kCaptureImage request
+  int64_t ignored_image_requests = 0;  // kCaptureImage requests polled while the robot's camera is disabled
+  double camera_wall_s = 0.0;          // rendering, lens and noise, and the renderer's creation
   double route_progress_m = 0.0;
   bool route_done = false;
 
-  double other_wall_s() const { return wall_time_s - physics_wall_s - laser_wall_s - localizer_wall_s; }
+  double other_wall_s() const {
+    return wall_time_s - physics_wall_s - laser_wall_s - localizer_wall_s - camera_wall_s;
+  }
   double real_time_factor() const { return wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0; }
   double laser_rays_per_s() const { return laser_wall_s > 0 ? rays / laser_wall_s : 0.0; }
 };

@@ -185,22 +185,21 @@ void RunDataset(const DatasetOptions& o) {
   }
   if (o.width > 0) cp.width_px = o.width;
   if (o.height > 0) cp.height_px = o.height;
-  double rate = o.rate_hz > 0 ? o.rate_hz : (cp.rate_hz > 0 ? cp.rate_hz : 2.0);
-  sim::RunnerParams runner_params;
-  if (!(rate > 0) || rate > runner_params.groundtruth_hz) {
-    throw InputError("<command line>", 0, "--rate", "camera rate must be in (0, ground-truth rate]");
+  cp.rate_hz = o.rate_hz > 0 ? o.rate_hz : (cp.rate_hz > 0 ? cp.rate_hz : 2.0);
+  const double rate = cp.rate_hz;
+  if (!(rate > 0) || rate > scenario.physics_hz) {
+    throw InputError("<command line>", 0, "--rate", "camera rate must be in (0, physics_hz]");
   }
-  sim::WorldCamera world_camera(scenario.world, cp, sim::DeriveSeed(scenario.seed, "camera"),
-                                scenario.robot.source.empty() ? "robot" : scenario.robot.source);
-  sim::CameraSensor& camera = world_camera.sensor();
-  sim::ScenarioRunner runner(scenario, nullptr, runner_params);
+  scenario.robot.camera = cp;
+  // The runner's own camera renders on its exact tick schedule; the sink only writes.
+  sim::ScenarioRunner runner(scenario, nullptr, sim::RunnerParams{});
   sim::DatasetInfo info;
   info.scenario = scenario.source.string();
   info.world = scenario.world_file.string();
   info.seed = scenario.seed;
   info.rate_hz = rate;
   sim::DatasetWriter writer(o.out, info);
-  sim::CameraDatasetSink sink(runner, camera, scenario.robot.pan_tilt, writer, rate);
+  sim::CameraDatasetSink sink(writer);
   runner.AddSink(&sink);
   const auto t0 = std::chrono::steady_clock::now();
   const sim::RunStats& stats = runner.Run();

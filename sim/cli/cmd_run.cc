@@ -53,7 +53,8 @@ nlohmann::json PoseJson(const Eigen::Isometry3d& T) {
 // The configuration the run actually used (after overrides), so run.json alone says what was run.
 nlohmann::json ConfigJson(const sim::Scenario& s) {
   const sim::RobotDescription& r = s.robot;
-  nlohmann::json controller = {{"kind", sim::ControllerKindName(s.controller.kind)}};
+  nlohmann::json controller = {{"kind", sim::ControllerKindName(s.controller.kind)},
+                                {"follow", s.controller.follow_estimate ? "estimate" : "ground_truth"}};
   if (s.controller.kind == sim::ControllerSpec::Kind::kVelocityScript) {
     controller["segments"] = s.controller.script.size();
   } else {
@@ -101,7 +102,11 @@ nlohmann::json ConfigJson(const sim::Scenario& s) {
          {{"max_rate_deg_s", RadToDeg(r.pan_tilt.max_rate_rps)},
           {"max_accel_deg_s2", RadToDeg(r.pan_tilt.max_accel_rps2)},
           {"encoder_resolution_deg", RadToDeg(r.pan_tilt.encoder_resolution_rad)},
-          {"encoder_noise_deg", RadToDeg(r.pan_tilt.encoder_noise_rad)}}}}},
+          {"encoder_noise_deg", RadToDeg(r.pan_tilt.encoder_noise_rad)}}},
+        {"camera",
+         {{"enabled", r.camera.enabled}, {"rate_hz", r.camera.rate_hz}, {"width", r.camera.width_px},
+          {"height", r.camera.height_px}, {"on_pan_tilt", r.camera.on_pan_tilt},
+          {"pixel_noise", r.camera.pixel_noise}}}}},
       {"outputs",
        {{"points_ply", s.outputs.points_ply}, {"scans", s.outputs.scans}, {"scans_csv", s.outputs.scans_csv}}},
       {"has_localizer_section", s.localizer_section.has_value()},
@@ -118,12 +123,16 @@ nlohmann::json StatsJson(const sim::RunStats& st) {
           {"scans", st.scans},
           {"imu_samples", st.imu_samples},
           {"odometry_samples", st.odometry_samples},
+          {"images", st.images},
+          {"requested_images", st.requested_images},
+          {"ignored_image_requests", st.ignored_image_requests},
           {"ray_count", st.rays},
           {"laser_rays_per_s", st.laser_rays_per_s()},
           {"time_split_s",
            {{"physics", st.physics_wall_s},
             {"laser", st.laser_wall_s},
             {"localizer", st.localizer_wall_s},
+            {"camera", st.camera_wall_s},
             {"other", st.other_wall_s()}}},
           {"route_progress_m", st.route_progress_m},
           {"route_done", st.route_done},
