@@ -1,7 +1,7 @@
 // Controllers that drive the robot in a scenario: a pure-pursuit waypoint follower, a timed velocity script,
 // and stop-scan-go (follow the route, stop every N metres for one full tilt sweep, then go on). Each produces a
-// body velocity (v, omega) within DriveLimits from the pose it is given (ground truth today; the estimate once
-// the localizer drives). Specs are plain data parsed by sim/scenario.h; controllers hold only their progress.
+// body velocity (v, omega) within DriveLimits from the pose it is given (ground truth, or with `follow:
+// estimate` what the robot knows: the runner passes the localizer's estimate carried forward by odometry). Specs are plain data parsed by sim/scenario.h; controllers hold only their progress.
 #pragma once
 
 #include <Eigen/Core>
