@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -86,7 +87,7 @@ fs::path WriteScenario(const fs::path& dir, const std::string& expect) {
 }
 
 TEST(RunEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
-  const fs::path dir = fs::temp_directory_path() / "simloc_run_evaluation_test_ok";
+  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_ok_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const fs::path scenario = WriteScenario(dir, "  position_error_mean_m: {max: 0.5}\n  yaw_error_mean_deg: {max: 5}\n");
   const BinaryRun a = RunBinary("run " + scenario.string() + " --out " + (dir / "a").string() + " --junit " +
@@ -112,7 +113,7 @@ TEST(RunEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
 }
 
 TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
-  const fs::path dir = fs::temp_directory_path() / "simloc_run_evaluation_test_fail";
+  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_fail_" + std::to_string(getpid()));
   fs::remove_all(dir);
   // Nothing localizes to within 1 mm on average: this expectation must fail.
   const fs::path scenario = WriteScenario(dir, "  position_error_mean_m: {max: 0.001}\n  yaw_error_mean_deg: {max: 10}\n");
@@ -129,7 +130,7 @@ TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
 }
 
 TEST(RunEvaluationTest, BadLocalizerSectionExitsTwo) {
-  const fs::path dir = fs::temp_directory_path() / "simloc_run_evaluation_test_bad";
+  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_bad_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const fs::path scenario = WriteScenario(dir, "  position_error_mean: {max: 0.3}\n");
   const BinaryRun r = RunBinary("run " + scenario.string() + " --out " + (dir / "out").string());
