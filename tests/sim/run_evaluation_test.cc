@@ -110,6 +110,7 @@ TEST(RunEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
   };
   EXPECT_EQ(slurp(dir / "a" / "metrics.json"), slurp(dir / "b" / "metrics.json"));
   EXPECT_EQ(slurp(dir / "a" / "estimate.tum"), slurp(dir / "b" / "estimate.tum"));
+  fs::remove_all(dir);
 }
 
 TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
@@ -127,6 +128,7 @@ TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
   std::stringstream ss;
   ss << junit.rdbuf();
   EXPECT_NE(ss.str().find("<failure"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(RunEvaluationTest, BadLocalizerSectionExitsTwo) {
@@ -137,6 +139,7 @@ TEST(RunEvaluationTest, BadLocalizerSectionExitsTwo) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("loc.yaml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("position_error_mean"), std::string::npos) << r.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace
