@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -21,8 +22,51 @@ void ParticleFilterParams::ValidateOrThrow() const {
   if (max_init_attempts_per_particle <= 0) throw InputError("", 0, "max_init_attempts_per_particle", "must be > 0");
   motion.ValidateOrThrow();
   kld.ValidateOrThrow();
+  anneal.ValidateOrThrow();
   clustering.ValidateOrThrow();
 }
+
+void AnnealParams::ValidateOrThrow() const {
+  if (!(min_gain > 0.0 && min_gain <= 1000.0)) throw InputError("", 0, "anneal.min_gain", "must be in (0, 1000]");
+  if (!(max_gain >= min_gain && max_gain <= 1000.0))
+    throw InputError("", 0, "anneal.max_gain", "must be in [min_gain, 1000]");
+  if (!(ess_fraction > 0.0 && ess_fraction <= 1.0))
+    throw InputError("", 0, "anneal.ess_fraction", "must be in (0, 1]");
+}
+
+namespace {
+
+// ESS / N of the weights exp(log_weight + gain * log_likelihood), in log space: (sum w)^2 / (N sum w^2).
+double EssFraction(const std::vector<double>& log_weight, const std::vector<double>& log_likelihood, double gain) {
+  const std::size_t n = log_weight.size();
+  double max_a = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) max_a = std::max(max_a, log_weight[i] + gain * log_likelihood[i]);
+  if (!std::isfinite(max_a)) return 0.0;
+  double s1 = 0.0, s2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = std::exp(log_weight[i] + gain * log_likelihood[i] - max_a);
+    s1 += e;
+    s2 += e * e;
+  }
+  return s1 * s1 / (s2 * static_cast<double>(n));
+}
+
+// The largest gain in [min_gain, max_gain] with ESS / N >= ess_fraction (min_gain when even that is below it). ESS falls
+// as the gain grows for all but contrived weight sets, so bisection finds it; 30 steps fix it to ~1e-8.
+double AnnealingGain(const AnnealParams& a, const std::vector<double>& log_weight,
+                     const std::vector<double>& log_likelihood) {
+  if (!a.enabled || log_weight.empty()) return 1.0;
+  if (EssFraction(log_weight, log_likelihood, a.max_gain) >= a.ess_fraction) return a.max_gain;
+  if (EssFraction(log_weight, log_likelihood, a.min_gain) < a.ess_fraction) return a.min_gain;
+  double lo = a.min_gain, hi = a.max_gain;
+  for (int it = 0; it < 30; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (EssFraction(log_weight, log_likelihood, mid) >= a.ess_fraction ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
 
 ParticleFilter::ParticleFilter(std::shared_ptr<const Map> map, const ParticleFilterParams& params)
     : map_(std::move(map)), params_(params), rng_(params.seed) {
@@ -98,7 +142,9 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const La
   CorrectionResult result;
   std::vector<double> log_likelihood(particles_.size());
   model.LogLikelihoods(scan, particles_, log_likelihood);
-  for (std::size_t i = 0; i < particles_.size(); ++i) particles_.log_weight[i] += log_likelihood[i];
+  result.likelihood_gain = AnnealingGain(params_.anneal, particles_.log_weight, log_likelihood);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i];
   NormalizeLogWeights(particles_.log_weight);
   const std::vector<double> w = Weights();
   result.effective_sample_size = EffectiveSampleSize(w);

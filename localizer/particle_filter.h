@@ -21,6 +21,21 @@
 
 namespace simloc {
 
+// Adaptive annealing of the likelihood (the annealed particle filter's survival-rate rule, Deutscher 2000, and
+// adaptive tempering in SMC): each correction raises the model's log-likelihood to the largest gain in
+// [min_gain, max_gain] that still leaves ESS >= ess_fraction * N (min_gain when even that is below it). While
+// the particles are spread over many hypotheses (a uniform global start), one scan at full strength would
+// leave a single survivor, usually ~1 m off, so the gain drops and a fixed share of the particles survives
+// each step; once the set has concentrated, the likelihoods differ little and the gain rises towards
+// max_gain, so the model becomes sharp and the thin tail away from the true pose dies out.
+struct AnnealParams {
+  bool enabled = false;
+  double min_gain = 1.0;
+  double max_gain = 1.0;       // 1 / log_likelihood_scale makes the full-strength model the ceiling
+  double ess_fraction = 0.3;   // below resample_ess_fraction, so a boosted correction resamples
+  void ValidateOrThrow() const;
+};
+
 struct ParticleFilterParams {
   int num_particles = 1000;
   double resample_ess_fraction = 0.5;  // resample when ESS < this * N
@@ -29,6 +44,7 @@ struct ParticleFilterParams {
   TerrainFollowParams terrain;
   ClusteringParams clustering;
   KldParams kld;  // adaptive particle count after resampling (off by default)
+  AnnealParams anneal;  // adaptive likelihood gain (off by default: tracking uses the model as it is)
   int max_init_attempts_per_particle = 1000;  // rejection sampling of the global init
   void ValidateOrThrow() const;
 };
@@ -38,6 +54,7 @@ struct CorrectionResult {
   double weight_entropy = 0.0;
   bool resampled = false;
   int off_surface = 0;
+  double likelihood_gain = 1.0;  // the annealing gain applied to the model's log-likelihoods
   PoseEstimate estimate;  // from the best cluster, before resampling
 };
 

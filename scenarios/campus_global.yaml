@@ -5,9 +5,13 @@
 # the full map at that density would cost ~20 M rays per update, minutes per update on 2 cores with this
 # map's ray caster. KLD-sampling shrinks the set to >= 2,000 particles once it has converged. Success is the
 # COAG test: every particle within 1 m of the true position (R = 1.0) within 15 resampling steps.
-# Tempered likelihood (sigma 0.5 m, log-likelihood x 0.1): with the tracking model (sigma 0.2 m) one scan
-# leaves a single surviving hypothesis, often 1-2 m off, and KLD then shrinks the set around it.
-# Measured (docs/localizer.md): success for seeds 1 and 2; seed 3 reaches R = 1.0 one resampling step late.
+# Tempered likelihood (sigma 0.5 m, log-likelihood x 0.1), annealed: each update scales the log-likelihood
+# by the largest gain in [0.1, 10] that leaves ESS >= 30 % of N (the annealed particle filter's survival
+# rate). On the uniform start one scan even at x 0.1 left ~2 survivors, often ~1 m off, so the gain drops and
+# 30 % survive each step; once the set has concentrated, the gain rises towards 10 (the full-strength
+# sigma 0.5 m model), which removes the thin tail beyond 1 m that plain tempering kept.
+# Success is decided within the first 15 resampling steps (~4 s of driving); the 60 s measure the converged
+# error. Measured (docs/localizer.md): success in 9 of 10 seeds (seed 4 converges ~1.3 m off and walks in late).
 name: campus_global
 world: campus
 robot: pioneer2at
@@ -23,6 +27,7 @@ localizer:
   particles: 100000
   init: {global: {region: [-60, -40, 60, 40]}}
   noise: {beam: {max_beams: 40, sigma_m: 0.5, log_likelihood_scale: 0.1}}
+  anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 2000}
 expect:
   global_success: {equals: true}

@@ -3,7 +3,9 @@
 # office_tour loop. Success is the COAG test: every particle within 1 m of the true position (R = 1.0) within
 # 15 resampling steps. The room has repeated identical furniture and the same poster twice, so some seeds
 # need the robot to drive before the symmetry breaks. KLD-sampling shrinks the set to >= 1,000 once converged.
-# Tempered likelihood (sigma 0.3 m, log-likelihood x 0.1) so the first scans keep several hypotheses.
+# Tempered likelihood (sigma 0.3 m, log-likelihood x 0.1), annealed as in campus_global.yaml: each update
+# scales the log-likelihood by the largest gain in [0.1, 10] that leaves ESS >= 30 % of N, so the first
+# scans keep several hypotheses and the converged set gets the full-strength model.
 name: office_global
 world: office
 robot: pioneer2at
@@ -19,6 +21,7 @@ localizer:
   particles: 20000
   init: {global: {region: [0, 0, 15.3, 9.5]}}
   noise: {beam: {sigma_m: 0.3, max_beams: 40, log_likelihood_scale: 0.1}}
+  anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 1000}
 expect:
   global_success: {equals: true}

@@ -156,6 +156,15 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     ValidateAt(*k, [&] { kld.ValidateOrThrow(); });
     k->Finish();
   }
+  if (auto a = section.OptionalChild("anneal")) {
+    AnnealParams& anneal = p.filter.anneal;
+    anneal.enabled = a->Get<bool>("enabled", true);
+    anneal.min_gain = a->GetPositive("min_gain", anneal.min_gain);
+    anneal.max_gain = a->GetPositive("max_gain", anneal.max_gain);
+    anneal.ess_fraction = a->GetPositive("ess_fraction", anneal.ess_fraction);
+    ValidateAt(*a, [&] { anneal.ValidateOrThrow(); });
+    a->Finish();
+  }
   p.beam.threads = section.Get<int>("threads", 0);
   section.Finish();
 

@@ -68,6 +68,66 @@ TEST(ParticleFilterTest, InjectReplacesTheLowestWeights) {
   EXPECT_NEAR(sum, 1.0, 1e-12);
 }
 
+// Log-likelihood -k * (x - 5)^2: sharp enough that gain 1 leaves a few particles, so the gain has to adapt.
+class QuadraticModel : public MeasurementModel {
+ public:
+  explicit QuadraticModel(double k) : k_(k) {}
+  void LogLikelihoods(const LaserScan&, const ParticleSet& particles, std::span<double> out) const override {
+    for (std::size_t i = 0; i < particles.size(); ++i) out[i] = -k_ * (particles.x_m[i] - 5.0) * (particles.x_m[i] - 5.0);
+  }
+  std::string Name() const override { return "quadratic"; }
+
+ private:
+  double k_;
+};
+
+double EssAfterCorrect(double k, const AnnealParams& anneal, double* gain) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  ParticleFilterParams params;
+  params.num_particles = 2000;
+  params.resample_ess_fraction = 0.0;  // keep the weights to look at them
+  params.anneal = anneal;
+  ParticleFilter filter(map, params);
+  filter.InitGaussian(MakePose(5, 5, 0, 0, 0, 0), 1.0, 0.1, ImuAttitude{});
+  const CorrectionResult r = filter.Correct(QuadraticModel(k), LaserScan{});
+  *gain = r.likelihood_gain;
+  return r.effective_sample_size / 2000.0;
+}
+
+TEST(ParticleFilterTest, AnnealingHoldsTheEssAtItsTargetWithinTheGainRange) {
+  AnnealParams anneal;
+  anneal.enabled = true;
+  anneal.min_gain = 0.01;
+  anneal.max_gain = 10.0;
+  anneal.ess_fraction = 0.3;
+  double gain = 0;
+  // Sharp model: the gain drops below 1 so that 30 % of the set survives.
+  EXPECT_NEAR(EssAfterCorrect(50.0, anneal, &gain), 0.3, 1e-3);
+  EXPECT_LT(gain, 1.0);
+  // Flat model: even max_gain leaves ESS above the target, so the gain is max_gain.
+  EXPECT_GT(EssAfterCorrect(1e-4, anneal, &gain), 0.3);
+  EXPECT_EQ(gain, 10.0);
+  // Off: the model as it is.
+  const double ess_off = EssAfterCorrect(50.0, AnnealParams{}, &gain);
+  EXPECT_EQ(gain, 1.0);
+  EXPECT_LT(ess_off, 0.1);
+  // A gain range that cannot reach the target stops at min_gain.
+  anneal.min_gain = 1.0;
+  EXPECT_LT(EssAfterCorrect(50.0, anneal, &gain), 0.3);
+  EXPECT_EQ(gain, 1.0);
+}
+
+TEST(ParticleFilterTest, AnnealingRangeIsValidated) {
+  ParticleFilterParams params;
+  params.anneal.enabled = true;
+  params.anneal.min_gain = 2.0;
+  params.anneal.max_gain = 1.0;
+  EXPECT_THROW(params.ValidateOrThrow(), InputError);
+  params.anneal.max_gain = 3.0;
+  params.anneal.ess_fraction = 0.0;
+  EXPECT_THROW(params.ValidateOrThrow(), InputError);
+}
+
 LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_laser,
                        std::mt19937_64& rng) {
   LaserScan scan;

@@ -86,6 +86,22 @@ noise: {beam: {preset: coag}}
   EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 1.0);
 }
 
+TEST(LocalizerConfigTest, AnnealSection) {
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.filter.anneal.enabled);
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {global: {}}
+anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.25}
+)");
+  EXPECT_TRUE(c.mcl.filter.anneal.enabled);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.min_gain, 0.1);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.max_gain, 10.0);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.ess_fraction, 0.25);
+  EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {min_gain: 2, max_gain: 1}\n"),
+               InputError);
+  EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {gain: 2}\n"), InputError);
+}
+
 TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
   struct Case {
     std::string yaml, key_part;
