@@ -94,9 +94,10 @@ class MlsMap final : public Map {
   // In memory the cells are stored in 4 x 4 tiles (slot = tile * 16 + cell in tile), so the cells a fan of
   // beams touches near each other share cache lines; the grid is padded to whole tiles with empty cells.
   static constexpr int kTile = 4;
+  // Indices are never negative, so unsigned arithmetic turns / and % into shifts and masks.
   std::size_t Slot(int i, int j) const {
-    return ((static_cast<std::size_t>(j / kTile) * tiles_x_ + i / kTile) * (kTile * kTile)) + (j % kTile) * kTile +
-           i % kTile;
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+    return ((uj / kTile) * tiles_x_ + ui / kTile) * (kTile * kTile) + (uj % kTile) * kTile + ui % kTile;
   }
 
   MapGrid grid_;

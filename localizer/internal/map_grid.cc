@@ -49,6 +49,19 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     child_cols = pyramid.levels.back().cols;
     child_rows = pyramid.levels.back().rows;
   }
+  // Widen every block by the skip slack once here instead of per step; rounding away from the block keeps the
+  // skip test at least as conservative as the exact double bound.
+  auto widen = [](float v, double delta) {
+    const double target = double(v) + delta;
+    float f = static_cast<float>(target);
+    if (delta < 0 && double(f) > target) f = std::nextafter(f, -kInf);
+    if (delta > 0 && double(f) < target) f = std::nextafter(f, kInf);
+    return f;
+  };
+  for (ZRangePyramid::Level& level : pyramid.levels)
+    for (ZRangePyramid::Block& b : level.blocks)
+      b = {widen(b.min_bottom_m, -kSkipSlackM), widen(b.max_top_m, kSkipSlackM), widen(b.band_lo_m, kSkipSlackM),
+           widen(b.band_hi_m, -kSkipSlackM)};
   return pyramid;
 }
 

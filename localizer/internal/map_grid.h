@@ -43,7 +43,8 @@ namespace internal {
 struct ZRangePyramid {
   // One block's occupied range and its free band (a height band free in every cell of the block; empty when
   // band_lo_m >= band_hi_m): a ray between the ground and an overhang (under a canopy or a deck) skips the block
-  // although it is inside its height range. Packed, so a block costs one cache line fetch.
+  // although it is inside its height range. Packed, so a block costs one cache line fetch. The stored bounds
+  // already include kSkipSlackM, rounded outwards to float, so the walk compares the ray's heights directly.
   struct Block {
     float min_bottom_m, max_top_m, band_lo_m, band_hi_m;
   };
@@ -126,10 +127,6 @@ inline std::optional<GridRay> PrepareRay(const MapGrid& grid, double ox, double 
   return r;
 }
 
-// Walks the cells of one level between parameters [ta, tb], restricted to the index box [i_lo, i_hi] x
-// [j_lo, j_hi] of that level. At level 0 it calls cell_hit(i, j, t0, t1, origin_in_cell) with the cell's own
-// clipped interval and returns the first range the test reports (>= 0); at higher levels it descends into the
-// blocks whose height range the ray segment can touch. Returns a negative value when nothing is hit.
 // floor(v) clamped to [lo, hi], without a libm call (baseline x86-64 has no rounding instruction).
 inline int ClampedFloor(double v, int lo, int hi) {
   if (!(v > lo)) return lo;  // also NaN
@@ -142,66 +139,133 @@ inline int ClampedFloor(double v, int lo, int hi) {
 inline thread_local long g_walk_steps[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 #endif
 
+// Parameter where the ray crosses the grid line k (x or y) of a level with block size s. Every boundary parameter
+// of the walk comes from this one expression, so a value carried from one cell to the next (the exit of a cell
+// is the entry of its neighbour) is bit-identical to recomputing it from the neighbour's index.
+inline double LineT(double origin_m, int k, double s, double o, double inv) { return (origin_m + k * s - o) * inv; }
+
+// Walks the cells between parameters [ta, tb] within the index box [i_lo, i_hi] x [j_lo, j_hi], calling
+// cell_hit(i, j, t0, t1, origin_in_cell) with each cell's own clipped interval; returns the first range the test
+// reports (>= 0), or a negative value when nothing is hit.
 template <typename CellHit>
-double WalkLevel(const MapGrid& grid, const ZRangePyramid* pyramid, const GridRay& r, int level, int i_lo, int i_hi,
-                 int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit) {
+[[gnu::always_inline]] inline double WalkCells(const MapGrid& grid, const GridRay& r, int i_lo, int i_hi, int j_lo, int j_hi, double ta, double tb,
+                 const CellHit& cell_hit) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const ZRangePyramid::Level* blocks = level > 0 ? &pyramid->levels[level - 1] : nullptr;
-  const double s = level > 0 ? blocks->block_m : grid.cell_m;
+  const double s = grid.cell_m, gx = grid.origin_x_m, gy = grid.origin_y_m;
   const double x_start = r.ox + r.dx * ta, y_start = r.oy + r.dy * ta;
-  int i = ClampedFloor((x_start - grid.origin_x_m) / s, i_lo, i_hi);
-  int j = ClampedFloor((y_start - grid.origin_y_m) / s, j_lo, j_hi);
-  double t_cur = ta;
+  int i = ClampedFloor((x_start - gx) / s, i_lo, i_hi);
+  int j = ClampedFloor((y_start - gy) / s, j_lo, j_hi);
+  const int sx = r.step_x, sy = r.step_y;
+  // Exit (tx, ty) and entry (ex, ey) parameters of the current column and row; a step carries the exit over as
+  // the next entry and computes only the new exit.
+  double tx = kInf, ex = -kInf, ty = kInf, ey = -kInf;
+  if (sx > 0) tx = LineT(gx, i + 1, s, r.ox, r.inv_dx), ex = LineT(gx, i, s, r.ox, r.inv_dx);
+  else if (sx < 0) tx = LineT(gx, i, s, r.ox, r.inv_dx), ex = LineT(gx, i + 1, s, r.ox, r.inv_dx);
+  if (sy > 0) ty = LineT(gy, j + 1, s, r.oy, r.inv_dy), ey = LineT(gy, j, s, r.oy, r.inv_dy);
+  else if (sy < 0) ty = LineT(gy, j, s, r.oy, r.inv_dy), ey = LineT(gy, j + 1, s, r.oy, r.inv_dy);
+  const int x_next = sx > 0 ? 1 : 0, y_next = sy > 0 ? 1 : 0;
   for (;;) {
-    const double tx = r.step_x > 0   ? (grid.origin_x_m + (i + 1) * s - r.ox) * r.inv_dx
-                      : r.step_x < 0 ? (grid.origin_x_m + i * s - r.ox) * r.inv_dx
-                                     : kInf;
-    const double ty = r.step_y > 0   ? (grid.origin_y_m + (j + 1) * s - r.oy) * r.inv_dy
-                      : r.step_y < 0 ? (grid.origin_y_m + j * s - r.oy) * r.inv_dy
-                                     : kInf;
+#ifdef SIMLOC_MAP_STATS
+    ++g_walk_steps[0];
+#endif
     const double t_exit = std::min(tx, ty);
+    const double t_enter_raw = std::max(ex, ey);
+    const double t0 = std::max(t_enter_raw, r.t_lo), t1 = std::min(t_exit, r.t_hi);
+    if (t0 <= t1) {
+      const double t = cell_hit(i, j, t0, t1, t_enter_raw <= 0.0 && t_exit >= 0.0);
+      if (t >= 0.0) return t;
+    }
+    if (t_exit >= tb) return -1.0;
+    if (tx <= ty) {
+      i += sx;
+      if (i < i_lo || i > i_hi) return -1.0;
+      ex = tx;
+      tx = LineT(gx, i + x_next, s, r.ox, r.inv_dx);
+    } else {
+      j += sy;
+      if (j < j_lo || j > j_hi) return -1.0;
+      ey = ty;
+      ty = LineT(gy, j + y_next, s, r.oy, r.inv_dy);
+    }
+  }
+}
+
+// Walks the blocks of pyramid level `level` (>= 1) between parameters [ta, tb], restricted to the index box
+// [i_lo, i_hi] x [j_lo, j_hi] of that level, descending into the blocks whose height range the ray segment can
+// touch. Returns the first hit range (>= 0) or a negative value.
+template <typename CellHit>
+double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, int level, int i_lo,
+                         int i_hi, int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit);
+
+// kLevel > 0 fixes the level at compile time, so that the levels of the usual shallow pyramids inline into one
+// function and keep the walk state in registers (a call would spill it: x86-64 saves no floating-point
+// registers across calls); kLevel == 0 takes the level at run time.
+template <int kLevel, typename CellHit>
+[[gnu::always_inline]] inline double WalkBlocks(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
+                                                int runtime_level, int i_lo, int i_hi, int j_lo, int j_hi, double ta,
+                                                double tb, const CellHit& cell_hit) {
+  const int level = kLevel > 0 ? kLevel : runtime_level;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const ZRangePyramid::Level& blocks = pyramid.levels[level - 1];
+  const ZRangePyramid::Block* block_data = blocks.blocks.data();
+  const double s = blocks.block_m, gx = grid.origin_x_m, gy = grid.origin_y_m;
+  const double x_start = r.ox + r.dx * ta, y_start = r.oy + r.dy * ta;
+  int i = ClampedFloor((x_start - gx) / s, i_lo, i_hi);
+  int j = ClampedFloor((y_start - gy) / s, j_lo, j_hi);
+  const int sx = r.step_x, sy = r.step_y;
+  const int x_next = sx > 0 ? 1 : 0, y_next = sy > 0 ? 1 : 0;
+  double tx = sx != 0 ? LineT(gx, i + x_next, s, r.ox, r.inv_dx) : kInf;
+  double ty = sy != 0 ? LineT(gy, j + y_next, s, r.oy, r.inv_dy) : kInf;
+  const int f = pyramid.factor;
+  const int child_cols = level > 1 ? pyramid.levels[level - 2].cols : grid.cols;
+  const int child_rows = level > 1 ? pyramid.levels[level - 2].rows : grid.rows;
+  double t_cur = ta;
+  double za = r.oz + r.dz * t_cur;  // ray height at t_cur, carried from the previous block's exit
+  for (;;) {
 #ifdef SIMLOC_MAP_STATS
     ++g_walk_steps[level];
 #endif
-    if (level == 0) {
-      const double ex = r.step_x > 0   ? (grid.origin_x_m + i * s - r.ox) * r.inv_dx
-                        : r.step_x < 0 ? (grid.origin_x_m + (i + 1) * s - r.ox) * r.inv_dx
-                                       : -kInf;
-      const double ey = r.step_y > 0   ? (grid.origin_y_m + j * s - r.oy) * r.inv_dy
-                        : r.step_y < 0 ? (grid.origin_y_m + (j + 1) * s - r.oy) * r.inv_dy
-                                       : -kInf;
-      const double t_enter_raw = std::max(ex, ey);
-      const double t0 = std::max(t_enter_raw, r.t_lo), t1 = std::min(t_exit, r.t_hi);
-      if (t0 <= t1) {
-        const double t = cell_hit(i, j, t0, t1, t_enter_raw <= 0.0 && t_exit >= 0.0);
-        if (t >= 0.0) return t;
-      }
-    } else {
-      const double t_end = std::min(t_exit, tb);
-      const ZRangePyramid::Block& block = blocks->blocks[blocks->Index(i, j)];
-      const double za = r.oz + r.dz * t_cur, zb = r.oz + r.dz * t_end;
-      const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
-      const bool touches = z_hi >= block.min_bottom_m - kSkipSlackM && z_lo <= block.max_top_m + kSkipSlackM &&
-                           !(z_lo > block.band_lo_m + kSkipSlackM && z_hi < block.band_hi_m - kSkipSlackM);
-      if (touches) {
-        const int f = pyramid->factor;
-        const int child_cols = level > 1 ? pyramid->levels[level - 2].cols : grid.cols;
-        const int child_rows = level > 1 ? pyramid->levels[level - 2].rows : grid.rows;
-        const double t = WalkLevel(grid, pyramid, r, level - 1, i * f, std::min(i * f + f - 1, child_cols - 1), j * f,
-                                   std::min(j * f + f - 1, child_rows - 1), t_cur, t_end, cell_hit);
-        if (t >= 0.0) return t;
-      }
+    const double t_exit = std::min(tx, ty);
+    const double t_end = std::min(t_exit, tb);
+    const ZRangePyramid::Block& block = block_data[blocks.Index(i, j)];
+    const double zb = r.oz + r.dz * t_end;
+    const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
+    const bool touches = z_hi >= block.min_bottom_m && z_lo <= block.max_top_m &&
+                         !(z_lo > block.band_lo_m && z_hi < block.band_hi_m);
+    if (touches) {
+      const int ci_lo = i * f, ci_hi = std::min(i * f + f - 1, child_cols - 1);
+      const int cj_lo = j * f, cj_hi = std::min(j * f + f - 1, child_rows - 1);
+      double t;
+      if constexpr (kLevel == 1) t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else if constexpr (kLevel > 1)
+        t = WalkBlocks<kLevel - 1>(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else if (level > 1)
+        t = WalkBlocksRuntime(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else
+        t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      if (t >= 0.0) return t;
     }
     if (t_exit >= tb) return -1.0;
+    // t_end == t_exit here, so the next block starts where this one ended.
     t_cur = t_exit;
+    za = zb;
     if (tx <= ty) {
-      i += r.step_x;
+      i += sx;
       if (i < i_lo || i > i_hi) return -1.0;
+      tx = LineT(gx, i + x_next, s, r.ox, r.inv_dx);
     } else {
-      j += r.step_y;
+      j += sy;
       if (j < j_lo || j > j_hi) return -1.0;
+      ty = LineT(gy, j + y_next, s, r.oy, r.inv_dy);
     }
   }
+}
+
+template <typename CellHit>
+[[gnu::noinline]] double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
+                                           int level, int i_lo, int i_hi, int j_lo, int j_hi, double ta, double tb,
+                                           const CellHit& cell_hit) {
+  return WalkBlocks<0>(grid, pyramid, r, level, i_lo, i_hi, j_lo, j_hi, ta, tb, cell_hit);
 }
 
 // Casts through the whole grid, from the top pyramid level (use_pyramid) or cell by cell.
@@ -211,7 +275,13 @@ double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay
   const int level = use_pyramid ? static_cast<int>(pyramid.levels.size()) : 0;
   const int cols = level > 0 ? pyramid.levels[level - 1].cols : grid.cols;
   const int rows = level > 0 ? pyramid.levels[level - 1].rows : grid.rows;
-  return WalkLevel(grid, &pyramid, r, level, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+  switch (level) {
+    case 0: return WalkCells(grid, r, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+  }
 }
 
 }  // namespace internal
