@@ -1,6 +1,7 @@
 # office: a 15.3 x 9.5 m room (interior, x 0..15.3, y 0..9.5) split by a partition with two doorways, with
 # desks, shelves and cabinets (several identical pieces, which makes places look alike) and the same poster
-# twice. The path office_tour is a closed loop through both doorways, >= 0.8 m clear of everything.
+# twice. The path office_tour is a closed loop through both doorways, office_query an open route the other way round
+# (image queries); both >= 0.8 m clear of everything.
 name: office
 seed: 5
 lighting:
@@ -19,6 +20,11 @@ terrain:
 paths:
   - {name: office_tour, material: carpet, width_m: 0.8, closed: true,
      points: [[2.5, 2.0], [12.5, 2.0], [12.5, 7.5], [2.5, 7.5]]}
+  # A second, open route for image queries: the other way round (clockwise), on other columns (x = 2.2 and
+  # 12.9 instead of 2.5 and 12.5), then back through the south doorway and up the aisle at x = 8.5 between the
+  # desk block and the partition, which the tour never drives. Same doorway rows (the only ones with room).
+  - {name: office_query, material: carpet, width_m: 0.8, closed: false,
+     points: [[2.2, 2.0], [2.2, 7.5], [12.9, 7.5], [12.9, 2.0], [8.5, 2.0], [8.5, 6.0]]}
 objects:
   # Outer walls: centre lines 0.1 m outside the interior so the room is exactly 15.3 x 9.5 m.
   - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [15.5, -0.1], height_m: 2.8, thickness_m: 0.2}
