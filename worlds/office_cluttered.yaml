@@ -1,13 +1,12 @@
 # office_cluttered: the office (worlds/office.yaml, copied: keep the two in step) in bad light and with
-# occluders that are not in the image database: people-sized cylinders in front of two posters and by the
-# meeting table, carton stacks in front of a south shelf and an east shelf. Used by
+# occluders that are not in the image database: people-sized cylinders and carton stacks (see the end). Used by
 # scenarios/office_image_query.yaml; every occluder is >= 0.8 m (plus half the robot) from office_query.
 name: office_cluttered
 seed: 5
-lighting:  # bad light: low orange evening sun, very little ambient (like sim::BadRenderLighting, without haze)
-  sun_direction: [-0.87, -0.44, -0.21]
-  sun_color: [0.85, 0.55, 0.3]
-  ambient: [0.05, 0.05, 0.07]
+lighting:  # bad light: low orange evening sun (long shadows through the room), half the ambient light
+  sun_direction: [-0.8, -0.4, -0.45]
+  sun_color: [0.9, 0.6, 0.35]
+  ambient: [0.27, 0.25, 0.24]
   sky_zenith: [0.08, 0.1, 0.22]
   sky_horizon: [0.55, 0.35, 0.25]
 materials:
@@ -64,9 +63,10 @@ objects:
   - {kind: poster, name: poster_1, material: poster_sunset, xyz: [7.5, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_2, material: poster_sunset, xyz: [12.5, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_3, material: poster_map, xyz: [0.0, 7.5, 1.1], rpy_deg: [0, 0, 0], size: [1.0, 0.7]}
-  # Occluders (not in worlds/office.yaml).
-  - {kind: cylinder, name: person_1, material: clothes, xy: [0.8, 7.5], radius_m: 0.25, height_m: 1.75, on_ground: true}
+  # Occluders (not in worlds/office.yaml), where the office_query camera looks: people in front of the north
+  # cabinets, the north-west poster and the east door, carton stacks by the south-east cabinet and a south shelf.
+  - {kind: cylinder, name: person_1, material: clothes, xy: [3.4, 8.75], radius_m: 0.2, height_m: 1.75, on_ground: true}
   - {kind: cylinder, name: person_2, material: clothes, xy: [7.3, 8.9], radius_m: 0.25, height_m: 1.75, on_ground: true}
-  - {kind: cylinder, name: person_3, material: clothes, xy: [10.9, 6.1], radius_m: 0.25, height_m: 1.7, on_ground: true}
+  - {kind: cylinder, name: person_3, material: clothes, xy: [14.6, 7.8], radius_m: 0.25, height_m: 1.7, on_ground: true}
   - {kind: box, name: cartons_south, material: cardboard, xy: [5.0, 0.7], size: [0.9, 0.4, 1.1], on_ground: true}
-  - {kind: box, name: cartons_east, material: cardboard, xy: [14.4, 3.0], size: [0.6, 0.6, 1.3], on_ground: true}
+  - {kind: box, name: cartons_east, material: cardboard, xy: [14.3, 0.7], size: [0.6, 0.5, 1.0], on_ground: true}

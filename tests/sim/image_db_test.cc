@@ -71,7 +71,7 @@ TEST(ImageDbTest, QueryScenarioDiffersFromTheDatabase) {
   EXPECT_NE(q.controller.route.points_m, db.controller.route.points_m);
   // Occluders: more objects than the database's office; bad light: much less ambient.
   EXPECT_GT(q.world.objects.size(), db.world.objects.size());
-  EXPECT_LT(q.world.lighting.ambient.maxCoeff(), 0.25 * db.world.lighting.ambient.maxCoeff());
+  EXPECT_LT(q.world.lighting.ambient.maxCoeff(), 0.6 * db.world.lighting.ambient.maxCoeff());
   // Another viewpoint: the camera is mounted differently.
   EXPECT_FALSE(q.robot.camera.T_base_camera.isApprox(db.robot.camera.T_base_camera, 1e-6));
   const double drive_s = RouteLengthM(q.controller.route) / q.controller.route.speed_mps;
