@@ -51,17 +51,20 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
   const std::size_t n = grid_.NumCells();
   if (offsets_.size() != n + 1 || offsets_.front() != 0 || offsets_.back() != patches_.size())
     throw InputError("", 0, "offsets", "MLS cell offsets do not match the cell and patch counts");
+  // Check every offset before any patch is read: a corrupt file must not index past the patch array.
+  for (std::size_t c = 0; c < n; ++c) {
+    if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
+  }
   std::vector<float> bottom(n, std::numeric_limits<float>::infinity());
   std::vector<float> top(n, -std::numeric_limits<float>::infinity());
   // Free band of a cell: between its lowest patch and the next one (everything when empty).
   std::vector<float> band_lo(n, -std::numeric_limits<float>::infinity());
   std::vector<float> band_hi(n, std::numeric_limits<float>::infinity());
   for (std::size_t c = 0; c < n; ++c) {
-    if (offsets_[c + 1] > offsets_[c] && offsets_[c + 1] <= patches_.size()) {
+    if (offsets_[c + 1] > offsets_[c]) {
       band_lo[c] = patches_[offsets_[c]].z_m;
       if (offsets_[c + 1] - offsets_[c] > 1) band_hi[c] = patches_[offsets_[c] + 1].bottom_m();
     }
-    if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
     for (uint32_t p = offsets_[c]; p < offsets_[c + 1]; ++p) {
       const MlsPatch& patch = patches_[p];
       if (!std::isfinite(patch.z_m) || !std::isfinite(patch.depth_m) || !(patch.depth_m >= 0) ||
