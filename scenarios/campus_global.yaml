@@ -12,7 +12,7 @@
 # sigma 0.5 m model), which removes the thin tail beyond 1 m that plain tempering kept.
 # Success is decided within the first 15 resampling steps (~4 s of driving); the 60 s measure the converged
 # error. Measured (docs/localizer.md): success in 9 of seeds 1-10 and 12 of 1-15 (seeds 4, 12, 14 converge
-# ~1.3 m off and walk in too late).
+# 0.9-1.3 m off and walk in too late).
 name: campus_global
 world: campus
 robot: pioneer2at
