@@ -1,8 +1,6 @@
 // MlsMap: CSR multi-level surface map, patch formation and exact ray casting (see mls_map.h).
 #include "localizer/mls_map.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -188,28 +186,20 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
 
 std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                    double max_range_m) const {
-  const double t = CastImpl(origin_m, direction, max_range_m, true);
-  if (t < 0) return std::nullopt;
-  return t;
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, true));
 }
 
 std::optional<double> MlsMap::CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                         double max_range_m) const {
-  const double t = CastImpl(origin_m, direction, max_range_m, false);
-  if (t < 0) return std::nullopt;
-  return t;
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, false));
 }
 
 void MlsMap::CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
                        int threads) const {
-  const long n = static_cast<long>(std::min(rays.size(), ranges_m_out.size()));
-  const int num_threads = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 256) num_threads(num_threads)
-  for (long k = 0; k < n; ++k) {
-    const Ray& ray = rays[k];
-    const double t = CastImpl(ray.origin_m.cast<double>(), ray.direction.cast<double>(), max_range_m, true);
-    ranges_m_out[k] = t < 0 ? -1.0f : static_cast<float>(t);
-  }
+  internal::ParallelCast(rays, max_range_m, ranges_m_out, threads,
+                         [this](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r) {
+                           return CastImpl(o, d, r, true);
+                         });
 }
 
 std::span<const MlsPatch> MlsMap::PatchesAt(double x_m, double y_m) const {

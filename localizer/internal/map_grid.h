@@ -5,13 +5,18 @@
 // arguments to it and therefore return identical ranges.
 #pragma once
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
+
+#include "localizer/map.h"
 
 namespace simloc {
 
@@ -281,6 +286,27 @@ double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay
     case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
     case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
     default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+  }
+}
+
+// Range from a CastImpl-style result (negative: no hit) as the Map interface's optional.
+inline std::optional<double> RangeOrNone(double t) {
+  if (t < 0) return std::nullopt;
+  return t;
+}
+
+// The shared body of Map::CastBatch: cast(origin, direction, max_range) for every ray in parallel. Each ray is
+// independent, so the results equal single casts whatever the thread count.
+template <typename CastFn>
+void ParallelCast(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out, int threads,
+                  const CastFn& cast) {
+  const long n = static_cast<long>(std::min(rays.size(), ranges_m_out.size()));
+  const int num_threads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 256) num_threads(num_threads)
+  for (long k = 0; k < n; ++k) {
+    const Ray& ray = rays[k];
+    const double t = cast(ray.origin_m.cast<double>(), ray.direction.cast<double>(), max_range_m);
+    ranges_m_out[k] = t < 0 ? -1.0f : static_cast<float>(t);
   }
 }
 
