@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <thread>
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -208,7 +209,24 @@ void RunDataset(const DatasetOptions& o) {
   sim::CameraDatasetSink sink(writer);
   runner.AddSink(&sink);
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::RunStats& stats = runner.Run();
+  // A progress bar only when a person watches (stderr is a terminal): frames written, their rate, and the time
+  // left if the run goes to duration_s (a route that finishes early ends sooner).
+  const bool show_progress = isatty(STDERR_FILENO) != 0;
+  const double duration_s = scenario.duration_s;
+  const sim::RunStats& stats = runner.Run([&](const sim::RunStats& s) {
+    if (!show_progress) return;
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double done = duration_s > 0 ? std::clamp(s.sim_time_s / duration_s, 0.0, 1.0) : 0.0;
+    constexpr int kBarWidth = 30;
+    const int filled = static_cast<int>(done * kBarWidth);
+    const std::string bar = std::string(filled, '#') + std::string(kBarWidth - filled, '.');
+    const double eta_s = done > 0 ? wall_s * (1.0 - done) / done : 0.0;
+    std::fprintf(stderr, "\r[simloc dataset] [%s] %3.0f%%  %zu frames  %.1f frames/s  ETA %.0f s   ", bar.c_str(),
+                 100.0 * done, static_cast<std::size_t>(writer.count()),
+                 wall_s > 0 ? static_cast<double>(writer.count()) / wall_s : 0.0, eta_s);
+    std::fflush(stderr);
+  });
+  if (show_progress) std::fputc('\n', stderr);
   writer.Finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "wrote " << writer.count() << " images (" << cp.width_px << "x" << cp.height_px << " at " << rate
