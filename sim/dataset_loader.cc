@@ -67,6 +67,17 @@ Dataset LoadDataset(const std::filesystem::path& dir) {
   if (std::abs(depth_scale - 0.001) > 1e-12) meta.Fail("depth_scale_m_per_unit", "only millimetres (0.001) are supported");
   const std::filesystem::path poses_file = dir / meta.Get<std::string>("poses");
   const std::filesystem::path calib_file = dir / meta.Get<std::string>("calibration");
+  ds.info.sweeps = meta.Get<int>("sweeps", 0);
+  if (const std::optional<YamlReader> sensors = meta.OptionalChild("sensors")) {
+    // Rates are what a reader needs to line the streams up; the extrinsics and frames are for people and tools.
+    for (const std::string& key : sensors->Keys()) {
+      const YamlReader sensor = sensors->Child(key);
+      const double rate = sensor.Get<double>("rate_hz", 0.0);
+      if (key == "laser") ds.info.laser_rate_hz = rate;
+      if (key == "imu") ds.info.imu_rate_hz = rate;
+      if (key == "odometry") ds.info.odometry_rate_hz = rate;
+    }
+  }
   meta.Finish();
 
   ds.intrinsics = ReadCalibration(calib_file, &ds.T_base_camera);

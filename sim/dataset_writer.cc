@@ -144,10 +144,67 @@ void DatasetWriter::Finish() {
         << "images: " << count_ << "\n"
         << "rgb: camera/rgb\ndepth: camera/depth\ndepth_scale_m_per_unit: 0.001\n"
         << "poses: camera/poses.tum\ncalibration: camera/calibration.yaml\n";
+    if (!info_.sensors_yaml.empty()) {
+      out << "sweeps: " << info_.sweeps << "\n" << "sensors:\n" << info_.sensors_yaml;
+    }
     if (!out) throw InputError(meta.string(), 0, "--out", "cannot write meta.yaml");
   }
   Commit(tmp, meta);
 }
+
+SweepPlySink::SweepPlySink(const std::filesystem::path& dir) : dir_(dir / "laser" / "sweeps") {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_.string(), 0, "--out", "cannot create folder: " + ec.message());
+}
+
+void SweepPlySink::OnLaserScan(const LaserScan& scan, const ScanTruth& truth) {
+  // Encoder readings dither by their noise; only a change beyond it counts as motion.
+  constexpr double kTiltMotionRad = 1e-3;
+  if (have_tilt_) {
+    const double d = scan.tilt_rad - last_tilt_rad_;
+    const int s = d > kTiltMotionRad ? 1 : (d < -kTiltMotionRad ? -1 : 0);
+    if (s != 0) {
+      if (direction_ != 0 && s != direction_) Flush();
+      direction_ = s;
+      last_tilt_rad_ = scan.tilt_rad;
+    }
+  } else {
+    have_tilt_ = true;
+    last_tilt_rad_ = scan.tilt_rad;
+  }
+  const Eigen::Isometry3d T_world_laser = truth.T_world_base * truth.T_base_laser;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (scan.max_range[i]) continue;
+    const double a = scan.angles_rad[i];
+    const Eigen::Vector3d p_laser = scan.ranges_m[i] * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    points_world_m_.push_back((T_world_laser * p_laser).cast<float>());
+  }
+}
+
+// The PLY body is the vector's memory: three packed little-endian floats per point (x86-64).
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+
+void SweepPlySink::Flush() {
+  if (points_world_m_.empty()) return;
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.ply", count_);
+  const std::filesystem::path path = dir_ / name;
+  const std::filesystem::path tmp = dir_ / (std::string(name) + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\ncomment simloc tilt sweep, world frame, metres\nelement vertex "
+        << points_world_m_.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    out.write(reinterpret_cast<const char*>(points_world_m_.data()),
+              static_cast<std::streamsize>(points_world_m_.size() * sizeof(Eigen::Vector3f)));
+    if (!out) throw InputError(path.string(), 0, "--out", "cannot write sweep point cloud");
+  }
+  Commit(tmp, path);
+  points_world_m_.clear();
+  ++count_;
+}
+
+void SweepPlySink::Finish() { Flush(); }
 
 void CameraDatasetSink::OnImage(const Image& image, const Eigen::Isometry3d& T_world_camera) {
   writer_.AddWithCameraPose(image, T_world_camera);

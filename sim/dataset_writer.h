@@ -5,7 +5,10 @@
 //   DIR/camera/depth/NNNNNN.png   16-bit z-depth in millimetres (TUM RGB-D convention), 0 = no return
 //   DIR/camera/poses.tum          "t x y z qx qy qz qw": T_world_camera (optical frame) at each image
 //   DIR/camera/calibration.yaml   OpenCV FileStorage: camera_matrix, distortion_coefficients, size, T_base_camera
-//   DIR/meta.yaml                 what produced it: scenario, world, seed, counts, rate
+//   DIR/laser/sweeps/NNNNNN.ply   the points of one tilt sweep, world frame from ground truth
+//   DIR/meta.yaml                 what produced it: scenario, world, seed, counts, rates, frames, extrinsics
+// `simloc dataset` also writes the run's own files into DIR (sim/recorder.h): groundtruth.tum,
+// odometry.tum, imu.csv, scans.bin and points.ply.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,32 @@ struct DatasetInfo {
   std::string world;
   uint64_t seed = 0;
   double rate_hz = 0.0;
+  // The sensor block of meta.yaml (rates, frames, extrinsics T_base_<sensor>, versions), already as YAML text
+  // indented by two spaces under `sensors:`; empty for camera-only datasets.
+  std::string sensors_yaml;
+  int sweeps = 0;  // laser/sweeps/*.ply written
+  // Read back from meta.yaml's sensors block by the loader (0 when absent).
+  double laser_rate_hz = 0.0, imu_rate_hz = 0.0, odometry_rate_hz = 0.0;
+};
+
+// Splits the scans into tilt sweeps (a sweep ends where the tilt reverses direction) and writes each sweep's
+// returns, in the world frame from ground truth, as DIR/laser/sweeps/NNNNNN.ply (binary little-endian, float
+// x y z), each through a temporary name. A laser that never tilts gives one sweep for the whole run.
+class SweepPlySink final : public RunSink {
+ public:
+  explicit SweepPlySink(const std::filesystem::path& dir);
+  void OnLaserScan(const LaserScan& scan, const ScanTruth& truth) override;
+  void Finish();  // writes the last, unfinished sweep
+  int sweeps() const { return count_; }
+
+ private:
+  void Flush();
+  std::filesystem::path dir_;
+  std::vector<Eigen::Vector3f> points_world_m_;
+  double last_tilt_rad_ = 0.0;
+  bool have_tilt_ = false;
+  int direction_ = 0;
+  int count_ = 0;
 };
 
 // Writes one image after another into DIR. Finish() closes poses.tum and writes meta.yaml.
@@ -41,6 +70,7 @@ class DatasetWriter {
   DatasetWriter(const std::filesystem::path& dir, const DatasetInfo& info);
   ~DatasetWriter();
   DatasetWriter(const DatasetWriter&) = delete;
+  void SetSweeps(int sweeps) { info_.sweeps = sweeps; }
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
   // T_world_base: ground truth at image.stamp_s.

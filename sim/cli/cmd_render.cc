@@ -26,6 +26,7 @@
 #include "sim/data_paths.h"
 #include "sim/dataset_loader.h"
 #include "sim/dataset_writer.h"
+#include "sim/recorder.h"
 #include "sim/render_scene.h"
 #include "sim/scenario.h"
 #include "sim/scenario_runner.h"
@@ -78,6 +79,36 @@ void CheckPoseInsideWorld(const WorldDescription& world, const Isometry3& T_worl
     throw InputError(file, 0, "--pose", "the camera is below the terrain (ground height there is " +
                                             std::to_string(world.terrain.HeightAt(p.x(), p.y())) + " m)");
   }
+}
+
+// meta.yaml's sensors block: rates, frames and the extrinsics T_base_<sensor> (xyz [m] + quaternion xyzw).
+std::string PoseYaml(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "{xyz: [%.6f, %.6f, %.6f], qxyzw: [%.9f, %.9f, %.9f, %.9f]}", T.translation().x(),
+                T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
+  return buf;
+}
+
+std::string DatasetSensorsYaml(const sim::Scenario& scenario) {
+  const sim::RobotDescription& r = scenario.robot;
+  std::ostringstream y;
+  y << "  frames: {world: \"ENU (REP-103)\", base: \"chassis footprint centre on the wheel-contact plane\", "
+       "camera: \"optical: z forward, x right, y down\"}\n";
+  y << "  versions: {simloc: \"" << SIMLOC_VERSION << "\"}\n";
+  y << "  laser: {rate_hz: " << r.laser.rate_hz << ", beams: " << r.laser.beams << ", fov_deg: "
+    << r.laser.fov_rad * 180.0 / std::numbers::pi << ", max_range_m: " << r.laser.max_range_m
+    << ", range_noise_m: " << r.laser.range_noise_m << ", file: scans.bin, sweeps: laser/sweeps, "
+    << "T_base_pantilt: " << PoseYaml(r.pan_tilt.T_base_pantilt) << ", T_pantilt_laser: "
+    << PoseYaml(r.pan_tilt.T_pantilt_laser) << "}\n";
+  y << "  imu: {rate_hz: " << r.imu.rate_hz << ", file: imu.csv, T_base_imu: " << PoseYaml(Eigen::Isometry3d::Identity())
+    << "}\n";
+  y << "  odometry: {rate_hz: " << r.odometry.rate_hz << ", file: odometry.tum}\n";
+  y << "  groundtruth: {rate_hz: 50, file: groundtruth.tum}\n";
+  y << "  camera: {rate_hz: " << r.camera.rate_hz << ", width: " << r.camera.width_px << ", height: "
+    << r.camera.height_px << ", on_pan_tilt: " << (r.camera.on_pan_tilt ? "true" : "false")
+    << ", T_base_camera: " << PoseYaml(r.camera.T_base_camera) << "}\n";
+  return y.str();
 }
 
 std::unique_ptr<render::Renderer> MakeWorldRenderer(const WorldDescription& world, int width, int height,
@@ -205,9 +236,18 @@ void RunDataset(const DatasetOptions& o) {
   info.world = scenario.world_file.string();
   info.seed = scenario.seed;
   info.rate_hz = rate;
+  info.sensors_yaml = DatasetSensorsYaml(scenario);
+  // The run's own streams (ground truth, odometry, IMU, scans, all points) go into the same folder.
+  sim::RecorderOptions rec_options;
+  rec_options.scans = true;
+  rec_options.points_ply = scenario.outputs.points_ply;
+  sim::Recorder recorder(o.out, rec_options);
+  sim::SweepPlySink sweeps(o.out);
   sim::DatasetWriter writer(o.out, info);
   sim::CameraDatasetSink sink(writer);
   runner.AddSink(&sink);
+  runner.AddSink(&recorder);
+  runner.AddSink(&sweeps);
   const auto t0 = std::chrono::steady_clock::now();
   // A progress bar only when a person watches (stderr is a terminal): frames written, their rate, and the time
   // left if the run goes to duration_s (a route that finishes early ends sooner).
@@ -227,6 +267,9 @@ void RunDataset(const DatasetOptions& o) {
     std::fflush(stderr);
   });
   if (show_progress) std::fputc('\n', stderr);
+  recorder.Close();
+  sweeps.Finish();
+  writer.SetSweeps(sweeps.sweeps());
   writer.Finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "wrote " << writer.count() << " images (" << cp.width_px << "x" << cp.height_px << " at " << rate

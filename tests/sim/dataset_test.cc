@@ -46,7 +46,11 @@ class DatasetTest : public ::testing::Test {
 };
 
 TEST_F(DatasetTest, RoundTrip) {
-  DatasetInfo info{"scenarios/x.yaml", "worlds/y.yaml", 17, 2.0};
+  DatasetInfo info;
+  info.scenario = "scenarios/x.yaml";
+  info.world = "worlds/y.yaml";
+  info.seed = 17;
+  info.rate_hz = 2.0;
   std::vector<Isometry3> truth;
   {
     DatasetWriter writer(dir_, info);
@@ -127,6 +131,16 @@ TEST_F(DatasetTest, SimlocDatasetIsDeterministicAndLoadsBack) {
   EXPECT_EQ(ReadFile(dir_ / "a" / "camera" / "poses.tum"), ReadFile(dir_ / "b" / "camera" / "poses.tum"));
   // The robot drives forward: the camera moves.
   EXPECT_GT((a.frames.back().T_world_camera.translation() - a.frames.front().T_world_camera.translation()).norm(), 0.05);
+  // The dataset is self-describing: the run's streams sit beside the images, with their rates in meta.yaml.
+  for (const char* stream : {"groundtruth.tum", "odometry.tum", "imu.csv", "scans.bin"}) {
+    EXPECT_FALSE(ReadFile(dir_ / "a" / stream).empty()) << stream;
+    EXPECT_EQ(ReadFile(dir_ / "a" / stream), ReadFile(dir_ / "b" / stream)) << stream;
+  }
+  EXPECT_GT(a.info.sweeps, 0);
+  EXPECT_FALSE(ReadFile(dir_ / "a" / "laser" / "sweeps" / "000000.ply").empty());
+  EXPECT_DOUBLE_EQ(a.info.laser_rate_hz, 75.0);
+  EXPECT_GT(a.info.imu_rate_hz, 0.0);
+  EXPECT_GT(a.info.odometry_rate_hz, 0.0);
 }
 
 }  // namespace
