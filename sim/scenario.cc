@@ -185,6 +185,8 @@ Scenario ParseScenario(const YamlReader& r) {
   const double z_m = z ? *z : s.world.terrain.HeightAt(x, y);
   s.T_world_base_start = MakePose(x, y, z_m, 0.0, 0.0, yaw);
 
+  // The same place in other light (the coarse-to-fine paper's "bad illumination"): over the world's own.
+  if (std::optional<YamlReader> light = r.OptionalChild("lighting")) ApplyLighting(s.world.lighting, *light);
   if (std::optional<YamlReader> pt = r.OptionalChild("pan_tilt")) s.pan_tilt = ParsePanTilt(*pt);
   if (s.controller.kind == ControllerSpec::Kind::kStopScanGo && s.pan_tilt.mode != PanTiltSpec::Mode::kSweep) {
     r.Fail("pan_tilt", "stop_scan_go needs pan_tilt mode: sweep (the sweep done at each stop)");

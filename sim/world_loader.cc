@@ -121,18 +121,7 @@ class Loader {
 
  private:
   // ---- lighting, materials, paths ----
-  void ParseLighting(const YamlReader& r) {
-    Lighting& l = world_.lighting;
-    if (auto d = r.OptionalVector("sun_direction", 3)) {
-      if (d->norm() < 1e-9) r.Fail("sun_direction", "must not be the zero vector");
-      l.sun_direction = d->normalized();
-    }
-    l.sun_color = GetColor(r, "sun_color", l.sun_color, 10.0);
-    l.ambient = GetColor(r, "ambient", l.ambient, 10.0);
-    l.sky_zenith = GetColor(r, "sky_zenith", l.sky_zenith);
-    l.sky_horizon = GetColor(r, "sky_horizon", l.sky_horizon);
-    r.Finish();
-  }
+  void ParseLighting(const YamlReader& r) { ApplyLighting(world_.lighting, r); }
 
   void ParseMaterials() {
     Material fallback;
@@ -769,6 +758,18 @@ WorldDescription LoadWorld(const std::filesystem::path& file) {
 WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name) {
   const YamlReader root = YamlReader::LoadString(yaml, name);
   return Loader(root).Load();
+}
+
+void ApplyLighting(Lighting& l, const YamlReader& r) {
+  if (auto d = r.OptionalVector("sun_direction", 3)) {
+    if (d->norm() < 1e-9) r.Fail("sun_direction", "must not be the zero vector");
+    l.sun_direction = d->normalized();
+  }
+  l.sun_color = GetColor(r, "sun_color", l.sun_color, 10.0);
+  l.ambient = GetColor(r, "ambient", l.ambient, 10.0);
+  l.sky_zenith = GetColor(r, "sky_zenith", l.sky_zenith);
+  l.sky_horizon = GetColor(r, "sky_horizon", l.sky_horizon);
+  r.Finish();
 }
 
 }  // namespace simloc::sim

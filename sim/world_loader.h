@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/world_description.h"
+#include "sim/yaml_reader.h"
 
 namespace simloc::sim {
 
@@ -18,5 +19,9 @@ WorldDescription LoadWorld(const std::filesystem::path& file);
 // Same, from text; `name` stands in for the file name in errors. Relative heightmap paths are taken
 // relative to the directory part of `name` (the current directory when it has none).
 WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name);
+
+// Applies a `lighting:` mapping (sun_direction, sun_color, ambient, sky_zenith, sky_horizon; any subset) over
+// `lighting`. Worlds use it for their own section and scenarios to override the world's light.
+void ApplyLighting(Lighting& lighting, const YamlReader& section);
 
 }  // namespace simloc::sim

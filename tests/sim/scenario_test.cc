@@ -83,6 +83,18 @@ TEST(ScenarioTest, DefaultsAndPathStart) {
   EXPECT_NEAR(RpyFromRotation(t.T_world_base_start.linear()).yaw_rad, std::numbers::pi / 2, 1e-12);
 }
 
+TEST(ScenarioTest, LightingOverridesTheWorldsOwn) {
+  const std::string route = "controller:\n  waypoints: {path: square}\n";
+  const Scenario plain = Parse(kHeader + route);
+  const Scenario dim = Parse(kHeader + route + "lighting: {ambient: [0.05, 0.05, 0.06], sun_direction: [1, 0, -0.2]}\n");
+  EXPECT_TRUE(dim.world.lighting.ambient.isApprox(Eigen::Vector3d(0.05, 0.05, 0.06)));
+  EXPECT_NEAR(dim.world.lighting.sun_direction.norm(), 1.0, 1e-12);
+  EXPECT_TRUE(dim.world.lighting.sun_color.isApprox(plain.world.lighting.sun_color));  // untouched keys stay
+  const InputError e = ParseError(kHeader + route + "lighting: {ambiant: [0.1, 0.1, 0.1]}\n");
+  EXPECT_EQ(e.key(), "lighting.ambiant");
+  EXPECT_GT(e.line(), 0);
+}
+
 TEST(ScenarioTest, VelocityScriptAndStopScanGo) {
   const Scenario v = Parse(kHeader + "controller:\n  velocity_script:\n"
                                      "    - {duration_s: 2, v_mps: 0.3}\n    - {duration_s: 1, omega_deg_s: -45}\n");
