@@ -9,6 +9,7 @@
 #include <random>
 
 #include "localizer/input_error.h"
+#include "tests/localizer/map_test_util.h"
 
 namespace simloc {
 namespace {
@@ -48,30 +49,13 @@ std::optional<double> BruteForce(const ElevationMap& map, const Eigen::Vector3d&
       const double lo[3] = {g.origin_x_m + i * g.cell_m, g.origin_y_m + j * g.cell_m, -1e30};
       const double hi[3] = {lo[0] + g.cell_m, lo[1] + g.cell_m, h};
       if (o.x() >= lo[0] && o.x() < hi[0] && o.y() >= lo[1] && o.y() < hi[1] && o.z() < h) continue;
-      double t0 = 0, t1 = max_range;
-      bool miss = false;
-      for (int a = 0; a < 3 && !miss; ++a) {
-        if (d[a] == 0) {
-          miss = o[a] < lo[a] || o[a] > hi[a];
-          continue;
-        }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-        miss = t0 > t1;
-      }
-      if (!miss) best = std::min(best, t0);
+      if (const auto t = map_test::RayBoxEntry(o, d, lo, hi, max_range)) best = std::min(best, *t);
     }
   if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
   return best;
 }
 
-Eigen::Vector3d RandomDirection(std::mt19937& rng, double max_elevation_rad) {
-  std::uniform_real_distribution<double> yaw(-M_PI, M_PI), el(-max_elevation_rad, max_elevation_rad);
-  const double a = yaw(rng), e = el(rng);
-  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
-}
+using map_test::RandomDirection;
 
 TEST(ElevationMapTest, CastMatchesBruteForceColumnModel) {
   const ElevationMap map = RandomMap(48, 40, 0.25, 7);
