@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -14,6 +15,9 @@ namespace simloc {
 struct Ray {
   Eigen::Vector3f origin_m;   // world frame
   Eigen::Vector3f direction;  // world frame, unit length
+  // This ray's own range limit [m]; CastBatch uses the smaller of it and the batch's max_range_m. A caller that
+  // only needs to know "nothing before r" (a beam model far beyond its measurement) stops the walk there.
+  float max_range_m = std::numeric_limits<float>::infinity();
 };
 
 struct MapBounds {
@@ -28,8 +32,9 @@ class Map {
   virtual std::optional<double> Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                      double max_range_m) const = 0;
 
-  // Casts every ray; ranges_m_out[i] = range or a negative value for "no hit". Results equal Cast() exactly,
-  // whatever the thread count (threads <= 0: all cores).
+  // Casts every ray; ranges_m_out[i] = range or a negative value for "no hit" within
+  // min(max_range_m, rays[i].max_range_m). Results equal Cast() with that range exactly, whatever the thread
+  // count (threads <= 0: all cores).
   virtual void CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
                          int threads) const = 0;
 

@@ -30,6 +30,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     level.rows = (child_rows + f - 1) / f;
     block_m *= f;
     level.block_m = block_m;
+    level.inv_block_m = 1.0 / block_m;
     level.tiles_x = static_cast<std::size_t>((level.cols + 3) / 4);
     level.blocks.assign(level.tiles_x * static_cast<std::size_t>((level.rows + 3) / 4) * 16, {kInf, -kInf, -kInf, kInf});
     for (int cj = 0; cj < child_rows; ++cj) {

@@ -80,7 +80,8 @@ class BoxWorldMap final : public Map {
     const int n = static_cast<int>(rays.size());
 #pragma omp parallel for num_threads(threads > 0 ? threads : 2)
     for (int i = 0; i < n; ++i) {
-      const auto r = Cast(rays[i].origin_m.cast<double>(), rays[i].direction.cast<double>(), max_range_m);
+      const auto r = Cast(rays[i].origin_m.cast<double>(), rays[i].direction.cast<double>(),
+                          std::min(max_range_m, static_cast<double>(rays[i].max_range_m)));
       ranges_m_out[i] = r ? static_cast<float>(*r) : -1.0f;
     }
   }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -181,6 +182,9 @@ TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {
     ray.origin_m = Eigen::Vector3f(ux(rng), uy(rng), uz(rng));
     ray.direction = RandomDirection(rng, 0.8).cast<float>();
   }
+  // Every other ray carries its own, shorter limit; the batch must stop it there like a single cast would.
+  std::uniform_real_distribution<float> ulimit(0.5f, 40.0f);
+  for (std::size_t k = 0; k < rays.size(); k += 2) rays[k].max_range_m = ulimit(rng);
   std::vector<float> one(rays.size()), two(rays.size()), all(rays.size());
   map.CastBatch(rays, 30.0, one, 1);
   map.CastBatch(rays, 30.0, two, 2);
@@ -188,7 +192,8 @@ TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {
   for (std::size_t k = 0; k < rays.size(); ++k) {
     ASSERT_EQ(one[k], two[k]);
     ASSERT_EQ(one[k], all[k]);
-    const auto single = map.Cast(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), 30.0);
+    const double limit_m = std::min(30.0, static_cast<double>(rays[k].max_range_m));
+    const auto single = map.Cast(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), limit_m);
     ASSERT_EQ(one[k], single ? static_cast<float>(*single) : -1.0f);
   }
 }
