@@ -28,6 +28,7 @@ void BeamModelParams::ValidateOrThrow() const {
   if (!(max_range_m > 0.0)) fail("max_range_m", "must be > 0");
   if (!(min_range_m >= 0.0) || min_range_m >= max_range_m) fail("min_range_m", "must be in [0, max_range_m)");
   if (!(log_likelihood_scale > 0.0)) fail("log_likelihood_scale", "must be > 0");
+  if (!(truncate_sigmas >= 0.0) || !std::isfinite(truncate_sigmas)) fail("truncate_sigmas", "must be a finite number >= 0");
   if (particles_per_chunk <= 0) fail("particles_per_chunk", "must be > 0");
 }
 
@@ -52,7 +53,30 @@ struct BeamTerms {
         c_short(p.alpha_short * p.lambda_short_per_m),
         lambda(p.lambda_short_per_m),
         c_rand(p.alpha_rand / z_max_m),
-        c_max(p.alpha_max) {}
+        c_max(p.alpha_max) {
+    InitSkips();
+  }
+
+  // Below these exponents the Gaussian part is under 1e-17 of the floor term (random or max), so adding it
+  // cannot change the sum in double precision and its exp is skipped. -inf when that floor is 0.
+  double skip_exponent_rand = -std::numeric_limits<double>::infinity();
+  double skip_exponent_max = -std::numeric_limits<double>::infinity();
+  void InitSkips() {
+    if (c_hit > 0 && c_rand > 0) skip_exponent_rand = std::log(1e-17 * c_rand / c_hit);
+    if (c_hit > 0 && c_max > 0) skip_exponent_max = std::log(1e-17 * c_max / c_hit);
+  }
+
+  // The mixture in linear space; the caller multiplies several beams before taking one log. Values outside
+  // [kMinLinear, kMaxLinear] go through Log() instead, so that a product of a few hundred stays finite.
+  static constexpr double kMinLinear = 1e-100, kMaxLinear = 1e100;
+  double Linear(double z, bool measured_max, double z_star) const {
+    const double d = z - z_star;
+    const double hit_exponent = -d * d * inv_two_sigma2;
+    const double skip = measured_max ? skip_exponent_max : skip_exponent_rand;
+    double sum = c_hit > 0 && hit_exponent > skip ? c_hit * std::exp(hit_exponent) : 0.0;
+    if (c_short > 0 && !measured_max && z < z_star) sum += c_short * std::exp(-lambda * z);
+    return sum + (measured_max ? c_max : c_rand);
+  }
 
   // Linear-space sum, one log; when the sum underflows (only possible with alpha_rand = 0 or alpha_max = 0),
   // the exact log-sum-exp of the parts.
@@ -126,43 +150,66 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
   std::vector<Eigen::Vector3d> dir_laser(k);
   std::vector<double> measured(k);
   std::vector<uint8_t> measured_max(k);
+  // Each beam's cast limit: max range for max-range readings, else the truncation point beyond the reading.
+  std::vector<float> limit_m(k);
   for (int j = 0; j < k; ++j) {
     const int b = beams[j];
     dir_laser[j] = Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0.0);
     const bool flagged = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
-    measured[j] = scan.ranges_m[b];
     measured_max[j] = flagged || scan.ranges_m[b] >= z_max;
+    measured[j] = measured_max[j] ? z_max : std::min(static_cast<double>(scan.ranges_m[b]), z_max);
+    const double limit = measured_max[j] || params_.truncate_sigmas <= 0.0
+                             ? z_max
+                             : std::min(z_max, measured[j] + params_.truncate_sigmas * params_.sigma_m);
+    limit_m[j] = static_cast<float>(limit);
   }
   const Eigen::Isometry3d T_base_laser = scan.T_base_laser;
   const BeamTerms terms(params_, z_max);
-  for (int j = 0; j < k; ++j) measured[j] = measured_max[j] ? z_max : std::min(measured[j], z_max);
+  const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
   const int chunk = params_.particles_per_chunk;
+  // Beam-major: the rays of one beam from all particles of a chunk are neighbours, so consecutive walks cross the
+  // same map blocks in the same direction (about 25 % faster than particle-major on the campus map).
   std::vector<Ray> rays(static_cast<std::size_t>(std::min(chunk, n)) * k);
   std::vector<float> ranges(rays.size());
   for (int first = 0; first < n; first += chunk) {
     const int count = std::min(chunk, n - first);
     const std::size_t num_rays = static_cast<std::size_t>(count) * k;
-#pragma omp parallel for schedule(static) num_threads(params_.threads > 0 ? params_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (int p = 0; p < count; ++p) {
       const Eigen::Isometry3d T_world_laser = particles.T_world_base(first + p) * T_base_laser;
       const Eigen::Vector3f origin = T_world_laser.translation().cast<float>();
       for (int j = 0; j < k; ++j) {
-        Ray& ray = rays[static_cast<std::size_t>(p) * k + j];
+        Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
         ray.origin_m = origin;
-        ray.direction = (T_world_laser.linear() * dir_laser[j]).normalized().cast<float>();
+        // A rotation keeps the unit length of dir_laser.
+        ray.direction = (T_world_laser.linear() * dir_laser[j]).cast<float>();
+        ray.max_range_m = limit_m[j];
       }
     }
     map_->CastBatch(std::span<const Ray>(rays.data(), num_rays), z_max, std::span<float>(ranges.data(), num_rays),
                     params_.threads);
-#pragma omp parallel for schedule(static) num_threads(params_.threads > 0 ? params_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (int p = 0; p < count; ++p) {
-      double sum = 0.0;
+      // Products of a few beams' linear values, folded into the log sum before they leave [1e-150, 1e150]: one
+      // log per ~30 beams instead of one per beam.
+      double log_sum = 0.0, product = 1.0;
       for (int j = 0; j < k; ++j) {
-        const float r = ranges[static_cast<std::size_t>(p) * k + j];
-        const double z_star = (r >= 0.0f && r < z_max) ? static_cast<double>(r) : z_max;
-        sum += terms.Log(measured[j], measured_max[j], z_star);
+        const float r = ranges[static_cast<std::size_t>(j) * count + p];
+        // No hit within the limit: the prediction is beyond it (or at max range when the limit is z_max).
+        const double z_star = r >= 0.0f ? std::min(static_cast<double>(r), z_max) : static_cast<double>(limit_m[j]);
+        const double v = terms.Linear(measured[j], measured_max[j], z_star);
+        if (v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear) {
+          product *= v;
+          if (product < 1e-150 || product > 1e150) {
+            log_sum += std::log(product);
+            product = 1.0;
+          }
+        } else {
+          log_sum += terms.Log(measured[j], measured_max[j], z_star);
+        }
       }
-      log_likelihood_out[first + p] = params_.log_likelihood_scale * sum;
+      log_sum += std::log(product);
+      log_likelihood_out[first + p] = params_.log_likelihood_scale * log_sum;
     }
   }
 }

@@ -31,6 +31,11 @@ struct BeamModelParams {
   // measured and predicted, which bounds the ray length [m].
   double max_range_m = 40.0;
   double min_range_m = 0.1;  // shorter readings are ignored (robot self-hits)
+  // A beam that measured z is cast only to z + truncate_sigmas * sigma_m: a prediction beyond that scores as if
+  // it were there. The Gaussian part is then below c_hit * exp(-truncate_sigmas^2 / 2) (1.5e-8 c_hit at 6), far
+  // under the random floor, and the short part is the same for every z* > z, so the score changes by less than
+  // 1e-4 in log while the walks of wrong particles stop early. 0 casts every beam to max range.
+  double truncate_sigmas = 6.0;
   // Multiplies the summed log-likelihood: < 1 tempers the independence assumption of neighbouring beams.
   double log_likelihood_scale = 1.0;
   int threads = 0;                 // CastBatch / scoring threads; <= 0: all cores

@@ -112,6 +112,7 @@ void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
   b.max_range_m = r.GetPositive("max_range_m", b.max_range_m);
   b.min_range_m = r.GetNonNegative("min_range_m", b.min_range_m);
   b.log_likelihood_scale = r.GetPositive("log_likelihood_scale", b.log_likelihood_scale);
+  b.truncate_sigmas = r.GetNonNegative("truncate_sigmas", b.truncate_sigmas);
   ValidateAt(r, [&] { b.ValidateOrThrow(); });
   r.Finish();
 }
