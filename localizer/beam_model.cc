@@ -131,21 +131,38 @@ BeamModel::BeamModel(std::shared_ptr<const Map> map, const BeamModelParams& para
   params_.ValidateOrThrow();
 }
 
-void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particles,
+void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
                                std::span<double> log_likelihood_out) const {
   const int n = static_cast<int>(particles.size());
-  const int beam_count = static_cast<int>(std::min(scan.angles_rad.size(), scan.ranges_m.size()));
-  const std::vector<int> all = SelectBeams(beam_count, params_.max_beams);
-  const double z_max = std::min(params_.max_range_m, scan.max_range_m);
-  // Beams shorter than min_range (self-hits) carry no information about the pose.
-  std::vector<int> beams;
-  for (int b : all) {
+  std::fill(log_likelihood_out.begin(), log_likelihood_out.end(), 0.0);
+  if (scans.empty() || n == 0) return;
+  // The beams of all scans, concatenated, share one budget of max_beams: evenly spread over the concatenation,
+  // every scan of a sweep contributes beams at its own tilt, and a neighbouring scan's picks fall between
+  // this one's (the spacing is not a divisor of the beam count), so the update costs the same as one scan.
+  std::vector<int> first_beam_of_scan(scans.size() + 1, 0);
+  double scan_max_range_m = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    const LaserScan& scan = scans[s];
+    first_beam_of_scan[s + 1] =
+        first_beam_of_scan[s] + static_cast<int>(std::min(scan.angles_rad.size(), scan.ranges_m.size()));
+    scan_max_range_m = std::min(scan_max_range_m, scan.max_range_m);
+  }
+  const double z_max = std::min(params_.max_range_m, scan_max_range_m);
+  struct UsedBeam {
+    int scan, beam;
+  };
+  std::vector<UsedBeam> beams;
+  std::size_t s = 0;
+  for (int g : SelectBeams(first_beam_of_scan.back(), params_.max_beams)) {
+    while (g >= first_beam_of_scan[s + 1]) ++s;
+    const LaserScan& scan = scans[s];
+    const int b = g - first_beam_of_scan[s];
+    // Beams shorter than min_range (self-hits) carry no information about the pose.
     const bool is_max = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
-    if (is_max || scan.ranges_m[b] >= params_.min_range_m) beams.push_back(b);
+    if (is_max || scan.ranges_m[b] >= params_.min_range_m) beams.push_back({static_cast<int>(s), b});
   }
   const int k = static_cast<int>(beams.size());
-  std::fill(log_likelihood_out.begin(), log_likelihood_out.end(), 0.0);
-  if (k == 0 || n == 0) return;
+  if (k == 0) return;
 
   std::vector<Eigen::Vector3d> dir_laser(k);
   std::vector<double> measured(k);
@@ -153,7 +170,8 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
   // Each beam's cast limit: max range for max-range readings, else the truncation point beyond the reading.
   std::vector<float> limit_m(k);
   for (int j = 0; j < k; ++j) {
-    const int b = beams[j];
+    const LaserScan& scan = scans[beams[j].scan];
+    const int b = beams[j].beam;
     dir_laser[j] = Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0.0);
     const bool flagged = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
     measured_max[j] = flagged || scan.ranges_m[b] >= z_max;
@@ -163,7 +181,7 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
                              : std::min(z_max, measured[j] + params_.truncate_sigmas * params_.sigma_m);
     limit_m[j] = static_cast<float>(limit);
   }
-  const Eigen::Isometry3d T_base_laser = scan.T_base_laser;
+
   const BeamTerms terms(params_, z_max);
   const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
   const int chunk = params_.particles_per_chunk;
@@ -176,11 +194,12 @@ void BeamModel::LogLikelihoods(const LaserScan& scan, const ParticleSet& particl
     const std::size_t num_rays = static_cast<std::size_t>(count) * k;
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int p = 0; p < count; ++p) {
-      const Eigen::Isometry3d T_world_laser = particles.T_world_base(first + p) * T_base_laser;
-      const Eigen::Vector3f origin = T_world_laser.translation().cast<float>();
+      const Eigen::Isometry3d T_world_base = particles.T_world_base(first + p);
+      Eigen::Isometry3d T_world_laser = T_world_base * scans[beams[0].scan].T_base_laser;
       for (int j = 0; j < k; ++j) {
+        if (j > 0 && beams[j].scan != beams[j - 1].scan) T_world_laser = T_world_base * scans[beams[j].scan].T_base_laser;
         Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
-        ray.origin_m = origin;
+        ray.origin_m = T_world_laser.translation().cast<float>();
         // A rotation keeps the unit length of dir_laser.
         ray.direction = (T_world_laser.linear() * dir_laser[j]).cast<float>();
         ray.max_range_m = limit_m[j];

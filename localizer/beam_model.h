@@ -25,7 +25,8 @@ struct BeamModelParams {
   double lambda_short_per_m = 0.2;
   double alpha_rand = 0.05;
   double alpha_max = 0.05;
-  // Beams used per scan, evenly spread over the fan (0 or >= beam count: all).
+  // Beams used per update, evenly spread over the fan, or over the fans of all the update's scans one after the
+  // other (0 or >= beam count: all).
   int max_beams = 60;
   // Ranges are clipped here (and at the scan's own max range): beyond it a reading counts as "max range" both
   // measured and predicted, which bounds the ray length [m].
@@ -58,7 +59,9 @@ std::vector<int> SelectBeams(int beam_count, int max_beams);
 class BeamModel final : public MeasurementModel {
  public:
   BeamModel(std::shared_ptr<const Map> map, const BeamModelParams& params);
-  void LogLikelihoods(const LaserScan& scan, const ParticleSet& particles,
+  using MeasurementModel::LogLikelihoods;
+  // The beams of all scans share the max_beams budget (see the .cc); z_max is the smallest scan max range.
+  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
                       std::span<double> log_likelihood_out) const override;
   std::string Name() const override { return "beam"; }
   const BeamModelParams& params() const { return params_; }

@@ -18,6 +18,7 @@ void MclParams::ValidateOrThrow() const {
     throw InputError("", 0, "init.region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
   if (!(update_min_trans_m >= 0.0) || !(update_min_rot_rad >= 0.0))
     throw InputError("", 0, "update_min_trans_m", "update thresholds must be >= 0");
+  if (max_scans_per_update < 1) throw InputError("", 0, "max_scans_per_update", "must be >= 1");
 }
 
 MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& params,
@@ -54,7 +55,10 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
     increment = DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m);
     const double rot = std::abs(WrapAngle(increment.rot1_rad + increment.rot2_rad));
     const double turned = std::max(rot, std::abs(increment.rot1_rad));
-    if (std::abs(increment.trans_m) < params_.update_min_trans_m && turned < params_.update_min_rot_rad) return;
+    if (std::abs(increment.trans_m) < params_.update_min_trans_m && turned < params_.update_min_rot_rad) {
+      KeepPending(scan, T_odom_now);
+      return;
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   if (updated_once_) {
@@ -62,7 +66,20 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
   } else {
     filter_.FollowTerrainOnly(imu_);
   }
-  const CorrectionResult result = filter_.Correct(*model_, scan);
+  // The kept scans, then this one, each with its laser pose in the base frame now: T_base_now_laser =
+  // T_odom_now^-1 * T_odom_then * T_base_laser.
+  std::vector<LaserScan> scans;
+  scans.reserve(pending_.size() + 1);
+  const Eigen::Isometry3d T_base_now_odom = T_odom_now.inverse();
+  for (PendingScan& kept : pending_) {
+    scans.push_back(std::move(kept.scan));
+    scans.back().T_base_laser = T_base_now_odom * kept.T_odom_base * scans.back().T_base_laser;
+  }
+  scans.push_back(scan);
+  pending_.clear();
+  pending_stride_ = 1;
+  pending_arrivals_ = 0;
+  const CorrectionResult result = filter_.Correct(*model_, scans);
   const auto end = std::chrono::steady_clock::now();
 
   T_odom_base_at_update_ = T_odom_now;
@@ -78,6 +95,21 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
   d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
   diagnostics_.push_back(d);
   if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
+}
+
+void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base) {
+  const std::size_t capacity = static_cast<std::size_t>(params_.max_scans_per_update - 1);
+  if (capacity == 0) return;
+  if (pending_arrivals_++ % pending_stride_ != 0) return;
+  if (pending_.size() == capacity) {
+    // Full: keep every other one and take only every other arrival from now on.
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < pending_.size(); i += 2) pending_[kept++] = std::move(pending_[i]);
+    pending_.resize(kept);
+    pending_stride_ *= 2;
+    pending_arrivals_ = 1;
+  }
+  pending_.push_back({scan, T_odom_base});
 }
 
 PoseEstimate MclLocalizer::Estimate() const {

@@ -1,7 +1,7 @@
 // MclLocalizer: the Localizer (localizer/localizer.h) of passive 6-DOF Monte Carlo localization. Odometry
 // messages are accumulated; a laser scan triggers a filter update (motion from the odometry increment since
-// the last update, then the measurement model) when the robot moved far enough, and always for the first
-// scan. Between updates the estimate is carried forward by odometry. The sensing request is the fixed tilt or
+// the last update, then the measurement model on this scan and those kept since the last update) when the
+// robot moved far enough, and always for the first scan. Between updates the estimate is carried forward by odometry. The sensing request is the fixed tilt or
 // the sweep of its params (the seam the active tilt choice will replace). Hooks for later work: a pluggable
 // MeasurementModel, InjectParticles, and an observer that sees the particle set after every update.
 #pragma once
@@ -34,6 +34,13 @@ struct MclParams {
   // Update when the odometry moved this far since the last update (either) [m], [rad].
   double update_min_trans_m = 0.15;
   double update_min_rot_rad = 0.1;
+  // > 1: scans that arrive between updates are kept (at most this many per update, the triggering one
+  // included, thinned evenly when more arrive) and weighed together at the next update, each moved into the
+  // update's base frame by odometry, so every tilt of a sweep counts and the scans share the beam budget.
+  // 1 (default): only the scan that triggers the update, like amcl. On the fast campus and office scenarios 16
+  // gave the same global results and a slightly worse tracking yaw (0.21 vs 0.16 deg): the odometry that moves
+  // the older scans carries its 3 % turn error into them (docs/localizer.md).
+  int max_scans_per_update = 1;
   void ValidateOrThrow() const;
 };
 
@@ -61,6 +68,8 @@ class MclLocalizer final : public Localizer {
 
  private:
   std::shared_ptr<const Map> map_;
+  void KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base);
+
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
   ParticleFilter filter_;
@@ -69,6 +78,14 @@ class MclLocalizer final : public Localizer {
   ImuAttitude imu_;
   std::optional<Odometry> latest_odometry_;
   std::optional<Eigen::Isometry3d> T_odom_base_at_update_;
+  // Scans since the last update, each with the odometry pose at its arrival; every pending_stride_-th arrival
+  // is kept, and the stride doubles whenever the buffer fills, so the kept ones stay evenly spread in time.
+  struct PendingScan {
+    LaserScan scan;
+    Eigen::Isometry3d T_odom_base;
+  };
+  std::vector<PendingScan> pending_;
+  int pending_stride_ = 1, pending_arrivals_ = 0;
   PoseEstimate estimate_at_update_;
   bool updated_once_ = false;
   int update_index_ = 0;

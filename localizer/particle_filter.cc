@@ -138,10 +138,10 @@ void ParticleFilter::Predict(const OdometryIncrement& increment, const ImuAttitu
   FollowTerrainOnly(imu);
 }
 
-CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const LaserScan& scan) {
+CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, std::span<const LaserScan> scans) {
   CorrectionResult result;
   std::vector<double> log_likelihood(particles_.size());
-  model.LogLikelihoods(scan, particles_, log_likelihood);
+  model.LogLikelihoods(scans, particles_, log_likelihood);
   result.likelihood_gain = AnnealingGain(params_.anneal, particles_.log_weight, log_likelihood);
   for (std::size_t i = 0; i < particles_.size(); ++i)
     particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i];
@@ -151,7 +151,7 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const La
   result.weight_entropy = WeightEntropy(w);
   result.off_surface = pending_off_surface_;
   pending_off_surface_ = 0;
-  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scan.stamp_s);
+  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scans.empty() ? 0.0 : scans.back().stamp_s);
   if (ShouldResample(result.effective_sample_size, particles_.size(), params_.resample_ess_fraction)) {
     std::vector<std::size_t> indices = LowVarianceResampleIndices(w, particles_.size(), rng_);
     if (params_.kld.enabled) {

@@ -75,7 +75,12 @@ class ParticleFilter {
   void Predict(const OdometryIncrement& increment, const ImuAttitude& imu);
   // Re-snaps z and attitude without moving (first scan, attitude changes).
   int FollowTerrainOnly(const ImuAttitude& imu);
-  CorrectionResult Correct(const MeasurementModel& model, const LaserScan& scan);
+  // scans: those of one update in the update's base frame (see MeasurementModel); the estimate is stamped with
+  // the last one's time.
+  CorrectionResult Correct(const MeasurementModel& model, std::span<const LaserScan> scans);
+  CorrectionResult Correct(const MeasurementModel& model, const LaserScan& scan) {
+    return Correct(model, std::span<const LaserScan>(&scan, 1));
+  }
 
   // Replaces the lowest-weight particles by `injected` (at most N of them); each gets the mean weight 1/N, then
   // the set is renormalised. z and attitude of injected particles are taken as given.

@@ -144,6 +144,9 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   if (auto u = section.OptionalChild("update")) {
     p.update_min_trans_m = u->GetNonNegative("min_trans_m", p.update_min_trans_m);
     p.update_min_rot_rad = DegToRad(u->GetNonNegative("min_rot_deg", RadToDeg(p.update_min_rot_rad)));
+    p.max_scans_per_update = u->Get<int>("max_scans", p.max_scans_per_update);
+    if (p.max_scans_per_update < 1 || p.max_scans_per_update > 1000)
+      u->Fail("max_scans", "must be an integer in [1, 1000], got " + std::to_string(p.max_scans_per_update));
     u->Finish();
   }
   if (auto k = section.OptionalChild("kld")) {

@@ -192,6 +192,33 @@ TEST(BeamModelTest, TruncatedCastsMoveTheScoreByLessThanTheirBound) {
   }
 }
 
+TEST(BeamModelTest, ScansOfOneUpdateAddUpWhenEveryBeamIsUsed) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
+  // Two tilts of a sweep, as the localizer hands them over: each with its own laser pose in the base frame.
+  const LaserScan level = SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0));
+  const LaserScan down = SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0));
+  const ParticleSet cloud = OffsetCloud(truth, 32);
+  BeamModelParams p = FourPartParams();
+  p.max_beams = 0;
+  const BeamModel model(map, p);
+  std::vector<double> a(cloud.size()), b(cloud.size()), both(cloud.size());
+  model.LogLikelihoods(level, cloud, a);
+  model.LogLikelihoods(down, cloud, b);
+  const std::vector<LaserScan> scans = {level, down};
+  model.LogLikelihoods(scans, cloud, both);
+  for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_NEAR(both[i], a[i] + b[i], 1e-9 * std::abs(a[i] + b[i]));
+  // With a budget, the beams come from both scans, so the result is neither scan's alone.
+  p.max_beams = 40;
+  const BeamModel budget(map, p);
+  budget.LogLikelihoods(scans, cloud, both);
+  budget.LogLikelihoods(level, cloud, a);
+  budget.LogLikelihoods(down, cloud, b);
+  int differs = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) differs += both[i] != a[i] && both[i] != b[i];
+  EXPECT_EQ(differs, static_cast<int>(cloud.size()));
+}
+
 TEST(BeamModelTest, TruePoseScoresHighestAndThreadsDoNotMatter) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, DegToRad(5), 0);  // tilted down a little

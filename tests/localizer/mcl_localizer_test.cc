@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 #include <numbers>
 
 #include "localizer/pose.h"
@@ -145,6 +148,87 @@ TEST(MclLocalizerTest, ObserverSeesEveryUpdate) {
   Drive(mcl, *map, 30, start);
   EXPECT_EQ(seen, mcl.update_count());
   EXPECT_GT(seen, 5);
+}
+
+// Records the scans of every update instead of scoring them.
+class RecordingModel final : public MeasurementModel {
+ public:
+  explicit RecordingModel(std::vector<std::vector<LaserScan>>* calls) : calls_(calls) {}
+  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet&, std::span<double> out) const override {
+    calls_->emplace_back(scans.begin(), scans.end());
+    std::fill(out.begin(), out.end(), 0.0);
+  }
+  std::string Name() const override { return "recording"; }
+
+ private:
+  std::vector<std::vector<LaserScan>>* calls_;
+};
+
+TEST(MclLocalizerTest, KeptScansReachTheUpdateInItsBaseFrame) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.max_scans_per_update = 16;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
+  // Straight ahead 0.04 m per scan: updates at 0 and then every 0.16 m (4 scans), 3 kept scans each.
+  for (int k = 0; k <= 8; ++k) {
+    Odometry o;
+    o.stamp_s = 0.1 * k;
+    o.T_odom_base = MakePose(0.04 * k, 0, 0, 0, 0, 0);
+    mcl.OnOdometry(o);
+    LaserScan scan;
+    scan.stamp_s = o.stamp_s;
+    scan.T_base_laser = T_base_laser;
+    mcl.OnLaserScan(scan);
+  }
+  ASSERT_EQ(calls.size(), 3u);
+  EXPECT_EQ(calls[0].size(), 1u);
+  for (int u = 1; u <= 2; ++u) {
+    ASSERT_EQ(calls[u].size(), 4u) << "update " << u;
+    for (int s = 0; s < 4; ++s) {
+      // A scan taken (3 - s) steps before the update sees its laser that far behind the base now.
+      const Eigen::Isometry3d& T = calls[u][s].T_base_laser;
+      EXPECT_NEAR(T.translation().x(), 0.1 - 0.04 * (3 - s), 1e-12) << "update " << u << " scan " << s;
+      EXPECT_NEAR(T.translation().z(), 0.5, 1e-12);
+      EXPECT_NEAR(calls[u][s].stamp_s, 0.1 * (4 * (u - 1) + 1 + s), 1e-12);
+    }
+  }
+}
+
+TEST(MclLocalizerTest, KeptScansAreThinnedEvenlyToTheCap) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.max_scans_per_update = 5;
+  p.update_min_trans_m = 1.0;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  // 0.01 m per scan: the second update comes 100 scans after the first, far more than the cap.
+  for (int k = 0; k <= 100; ++k) {
+    Odometry o;
+    o.stamp_s = 0.01 * k;
+    o.T_odom_base = MakePose(0.01 * k, 0, 0, 0, 0, 0);
+    mcl.OnOdometry(o);
+    LaserScan scan;
+    scan.stamp_s = o.stamp_s;
+    mcl.OnLaserScan(scan);
+  }
+  ASSERT_EQ(calls.size(), 2u);
+  ASSERT_LE(calls[1].size(), 5u);
+  ASSERT_GE(calls[1].size(), 3u);
+  // Oldest first, ending with the triggering scan, spread over the interval rather than bunched at its end.
+  for (std::size_t s = 1; s < calls[1].size(); ++s) EXPECT_LT(calls[1][s - 1].stamp_s, calls[1][s].stamp_s);
+  EXPECT_NEAR(calls[1].back().stamp_s, 1.0, 1e-12);
+  EXPECT_LT(calls[1].front().stamp_s, 0.1);
+}
+
+TEST(MclLocalizerTest, OneScanPerUpdateByDefault) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, TrackingParams(MakePose(3, 2, 0, 0, 0, 0)), std::make_unique<RecordingModel>(&calls));
+  Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  ASSERT_FALSE(calls.empty());
+  for (const auto& c : calls) EXPECT_EQ(c.size(), 1u);
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ TEST(ParticleFilterTest, InjectReplacesTheLowestWeights) {
 class QuadraticModel : public MeasurementModel {
  public:
   explicit QuadraticModel(double k) : k_(k) {}
-  void LogLikelihoods(const LaserScan&, const ParticleSet& particles, std::span<double> out) const override {
+  void LogLikelihoods(std::span<const LaserScan>, const ParticleSet& particles, std::span<double> out) const override {
     for (std::size_t i = 0; i < particles.size(); ++i) out[i] = -k_ * (particles.x_m[i] - 5.0) * (particles.x_m[i] - 5.0);
   }
   std::string Name() const override { return "quadratic"; }

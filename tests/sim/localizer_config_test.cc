@@ -44,7 +44,7 @@ noise:
   beam: {sigma_m: 0.3, max_beams: 90, max_range_m: 30, alpha_rand: 0.02}
 use_imu_attitude: false
 resample_ess_fraction: 0.7
-update: {min_trans_m: 0.3, min_rot_deg: 10}
+update: {min_trans_m: 0.3, min_rot_deg: 10, max_scans: 8}
 )");
   EXPECT_EQ(c.map.kind, "mls");
   EXPECT_DOUBLE_EQ(c.map.cell_m, 0.2);
@@ -62,6 +62,7 @@ update: {min_trans_m: 0.3, min_rot_deg: 10}
   EXPECT_FALSE(c.mcl.filter.terrain.use_imu_attitude);
   EXPECT_DOUBLE_EQ(c.mcl.filter.resample_ess_fraction, 0.7);
   EXPECT_DOUBLE_EQ(c.mcl.update_min_trans_m, 0.3);
+  EXPECT_EQ(c.mcl.max_scans_per_update, 8);
   // The start pose and a seed derived from the scenario's.
   EXPECT_NEAR(c.mcl.T_world_base_init.translation().y(), 2.0, 1e-12);
   EXPECT_NE(c.mcl.filter.seed, 42u);
@@ -120,6 +121,9 @@ TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {alpha_rand: 0, alpha_max: 0}}\n", "alpha_rand", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active}\n", "kind", 3},
       {"map: {build: {kind: mls, cell_m: 0}}\ninit: {tracking: {}}\n", "cell_m", 1},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 0}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 2.5}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {truncate_sigmas: -1}}\n", "truncate_sigmas", 3},
   };
   for (const Case& c : cases) {
     const InputError e = ParseError(c.yaml);
