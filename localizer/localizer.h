@@ -18,6 +18,7 @@ struct UpdateDiagnostics {
   double effective_sample_size = 0.0;
   double weight_entropy = 0.0;
   bool resampled = false;
+  bool converged_model = false;  // this update used the converged (tracking) model of MclParams::converged
   double wall_time_ms = 0.0;
 };
 

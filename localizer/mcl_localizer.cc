@@ -1,6 +1,9 @@
 // Passive MCL localizer: message handling, update scheduling and estimate propagation.
 #include "localizer/mcl_localizer.h"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -9,9 +12,16 @@
 
 namespace simloc {
 
+void ConvergedSwitch::ValidateOrThrow() const {
+  beam.ValidateOrThrow();
+  if (!(max_spread_m > 0.0) || !std::isfinite(max_spread_m))
+    throw InputError("", 0, "converged.max_spread_m", "must be a finite number > 0");
+}
+
 void MclParams::ValidateOrThrow() const {
   filter.ValidateOrThrow();
   beam.ValidateOrThrow();
+  if (converged) converged->ValidateOrThrow();
   if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
   if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
   if (global_region && !(global_region->max_x_m > global_region->min_x_m && global_region->max_y_m > global_region->min_y_m))
@@ -25,7 +35,10 @@ MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& para
                            std::unique_ptr<MeasurementModel> model)
     : map_(std::move(map)), params_(params), model_(std::move(model)), filter_(map_, params.filter) {
   params_.ValidateOrThrow();
-  if (!model_) model_ = std::make_unique<BeamModel>(map_, params_.beam);
+  if (!model_) {
+    model_ = std::make_unique<BeamModel>(map_, params_.beam);
+    own_model_ = true;
+  }
   if (params_.init == MclParams::InitMode::kTracking) {
     filter_.InitGaussian(params_.T_world_base_init, params_.init_sigma_xy_m, params_.init_sigma_yaw_rad, imu_);
   } else {
@@ -35,7 +48,27 @@ MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& para
 }
 
 void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) {
-  if (model) model_ = std::move(model);
+  if (!model) return;
+  model_ = std::move(model);
+  own_model_ = false;
+}
+
+void MclLocalizer::MaybeSwitchToConvergedModel() {
+  if (!params_.converged || converged_model_ || !own_model_) return;
+  const ParticleSet& s = filter_.particles();
+  const std::vector<double> w = filter_.Weights();
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) mx += w[i] * s.x_m[i], my += w[i] * s.y_m[i];
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Eigen::Vector2d d(s.x_m[i] - mx, s.y_m[i] - my);
+    cov += w[i] * d * d.transpose();
+  }
+  const double spread_m = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()(1)));
+  if (!(spread_m < params_.converged->max_spread_m)) return;
+  model_ = std::make_unique<BeamModel>(map_, params_.converged->beam);
+  filter_.SetAnneal(AnnealParams{});
+  converged_model_ = true;
 }
 
 void MclLocalizer::OnOdometry(const Odometry& odometry) { latest_odometry_ = odometry; }
@@ -92,9 +125,12 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
   d.effective_sample_size = result.effective_sample_size;
   d.weight_entropy = result.weight_entropy;
   d.resampled = result.resampled;
+  d.converged_model = converged_model_;
   d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
   diagnostics_.push_back(d);
   if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
+  // Decided after the update, so the next one uses the new model.
+  MaybeSwitchToConvergedModel();
 }
 
 void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base) {

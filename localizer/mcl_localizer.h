@@ -18,6 +18,16 @@
 
 namespace simloc {
 
+// Global localization needs a tempered, wide model so that the first scans keep many hypotheses; once the
+// particles agree, that width only blurs the estimate and keeps a tail of particles beyond 1 m. When the
+// weighted spread of all particles falls below max_spread_m, the localizer switches (once) to `beam`, by
+// default the sharp tracking model, and stops annealing.
+struct ConvergedSwitch {
+  BeamModelParams beam;       // the model from then on
+  double max_spread_m = 0.5;  // sqrt of the largest eigenvalue of the particles' weighted x-y covariance
+  void ValidateOrThrow() const;
+};
+
 struct MclParams {
   ParticleFilterParams filter;
   BeamModelParams beam;
@@ -30,6 +40,8 @@ struct MclParams {
   std::optional<MapBounds> global_region;  // global; nullopt: the whole map
 
   SensingRequest sensing;  // what NextRequest() answers (passive MCL: fixed tilt or sweep)
+
+  std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
 
   // Update when the odometry moved this far since the last update (either) [m], [rad].
   double update_min_trans_m = 0.15;
@@ -69,6 +81,7 @@ class MclLocalizer final : public Localizer {
  private:
   std::shared_ptr<const Map> map_;
   void KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base);
+  void MaybeSwitchToConvergedModel();
 
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
@@ -88,6 +101,8 @@ class MclLocalizer final : public Localizer {
   int pending_stride_ = 1, pending_arrivals_ = 0;
   PoseEstimate estimate_at_update_;
   bool updated_once_ = false;
+  bool own_model_ = false;        // model_ is the BeamModel built from params (only that one is switched)
+  bool converged_model_ = false;  // the ConvergedSwitch happened
   int update_index_ = 0;
   std::vector<UpdateDiagnostics> diagnostics_;
 };

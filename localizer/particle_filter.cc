@@ -170,6 +170,11 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, std::spa
   return result;
 }
 
+void ParticleFilter::SetAnneal(const AnnealParams& anneal) {
+  anneal.ValidateOrThrow();
+  params_.anneal = anneal;
+}
+
 void ParticleFilter::Inject(std::span<const Particle> injected) {
   const std::size_t n = particles_.size();
   const std::size_t count = std::min(injected.size(), n);

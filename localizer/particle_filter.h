@@ -86,6 +86,9 @@ class ParticleFilter {
   // the set is renormalised. z and attitude of injected particles are taken as given.
   void Inject(std::span<const Particle> injected);
 
+  // Replaces the annealing schedule from the next correction on (the localizer turns it off once converged).
+  void SetAnneal(const AnnealParams& anneal);
+
   PoseEstimate Estimate(double stamp_s) const;
   std::vector<double> Weights() const;  // normalised linear weights
   const ParticleSet& particles() const { return particles_; }

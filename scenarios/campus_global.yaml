@@ -10,9 +10,11 @@
 # rate). On the uniform start one scan even at x 0.1 left ~2 survivors, often ~1 m off, so the gain drops and
 # 30 % survive each step; once the set has concentrated, the gain rises towards 10 (the full-strength
 # sigma 0.5 m model), which removes the thin tail beyond 1 m that plain tempering kept.
+# Once the particles agree (weighted x-y spread < 0.5 m), the localizer switches to the sharp tracking model
+# (sigma 0.2 m, full strength, no annealing), which pulls the cloud's last 1 m tail in.
 # Success is decided within the first 15 resampling steps (~4 s of driving); the 60 s measure the converged
-# error. Measured (docs/localizer.md): success in 9 of seeds 1-10 and 12 of 1-15 (seeds 4, 12, 14 converge
-# 0.9-1.3 m off and walk in too late).
+# error. Measured (docs/localizer.md): success in 10 of seeds 1-10 and 14 of 1-15 (seed 14 converges ~1 m
+# off and walks in too late); without the switch 8 of 10 and 13 of 15.
 name: campus_global
 world: campus
 robot: pioneer2at
@@ -30,6 +32,7 @@ localizer:
   noise: {beam: {max_beams: 40, sigma_m: 0.5, log_likelihood_scale: 0.1}}
   anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 2000}
+  converged: {max_spread_m: 0.5}
 expect:
   global_success: {equals: true}
   converged_within_updates: {max: 15}

@@ -5,7 +5,8 @@
 # need the robot to drive before the symmetry breaks. KLD-sampling shrinks the set to >= 1,000 once converged.
 # Tempered likelihood (sigma 0.3 m, log-likelihood x 0.1), annealed as in campus_global.yaml: each update
 # scales the log-likelihood by the largest gain in [0.1, 10] that leaves ESS >= 30 % of N, so the first
-# scans keep several hypotheses and the converged set gets the full-strength model.
+# scans keep several hypotheses and the converged set gets the full-strength model; once the particles agree
+# (x-y spread < 0.5 m) the localizer switches to the sharp tracking model, as campus_global.yaml.
 name: office_global
 world: office
 robot: pioneer2at
@@ -23,6 +24,7 @@ localizer:
   noise: {beam: {sigma_m: 0.3, max_beams: 40, log_likelihood_scale: 0.1}}
   anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 1000}
+  converged: {max_spread_m: 0.5}
 expect:
   global_success: {equals: true}
   converged_within_updates: {max: 15}

@@ -169,7 +169,17 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     ValidateAt(*a, [&] { anneal.ValidateOrThrow(); });
     a->Finish();
   }
+  if (auto cv = section.OptionalChild("converged")) {
+    ConvergedSwitch sw;
+    sw.max_spread_m = cv->GetPositive("max_spread_m", sw.max_spread_m);
+    std::string preset;
+    if (auto b = cv->OptionalChild("beam")) ParseBeam(*b, sw.beam, preset);
+    ValidateAt(*cv, [&] { sw.ValidateOrThrow(); });
+    cv->Finish();
+    p.converged = sw;
+  }
   p.beam.threads = section.Get<int>("threads", 0);
+  if (p.converged) p.converged->beam.threads = p.beam.threads;
   section.Finish();
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");

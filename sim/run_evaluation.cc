@@ -101,7 +101,8 @@ nlohmann::json MetricsJson(const LocalizationMetrics& m, const std::vector<Updat
                         {"particles", d.num_particles},
                         {"ess", round(d.effective_sample_size)},
                         {"entropy", round(d.weight_entropy)},
-                        {"resampled", d.resampled}};
+                        {"resampled", d.resampled},
+                        {"converged_model", d.converged_model}};
     if (i < m.convergence_rate.size()) u["convergence_rate"] = round(m.convergence_rate[i]);
     per_update.push_back(u);
   }

@@ -231,5 +231,51 @@ TEST(MclLocalizerTest, OneScanPerUpdateByDefault) {
   for (const auto& c : calls) EXPECT_EQ(c.size(), 1u);
 }
 
+TEST(MclLocalizerTest, SwitchesToTheConvergedModelOnceTheParticlesAgree) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(Eigen::Isometry3d::Identity());
+  p.init = MclParams::InitMode::kGlobal;
+  p.filter.num_particles = 8000;
+  p.beam.max_beams = 20;
+  p.beam.sigma_m = 0.4;
+  p.beam.log_likelihood_scale = 0.2;
+  p.converged = ConvergedSwitch{};
+  p.converged->max_spread_m = 0.3;
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer switching(map, p);
+  const DriveResult r = Drive(switching, *map, 150, start);
+  // Off while the particles are spread over the room, then on for good.
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_FALSE(r.diagnostics.front().converged_model);
+  EXPECT_TRUE(r.diagnostics.back().converged_model);
+  for (std::size_t i = 1; i < r.diagnostics.size(); ++i)
+    EXPECT_GE(r.diagnostics[i].converged_model, r.diagnostics[i - 1].converged_model) << "update " << i;
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.3);
+  // The sharp model leaves the set tighter than the tempered one does on the same drive.
+  p.converged.reset();
+  MclLocalizer tempered(map, p);
+  const DriveResult t = Drive(tempered, *map, 150, start);
+  for (const auto& d : t.diagnostics) EXPECT_FALSE(d.converged_model);
+  auto spread = [](const ParticleSet& s) {
+    double mx = 0, my = 0, v = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) mx += s.x_m[i] / s.size(), my += s.y_m[i] / s.size();
+    for (std::size_t i = 0; i < s.size(); ++i) v += (std::pow(s.x_m[i] - mx, 2) + std::pow(s.y_m[i] - my, 2)) / s.size();
+    return std::sqrt(v);
+  };
+  EXPECT_LT(spread(r.particles), 0.7 * spread(t.particles));
+}
+
+TEST(MclLocalizerTest, AModelSetFromOutsideIsNeverSwitched) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.converged = ConvergedSwitch{};
+  p.converged->max_spread_m = 100.0;  // would switch after the first update
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  EXPECT_GT(calls.size(), 5u);  // the recording model saw every update
+  for (const auto& d : mcl.TakeDiagnostics()) EXPECT_FALSE(d.converged_model);
+}
+
 }  // namespace
 }  // namespace simloc

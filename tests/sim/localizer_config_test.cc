@@ -87,6 +87,24 @@ noise: {beam: {preset: coag}}
   EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 1.0);
 }
 
+TEST(LocalizerConfigTest, ConvergedSection) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {global: {}}
+noise: {beam: {sigma_m: 0.5, log_likelihood_scale: 0.1}}
+converged: {max_spread_m: 0.4, beam: {sigma_m: 0.25, max_beams: 50}}
+threads: 1
+)");
+  ASSERT_TRUE(c.mcl.converged.has_value());
+  EXPECT_DOUBLE_EQ(c.mcl.converged->max_spread_m, 0.4);
+  EXPECT_DOUBLE_EQ(c.mcl.converged->beam.sigma_m, 0.25);
+  EXPECT_EQ(c.mcl.converged->beam.max_beams, 50);
+  // Not inherited from the global model: the converged one starts from the tracking defaults.
+  EXPECT_DOUBLE_EQ(c.mcl.converged->beam.log_likelihood_scale, 1.0);
+  EXPECT_EQ(c.mcl.converged->beam.threads, 1);
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.converged.has_value());
+}
+
 TEST(LocalizerConfigTest, AnnealSection) {
   EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.filter.anneal.enabled);
   const LocalizerConfig c = Parse(R"(
@@ -122,6 +140,9 @@ TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active}\n", "kind", 3},
       {"map: {build: {kind: mls, cell_m: 0}}\ninit: {tracking: {}}\n", "cell_m", 1},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 0}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {max_spread_m: 0}\n", "max_spread_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {beam: {sigma_m: -1}}\n", "sigma_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {spread: 1}\n", "spread", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 2.5}\n", "max_scans", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {truncate_sigmas: -1}}\n", "truncate_sigmas", 3},
   };
