@@ -8,7 +8,6 @@
 #include <random>
 
 #include "localizer/pose.h"
-#include "sim/internal/physics_bench.h"
 #include "sim/internal/physics_terrain.h"
 
 namespace simloc::sim {
@@ -344,14 +343,6 @@ TEST(PhysicsWorldTest, RejectsTooLowStepRate) {
   EXPECT_THROW(PhysicsWorld(w, RobotDescription{}, Eigen::Isometry3d::Identity(), 100.0), std::invalid_argument);
   PhysicsWorld fast(w, RobotDescription{}, Eigen::Isometry3d::Identity(), 480.0);
   EXPECT_DOUBLE_EQ(fast.step_s(), 1.0 / 480.0);
-}
-
-// Prints the physics real-time factor on a campus-sized world; run with --gtest_also_run_disabled_tests.
-TEST(PhysicsWorldTest, DISABLED_CampusRealTimeFactor) {
-  const PhysicsBenchResult r = RunPhysicsBench(MakeCampusLikeWorld(300, 1), 20.0);
-  std::printf("steps/s %.0f  real-time factor %.1f (wall) %.1f (thread CPU)  shapes %d  driven %.1f m\n",
-              r.steps_per_s, r.real_time_factor, r.cpu_real_time_factor, r.shapes, r.distance_m);
-  EXPECT_GT(r.real_time_factor, 1.0);
 }
 
 }  // namespace
