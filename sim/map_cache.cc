@@ -53,6 +53,15 @@ std::string ReadFile(const std::filesystem::path& path) {
 
 }  // namespace
 
+std::string WorldFilesKeyBytes(const std::vector<std::filesystem::path>& files) {
+  std::string bytes;
+  for (const auto& file : files) {
+    const std::string contents = ReadFile(file);
+    bytes += std::to_string(contents.size()) + ":" + contents;
+  }
+  return bytes;
+}
+
 std::unique_ptr<Map> BuildMapFromWorldFile(const std::filesystem::path& world_file, const std::string& kind,
                                            const std::string& source, double cell_m, uint64_t seed, int threads) {
   CheckRequest(kind, source, cell_m);
@@ -76,7 +85,7 @@ std::filesystem::path MapCachePath(const std::filesystem::path& world_file, cons
   std::ostringstream params;
   params.precision(17);
   params << "v" << kBuilderVersion << " " << kind << " " << source << " " << cell_m << " " << seed;
-  const uint64_t h = Fnv1a64(params.str(), Fnv1a64(ReadFile(world_file)));
+  const uint64_t h = Fnv1a64(params.str(), Fnv1a64(WorldFilesKeyBytes(WorldSourceFiles(world_file))));
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
   char cell[32];

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "localizer/map.h"
 
@@ -16,6 +17,10 @@ namespace simloc::sim {
 // "aerial" (elevation only: the default inaccurate aerial survey, seeded by `seed`), "scans" (not buildable
 // here: it needs a scenario's mapping run; build it with `simloc map build --source scans`). Throws InputError
 // for unknown or unsupported combinations and bad cell sizes.
+// The bytes a cache key is made of for a world read from `files` (WorldDescription::source_files or
+// WorldSourceFiles): each file's size and contents, so editing an included world changes the key too.
+std::string WorldFilesKeyBytes(const std::vector<std::filesystem::path>& files);
+
 std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_file, const std::string& kind,
                                           const std::string& source, double cell_m,
                                           const std::filesystem::path& cache_dir, uint64_t seed = 0);

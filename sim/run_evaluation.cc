@@ -15,6 +15,7 @@
 #include "localizer/map_io.h"
 #include "localizer/pose.h"
 #include "sim/map_builder.h"
+#include "sim/map_cache.h"
 #include "sim/recorder.h"
 #include "sim/world_raycaster.h"
 
@@ -50,9 +51,11 @@ std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario&
     throw InputError(scenario.source.string(), 0, "localizer.map.build.source",
                      "building from scans inside `simloc run` is not supported; build it with `simloc map build "
                      "--source scans` and give `file:`");
-  // Key: the world file's bytes (or the world's name when built in code) and every build parameter.
-  const std::string world_bytes = scenario.world_file.empty() ? scenario.world.name : ReadAll(scenario.world_file);
-  const std::string key = spec.kind + "|" + spec.source + "|" + Fixed(spec.cell_m, 6) + "|v1|" + world_bytes;
+  // Key: the bytes of the world's files, included worlds too (or the world's name when built in code), and
+  // every build parameter.
+  const std::string world_bytes =
+      scenario.world.source_files.empty() ? scenario.world.name : WorldFilesKeyBytes(scenario.world.source_files);
+  const std::string key = spec.kind + "|" + spec.source + "|" + Fixed(spec.cell_m, 6) + "|v2|" + world_bytes;
   char name[64];
   std::snprintf(name, sizeof(name), "%s_%s_%s_%016llx.slmap", scenario.world.name.c_str(), spec.kind.c_str(),
                 spec.source.c_str(), static_cast<unsigned long long>(Fnv1a(key)));

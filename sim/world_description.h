@@ -98,6 +98,9 @@ struct Lighting {
 struct WorldDescription {
   std::string name;
   std::filesystem::path source;  // the YAML it came from (empty when built in code)
+  // Every file the world was read from: `source`, then the worlds it includes (`include:`), outermost first.
+  // Caches key on the bytes of all of them.
+  std::vector<std::filesystem::path> source_files;
   uint32_t seed = 0;
   Heightfield terrain;
   std::vector<Material> materials;  // index 0 always exists

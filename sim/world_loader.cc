@@ -94,22 +94,43 @@ Range GetPositiveRange(const YamlReader& r, std::string_view key, Range fallback
 double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
 double Draw(std::mt19937_64& rng, Range r) { return r.lo + (r.hi - r.lo) * Uniform01(rng); }
 
+// An `include:` chain longer than this is a mistake (or a cycle through differently spelled paths).
+constexpr std::size_t kMaxIncludeDepth = 8;
+
+WorldDescription LoadWorldFile(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain);
+
 class Loader {
  public:
-  explicit Loader(const YamlReader& root) : root_(root) {}
+  // chain: the canonical paths of the files including this one, outermost first (cycle detection).
+  Loader(const YamlReader& root, std::vector<std::filesystem::path>* chain) : root_(root), chain_(chain) {}
 
   WorldDescription Load() {
+    int object_index_offset = 0;
+    if (root_.Has("include")) {
+      LoadIncluded(root_.Get<std::string>("include"));
+      object_index_offset = static_cast<int>(world_.objects.size());
+    }
     world_.name = root_.Get<std::string>("name", std::filesystem::path(root_.file()).stem().string());
-    const int64_t seed = root_.Get<int64_t>("seed", 0);
-    if (seed < 0 || seed > 0xFFFFFFFFll) root_.Fail("seed", "must be in [0, 4294967295]");
-    world_.seed = static_cast<uint32_t>(seed);
+    if (included_) {
+      // The included world's scatter and procedural terrain were drawn with its seed; a second seed here
+      // could only mislead.
+      if (root_.Has("seed")) root_.Fail("seed", "a world with `include:` keeps the seed of the world it includes");
+    } else {
+      const int64_t seed = root_.Get<int64_t>("seed", 0);
+      if (seed < 0 || seed > 0xFFFFFFFFll) root_.Fail("seed", "must be in [0, 4294967295]");
+      world_.seed = static_cast<uint32_t>(seed);
+    }
     if (auto l = root_.OptionalChild("lighting")) ParseLighting(*l);
     ParseMaterials();
     if (auto p = root_.OptionalChild("paths")) ParsePaths(*p);
-    ParseTerrain();
+    if (!included_) {
+      ParseTerrain();
+    } else if (root_.Has("terrain")) {
+      root_.Fail("terrain", "the terrain comes from the included world; a world with `include:` cannot replace it");
+    }
     if (auto o = root_.OptionalChild("objects")) {
       const std::vector<YamlReader> items = o->Items();
-      for (std::size_t i = 0; i < items.size(); ++i) ParseObject(items[i], static_cast<int>(i));
+      for (std::size_t i = 0; i < items.size(); ++i) ParseObject(items[i], static_cast<int>(i), object_index_offset);
     }
     if (auto s = root_.OptionalChild("scatter")) {
       const std::vector<YamlReader> items = s->Items();
@@ -120,13 +141,34 @@ class Loader {
   }
 
  private:
+  // `include: FILE` (relative to this file): the included world, fully expanded, is the start of this one.
+  void LoadIncluded(const std::string& name) {
+    std::filesystem::path file(name);
+    if (file.is_relative()) file = root_.Directory() / file;
+    std::error_code ec;
+    if (name.empty() || !std::filesystem::is_regular_file(file, ec))
+      root_.Fail("include", "no world file '" + file.string() + "'");
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+    std::string trail;
+    for (const auto& f : *chain_) trail += f.filename().string() + " -> ";
+    if (std::find(chain_->begin(), chain_->end(), canonical) != chain_->end())
+      root_.Fail("include", "includes itself: " + trail + canonical.filename().string());
+    if (chain_->size() >= kMaxIncludeDepth)
+      root_.Fail("include", "more than " + std::to_string(kMaxIncludeDepth) + " nested includes: " + trail + "...");
+    world_ = LoadWorldFile(file, *chain_);
+    included_ = true;
+  }
+
   // ---- lighting, materials, paths ----
   void ParseLighting(const YamlReader& r) { ApplyLighting(world_.lighting, r); }
 
   void ParseMaterials() {
-    Material fallback;
-    fallback.name = "default";
-    world_.materials.push_back(fallback);
+    // An included world already has its materials, the fallback first; these are added after them.
+    if (!included_) {
+      Material fallback;
+      fallback.name = "default";
+      world_.materials.push_back(fallback);
+    }
     const std::optional<YamlReader> list = root_.OptionalChild("materials");
     if (!list) return;
     for (const YamlReader& r : list->Items()) {
@@ -140,7 +182,7 @@ class Loader {
       m.texture_seed = r.Get<uint32_t>("texture_seed", 0);
       m.roughness = r.GetInRange("roughness", 0.0, 1.0, m.roughness);
       r.Finish();
-      if (m.name == "default" && !user_default_) {
+      if (m.name == "default" && !user_default_ && !included_) {
         world_.materials[0] = m;  // the file may restyle the fallback material
         user_default_ = true;
         continue;
@@ -360,10 +402,11 @@ class Loader {
     return v;
   }
 
-  void ParseObject(const YamlReader& r, int index) {
+  // name_offset: objects already there from an included world, so default names stay unique.
+  void ParseObject(const YamlReader& r, int index, int name_offset) {
     if (!r.Has("kind")) r.Get<std::string>("kind");  // throws "required key is missing"
     const std::string kind = r.GetEnum("kind", kObjectKinds, "");
-    const std::string name = r.Get<std::string>("name", kind + std::to_string(index));
+    const std::string name = r.Get<std::string>("name", kind + std::to_string(name_offset + index));
     const bool primitive = kind == "box" || kind == "cylinder" || kind == "sphere" || kind == "capsule";
     if (kind == "wall") {
       BeginObject(kind, name);
@@ -742,22 +785,54 @@ class Loader {
   }
 
   const YamlReader& root_;
+  std::vector<std::filesystem::path>* chain_;
   WorldDescription world_;
   bool user_default_ = false;
+  bool included_ = false;  // world_ started as an included world
 };
+
+WorldDescription LoadWorldFile(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain) {
+  const YamlReader root = YamlReader::LoadFile(file);
+  std::error_code ec;
+  chain.push_back(std::filesystem::weakly_canonical(file, ec));
+  WorldDescription world = Loader(root, &chain).Load();
+  chain.pop_back();
+  world.source = file;
+  // This file first, then what it includes (the included world's own list).
+  world.source_files.insert(world.source_files.begin(), file);
+  return world;
+}
 
 }  // namespace
 
 WorldDescription LoadWorld(const std::filesystem::path& file) {
-  const YamlReader root = YamlReader::LoadFile(file);
-  WorldDescription world = Loader(root).Load();
-  world.source = file;
-  return world;
+  std::vector<std::filesystem::path> chain;
+  return LoadWorldFile(file, chain);
 }
 
 WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name) {
   const YamlReader root = YamlReader::LoadString(yaml, name);
-  return Loader(root).Load();
+  std::vector<std::filesystem::path> chain;
+  return Loader(root, &chain).Load();
+}
+
+std::vector<std::filesystem::path> WorldSourceFiles(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> files, canonical;
+  std::filesystem::path current = file;
+  for (;;) {
+    const YamlReader root = YamlReader::LoadFile(current);
+    std::error_code ec;
+    canonical.push_back(std::filesystem::weakly_canonical(current, ec));
+    files.push_back(current);
+    if (!root.Has("include")) return files;
+    std::filesystem::path next(root.Get<std::string>("include"));
+    if (next.is_relative()) next = root.Directory() / next;
+    if (!std::filesystem::is_regular_file(next, ec)) root.Fail("include", "no world file '" + next.string() + "'");
+    if (std::find(canonical.begin(), canonical.end(), std::filesystem::weakly_canonical(next, ec)) != canonical.end())
+      root.Fail("include", "includes itself");
+    if (files.size() >= kMaxIncludeDepth) root.Fail("include", "too many nested includes");
+    current = next;
+  }
 }
 
 void ApplyLighting(Lighting& l, const YamlReader& r) {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/world_description.h"
 #include "sim/yaml_reader.h"
@@ -19,6 +20,10 @@ WorldDescription LoadWorld(const std::filesystem::path& file);
 // Same, from text; `name` stands in for the file name in errors. Relative heightmap paths are taken
 // relative to the directory part of `name` (the current directory when it has none).
 WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name);
+
+// The world file and every world it includes through `include:`, outermost first, without expanding anything
+// (cheap: for cache keys). Throws InputError like LoadWorld for missing files and include cycles.
+std::vector<std::filesystem::path> WorldSourceFiles(const std::filesystem::path& file);
 
 // Applies a `lighting:` mapping (sun_direction, sun_color, ambient, sky_zenith, sky_horizon; any subset) over
 // `lighting`. Worlds use it for their own section and scenarios to override the world's light.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <unistd.h>
 
@@ -209,6 +210,19 @@ void CheckElevatedShapes(const std::string& name) {
     ++checked;
   }
   EXPECT_GE(checked, 1) << name << " has no elevated shape with free space under it";
+}
+
+TEST(MapCacheTest, EditingAnIncludedWorldChangesTheKey) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("simloc_map_cache_include_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [10, 10], cell_m: 1}}\n";
+  std::ofstream(dir / "top.yaml") << "include: base.yaml\n";
+  const auto before = MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir);
+  std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [12, 10], cell_m: 1}}\n";
+  EXPECT_NE(before, MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {

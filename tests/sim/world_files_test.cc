@@ -241,6 +241,20 @@ TEST(WorldFilesTest, CampusSizeContentAndMainLoop) {
   EXPECT_GE(covered, 10);
 }
 
+// office_cluttered is the office by `include:` plus occluders: every office shape, unchanged, comes first.
+TEST(WorldFilesTest, ClutteredOfficeIsTheOfficePlusOccluders) {
+  const WorldDescription office = LoadShipped("office"), cluttered = LoadShipped("office_cluttered");
+  EXPECT_EQ(cluttered.name, "office_cluttered");
+  ASSERT_EQ(cluttered.objects.size(), office.objects.size() + 5);
+  ASSERT_GT(cluttered.shapes.size(), office.shapes.size());
+  for (std::size_t i = 0; i < office.shapes.size(); ++i) {
+    EXPECT_TRUE(cluttered.shapes[i].T_world_shape.matrix() == office.shapes[i].T_world_shape.matrix()) << i;
+    EXPECT_EQ(cluttered.materials[cluttered.shapes[i].material].name, office.materials[office.shapes[i].material].name);
+  }
+  EXPECT_EQ(cluttered.paths.size(), office.paths.size());
+  EXPECT_LT(cluttered.lighting.ambient.norm(), office.lighting.ambient.norm());  // the bad light
+}
+
 TEST(WorldFilesTest, LoadingIsDeterministic) {
   const WorldDescription a = LoadShipped("campus"), b = LoadShipped("campus");
   ASSERT_EQ(a.shapes.size(), b.shapes.size());

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "localizer/input_error.h"
@@ -322,6 +324,122 @@ TEST(WorldLoaderTest, HeightmapPngRowsAreNorthUp) {
   EXPECT_NEAR(w.terrain.HeightAt(6, 4), 4.0, 1e-6);
   EXPECT_NEAR(w.terrain.HeightAt(0, 0), -1.0, 1e-6);
   std::filesystem::remove_all(dir);
+}
+
+// A base world and a world that includes it, written to a fresh folder.
+class WorldIncludeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("simloc_include_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_ / "base");
+    Write("base/room.yaml", R"(name: room
+seed: 9
+lighting: {ambient: [0.5, 0.5, 0.5], sun_color: [1, 0, 0]}
+materials:
+  - {name: wood, color: [0.6, 0.4, 0.2]}
+terrain: {flat: {size: [20, 20], cell_m: 1}}
+paths:
+  - {name: loop, width_m: 1, closed: true, points: [[1, 1], [5, 1], [5, 5]]}
+objects:
+  - {kind: box, material: wood, xyz: [3, 3, 0], size: [1, 1, 1]}
+  - {kind: sphere, material: wood, xyz: [6, 3, 1], radius_m: 0.5}
+)");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(WorldIncludeTest, AddsToTheIncludedWorld) {
+  const auto file = Write("cluttered.yaml", R"(include: base/room.yaml
+lighting: {ambient: [0.1, 0.1, 0.1]}
+materials:
+  - {name: cloth, color: [0.2, 0.2, 0.3]}
+paths:
+  - {name: query, width_m: 1, points: [[1, 2], [4, 2]]}
+objects:
+  - {kind: box, material: cloth, xyz: [8, 8, 0], size: [0.5, 0.5, 1.8]}
+  - {kind: box, material: wood, xyz: [9, 8, 0], size: [0.5, 0.5, 1.0]}
+)");
+  const WorldDescription room = LoadWorld(dir_ / "base/room.yaml");
+  const WorldDescription w = LoadWorld(file);
+  EXPECT_EQ(w.name, "cluttered");
+  EXPECT_EQ(w.seed, 9u);
+  EXPECT_EQ(w.terrain.heights_m, room.terrain.heights_m);
+  // Lighting: the keys given here over the included world's.
+  EXPECT_TRUE(w.lighting.ambient.isApprox(Eigen::Vector3d(0.1, 0.1, 0.1)));
+  EXPECT_TRUE(w.lighting.sun_color.isApprox(Eigen::Vector3d(1, 0, 0)));
+  // Materials, paths and objects: the included world's first, unchanged, then these.
+  ASSERT_EQ(w.materials.size(), room.materials.size() + 1);
+  EXPECT_EQ(w.materials.back().name, "cloth");
+  EXPECT_GE(w.FindMaterial("wood"), 1);
+  ASSERT_EQ(w.paths.size(), 2u);
+  EXPECT_EQ(w.paths[0].name, "loop");
+  ASSERT_EQ(w.objects.size(), room.objects.size() + 2);
+  ASSERT_EQ(w.shapes.size(), room.shapes.size() + 2);
+  for (std::size_t i = 0; i < room.shapes.size(); ++i)
+    EXPECT_TRUE(w.shapes[i].T_world_shape.matrix() == room.shapes[i].T_world_shape.matrix()) << i;
+  EXPECT_EQ(w.shapes.back().material, w.FindMaterial("wood"));  // the included world's material by name
+  // Default names stay unique across the two files.
+  for (std::size_t i = 0; i < w.objects.size(); ++i)
+    for (std::size_t j = i + 1; j < w.objects.size(); ++j) EXPECT_NE(w.objects[i].name, w.objects[j].name);
+  ASSERT_EQ(w.source_files.size(), 2u);
+  EXPECT_EQ(w.source_files[0], file);
+  EXPECT_EQ(w.source_files[1].filename(), "room.yaml");
+  EXPECT_EQ(WorldSourceFiles(file), w.source_files);
+}
+
+TEST_F(WorldIncludeTest, BadIncludesNameTheirFileLineAndKey) {
+  struct Case {
+    std::string name, text, key;
+    int line;
+  };
+  const Case cases[] = {
+      {"missing.yaml", "name: m\ninclude: base/nope.yaml\n", "include", 2},
+      {"self.yaml", "include: self.yaml\n", "include", 1},
+      {"terrain.yaml", "include: base/room.yaml\nterrain: {flat: {size: [5, 5]}}\n", "terrain", 2},
+      {"seed.yaml", "include: base/room.yaml\nseed: 3\n", "seed", 2},
+      {"dup.yaml", "include: base/room.yaml\nmaterials:\n  - {name: wood}\n", "materials[0].name", 3},
+      {"badobj.yaml", "include: base/room.yaml\nobjects:\n  - {kind: box, material: steel, xyz: [0, 0, 0], size: [1, 1, 1]}\n",
+       "objects[0].material", 3},
+  };
+  for (const Case& c : cases) {
+    const auto file = Write(c.name, c.text);
+    try {
+      LoadWorld(file);
+      ADD_FAILURE() << c.name << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file.string()) << e.what();
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+    }
+  }
+  // A cycle through two files is caught where it closes, and names the chain.
+  Write("a.yaml", "include: b.yaml\n");
+  const auto b = Write("b.yaml", "include: a.yaml\n");
+  try {
+    LoadWorld(dir_ / "a.yaml");
+    ADD_FAILURE() << "cycle loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), b.string()) << e.what();
+    EXPECT_EQ(e.key(), "include");
+    EXPECT_NE(std::string(e.what()).find("a.yaml -> b.yaml -> a.yaml"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(WorldSourceFiles(dir_ / "a.yaml"), InputError);
+  // An error inside the included world names that file.
+  Write("base/broken.yaml", "objects:\n  - {kind: teapot}\n");
+  const auto outer = Write("outer.yaml", "include: base/broken.yaml\n");
+  try {
+    LoadWorld(outer);
+    ADD_FAILURE() << "broken include loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::filesystem::path(e.file()).filename(), "broken.yaml") << e.what();
+    EXPECT_EQ(e.line(), 2);
+  }
 }
 
 TEST(WorldLoaderTest, ErrorsNameFileLineAndKey) {

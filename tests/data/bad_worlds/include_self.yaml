@@ -1,0 +1,3 @@
+# expect-key: include
+name: include_self
+include: include_self.yaml
