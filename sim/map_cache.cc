@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <iterator>
 #include <map>
 #include <mutex>
@@ -13,6 +14,7 @@
 #include "localizer/map_io.h"
 #include "sim/map_builder.h"
 #include "sim/world_loader.h"
+#include "sim/world_description.h"
 #include "sim/world_raycaster.h"
 
 namespace simloc::sim {
@@ -62,10 +64,9 @@ std::string WorldFilesKeyBytes(const std::vector<std::filesystem::path>& files) 
   return bytes;
 }
 
-std::unique_ptr<Map> BuildMapFromWorldFile(const std::filesystem::path& world_file, const std::string& kind,
-                                           const std::string& source, double cell_m, uint64_t seed, int threads) {
+std::unique_ptr<Map> BuildMap(const WorldDescription& world, const std::string& kind, const std::string& source,
+                              double cell_m, uint64_t seed, int threads) {
   CheckRequest(kind, source, cell_m);
-  const WorldDescription world = LoadWorld(world_file);
   const WorldRaycaster caster(world);
   if (kind == "mls") {
     GeometryMlsParams params;
@@ -78,25 +79,36 @@ std::unique_ptr<Map> BuildMapFromWorldFile(const std::filesystem::path& world_fi
   return std::make_unique<ElevationMap>(BuildAerialElevationMap(caster, params, threads));
 }
 
-std::filesystem::path MapCachePath(const std::filesystem::path& world_file, const std::string& kind,
-                                   const std::string& source, double cell_m, const std::filesystem::path& cache_dir,
-                                   uint64_t seed) {
+std::unique_ptr<Map> BuildMapFromWorldFile(const std::filesystem::path& world_file, const std::string& kind,
+                                           const std::string& source, double cell_m, uint64_t seed, int threads) {
+  CheckRequest(kind, source, cell_m);
+  return BuildMap(LoadWorld(world_file), kind, source, cell_m, seed, threads);
+}
+
+namespace {
+
+std::filesystem::path CachePath(const std::string& name, const std::string& world_key_bytes, const std::string& kind,
+                                const std::string& source, double cell_m, const std::filesystem::path& cache_dir,
+                                uint64_t seed) {
   CheckRequest(kind, source, cell_m);
   std::ostringstream params;
   params.precision(17);
   params << "v" << kBuilderVersion << " " << kind << " " << source << " " << cell_m << " " << seed;
-  const uint64_t h = Fnv1a64(params.str(), Fnv1a64(WorldFilesKeyBytes(WorldSourceFiles(world_file))));
+  const uint64_t h = Fnv1a64(params.str(), Fnv1a64(world_key_bytes));
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
   char cell[32];
   std::snprintf(cell, sizeof(cell), "%gm", cell_m);
-  return cache_dir / (world_file.stem().string() + "_" + kind + "_" + source + "_" + cell + "_" + hex + ".slmap");
+  return cache_dir / (name + "_" + kind + "_" + source + "_" + cell + "_" + hex + ".slmap");
 }
 
-std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_file, const std::string& kind,
-                                          const std::string& source, double cell_m,
-                                          const std::filesystem::path& cache_dir, uint64_t seed) {
-  const std::filesystem::path path = MapCachePath(world_file, kind, source, cell_m, cache_dir, seed);
+std::string WorldKeyBytes(const WorldDescription& world) {
+  return world.source_files.empty() ? "world built in code: " + world.name : WorldFilesKeyBytes(world.source_files);
+}
+
+template <typename BuildFn>
+std::shared_ptr<const Map> LoadOrBuild(const std::filesystem::path& path, const std::filesystem::path& cache_dir,
+                                       std::ostream* log, const BuildFn& build) {
   // Several localizers in one process share one copy.
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const Map>> loaded;
@@ -108,19 +120,53 @@ std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_fil
   if (std::filesystem::exists(path, ec)) {
     try {
       map = LoadMap(path);
-    } catch (const InputError&) {
-      map = nullptr;  // a damaged cache file is rebuilt
+    } catch (const InputError& e) {
+      if (log) *log << "warning: rebuilding the damaged cached map: " << e.what() << "\n";
+      map = nullptr;
     }
   }
   if (!map) {
-    std::unique_ptr<Map> built = BuildMapFromWorldFile(world_file, kind, source, cell_m, seed);
+    if (log) *log << "building " << path.filename().string() << " into " << cache_dir.string() << "\n";
+    std::unique_ptr<Map> built = build();
     std::filesystem::create_directories(cache_dir, ec);
-    if (ec) throw InputError(cache_dir.string(), 0, "", "cannot create the map cache folder: " + ec.message());
-    SaveMap(*built, path);
+    try {
+      SaveMap(*built, path);
+    } catch (const std::exception& e) {
+      if (log) *log << "warning: could not cache the map: " << e.what() << "\n";
+    }
     map = std::move(built);
   }
   loaded[path.string()] = map;
   return map;
+}
+
+}  // namespace
+
+std::filesystem::path MapCachePath(const WorldDescription& world, const std::string& kind, const std::string& source,
+                                   double cell_m, const std::filesystem::path& cache_dir, uint64_t seed) {
+  return CachePath(world.name, WorldKeyBytes(world), kind, source, cell_m, cache_dir, seed);
+}
+
+std::filesystem::path MapCachePath(const std::filesystem::path& world_file, const std::string& kind,
+                                   const std::string& source, double cell_m, const std::filesystem::path& cache_dir,
+                                   uint64_t seed) {
+  return CachePath(world_file.stem().string(), WorldFilesKeyBytes(WorldSourceFiles(world_file)), kind, source, cell_m,
+                   cache_dir, seed);
+}
+
+std::shared_ptr<const Map> LoadOrBuildMap(const WorldDescription& world, const std::string& kind,
+                                          const std::string& source, double cell_m,
+                                          const std::filesystem::path& cache_dir, uint64_t seed, std::ostream* log) {
+  const std::filesystem::path path = MapCachePath(world, kind, source, cell_m, cache_dir, seed);
+  return LoadOrBuild(path, cache_dir, log, [&] { return BuildMap(world, kind, source, cell_m, seed); });
+}
+
+std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_file, const std::string& kind,
+                                          const std::string& source, double cell_m,
+                                          const std::filesystem::path& cache_dir, uint64_t seed, std::ostream* log) {
+  const std::filesystem::path path = MapCachePath(world_file, kind, source, cell_m, cache_dir, seed);
+  return LoadOrBuild(path, cache_dir, log,
+                     [&] { return BuildMapFromWorldFile(world_file, kind, source, cell_m, seed); });
 }
 
 }  // namespace simloc::sim

@@ -14,21 +14,11 @@
 #include "localizer/input_error.h"
 #include "localizer/map_io.h"
 #include "localizer/pose.h"
-#include "sim/map_builder.h"
 #include "sim/map_cache.h"
 #include "sim/recorder.h"
-#include "sim/world_raycaster.h"
 
 namespace simloc::sim {
 namespace {
-
-uint64_t Fnv1a(const std::string& bytes, uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string ReadAll(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -51,47 +41,11 @@ std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario&
     throw InputError(scenario.source.string(), 0, "localizer.map.build.source",
                      "building from scans inside `simloc run` is not supported; build it with `simloc map build "
                      "--source scans` and give `file:`");
-  // Key: the bytes of the world's files, included worlds too (or the world's name when built in code), and
-  // every build parameter.
-  const std::string world_bytes =
-      scenario.world.source_files.empty() ? scenario.world.name : WorldFilesKeyBytes(scenario.world.source_files);
-  const std::string key = spec.kind + "|" + spec.source + "|" + Fixed(spec.cell_m, 6) + "|v2|" + world_bytes;
-  char name[64];
-  std::snprintf(name, sizeof(name), "%s_%s_%s_%016llx.slmap", scenario.world.name.c_str(), spec.kind.c_str(),
-                spec.source.c_str(), static_cast<unsigned long long>(Fnv1a(key)));
-  const std::filesystem::path cached = spec.cache_dir / name;
-  if (std::filesystem::exists(cached)) {
-    try {
-      return std::shared_ptr<const Map>(LoadMap(cached));
-    } catch (const InputError& e) {
-      if (log) *log << "warning: rebuilding the cached map: " << e.what() << "\n";
-    }
-  }
-  if (log) *log << "building " << spec.kind << " map (" << spec.source << ", " << spec.cell_m << " m) of world '"
-                << scenario.world.name << "' into " << cached.string() << "\n";
-  WorldRaycaster raycaster(scenario.world);
-  std::shared_ptr<const Map> map;
-  if (spec.kind == "mls") {
-    GeometryMlsParams p;
-    p.cell_m = spec.cell_m;
-    if (spec.source != "geometry")
-      throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
-    map = std::make_shared<MlsMap>(BuildMlsFromGeometry(raycaster, p));
-  } else {
-    AerialSurveyParams p;
-    p.cell_m = spec.cell_m;
-    p.seed = scenario.world.seed;
-    if (spec.source == "geometry") p = AerialSurveyParams::Exact(spec.cell_m);
-    map = std::make_shared<ElevationMap>(BuildAerialElevationMap(raycaster, p));
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(spec.cache_dir, ec);
-  try {
-    SaveMap(*map, cached);
-  } catch (const std::exception& e) {
-    if (log) *log << "warning: could not cache the map: " << e.what() << "\n";
-  }
-  return map;
+  if (spec.kind == "mls" && spec.source != "geometry")
+    throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
+  // Only the aerial survey draws errors; every other map of a world is the same whatever the seed.
+  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? scenario.world.seed : 0;
+  return LoadOrBuildMap(scenario.world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
 }
 
 nlohmann::json MetricsJson(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics) {

@@ -212,6 +212,17 @@ void CheckElevatedShapes(const std::string& name) {
   EXPECT_GE(checked, 1) << name << " has no elevated shape with free space under it";
 }
 
+TEST(MapCacheTest, AWorldAndItsFileShareOneCacheEntry) {
+  // simloc run keys by the loaded world, simloc map and the benchmarks by the file: the same entry.
+  const std::filesystem::path file = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
+  const std::filesystem::path cache = std::filesystem::temp_directory_path();
+  EXPECT_EQ(MapCachePath(LoadWorld(file), "mls", "geometry", 0.1, cache), MapCachePath(file, "mls", "geometry", 0.1, cache));
+  // A world built in code has no files; its name stands in.
+  const WorldDescription in_code = LoadWorldFromString("name: tiny\n", "tiny.yaml");
+  EXPECT_TRUE(in_code.source_files.empty());
+  EXPECT_NE(MapCachePath(in_code, "mls", "geometry", 0.1, cache), MapCachePath(file, "mls", "geometry", 0.1, cache));
+}
+
 TEST(MapCacheTest, EditingAnIncludedWorldChangesTheKey) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("simloc_map_cache_include_" + std::to_string(::getpid()));
