@@ -164,6 +164,20 @@ class RecordingModel final : public MeasurementModel {
   std::vector<std::vector<LaserScan>>* calls_;
 };
 
+// Odometry straight ahead, step_m per scan, and an empty scan (stamped like the odometry) after each reading.
+void DriveStraight(MclLocalizer& mcl, int scans, double step_m, double period_s, const Eigen::Isometry3d& T_base_laser) {
+  for (int k = 0; k < scans; ++k) {
+    Odometry o;
+    o.stamp_s = period_s * k;
+    o.T_odom_base = MakePose(step_m * k, 0, 0, 0, 0, 0);
+    mcl.OnOdometry(o);
+    LaserScan scan;
+    scan.stamp_s = o.stamp_s;
+    scan.T_base_laser = T_base_laser;
+    mcl.OnLaserScan(scan);
+  }
+}
+
 TEST(MclLocalizerTest, KeptScansReachTheUpdateInItsBaseFrame) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
@@ -172,16 +186,7 @@ TEST(MclLocalizerTest, KeptScansReachTheUpdateInItsBaseFrame) {
   MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
   const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
   // Straight ahead 0.04 m per scan: updates at 0 and then every 0.16 m (4 scans), 3 kept scans each.
-  for (int k = 0; k <= 8; ++k) {
-    Odometry o;
-    o.stamp_s = 0.1 * k;
-    o.T_odom_base = MakePose(0.04 * k, 0, 0, 0, 0, 0);
-    mcl.OnOdometry(o);
-    LaserScan scan;
-    scan.stamp_s = o.stamp_s;
-    scan.T_base_laser = T_base_laser;
-    mcl.OnLaserScan(scan);
-  }
+  DriveStraight(mcl, 9, 0.04, 0.1, T_base_laser);
   ASSERT_EQ(calls.size(), 3u);
   EXPECT_EQ(calls[0].size(), 1u);
   for (int u = 1; u <= 2; ++u) {
@@ -204,15 +209,7 @@ TEST(MclLocalizerTest, KeptScansAreThinnedEvenlyToTheCap) {
   std::vector<std::vector<LaserScan>> calls;
   MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
   // 0.01 m per scan: the second update comes 100 scans after the first, far more than the cap.
-  for (int k = 0; k <= 100; ++k) {
-    Odometry o;
-    o.stamp_s = 0.01 * k;
-    o.T_odom_base = MakePose(0.01 * k, 0, 0, 0, 0, 0);
-    mcl.OnOdometry(o);
-    LaserScan scan;
-    scan.stamp_s = o.stamp_s;
-    mcl.OnLaserScan(scan);
-  }
+  DriveStraight(mcl, 101, 0.01, 0.01, Eigen::Isometry3d::Identity());
   ASSERT_EQ(calls.size(), 2u);
   ASSERT_LE(calls[1].size(), 5u);
   ASSERT_GE(calls[1].size(), 3u);
