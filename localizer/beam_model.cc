@@ -69,13 +69,17 @@ struct BeamTerms {
   // The mixture in linear space; the caller multiplies several beams before taking one log. Values outside
   // [kMinLinear, kMaxLinear] go through Log() instead, so that a product of a few hundred stays finite.
   static constexpr double kMinLinear = 1e-100, kMaxLinear = 1e100;
-  double Linear(double z, bool measured_max, double z_star) const {
+  // short_part: ShortPart(z, measured_max), which depends on the reading only, so callers compute it once.
+  double Linear(double z, bool measured_max, double z_star, double short_part) const {
     const double d = z - z_star;
     const double hit_exponent = -d * d * inv_two_sigma2;
     const double skip = measured_max ? skip_exponent_max : skip_exponent_rand;
     double sum = c_hit > 0 && hit_exponent > skip ? c_hit * std::exp(hit_exponent) : 0.0;
-    if (c_short > 0 && !measured_max && z < z_star) sum += c_short * std::exp(-lambda * z);
+    if (z < z_star) sum += short_part;
     return sum + (measured_max ? c_max : c_rand);
+  }
+  double ShortPart(double z, bool measured_max) const {
+    return c_short > 0 && !measured_max ? c_short * std::exp(-lambda * z) : 0.0;
   }
 
   // Linear-space sum, one log; when the sum underflows (only possible with alpha_rand = 0 or alpha_max = 0),
@@ -183,6 +187,8 @@ void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleS
   }
 
   const BeamTerms terms(params_, z_max);
+  std::vector<double> short_part(k);
+  for (int j = 0; j < k; ++j) short_part[j] = terms.ShortPart(measured[j], measured_max[j]);
   const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
   const int chunk = params_.particles_per_chunk;
   // Beam-major: the rays of one beam from all particles of a chunk are neighbours, so consecutive walks cross the
@@ -216,7 +222,7 @@ void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleS
         const float r = ranges[static_cast<std::size_t>(j) * count + p];
         // No hit within the limit: the prediction is beyond it (or at max range when the limit is z_max).
         const double z_star = r >= 0.0f ? std::min(static_cast<double>(r), z_max) : static_cast<double>(limit_m[j]);
-        const double v = terms.Linear(measured[j], measured_max[j], z_star);
+        const double v = terms.Linear(measured[j], measured_max[j], z_star, short_part[j]);
         if (v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear) {
           product *= v;
           if (product < 1e-150 || product > 1e150) {
