@@ -97,6 +97,8 @@ void BenchMcl(const BenchMclOptions& o) {
   if (truths.empty()) throw InputError(map_name, 0, "", "the map has no drivable cell to benchmark on");
 
   nlohmann::json results = nlohmann::json::array();
+  double first_ms = 0.0;  // the first particle count's time, for the scaling figures
+  int first_n = 0;
   if (!o.json)
     std::printf("bench mcl: %s (loaded/built in %.2f s), %d beams per scan, %d threads\n", map_name.c_str(), load_s,
                 o.beams, threads);
@@ -133,20 +135,25 @@ void BenchMcl(const BenchMclOptions& o) {
       ++updates;
     }
     const double mean_ms = total_ms / updates;
+    if (first_n == 0) first_n = n, first_ms = mean_ms;
+    // 1.0: the time grows exactly in proportion to the particles.
+    const double scaling = (mean_ms / first_ms) / (static_cast<double>(n) / first_n);
     const double rays = static_cast<double>(n) * o.beams;
     const double rays_per_s = rays / ((mean_ms - predict_ms / updates) / 1000.0);
     if (o.json) {
       results.push_back({{"particles", n}, {"beams", o.beams}, {"updates", updates}, {"ms_per_update", mean_ms},
                          {"max_ms_per_update", max_ms}, {"cpu_ms_per_update", cpu_ms / updates},
                          {"idle_machine_estimate_ms", cpu_ms / updates / threads}, {"predict_ms", predict_ms / updates},
-                         {"correct_rays_per_s", rays_per_s}});
+                         {"correct_rays_per_s", rays_per_s},
+                         {"time_per_particle_vs_first", scaling}});
     } else {
       // CPU time / threads is what the update would take with the cores to itself (the machine is shared).
       const double idle_ms = cpu_ms / updates / threads;
       std::printf("  %7d particles x %d beams: %9.2f ms/update wall (max %.2f, motion+terrain %.2f), %9.2f ms CPU "
-                  "(%.2f ms on %d idle cores), %6.2f M rays/s in the correction, %d updates%s\n",
+                  "(%.2f ms on %d idle cores), %6.2f M rays/s in the correction, time per particle x%.2f of the "
+                  "first, %d updates%s\n",
                   n, o.beams, mean_ms, max_ms, predict_ms / updates, cpu_ms / updates, idle_ms, threads,
-                  rays_per_s / 1e6, updates,
+                  rays_per_s / 1e6, scaling, updates,
                   n == 1000 ? (idle_ms <= 15.0 ? "  [target <= 15 ms: met on idle cores]" : "  [target <= 15 ms: MISSED]")
                             : "");
       std::fflush(stdout);

@@ -1,4 +1,4 @@
-// simloc map / bench raycast on the command line: good input exits 0, bad input (corrupt map file, --cell 0,
+// simloc map / bench raycast / bench mcl on the command line: good input exits 0, bad input (corrupt map file, --cell 0,
 // --cell -1, an impossible kind/source pair) exits 2 with a message that names the problem.
 #include <gtest/gtest.h>
 
@@ -68,6 +68,21 @@ TEST_F(MapCliTest, BuildInfoRenderAndBenchSucceed) {
   int lines = 0;
   while (std::getline(dump, line)) ++lines;
   EXPECT_EQ(lines, 2 + 20 * 181);  // comment, header, one line per ray
+}
+
+TEST_F(MapCliTest, BenchMclReportsEveryParticleCountAndRejectsBadOnes) {
+  ASSERT_EQ(RunSimloc("map build " + P("w.yaml") + " --kind mls --source geometry --cell 0.1 --out " + P("m.slmap")).exit_code, 0);
+  Result r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 50 100 --beams 31 --seconds 0.01 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* key : {"\"particles\": 50", "\"particles\": 100", "\"beams\": 31", "\"ms_per_update\"",
+                          "\"time_per_particle_vs_first\"", "\"correct_rays_per_s\""})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
+  r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 0 --seconds 0.01");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--particles"), std::string::npos) << r.output;
+  r = RunSimloc("bench mcl --map " + P("m.slmap") + " --beams 0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(RunSimloc("bench mcl --map " + P("missing.slmap")).exit_code, 2);
 }
 
 TEST_F(MapCliTest, CellSizeMustBePositive) {
