@@ -4,6 +4,7 @@
 // random drivable poses and the scan is cast in the same map from the true pose, so the work matches tracking.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "localizer/beam_model.h"
 #include "localizer/input_error.h"
@@ -115,6 +117,7 @@ void BenchMcl(const BenchMclOptions& o) {
     ParticleFilter filter(map, fp);
     ImuAttitude imu{true, 0.0, 0.0};
     double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_ms = 0;
+    std::vector<double> wall_ms;
     int updates = 0;
     const auto bench_start = std::chrono::steady_clock::now();
     while (updates < 3 || (std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count() <
@@ -130,18 +133,24 @@ void BenchMcl(const BenchMclOptions& o) {
       cpu_ms += 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
       const double ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
       total_ms += ms;
+      wall_ms.push_back(ms);
       predict_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
       max_ms = std::max(max_ms, ms);
       ++updates;
     }
     const double mean_ms = total_ms / updates;
+    // The median: a shared machine's stalls make the mean drift, not the typical update.
+    std::sort(wall_ms.begin(), wall_ms.end());
+    const std::size_t mid = wall_ms.size() / 2;
+    const double median_ms = wall_ms.size() % 2 ? wall_ms[mid] : 0.5 * (wall_ms[mid - 1] + wall_ms[mid]);
     if (first_n == 0) first_n = n, first_ms = mean_ms;
     // 1.0: the time grows exactly in proportion to the particles.
     const double scaling = (mean_ms / first_ms) / (static_cast<double>(n) / first_n);
     const double rays = static_cast<double>(n) * o.beams;
     const double rays_per_s = rays / ((mean_ms - predict_ms / updates) / 1000.0);
     if (o.json) {
-      results.push_back({{"particles", n}, {"beams", o.beams}, {"updates", updates}, {"ms_per_update", mean_ms},
+      results.push_back({{"particles", n}, {"beams", o.beams}, {"updates", updates},
+                         {"median_ms_per_update", median_ms}, {"ms_per_update", mean_ms},
                          {"max_ms_per_update", max_ms}, {"cpu_ms_per_update", cpu_ms / updates},
                          {"idle_machine_estimate_ms", cpu_ms / updates / threads}, {"predict_ms", predict_ms / updates},
                          {"correct_rays_per_s", rays_per_s},
@@ -149,12 +158,12 @@ void BenchMcl(const BenchMclOptions& o) {
     } else {
       // CPU time / threads is what the update would take with the cores to itself (the machine is shared).
       const double idle_ms = cpu_ms / updates / threads;
-      std::printf("  %7d particles x %d beams: %9.2f ms/update wall (max %.2f, motion+terrain %.2f), %9.2f ms CPU "
-                  "(%.2f ms on %d idle cores), %6.2f M rays/s in the correction, time per particle x%.2f of the "
-                  "first, %d updates%s\n",
-                  n, o.beams, mean_ms, max_ms, predict_ms / updates, cpu_ms / updates, idle_ms, threads,
+      std::printf("  %7d particles x %d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
+                  "%.2f), %9.2f ms CPU (%.2f ms on %d idle cores), %6.2f M rays/s in the correction, time per "
+                  "particle x%.2f of the first, %d updates%s\n",
+                  n, o.beams, median_ms, mean_ms, max_ms, predict_ms / updates, cpu_ms / updates, idle_ms, threads,
                   rays_per_s / 1e6, scaling, updates,
-                  n == 1000 ? (idle_ms <= 15.0 ? "  [target <= 15 ms: met on idle cores]" : "  [target <= 15 ms: MISSED]")
+                  n == 1000 ? (median_ms <= 15.0 ? "  [target <= 15 ms (median): met]" : "  [target <= 15 ms (median): MISSED]")
                             : "");
       std::fflush(stdout);
     }
