@@ -16,6 +16,8 @@
 namespace simloc {
 namespace {
 
+using testing::SimulateScan;
+
 constexpr double kZMax = 40.0;
 
 BeamModelParams FourPartParams() {
@@ -79,22 +81,6 @@ TEST(BeamModelTest, SelectsEvenlySpreadBeams) {
   EXPECT_EQ(SelectBeams(181, 0).size(), 181u);
   const auto five = SelectBeams(181, 5);
   EXPECT_EQ(five, (std::vector<int>{0, 45, 90, 135, 180}));
-}
-
-LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_laser) {
-  LaserScan scan;
-  scan.max_range_m = 80.0;
-  scan.T_base_laser = T_base_laser;
-  const Eigen::Isometry3d T_world_laser = T_world_base * T_base_laser;
-  for (int i = 0; i < 181; ++i) {
-    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
-    scan.angles_rad.push_back(static_cast<float>(a));
-    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
-    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
-    scan.ranges_m.push_back(r ? static_cast<float>(*r) : static_cast<float>(scan.max_range_m));
-    scan.max_range.push_back(r ? 0 : 1);
-  }
-  return scan;
 }
 
 // A cloud of particles around `truth`, offset up to 1.5 m and 0.3 rad, so that many beams predict far beyond or

@@ -20,24 +20,6 @@ namespace {
 
 using testing::BoxWorldMap;
 
-LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, double stamp_s, std::mt19937_64& rng) {
-  LaserScan scan;
-  scan.stamp_s = stamp_s;
-  scan.max_range_m = 80.0;
-  scan.T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
-  std::normal_distribution<double> noise(0.0, 0.01);
-  const Eigen::Isometry3d T_world_laser = T_world_base * scan.T_base_laser;
-  for (int i = 0; i < 181; ++i) {
-    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
-    scan.angles_rad.push_back(static_cast<float>(a));
-    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
-    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
-    scan.ranges_m.push_back(r ? static_cast<float>(*r + noise(rng)) : static_cast<float>(scan.max_range_m));
-    scan.max_range.push_back(r ? 0 : 1);
-  }
-  return scan;
-}
-
 struct DriveResult {
   std::vector<UpdateDiagnostics> diagnostics;
   PoseEstimate estimate;
@@ -61,7 +43,7 @@ DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3
     o.stamp_s = t;
     o.T_odom_base = odom;
     mcl.OnOdometry(o);
-    mcl.OnLaserScan(SimulateScan(map, truth, t, sim_rng));
+    mcl.OnLaserScan(testing::SimulateScan(map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0), &sim_rng, t));
     auto d = mcl.TakeDiagnostics();
     out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
   }

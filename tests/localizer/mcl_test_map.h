@@ -1,4 +1,4 @@
-// A tiny exact Map for the MCL tests: a flat floor at z = 0 inside the bounds, solid axis-aligned boxes
+// A tiny exact Map for the MCL tests, and the scans the tests cast in it: a flat floor at z = 0 inside the bounds, solid axis-aligned boxes
 // (walls, blocks, an elevated deck), and optional drivable deck tops, so the localizer tests do not depend
 // on the map implementations.
 #pragma once
@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "localizer/map.h"
+#include "localizer/messages.h"
 
 namespace simloc::testing {
 
@@ -111,5 +114,27 @@ class BoxWorldMap final : public Map {
   std::vector<Box> boxes_;
   double slope_x_;
 };
+
+// A 181-beam, 180-deg scan (80 m max range) cast in `map` from T_world_base * T_base_laser, stamped stamp_s.
+// With rng, every hit gets N(0, 1 cm) range noise, drawn in beam order.
+inline LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_laser,
+                              std::mt19937_64* rng = nullptr, double stamp_s = 0.0) {
+  LaserScan scan;
+  scan.stamp_s = stamp_s;
+  scan.max_range_m = 80.0;
+  scan.T_base_laser = T_base_laser;
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Isometry3d T_world_laser = T_world_base * T_base_laser;
+  for (int i = 0; i < 181; ++i) {
+    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
+    scan.angles_rad.push_back(static_cast<float>(a));
+    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
+    const double range = r ? *r + (rng ? noise(*rng) : 0.0) : scan.max_range_m;
+    scan.ranges_m.push_back(static_cast<float>(range));
+    scan.max_range.push_back(r ? 0 : 1);
+  }
+  return scan;
+}
 
 }  // namespace simloc::testing

@@ -128,24 +128,6 @@ TEST(ParticleFilterTest, AnnealingRangeIsValidated) {
   EXPECT_THROW(params.ValidateOrThrow(), InputError);
 }
 
-LaserScan SimulateScan(const Map& map, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_laser,
-                       std::mt19937_64& rng) {
-  LaserScan scan;
-  scan.max_range_m = 80.0;
-  scan.T_base_laser = T_base_laser;
-  std::normal_distribution<double> noise(0.0, 0.01);
-  const Eigen::Isometry3d T_world_laser = T_world_base * T_base_laser;
-  for (int i = 0; i < 181; ++i) {
-    const double a = -std::numbers::pi / 2 + i * std::numbers::pi / 180;
-    scan.angles_rad.push_back(static_cast<float>(a));
-    const Eigen::Vector3d dir = T_world_laser.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
-    const auto r = map.Cast(T_world_laser.translation(), dir, scan.max_range_m);
-    scan.ranges_m.push_back(r ? static_cast<float>(*r + noise(rng)) : static_cast<float>(scan.max_range_m));
-    scan.max_range.push_back(r ? 0 : 1);
-  }
-  return scan;
-}
-
 TEST(ParticleFilterTest, TrackingConvergesOnASyntheticMap) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
@@ -167,7 +149,7 @@ TEST(ParticleFilterTest, TrackingConvergesOnASyntheticMap) {
     truth = MakePose(truth.translation().x() + step_m, 7, 0, 0, 0, 0);
     // Odometry overestimates distance by 3 %: the filter must correct it.
     filter.Predict(OdometryIncrement{0.0, step_m * 1.03, 0.0}, ImuAttitude{});
-    filter.Correct(model, SimulateScan(*map, truth, T_base_laser, sim_rng));
+    filter.Correct(model, testing::SimulateScan(*map, truth, T_base_laser, &sim_rng));
     const PoseEstimate e = filter.Estimate(0.0);
     final_error = (e.T_world_base.translation() - truth.translation()).norm();
   }
