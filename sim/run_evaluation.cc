@@ -136,16 +136,24 @@ std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectatio
   return results;
 }
 
-std::unique_ptr<ClosedLoopEvaluation> ClosedLoopEvaluation::Create(const Scenario& scenario, std::ostream* log,
-                                                                   const EvaluationParams& params) {
+std::optional<std::pair<LocalizerConfig, std::vector<Expectation>>> ParseEvaluationSections(const Scenario& scenario) {
   if (!scenario.localizer_section) {
     if (scenario.expect_section)
       scenario.expect_section->FailHere("expectations need a `localizer:` section to measure against");
-    return nullptr;
+    return std::nullopt;
   }
   LocalizerConfig config = ParseLocalizerConfig(*scenario.localizer_section, scenario);
   std::vector<Expectation> expectations;
   if (scenario.expect_section) expectations = ParseExpectations(*scenario.expect_section);
+  return std::pair{std::move(config), std::move(expectations)};
+}
+
+std::unique_ptr<ClosedLoopEvaluation> ClosedLoopEvaluation::Create(const Scenario& scenario, std::ostream* log,
+                                                                   const EvaluationParams& params) {
+  auto sections = ParseEvaluationSections(scenario);
+  if (!sections) return nullptr;
+  LocalizerConfig config = std::move(sections->first);
+  std::vector<Expectation> expectations = std::move(sections->second);
   std::shared_ptr<const Map> map = LoadLocalizerMap(config.map, scenario, log);
   return std::make_unique<ClosedLoopEvaluation>(scenario, std::move(config), std::move(expectations), std::move(map),
                                                 params);

@@ -10,7 +10,9 @@
 #include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "localizer/map.h"
@@ -24,8 +26,8 @@
 namespace simloc::sim {
 
 // The map a config names: its file, or the map built from the scenario's world, cached under
-// spec.cache_dir by a hash of the world file's content and the build parameters. Prints a note to `log`
-// (may be null) when it builds.
+// spec.cache_dir (sim/map_cache.h: keyed by the world's files, the build parameters and the builder version).
+// Prints a note to `log` (may be null) when it builds.
 std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario& scenario, std::ostream* log);
 
 nlohmann::json MetricsJson(const LocalizationMetrics& metrics, const std::vector<UpdateDiagnostics>& diagnostics);
@@ -42,6 +44,10 @@ struct EvaluationParams {
   std::size_t subsampled_particles = 2000;
   bool plots = true;
 };
+
+// The scenario's `localizer:` and `expect:` sections, parsed and checked without loading or building a map
+// (what `simloc validate` checks); nullopt without a localizer section. Throws InputError naming the key.
+std::optional<std::pair<LocalizerConfig, std::vector<Expectation>>> ParseEvaluationSections(const Scenario& scenario);
 
 class ClosedLoopEvaluation final : public RunSink {
  public:

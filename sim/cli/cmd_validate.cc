@@ -1,4 +1,5 @@
-// simloc validate FILE...: loads world, robot and scenario files fully and reports the first error of each.
+// simloc validate FILE...: loads world, robot and scenario files fully (a scenario's localizer and expect
+// sections included, without building its map) and reports the first error of each.
 // The kind of a file is told by its top-level keys (a scenario has `world`, `controller` or `duration_s`; a
 // world has `terrain`, `objects`, `materials`, `paths`, `scatter` or `lighting`; a robot has `body`, `wheels`,
 // `limits`, `laser`, `imu`, `odometry`, `camera` or `pan_tilt`), else by its folder's name (containing
@@ -11,6 +12,7 @@
 #include "localizer/input_error.h"
 #include "sim/cli/commands.h"
 #include "sim/robot_loader.h"
+#include "sim/run_evaluation.h"
 #include "sim/scenario.h"
 #include "sim/world_loader.h"
 #include "sim/yaml_reader.h"
@@ -72,8 +74,16 @@ std::string Validate(const std::filesystem::path& file) {
     }
     case FileKind::kScenario: {
       const sim::Scenario s = sim::LoadScenario(file);
-      return "scenario '" + s.name + "' (world '" + s.world.name + "', robot '" + s.robot.name + "', " +
-             sim::ControllerKindName(s.controller.kind) + ")";
+      std::string summary = "scenario '" + s.name + "' (world '" + s.world.name + "', robot '" + s.robot.name +
+                            "', " + sim::ControllerKindName(s.controller.kind) + ")";
+      // The localizer and expectation sections too, short of building the map.
+      if (const auto sections = sim::ParseEvaluationSections(s)) {
+        const MclParams& mcl = sections->first.mcl;
+        summary += ", localizer: " + std::to_string(mcl.filter.num_particles) + " particles, " +
+                   (mcl.init == MclParams::InitMode::kGlobal ? "global" : "tracking") + ", " +
+                   std::to_string(sections->second.size()) + " expectations";
+      }
+      return summary;
     }
   }
   return "";

@@ -58,6 +58,9 @@ const BadCase kCases[] = {
     {"unknown_path.yaml", "unknown_path.yaml", 6, "controller.waypoints.path"},
     {"bad_pan_tilt_mode.yaml", "bad_pan_tilt_mode.yaml", 7, "pan_tilt.mode"},
     {"bad_point.yaml", "bad_point.yaml", 8, "controller.waypoints.points[1]"},
+    // Caught by `simloc validate` too, before any map is built.
+    {"bad_localizer_value.yaml", "bad_localizer_value.yaml", 9, "localizer.converged.max_spread_m"},
+    {"bad_expectation.yaml", "bad_expectation.yaml", 10, "expect.position_error_mean_m"},
 };
 
 class BadScenarioTest : public testing::TestWithParam<BadCase> {};
