@@ -99,6 +99,26 @@ constexpr std::size_t kMaxIncludeDepth = 8;
 
 WorldDescription LoadWorldFile(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain);
 
+// The file `root`'s `include:` names (relative to root's file), checked against the chain of canonical paths
+// of the files including it (outermost first, root's own last): it must exist, not be in the chain, and not
+// nest deeper than kMaxIncludeDepth. Fails at root's `include` key.
+std::filesystem::path ResolveInclude(const YamlReader& root, const std::vector<std::filesystem::path>& chain) {
+  const std::string name = root.Get<std::string>("include");
+  std::filesystem::path file(name);
+  if (file.is_relative()) file = root.Directory() / file;
+  std::error_code ec;
+  if (name.empty() || !std::filesystem::is_regular_file(file, ec))
+    root.Fail("include", "no world file '" + file.string() + "'");
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  std::string trail;
+  for (const auto& f : chain) trail += f.filename().string() + " -> ";
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+    root.Fail("include", "includes itself: " + trail + canonical.filename().string());
+  if (chain.size() >= kMaxIncludeDepth)
+    root.Fail("include", "more than " + std::to_string(kMaxIncludeDepth) + " nested includes: " + trail + "...");
+  return file;
+}
+
 class Loader {
  public:
   // chain: the canonical paths of the files including this one, outermost first (cycle detection).
@@ -107,7 +127,9 @@ class Loader {
   WorldDescription Load() {
     int object_index_offset = 0;
     if (root_.Has("include")) {
-      LoadIncluded(root_.Get<std::string>("include"));
+      // The included world, fully expanded, is the start of this one.
+      world_ = LoadWorldFile(ResolveInclude(root_, *chain_), *chain_);
+      included_ = true;
       object_index_offset = static_cast<int>(world_.objects.size());
     }
     world_.name = root_.Get<std::string>("name", std::filesystem::path(root_.file()).stem().string());
@@ -141,24 +163,6 @@ class Loader {
   }
 
  private:
-  // `include: FILE` (relative to this file): the included world, fully expanded, is the start of this one.
-  void LoadIncluded(const std::string& name) {
-    std::filesystem::path file(name);
-    if (file.is_relative()) file = root_.Directory() / file;
-    std::error_code ec;
-    if (name.empty() || !std::filesystem::is_regular_file(file, ec))
-      root_.Fail("include", "no world file '" + file.string() + "'");
-    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
-    std::string trail;
-    for (const auto& f : *chain_) trail += f.filename().string() + " -> ";
-    if (std::find(chain_->begin(), chain_->end(), canonical) != chain_->end())
-      root_.Fail("include", "includes itself: " + trail + canonical.filename().string());
-    if (chain_->size() >= kMaxIncludeDepth)
-      root_.Fail("include", "more than " + std::to_string(kMaxIncludeDepth) + " nested includes: " + trail + "...");
-    world_ = LoadWorldFile(file, *chain_);
-    included_ = true;
-  }
-
   // ---- lighting, materials, paths ----
   void ParseLighting(const YamlReader& r) { ApplyLighting(world_.lighting, r); }
 
@@ -817,21 +821,15 @@ WorldDescription LoadWorldFromString(const std::string& yaml, const std::string&
 }
 
 std::vector<std::filesystem::path> WorldSourceFiles(const std::filesystem::path& file) {
-  std::vector<std::filesystem::path> files, canonical;
+  std::vector<std::filesystem::path> files, chain;
   std::filesystem::path current = file;
   for (;;) {
     const YamlReader root = YamlReader::LoadFile(current);
     std::error_code ec;
-    canonical.push_back(std::filesystem::weakly_canonical(current, ec));
+    chain.push_back(std::filesystem::weakly_canonical(current, ec));
     files.push_back(current);
     if (!root.Has("include")) return files;
-    std::filesystem::path next(root.Get<std::string>("include"));
-    if (next.is_relative()) next = root.Directory() / next;
-    if (!std::filesystem::is_regular_file(next, ec)) root.Fail("include", "no world file '" + next.string() + "'");
-    if (std::find(canonical.begin(), canonical.end(), std::filesystem::weakly_canonical(next, ec)) != canonical.end())
-      root.Fail("include", "includes itself");
-    if (files.size() >= kMaxIncludeDepth) root.Fail("include", "too many nested includes");
-    current = next;
+    current = ResolveInclude(root, chain);
   }
 }
 
