@@ -202,10 +202,14 @@ void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleS
     for (int p = 0; p < count; ++p) {
       const Eigen::Isometry3d T_world_base = particles.T_world_base(first + p);
       Eigen::Isometry3d T_world_laser = T_world_base * scans[beams[0].scan].T_base_laser;
+      Eigen::Vector3f origin_m = T_world_laser.translation().cast<float>();
       for (int j = 0; j < k; ++j) {
-        if (j > 0 && beams[j].scan != beams[j - 1].scan) T_world_laser = T_world_base * scans[beams[j].scan].T_base_laser;
+        if (j > 0 && beams[j].scan != beams[j - 1].scan) {
+          T_world_laser = T_world_base * scans[beams[j].scan].T_base_laser;
+          origin_m = T_world_laser.translation().cast<float>();
+        }
         Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
-        ray.origin_m = T_world_laser.translation().cast<float>();
+        ray.origin_m = origin_m;
         // A rotation keeps the unit length of dir_laser.
         ray.direction = (T_world_laser.linear() * dir_laser[j]).cast<float>();
         ray.max_range_m = limit_m[j];

@@ -55,6 +55,8 @@ void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) 
 
 void MclLocalizer::MaybeSwitchToConvergedModel() {
   if (!params_.converged || converged_model_ || !own_model_) return;
+  // Only the x-y spread matters here; ComputePoseMoments (clustering.h) would also take three circular means
+  // (six sin/cos per particle), every update, over up to 500,000 particles.
   const ParticleSet& s = filter_.particles();
   const std::vector<double> w = filter_.Weights();
   double mx = 0, my = 0;
