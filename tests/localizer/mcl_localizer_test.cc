@@ -101,12 +101,18 @@ TEST(MclLocalizerTest, IdenticalForAnyThreadCount) {
   EXPECT_EQ(a.particles.log_weight, b.particles.log_weight);
 }
 
-TEST(MclLocalizerTest, GlobalLocalizationInTheRoom) {
-  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+// Global start over the whole room: 8,000 particles, 20 beams.
+MclParams GlobalParams() {
   MclParams p = TrackingParams(Eigen::Isometry3d::Identity());
   p.init = MclParams::InitMode::kGlobal;
   p.filter.num_particles = 8000;
   p.beam.max_beams = 20;
+  return p;
+}
+
+TEST(MclLocalizerTest, GlobalLocalizationInTheRoom) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = GlobalParams();
   MclLocalizer mcl(map, p);
   const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
   const DriveResult r = Drive(mcl, *map, 150, start);
@@ -212,10 +218,7 @@ TEST(MclLocalizerTest, OneScanPerUpdateByDefault) {
 
 TEST(MclLocalizerTest, SwitchesToTheConvergedModelOnceTheParticlesAgree) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
-  MclParams p = TrackingParams(Eigen::Isometry3d::Identity());
-  p.init = MclParams::InitMode::kGlobal;
-  p.filter.num_particles = 8000;
-  p.beam.max_beams = 20;
+  MclParams p = GlobalParams();
   p.beam.sigma_m = 0.4;
   p.beam.log_likelihood_scale = 0.2;
   p.converged = ConvergedSwitch{};
