@@ -48,6 +48,17 @@ set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTOR
 set(SIMLOC_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(SIMLOC_VERSION="${PROJECT_VERSION}")
 
+# One static library per source folder; its PUBLIC/PRIVATE links are the only edges it may use. The allowed
+# edges are listed in docs/architecture.md and checked over every #include by tests/layering (ctest).
+function(simloc_module target dir)
+  cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/internal/*.cc)
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC ${SIMLOC_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+endfunction()
+
 add_subdirectory(localizer)
 add_subdirectory(render)
 add_subdirectory(sim)

@@ -1,10 +1,25 @@
-# localizer: maps, MCL, sensor models, active sensing, COAG, place recognition. No Bullet, OSMesa or sim/.
-file(GLOB SIMLOC_LOCALIZER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/internal/*.cc)
-add_library(simloc_localizer STATIC ${SIMLOC_LOCALIZER_SOURCES})
-target_include_directories(simloc_localizer PUBLIC ${SIMLOC_SOURCE_DIR})
-target_link_libraries(simloc_localizer PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX)
-target_include_directories(simloc_localizer SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-# zlib's crc32 checksums the map files (localizer/map_io.cc); zlib1g-dev comes with libopencv-dev.
-find_package(ZLIB REQUIRED)
-target_link_libraries(simloc_localizer PRIVATE ZLIB::ZLIB)
+# localizer: maps, MCL, sensor models, active sensing, COAG, place recognition. No Bullet, OSMesa, yaml-cpp,
+# nlohmann-json or sim/: it must build and run on a real robot. One target per folder (docs/architecture.md).
+find_package(ZLIB REQUIRED)  # crc32 of the map files; zlib1g-dev comes with libopencv-dev
+
+# common: messages, the Localizer interface, pose math, the input error.
+simloc_module(simloc_localizer_common common PUBLIC Eigen3::Eigen)
+# map: the Map interface, MLS and elevation maps, map files (PNG previews through OpenCV).
+simloc_module(simloc_localizer_map map PUBLIC simloc_localizer_common OpenMP::OpenMP_CXX
+              PRIVATE ${OpenCV_LIBS} ZLIB::ZLIB)
+target_include_directories(simloc_localizer_map SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# filter: particles, the particle filter, motion model, resampling, weights, clustering, the model seam.
+simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map)
+# models: measurement models (the beam model).
+simloc_module(simloc_localizer_models models PUBLIC simloc_localizer_filter simloc_localizer_map
+              PRIVATE OpenMP::OpenMP_CXX)
+# mcl: the localizer that wires a filter, models and a sensing policy.
+simloc_module(simloc_localizer_mcl mcl PUBLIC simloc_localizer_filter simloc_localizer_models)
+# evaluation: metrics and statistics against ground truth.
+simloc_module(simloc_localizer_evaluation evaluation PUBLIC simloc_localizer_common)
+
+# Everything of the localizer, for its tests and the simulator.
+add_library(simloc_localizer INTERFACE)
+target_link_libraries(simloc_localizer INTERFACE simloc_localizer_common simloc_localizer_map
+                      simloc_localizer_filter simloc_localizer_models simloc_localizer_mcl
+                      simloc_localizer_evaluation)

@@ -19,20 +19,20 @@
 #include <string>
 #include <vector>
 
-#include "localizer/elevation_map.h"
-#include "localizer/input_error.h"
-#include "localizer/map_io.h"
-#include "localizer/mls_map.h"
-#include "localizer/pose.h"
+#include "localizer/map/elevation_map.h"
+#include "localizer/common/input_error.h"
+#include "localizer/map/map_io.h"
+#include "localizer/map/mls_map.h"
+#include "localizer/common/pose.h"
 #include "sim/cli/commands.h"
-#include "sim/data_paths.h"
-#include "sim/localizer_config.h"
-#include "sim/map_builder.h"
-#include "sim/map_cache.h"
-#include "sim/scenario.h"
-#include "sim/scenario_runner.h"
-#include "sim/world_loader.h"
-#include "sim/world_raycaster.h"
+#include "sim/common/data_paths.h"
+#include "sim/scenario/localizer_config.h"
+#include "sim/mapping/map_builder.h"
+#include "sim/mapping/map_cache.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/scenario_runner.h"
+#include "sim/world/world_loader.h"
+#include "sim/world/world_raycaster.h"
 
 namespace simloc::cli {
 namespace {

@@ -15,17 +15,17 @@
 #include <random>
 #include <vector>
 
-#include "localizer/beam_model.h"
-#include "localizer/input_error.h"
-#include "localizer/map_io.h"
-#include "localizer/particle_filter.h"
-#include "localizer/pose.h"
+#include "localizer/models/beam_model.h"
+#include "localizer/common/input_error.h"
+#include "localizer/map/map_io.h"
+#include "localizer/filter/particle_filter.h"
+#include "localizer/common/pose.h"
 #include "sim/cli/commands.h"
-#include "sim/data_paths.h"
-#include "sim/localizer_config.h"
-#include "sim/run_evaluation.h"
-#include "sim/scenario.h"
-#include "sim/world_loader.h"
+#include "sim/common/data_paths.h"
+#include "sim/scenario/localizer_config.h"
+#include "sim/evaluation/run_evaluation.h"
+#include "sim/scenario/scenario.h"
+#include "sim/world/world_loader.h"
 
 namespace simloc::cli {
 namespace {

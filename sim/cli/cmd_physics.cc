@@ -9,10 +9,10 @@
 #include <string>
 
 #include "sim/cli/commands.h"
-#include "sim/data_paths.h"
-#include "sim/internal/physics_bench.h"
-#include "sim/robot_loader.h"
-#include "sim/world_loader.h"
+#include "sim/common/data_paths.h"
+#include "sim/bench/physics_bench.h"
+#include "sim/robot/robot_loader.h"
+#include "sim/world/world_loader.h"
 
 namespace simloc::cli {
 namespace {

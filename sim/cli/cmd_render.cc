@@ -18,19 +18,19 @@
 #include <numbers>
 #include <sstream>
 
-#include "localizer/input_error.h"
-#include "localizer/pose.h"
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
 #include "render/renderer.h"
-#include "sim/camera_sensor.h"
+#include "sim/sensors/camera_sensor.h"
 #include "sim/cli/commands.h"
-#include "sim/data_paths.h"
-#include "sim/dataset_loader.h"
-#include "sim/dataset_writer.h"
-#include "sim/recorder.h"
-#include "sim/render_scene.h"
-#include "sim/scenario.h"
-#include "sim/scenario_runner.h"
-#include "sim/world_loader.h"
+#include "sim/common/data_paths.h"
+#include "sim/recording/dataset_loader.h"
+#include "sim/recording/dataset_writer.h"
+#include "sim/recording/recorder.h"
+#include "sim/scene/render_scene.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/scenario_runner.h"
+#include "sim/world/world_loader.h"
 
 namespace simloc::cli {
 namespace {

@@ -1,6 +1,5 @@
 // simloc run SCENARIO --out DIR: runs a scenario headless as fast as possible and records it (sim/recorder.h);
 // simloc bench sim: the closed loop's speed on the campus loop (real-time factor, laser rays/s, time split).
-#include <LinearMath/btScalar.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,16 +8,16 @@
 #include <optional>
 #include <string>
 
-#include "localizer/input_error.h"
-#include "localizer/pose.h"
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
 #include "sim/cli/commands.h"
-#include "sim/data_paths.h"
-#include "sim/expectations.h"
-#include "sim/physics_world.h"
-#include "sim/recorder.h"
-#include "sim/run_evaluation.h"
-#include "sim/scenario.h"
-#include "sim/scenario_runner.h"
+#include "sim/common/data_paths.h"
+#include "sim/evaluation/expectations.h"
+#include "sim/physics/physics_world.h"
+#include "sim/recording/recorder.h"
+#include "sim/evaluation/run_evaluation.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/scenario_runner.h"
 
 namespace simloc::cli {
 namespace {
@@ -141,14 +140,8 @@ nlohmann::json StatsJson(const sim::RunStats& st) {
 
 nlohmann::json VersionsJson() {
   return {{"simloc", SIMLOC_VERSION},
-          {"bullet", BT_BULLET_VERSION},
-          {"bullet_double_precision",
-#ifdef BT_USE_DOUBLE_PRECISION
-           true
-#else
-           false
-#endif
-          },
+          {"bullet", sim::BulletBuild().version},
+          {"bullet_double_precision", sim::BulletBuild().double_precision},
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                         std::to_string(EIGEN_MINOR_VERSION)},
           {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "localizer/input_error.h"
+#include "localizer/common/input_error.h"
 #include "sim/cli/commands.h"
-#include "sim/robot_loader.h"
-#include "sim/run_evaluation.h"
-#include "sim/scenario.h"
-#include "sim/world_loader.h"
-#include "sim/yaml_reader.h"
+#include "sim/robot/robot_loader.h"
+#include "sim/evaluation/run_evaluation.h"
+#include "sim/scenario/scenario.h"
+#include "sim/world/world_loader.h"
+#include "sim/common/yaml_reader.h"
 
 namespace simloc::cli {
 namespace {

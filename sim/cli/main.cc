@@ -3,7 +3,7 @@
 #include <exception>
 #include <iostream>
 
-#include "localizer/input_error.h"
+#include "localizer/common/input_error.h"
 #include "sim/cli/commands.h"
 
 int main(int argc, char** argv) {

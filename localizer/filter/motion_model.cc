@@ -1,0 +1,111 @@
+// Odometry motion sampling and terrain following.
+#include "localizer/filter/motion_model.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+
+namespace simloc {
+
+void OdometryMotionParams::ValidateOrThrow() const {
+  const double values[] = {alpha1, alpha2, alpha3, alpha4, jitter_xy_m, jitter_yaw_rad, min_trans_for_heading_m};
+  const char* names[] = {"alpha1", "alpha2", "alpha3", "alpha4", "jitter_xy_m", "jitter_yaw_rad",
+                         "min_trans_for_heading_m"};
+  for (int i = 0; i < 7; ++i)
+    if (!(values[i] >= 0.0) || !std::isfinite(values[i]))
+      throw InputError("", 0, names[i], "must be a finite number >= 0, got " + std::to_string(values[i]));
+}
+
+OdometryIncrement DecomposeOdometry(const Eigen::Isometry3d& T_odom_base_prev, const Eigen::Isometry3d& T_odom_base_now,
+                                    double min_trans_for_heading_m) {
+  const double yaw_prev = RpyFromRotation(T_odom_base_prev.linear()).yaw_rad;
+  const double yaw_now = RpyFromRotation(T_odom_base_now.linear()).yaw_rad;
+  const double dx = T_odom_base_now.translation().x() - T_odom_base_prev.translation().x();
+  const double dy = T_odom_base_now.translation().y() - T_odom_base_prev.translation().y();
+  OdometryIncrement inc;
+  inc.trans_m = std::hypot(dx, dy);
+  inc.rot1_rad = inc.trans_m < min_trans_for_heading_m ? 0.0 : WrapAngle(std::atan2(dy, dx) - yaw_prev);
+  // Driving backwards would otherwise look like a half turn, a translation and another half turn, whose rot
+  // noise would scatter the particles; keep it a (negative) translation instead.
+  if (std::abs(inc.rot1_rad) > std::numbers::pi / 2) {
+    inc.rot1_rad = WrapAngle(inc.rot1_rad + std::numbers::pi);
+    inc.trans_m = -inc.trans_m;
+  }
+  inc.rot2_rad = WrapAngle(yaw_now - yaw_prev - inc.rot1_rad);
+  return inc;
+}
+
+void SampleOdometryMotion(const OdometryMotionParams& params, const OdometryIncrement& inc, ParticleSet& particles,
+                          std::mt19937_64& rng) {
+  const double r1 = inc.rot1_rad, t = inc.trans_m, r2 = inc.rot2_rad;
+  const double sd_rot1 = std::sqrt(params.alpha1 * r1 * r1 + params.alpha2 * t * t);
+  const double sd_trans = std::sqrt(params.alpha3 * t * t + params.alpha4 * (r1 * r1 + r2 * r2));
+  const double sd_rot2 = std::sqrt(params.alpha1 * r2 * r2 + params.alpha2 * t * t);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    // Sequential draws in a fixed order: the result depends only on the seed.
+    const double rot1 = r1 - sd_rot1 * normal(rng);
+    const double trans = t - sd_trans * normal(rng);
+    const double rot2 = r2 - sd_rot2 * normal(rng);
+    const double jx = params.jitter_xy_m * normal(rng);
+    const double jy = params.jitter_xy_m * normal(rng);
+    const double jyaw = params.jitter_yaw_rad * normal(rng);
+    const double heading = particles.yaw_rad[i] + rot1;
+    const double planar = trans * std::cos(particles.pitch_rad[i]);
+    particles.x_m[i] += planar * std::cos(heading) + jx;
+    particles.y_m[i] += planar * std::sin(heading) + jy;
+    particles.yaw_rad[i] = WrapAngle(particles.yaw_rad[i] + rot1 + rot2 + jyaw);
+  }
+}
+
+std::optional<double> NearestSurface(const std::vector<double>& heights, double z_m) {
+  std::optional<double> best;
+  for (double h : heights)
+    if (!best || std::abs(h - z_m) < std::abs(*best - z_m)) best = h;
+  return best;
+}
+
+Eigen::Vector2d TerrainRollPitch(const Map& map, double x_m, double y_m, double z_m, double yaw_rad, double probe_m) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  auto height = [&](double along_m, double left_m) {
+    const double px = x_m + along_m * c - left_m * s;
+    const double py = y_m + along_m * s + left_m * c;
+    return NearestSurface(map.GroundHeights(px, py), z_m);
+  };
+  const auto front = height(probe_m, 0), back = height(-probe_m, 0);
+  const auto left = height(0, probe_m), right = height(0, -probe_m);
+  // Positive pitch turns the nose down (REP-103), positive roll lifts the left side.
+  const double pitch = (front && back) ? std::atan2(*back - *front, 2 * probe_m) : 0.0;
+  const double roll = (left && right) ? std::atan2(*left - *right, 2 * probe_m) : 0.0;
+  return {roll, pitch};
+}
+
+int FollowTerrain(const Map& map, const TerrainFollowParams& params, const ImuAttitude& imu, ParticleSet& particles,
+                  std::mt19937_64& rng) {
+  int off_surface = 0;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto surface = NearestSurface(map.GroundHeights(particles.x_m[i], particles.y_m[i]), particles.z_m[i]);
+    if (surface && std::abs(*surface - particles.z_m[i]) <= params.max_step_m) {
+      particles.z_m[i] = *surface;
+    } else {
+      particles.log_weight[i] += params.off_surface_log_penalty;
+      ++off_surface;
+    }
+    if (params.use_imu_attitude && imu.valid) {
+      particles.roll_rad[i] = imu.roll_rad + params.attitude_sigma_rad * normal(rng);
+      particles.pitch_rad[i] = imu.pitch_rad + params.attitude_sigma_rad * normal(rng);
+    } else {
+      const Eigen::Vector2d rp = TerrainRollPitch(map, particles.x_m[i], particles.y_m[i], particles.z_m[i],
+                                                  particles.yaw_rad[i], params.normal_probe_m);
+      particles.roll_rad[i] = rp.x();
+      particles.pitch_rad[i] = rp.y();
+    }
+  }
+  return off_surface;
+}
+
+}  // namespace simloc

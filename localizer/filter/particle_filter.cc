@@ -1,0 +1,202 @@
+// Particle filter core.
+#include "localizer/filter/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "localizer/filter/resampling.h"
+#include "localizer/filter/weights.h"
+
+namespace simloc {
+
+void ParticleFilterParams::ValidateOrThrow() const {
+  if (num_particles <= 0) throw InputError("", 0, "particles", "must be > 0");
+  if (!(resample_ess_fraction >= 0.0 && resample_ess_fraction <= 1.0))
+    throw InputError("", 0, "resample_ess_fraction", "must be in [0, 1]");
+  if (max_init_attempts_per_particle <= 0) throw InputError("", 0, "max_init_attempts_per_particle", "must be > 0");
+  motion.ValidateOrThrow();
+  kld.ValidateOrThrow();
+  anneal.ValidateOrThrow();
+  clustering.ValidateOrThrow();
+}
+
+void AnnealParams::ValidateOrThrow() const {
+  if (!(min_gain > 0.0 && min_gain <= 1000.0)) throw InputError("", 0, "anneal.min_gain", "must be in (0, 1000]");
+  if (!(max_gain >= min_gain && max_gain <= 1000.0))
+    throw InputError("", 0, "anneal.max_gain", "must be in [min_gain, 1000]");
+  if (!(ess_fraction > 0.0 && ess_fraction <= 1.0))
+    throw InputError("", 0, "anneal.ess_fraction", "must be in (0, 1]");
+}
+
+namespace {
+
+// ESS / N of the weights exp(log_weight + gain * log_likelihood), in log space: (sum w)^2 / (N sum w^2).
+double EssFraction(const std::vector<double>& log_weight, const std::vector<double>& log_likelihood, double gain) {
+  const std::size_t n = log_weight.size();
+  double max_a = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) max_a = std::max(max_a, log_weight[i] + gain * log_likelihood[i]);
+  if (!std::isfinite(max_a)) return 0.0;
+  double s1 = 0.0, s2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = std::exp(log_weight[i] + gain * log_likelihood[i] - max_a);
+    s1 += e;
+    s2 += e * e;
+  }
+  return s1 * s1 / (s2 * static_cast<double>(n));
+}
+
+// The largest gain in [min_gain, max_gain] with ESS / N >= ess_fraction (min_gain when even that is below it). ESS falls
+// as the gain grows for all but contrived weight sets, so bisection finds it; 30 steps fix it to ~1e-8.
+double AnnealingGain(const AnnealParams& a, const std::vector<double>& log_weight,
+                     const std::vector<double>& log_likelihood) {
+  if (!a.enabled || log_weight.empty()) return 1.0;
+  if (EssFraction(log_weight, log_likelihood, a.max_gain) >= a.ess_fraction) return a.max_gain;
+  if (EssFraction(log_weight, log_likelihood, a.min_gain) < a.ess_fraction) return a.min_gain;
+  double lo = a.min_gain, hi = a.max_gain;
+  for (int it = 0; it < 30; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (EssFraction(log_weight, log_likelihood, mid) >= a.ess_fraction ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+ParticleFilter::ParticleFilter(std::shared_ptr<const Map> map, const ParticleFilterParams& params)
+    : map_(std::move(map)), params_(params), rng_(params.seed) {
+  params_.ValidateOrThrow();
+}
+
+void ParticleFilter::InitGaussian(const Eigen::Isometry3d& T_world_base, double sigma_xy_m, double sigma_yaw_rad,
+                                  const ImuAttitude& imu) {
+  const std::size_t n = static_cast<std::size_t>(params_.num_particles);
+  particles_.Resize(n);
+  const Rpy rpy = RpyFromRotation(T_world_base.linear());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double log_w = -std::log(static_cast<double>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle p;
+    p.x_m = T_world_base.translation().x() + sigma_xy_m * normal(rng_);
+    p.y_m = T_world_base.translation().y() + sigma_xy_m * normal(rng_);
+    p.z_m = T_world_base.translation().z();
+    p.yaw_rad = WrapAngle(rpy.yaw_rad + sigma_yaw_rad * normal(rng_));
+    p.roll_rad = rpy.roll_rad;
+    p.pitch_rad = rpy.pitch_rad;
+    p.log_weight = log_w;
+    particles_.Set(i, p);
+  }
+  FollowTerrainOnly(imu);
+}
+
+void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu) {
+  const MapBounds mb = map_->Bounds();
+  const double x0 = std::max(region.min_x_m, mb.min_x_m), x1 = std::min(region.max_x_m, mb.max_x_m);
+  const double y0 = std::max(region.min_y_m, mb.min_y_m), y1 = std::min(region.max_y_m, mb.max_y_m);
+  if (!(x1 > x0 && y1 > y0))
+    throw InputError("", 0, "init.region", "the region does not overlap the map bounds");
+  const std::size_t n = static_cast<std::size_t>(params_.num_particles);
+  particles_.Resize(n);
+  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1), uyaw(-std::numbers::pi, std::numbers::pi);
+  const double log_w = -std::log(static_cast<double>(n));
+  const long long max_attempts = static_cast<long long>(params_.max_init_attempts_per_particle) * n;
+  long long attempts = 0;
+  for (std::size_t i = 0; i < n;) {
+    if (++attempts > max_attempts)
+      throw InputError("", 0, "init.region",
+                       "found drivable ground for only " + std::to_string(i) + " of " + std::to_string(n) +
+                           " particles (is the region inside the map's drivable area?)");
+    const double x = ux(rng_), y = uy(rng_);
+    const std::vector<double> levels = map_->GroundHeights(x, y);
+    if (levels.empty()) continue;
+    std::uniform_int_distribution<std::size_t> pick(0, levels.size() - 1);
+    Particle p;
+    p.x_m = x;
+    p.y_m = y;
+    p.z_m = levels[pick(rng_)];
+    p.yaw_rad = uyaw(rng_);
+    p.log_weight = log_w;
+    particles_.Set(i, p);
+    ++i;
+  }
+  FollowTerrainOnly(imu);
+}
+
+int ParticleFilter::FollowTerrainOnly(const ImuAttitude& imu) {
+  const int off = FollowTerrain(*map_, params_.terrain, imu, particles_, rng_);
+  pending_off_surface_ += off;
+  return off;
+}
+
+void ParticleFilter::Predict(const OdometryIncrement& increment, const ImuAttitude& imu) {
+  SampleOdometryMotion(params_.motion, increment, particles_, rng_);
+  FollowTerrainOnly(imu);
+}
+
+CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, std::span<const LaserScan> scans) {
+  CorrectionResult result;
+  std::vector<double> log_likelihood(particles_.size());
+  model.LogLikelihoods(scans, particles_, log_likelihood);
+  result.likelihood_gain = AnnealingGain(params_.anneal, particles_.log_weight, log_likelihood);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i];
+  NormalizeLogWeights(particles_.log_weight);
+  const std::vector<double> w = Weights();
+  result.effective_sample_size = EffectiveSampleSize(w);
+  result.weight_entropy = WeightEntropy(w);
+  result.off_surface = pending_off_surface_;
+  pending_off_surface_ = 0;
+  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scans.empty() ? 0.0 : scans.back().stamp_s);
+  if (ShouldResample(result.effective_sample_size, particles_.size(), params_.resample_ess_fraction)) {
+    std::vector<std::size_t> indices = LowVarianceResampleIndices(w, particles_.size(), rng_);
+    if (params_.kld.enabled) {
+      // Size the set by the bins the resampled set occupies, between min_particles and num_particles.
+      ParticleSet trial = particles_;
+      ApplyResampling(trial, indices);
+      const std::size_t wanted = std::clamp<std::size_t>(
+          KldParticleCount(CountOccupiedBins(trial, params_.kld), params_.kld.epsilon, params_.kld.z),
+          static_cast<std::size_t>(std::min(params_.kld.min_particles, params_.num_particles)),
+          static_cast<std::size_t>(params_.num_particles));
+      if (wanted != particles_.size()) indices = LowVarianceResampleIndices(w, wanted, rng_);
+    }
+    ApplyResampling(particles_, indices);
+    result.resampled = true;
+  }
+  return result;
+}
+
+void ParticleFilter::SetAnneal(const AnnealParams& anneal) {
+  anneal.ValidateOrThrow();
+  params_.anneal = anneal;
+}
+
+void ParticleFilter::Inject(std::span<const Particle> injected) {
+  const std::size_t n = particles_.size();
+  const std::size_t count = std::min(injected.size(), n);
+  if (count == 0) return;
+  NormalizeLogWeights(particles_.log_weight);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return particles_.log_weight[a] < particles_.log_weight[b]; });
+  const double log_w = -std::log(static_cast<double>(n));
+  for (std::size_t k = 0; k < count; ++k) {
+    Particle p = injected[k];
+    p.log_weight = log_w;
+    particles_.Set(order[k], p);
+  }
+  NormalizeLogWeights(particles_.log_weight);
+}
+
+std::vector<double> ParticleFilter::Weights() const { return NormalizedWeights(particles_.log_weight); }
+
+PoseEstimate ParticleFilter::Estimate(double stamp_s) const {
+  return EstimateFromBestCluster(particles_, Weights(), params_.clustering, stamp_s);
+}
+
+}  // namespace simloc

@@ -1,0 +1,105 @@
+// ParticleFilter: the sampling-importance-resampling core of 6-DOF MCL on a 3-D map. It owns the particle set
+// and the one random generator (every draw is sequential, so a seed fixes the result whatever the thread
+// count; only the measurement model's ray casting runs in parallel). Steps: Predict (odometry motion +
+// terrain following), Correct (a MeasurementModel's log-likelihoods, log-space normalisation, ESS / entropy,
+// low-variance resampling when ESS < fraction * N), Inject (the hook for place recognition or COAG to drop
+// hypotheses in), and the estimate from the best cluster.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "localizer/filter/clustering.h"
+#include "localizer/map/map.h"
+#include "localizer/filter/measurement_model.h"
+#include "localizer/filter/motion_model.h"
+#include "localizer/filter/particle.h"
+#include "localizer/filter/resampling.h"
+
+namespace simloc {
+
+// Adaptive annealing of the likelihood (the annealed particle filter's survival-rate rule, Deutscher 2000, and
+// adaptive tempering in SMC): each correction raises the model's log-likelihood to the largest gain in
+// [min_gain, max_gain] that still leaves ESS >= ess_fraction * N (min_gain when even that is below it). While
+// the particles are spread over many hypotheses (a uniform global start), one scan at full strength would
+// leave a single survivor, usually ~1 m off, so the gain drops and a fixed share of the particles survives
+// each step; once the set has concentrated, the likelihoods differ little and the gain rises towards
+// max_gain, so the model becomes sharp and the thin tail away from the true pose dies out.
+struct AnnealParams {
+  bool enabled = false;
+  double min_gain = 1.0;
+  double max_gain = 1.0;       // 1 / log_likelihood_scale makes the full-strength model the ceiling
+  double ess_fraction = 0.3;   // below resample_ess_fraction, so a boosted correction resamples
+  void ValidateOrThrow() const;
+};
+
+struct ParticleFilterParams {
+  int num_particles = 1000;
+  double resample_ess_fraction = 0.5;  // resample when ESS < this * N
+  uint64_t seed = 1;
+  OdometryMotionParams motion;
+  TerrainFollowParams terrain;
+  ClusteringParams clustering;
+  KldParams kld;  // adaptive particle count after resampling (off by default)
+  AnnealParams anneal;  // adaptive likelihood gain (off by default: tracking uses the model as it is)
+  int max_init_attempts_per_particle = 1000;  // rejection sampling of the global init
+  void ValidateOrThrow() const;
+};
+
+struct CorrectionResult {
+  double effective_sample_size = 0.0;  // after weighting, before resampling
+  double weight_entropy = 0.0;
+  bool resampled = false;
+  int off_surface = 0;
+  double likelihood_gain = 1.0;  // the annealing gain applied to the model's log-likelihoods
+  PoseEstimate estimate;  // from the best cluster, before resampling
+};
+
+class ParticleFilter {
+ public:
+  ParticleFilter(std::shared_ptr<const Map> map, const ParticleFilterParams& params);
+  ParticleFilter(const ParticleFilter&) = delete;
+  ParticleFilter& operator=(const ParticleFilter&) = delete;
+
+  // Tracking: x, y, yaw Gaussian around T_world_base; z on the surface nearest its z; attitude as configured.
+  void InitGaussian(const Eigen::Isometry3d& T_world_base, double sigma_xy_m, double sigma_yaw_rad,
+                    const ImuAttitude& imu);
+  // Global: uniform over the drivable area inside region (clipped to the map), any heading; a cell with several
+  // drivable levels gets each level with equal probability. Throws InputError when the region holds no
+  // drivable surface.
+  void InitUniform(const MapBounds& region, const ImuAttitude& imu);
+
+  void Predict(const OdometryIncrement& increment, const ImuAttitude& imu);
+  // Re-snaps z and attitude without moving (first scan, attitude changes).
+  int FollowTerrainOnly(const ImuAttitude& imu);
+  // scans: those of one update in the update's base frame (see MeasurementModel); the estimate is stamped with
+  // the last one's time.
+  CorrectionResult Correct(const MeasurementModel& model, std::span<const LaserScan> scans);
+  CorrectionResult Correct(const MeasurementModel& model, const LaserScan& scan) {
+    return Correct(model, std::span<const LaserScan>(&scan, 1));
+  }
+
+  // Replaces the lowest-weight particles by `injected` (at most N of them); each gets the mean weight 1/N, then
+  // the set is renormalised. z and attitude of injected particles are taken as given.
+  void Inject(std::span<const Particle> injected);
+
+  // Replaces the annealing schedule from the next correction on (the localizer turns it off once converged).
+  void SetAnneal(const AnnealParams& anneal);
+
+  PoseEstimate Estimate(double stamp_s) const;
+  std::vector<double> Weights() const;  // normalised linear weights
+  const ParticleSet& particles() const { return particles_; }
+  const ParticleFilterParams& params() const { return params_; }
+
+ private:
+  std::shared_ptr<const Map> map_;
+  ParticleFilterParams params_;
+  ParticleSet particles_;
+  std::mt19937_64 rng_;
+  int pending_off_surface_ = 0;
+};
+
+}  // namespace simloc

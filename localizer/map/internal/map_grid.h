@@ -1,0 +1,317 @@
+// Map grid geometry and the shared ray traversal of the grid maps (MLS, elevation): an exact 2-D DDA over the
+// cells the ray's ground projection crosses, optionally hierarchical over a z-range pyramid so that rays skip
+// blocks whose occupied height range they cannot touch. The level-0 cell test always receives the cell's own
+// [t_enter, t_exit] computed from its index alone, so the plain and the pyramid traversal hand identical
+// arguments to it and therefore return identical ranges.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "localizer/map/map.h"
+
+namespace simloc {
+
+// A regular grid of square cells. Cell (i, j) covers x in [origin_x_m + i * cell_m, origin_x_m + (i+1) * cell_m)
+// and likewise in y; cells are stored row-major, index j * cols + i.
+struct MapGrid {
+  double cell_m = 0.1;
+  double origin_x_m = 0.0;  // corner of cell (0, 0), world frame
+  double origin_y_m = 0.0;
+  int cols = 0;  // along x
+  int rows = 0;  // along y
+
+  std::size_t NumCells() const { return static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows); }
+  double max_x_m() const { return origin_x_m + cols * cell_m; }
+  double max_y_m() const { return origin_y_m + rows * cell_m; }
+  // Cell containing (x, y), or nullopt outside the grid.
+  std::optional<std::pair<int, int>> CellOf(double x_m, double y_m) const {
+    const double fi = std::floor((x_m - origin_x_m) / cell_m), fj = std::floor((y_m - origin_y_m) / cell_m);
+    if (!(fi >= 0 && fj >= 0 && fi < cols && fj < rows)) return std::nullopt;
+    return std::pair<int, int>{static_cast<int>(fi), static_cast<int>(fj)};
+  }
+  std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * cols + i; }
+};
+
+namespace internal {
+
+// Per-block occupied height range [min_bottom, max_top] at levels 1..n (level l blocks cover factor^l cells per
+// axis). Empty blocks hold min_bottom = +inf, max_top = -inf, so every ray skips them.
+struct ZRangePyramid {
+  // One block's occupied range and its free band (a height band free in every cell of the block; empty when
+  // band_lo_m >= band_hi_m): a ray between the ground and an overhang (under a canopy or a deck) skips the block
+  // although it is inside its height range. Packed, so a block costs one cache line fetch. The stored bounds
+  // already include kSkipSlackM, rounded outwards to float, so the walk compares the ray's heights directly.
+  struct Block {
+    float min_bottom_m, max_top_m, band_lo_m, band_hi_m;
+  };
+  // Blocks are stored in 4 x 4 tiles, so that a ray's neighbouring blocks in any direction share cache lines.
+  struct Level {
+    int cols = 0, rows = 0;
+    std::size_t tiles_x = 0;
+    double block_m = 0.0;
+    double inv_block_m = 0.0;  // the walk's start-block floor multiplies: a division per descent cost ~6 %
+    std::vector<Block> blocks;
+    std::size_t Index(int i, int j) const {
+      return ((static_cast<std::size_t>(j >> 2) * tiles_x + static_cast<std::size_t>(i >> 2)) << 4) +
+             static_cast<std::size_t>(((j & 3) << 2) | (i & 3));
+    }
+  };
+  int factor = 4;
+  std::vector<Level> levels;  // levels[0] is level 1
+  float global_min_bottom_m = std::numeric_limits<float>::infinity();
+  float global_max_top_m = -std::numeric_limits<float>::infinity();
+
+  std::size_t MemoryBytes() const {
+    std::size_t bytes = 0;
+    for (const Level& level : levels) bytes += level.blocks.size() * sizeof(Block);
+    return bytes;
+  }
+};
+
+// Builds the pyramid from per-cell ranges (grid order); num_levels == 0 gives only the global range. band_lo_m and
+// band_hi_m (optional, empty or one per cell) give each cell's free band; blocks keep the intersection.
+ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& min_bottom_m,
+                                 const std::vector<float>& max_top_m, int factor, int num_levels,
+                                 const std::vector<float>& band_lo_m = {}, const std::vector<float>& band_hi_m = {});
+
+// A ray prepared for traversal, clipped to the grid box and to the map's height range.
+struct GridRay {
+  double ox, oy, oz, dx, dy, dz;
+  double inv_dx, inv_dy;
+  double inv_cell;  // 1 / grid.cell_m
+  int step_x, step_y;
+  double t_lo, t_hi;  // clipped parameter range, t_lo <= t_hi when valid
+};
+
+// Slack added to block height ranges before skipping them: far above double rounding of z along a ray, far
+// below any map feature, so a skipped block can never contain a cell the plain walk would have hit.
+inline constexpr double kSkipSlackM = 1e-4;
+
+// Returns nullopt when the ray misses the grid box or the height slab [z_lo, z_hi] within max_range.
+inline std::optional<GridRay> PrepareRay(const MapGrid& grid, double ox, double oy, double oz, double dx, double dy,
+                                         double dz, double max_range_m, double z_lo, double z_hi) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  GridRay r{ox, oy, oz, dx, dy, dz, 0, 0, 1.0 / grid.cell_m, 0, 0, 0.0, max_range_m};
+  if (!(max_range_m > 0)) return std::nullopt;
+  // A NaN would make the walk step nowhere forever.
+  if (!std::isfinite(ox) || !std::isfinite(oy) || !std::isfinite(oz) || !std::isfinite(dx) || !std::isfinite(dy) ||
+      !std::isfinite(dz) || std::isnan(max_range_m))
+    return std::nullopt;
+  auto slab = [&](double o, double d, double lo, double hi, double& inv, int& step) {
+    if (d == 0.0) {
+      inv = kInf;
+      step = 0;
+      return o >= lo && o < hi;
+    }
+    inv = 1.0 / d;
+    step = d > 0 ? 1 : -1;
+    double t0 = (lo - o) * inv, t1 = (hi - o) * inv;
+    if (t0 > t1) std::swap(t0, t1);
+    r.t_lo = std::max(r.t_lo, t0);
+    r.t_hi = std::min(r.t_hi, t1);
+    return true;
+  };
+  if (!slab(ox, dx, grid.origin_x_m, grid.max_x_m(), r.inv_dx, r.step_x)) return std::nullopt;
+  if (!slab(oy, dy, grid.origin_y_m, grid.max_y_m(), r.inv_dy, r.step_y)) return std::nullopt;
+  if (dz == 0.0) {
+    if (oz < z_lo || oz > z_hi) return std::nullopt;
+  } else {
+    double t0 = (z_lo - oz) / dz, t1 = (z_hi - oz) / dz;
+    if (t0 > t1) std::swap(t0, t1);
+    if (std::isfinite(t0) || t0 > 0) r.t_lo = std::max(r.t_lo, t0);
+    if (std::isfinite(t1) || t1 < 0) r.t_hi = std::min(r.t_hi, t1);
+  }
+  if (!(r.t_lo <= r.t_hi)) return std::nullopt;
+  return r;
+}
+
+// floor(v) clamped to [lo, hi], without a libm call (baseline x86-64 has no rounding instruction).
+inline int ClampedFloor(double v, int lo, int hi) {
+  if (!(v > lo)) return lo;  // also NaN
+  if (v >= hi) return hi;
+  const int k = static_cast<int>(v);  // truncation == floor for v > lo >= 0
+  return k;
+}
+
+#ifdef SIMLOC_MAP_STATS
+inline thread_local long g_walk_steps[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+#endif
+
+// Parameter where the ray crosses the grid line k (x or y) of a level with block size s. Every boundary parameter
+// of the walk comes from this one expression, so a value carried from one cell to the next (the exit of a cell
+// is the entry of its neighbour) is bit-identical to recomputing it from the neighbour's index.
+inline double LineT(double origin_m, int k, double s, double o, double inv) { return (origin_m + k * s - o) * inv; }
+
+// Walks the cells between parameters [ta, tb] within the index box [i_lo, i_hi] x [j_lo, j_hi], calling
+// cell_hit(i, j, t0, t1, origin_in_cell) with each cell's own clipped interval; returns the first range the test
+// reports (>= 0), or a negative value when nothing is hit.
+template <typename CellHit>
+[[gnu::always_inline]] inline double WalkCells(const MapGrid& grid, const GridRay& r, int i_lo, int i_hi, int j_lo, int j_hi, double ta, double tb,
+                 const CellHit& cell_hit) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double s = grid.cell_m, gx = grid.origin_x_m, gy = grid.origin_y_m;
+  const double x_start = r.ox + r.dx * ta, y_start = r.oy + r.dy * ta;
+  int i = ClampedFloor((x_start - gx) * r.inv_cell, i_lo, i_hi);
+  int j = ClampedFloor((y_start - gy) * r.inv_cell, j_lo, j_hi);
+  const int sx = r.step_x, sy = r.step_y;
+  // Exit (tx, ty) and entry (ex, ey) parameters of the current column and row; a step carries the exit over as
+  // the next entry and computes only the new exit.
+  double tx = kInf, ex = -kInf, ty = kInf, ey = -kInf;
+  if (sx > 0) tx = LineT(gx, i + 1, s, r.ox, r.inv_dx), ex = LineT(gx, i, s, r.ox, r.inv_dx);
+  else if (sx < 0) tx = LineT(gx, i, s, r.ox, r.inv_dx), ex = LineT(gx, i + 1, s, r.ox, r.inv_dx);
+  if (sy > 0) ty = LineT(gy, j + 1, s, r.oy, r.inv_dy), ey = LineT(gy, j, s, r.oy, r.inv_dy);
+  else if (sy < 0) ty = LineT(gy, j, s, r.oy, r.inv_dy), ey = LineT(gy, j + 1, s, r.oy, r.inv_dy);
+  const int x_next = sx > 0 ? 1 : 0, y_next = sy > 0 ? 1 : 0;
+  for (;;) {
+#ifdef SIMLOC_MAP_STATS
+    ++g_walk_steps[0];
+#endif
+    const double t_exit = std::min(tx, ty);
+    const double t_enter_raw = std::max(ex, ey);
+    const double t0 = std::max(t_enter_raw, r.t_lo), t1 = std::min(t_exit, r.t_hi);
+    if (t0 <= t1) {
+      const double t = cell_hit(i, j, t0, t1, t_enter_raw <= 0.0 && t_exit >= 0.0);
+      if (t >= 0.0) return t;
+    }
+    if (t_exit >= tb) return -1.0;
+    if (tx <= ty) {
+      i += sx;
+      if (i < i_lo || i > i_hi) return -1.0;
+      ex = tx;
+      tx = LineT(gx, i + x_next, s, r.ox, r.inv_dx);
+    } else {
+      j += sy;
+      if (j < j_lo || j > j_hi) return -1.0;
+      ey = ty;
+      ty = LineT(gy, j + y_next, s, r.oy, r.inv_dy);
+    }
+  }
+}
+
+// Walks the blocks of pyramid level `level` (>= 1) between parameters [ta, tb], restricted to the index box
+// [i_lo, i_hi] x [j_lo, j_hi] of that level, descending into the blocks whose height range the ray segment can
+// touch. Returns the first hit range (>= 0) or a negative value.
+template <typename CellHit>
+double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, int level, int i_lo,
+                         int i_hi, int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit);
+
+// kLevel > 0 fixes the level at compile time, so that the levels of the usual shallow pyramids inline into one
+// function and keep the walk state in registers (a call would spill it: x86-64 saves no floating-point
+// registers across calls); kLevel == 0 takes the level at run time.
+template <int kLevel, typename CellHit>
+[[gnu::always_inline]] inline double WalkBlocks(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
+                                                int runtime_level, int i_lo, int i_hi, int j_lo, int j_hi, double ta,
+                                                double tb, const CellHit& cell_hit) {
+  const int level = kLevel > 0 ? kLevel : runtime_level;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const ZRangePyramid::Level& blocks = pyramid.levels[level - 1];
+  const ZRangePyramid::Block* block_data = blocks.blocks.data();
+  const double s = blocks.block_m, gx = grid.origin_x_m, gy = grid.origin_y_m;
+  const double x_start = r.ox + r.dx * ta, y_start = r.oy + r.dy * ta;
+  int i = ClampedFloor((x_start - gx) * blocks.inv_block_m, i_lo, i_hi);
+  int j = ClampedFloor((y_start - gy) * blocks.inv_block_m, j_lo, j_hi);
+  const int sx = r.step_x, sy = r.step_y;
+  const int x_next = sx > 0 ? 1 : 0, y_next = sy > 0 ? 1 : 0;
+  double tx = sx != 0 ? LineT(gx, i + x_next, s, r.ox, r.inv_dx) : kInf;
+  double ty = sy != 0 ? LineT(gy, j + y_next, s, r.oy, r.inv_dy) : kInf;
+  const int f = pyramid.factor;
+  const int child_cols = level > 1 ? pyramid.levels[level - 2].cols : grid.cols;
+  const int child_rows = level > 1 ? pyramid.levels[level - 2].rows : grid.rows;
+  double t_cur = ta;
+  double za = r.oz + r.dz * t_cur;  // ray height at t_cur, carried from the previous block's exit
+  for (;;) {
+#ifdef SIMLOC_MAP_STATS
+    ++g_walk_steps[level];
+#endif
+    const double t_exit = std::min(tx, ty);
+    const double t_end = std::min(t_exit, tb);
+    const ZRangePyramid::Block& block = block_data[blocks.Index(i, j)];
+    const double zb = r.oz + r.dz * t_end;
+    const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
+    const bool touches = z_hi >= block.min_bottom_m && z_lo <= block.max_top_m &&
+                         !(z_lo > block.band_lo_m && z_hi < block.band_hi_m);
+    if (touches) {
+      const int ci_lo = i * f, ci_hi = std::min(i * f + f - 1, child_cols - 1);
+      const int cj_lo = j * f, cj_hi = std::min(j * f + f - 1, child_rows - 1);
+      double t;
+      if constexpr (kLevel == 1) t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else if constexpr (kLevel > 1)
+        t = WalkBlocks<kLevel - 1>(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else if (level > 1)
+        t = WalkBlocksRuntime(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      else
+        t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+      if (t >= 0.0) return t;
+    }
+    if (t_exit >= tb) return -1.0;
+    // t_end == t_exit here, so the next block starts where this one ended.
+    t_cur = t_exit;
+    za = zb;
+    if (tx <= ty) {
+      i += sx;
+      if (i < i_lo || i > i_hi) return -1.0;
+      tx = LineT(gx, i + x_next, s, r.ox, r.inv_dx);
+    } else {
+      j += sy;
+      if (j < j_lo || j > j_hi) return -1.0;
+      ty = LineT(gy, j + y_next, s, r.oy, r.inv_dy);
+    }
+  }
+}
+
+template <typename CellHit>
+[[gnu::noinline]] double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
+                                           int level, int i_lo, int i_hi, int j_lo, int j_hi, double ta, double tb,
+                                           const CellHit& cell_hit) {
+  return WalkBlocks<0>(grid, pyramid, r, level, i_lo, i_hi, j_lo, j_hi, ta, tb, cell_hit);
+}
+
+// Casts through the whole grid, from the top pyramid level (use_pyramid) or cell by cell.
+template <typename CellHit>
+double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, bool use_pyramid,
+                const CellHit& cell_hit) {
+  const int level = use_pyramid ? static_cast<int>(pyramid.levels.size()) : 0;
+  const int cols = level > 0 ? pyramid.levels[level - 1].cols : grid.cols;
+  const int rows = level > 0 ? pyramid.levels[level - 1].rows : grid.rows;
+  switch (level) {
+    case 0: return WalkCells(grid, r, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+  }
+}
+
+// Range from a CastImpl-style result (negative: no hit) as the Map interface's optional.
+inline std::optional<double> RangeOrNone(double t) {
+  if (t < 0) return std::nullopt;
+  return t;
+}
+
+// The shared body of Map::CastBatch: cast(origin, direction, max_range) for every ray in parallel. Each ray is
+// independent, so the results equal single casts whatever the thread count.
+template <typename CastFn>
+void ParallelCast(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out, int threads,
+                  const CastFn& cast) {
+  const long n = static_cast<long>(std::min(rays.size(), ranges_m_out.size()));
+  const int num_threads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 256) num_threads(num_threads)
+  for (long k = 0; k < n; ++k) {
+    const Ray& ray = rays[k];
+    const double t = cast(ray.origin_m.cast<double>(), ray.direction.cast<double>(),
+                          std::min(max_range_m, static_cast<double>(ray.max_range_m)));
+    ranges_m_out[k] = t < 0 ? -1.0f : static_cast<float>(t);
+  }
+}
+
+}  // namespace internal
+}  // namespace simloc

@@ -1,0 +1,242 @@
+// MlsMap: CSR multi-level surface map, patch formation and exact ray casting (see mls_map.h).
+#include "localizer/map/mls_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "localizer/common/input_error.h"
+
+namespace simloc {
+
+// A cluster whose tops differ by less than this is one smooth surface (terrain, a slab): its mean height is the
+// better estimate. Larger spreads mean an edge (a wall over the ground): keep the highest so nothing sticks out.
+constexpr double kSmoothSurfaceM = 0.05;
+
+std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, double gap_threshold_m) {
+  std::vector<MlsPatch> patches;
+  if (intervals.empty()) return patches;
+  std::sort(intervals.begin(), intervals.end(),
+            [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m || (a.bottom_m == b.bottom_m && a.top_m < b.top_m); });
+  std::size_t k = 0;
+  while (k < intervals.size()) {
+    double bottom = intervals[k].bottom_m, top = intervals[k].top_m, lowest_top = top;
+    double sum = intervals[k].top_m, sum_sq = intervals[k].top_m * intervals[k].top_m;
+    int n = 1;
+    std::size_t m = k + 1;
+    for (; m < intervals.size() && (intervals[m].bottom_m <= top || intervals[m].bottom_m - top < gap_threshold_m); ++m) {
+      top = std::max(top, intervals[m].top_m);
+      lowest_top = std::min(lowest_top, intervals[m].top_m);
+      sum += intervals[m].top_m;
+      sum_sq += intervals[m].top_m * intervals[m].top_m;
+      ++n;
+    }
+    const double mean = sum / n;
+    const double variance = std::max(0.0, sum_sq / n - mean * mean);
+    if (top - lowest_top < kSmoothSurfaceM) top = mean;
+    patches.push_back({static_cast<float>(top), static_cast<float>(top - bottom), static_cast<float>(variance)});
+    k = m;
+  }
+  return patches;
+}
+
+MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
+               std::vector<MlsPatch> patches)
+    : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(std::move(patches)) {
+  if (!(grid_.cell_m > 0) || !std::isfinite(grid_.cell_m))
+    throw InputError("", 0, "cell_m", "MLS map cell size must be > 0");
+  if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "MLS map has no cells");
+  const std::size_t n = grid_.NumCells();
+  if (offsets_.size() != n + 1 || offsets_.front() != 0 || offsets_.back() != patches_.size())
+    throw InputError("", 0, "offsets", "MLS cell offsets do not match the cell and patch counts");
+  // Check every offset before any patch is read: a corrupt file must not index past the patch array.
+  for (std::size_t c = 0; c < n; ++c) {
+    if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
+  }
+  std::vector<float> bottom(n, std::numeric_limits<float>::infinity());
+  std::vector<float> top(n, -std::numeric_limits<float>::infinity());
+  // Free band of a cell: between its lowest patch and the next one (everything when empty).
+  std::vector<float> band_lo(n, -std::numeric_limits<float>::infinity());
+  std::vector<float> band_hi(n, std::numeric_limits<float>::infinity());
+  for (std::size_t c = 0; c < n; ++c) {
+    if (offsets_[c + 1] > offsets_[c]) {
+      band_lo[c] = patches_[offsets_[c]].z_m;
+      if (offsets_[c + 1] - offsets_[c] > 1) band_hi[c] = patches_[offsets_[c] + 1].bottom_m();
+    }
+    for (uint32_t p = offsets_[c]; p < offsets_[c + 1]; ++p) {
+      const MlsPatch& patch = patches_[p];
+      if (!std::isfinite(patch.z_m) || !std::isfinite(patch.depth_m) || !(patch.depth_m >= 0) ||
+          !(patch.variance_m2 >= 0))
+        throw InputError("", 0, "patches", "MLS patch " + std::to_string(p) + " has a non-finite or negative value");
+      if (p > offsets_[c] && patch.bottom_m() < patches_[p - 1].z_m)
+        throw InputError("", 0, "patches", "MLS patches of cell " + std::to_string(c) + " overlap or are unsorted");
+      bottom[c] = std::min(bottom[c], patch.bottom_m());
+      top[c] = std::max(top[c], patch.z_m);
+    }
+  }
+  pyramid_ = internal::BuildZRangePyramid(grid_, bottom, top, params_.pyramid_factor, params_.pyramid_levels, band_lo,
+                                          band_hi);
+
+  // Row-major CSR -> tiled CSR.
+  tiles_x_ = static_cast<std::size_t>((grid_.cols + kTile - 1) / kTile);
+  const std::size_t tiles_y = static_cast<std::size_t>((grid_.rows + kTile - 1) / kTile);
+  const std::size_t slots = tiles_x_ * tiles_y * kTile * kTile;
+  std::vector<uint32_t> tiled_offsets(slots + 1, 0);
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t c = grid_.Index(i, j);
+      tiled_offsets[Slot(i, j) + 1] = offsets_[c + 1] - offsets_[c];
+    }
+  for (std::size_t k = 0; k < slots; ++k) tiled_offsets[k + 1] += tiled_offsets[k];
+  std::vector<MlsPatch> tiled_patches(patches_.size());
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t c = grid_.Index(i, j);
+      std::copy(patches_.begin() + offsets_[c], patches_.begin() + offsets_[c + 1],
+                tiled_patches.begin() + tiled_offsets[Slot(i, j)]);
+    }
+  offsets_ = std::move(tiled_offsets);
+  patches_ = std::move(tiled_patches);
+  cast_cells_.resize(slots);
+  for (std::size_t k = 0; k < slots; ++k) {
+    const uint32_t count = offsets_[k + 1] - offsets_[k];
+    if (count == 0) cast_cells_[k] = {-std::numeric_limits<float>::infinity(), 0.0f};
+    else if (count == 1) cast_cells_[k] = {patches_[offsets_[k]].z_m, patches_[offsets_[k]].depth_m};
+    else cast_cells_[k] = {0.0f, std::numeric_limits<float>::quiet_NaN()};
+  }
+}
+
+std::vector<uint32_t> MlsMap::cell_offsets() const {
+  std::vector<uint32_t> out;
+  out.reserve(grid_.NumCells() + 1);
+  out.push_back(0);
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const std::size_t s = Slot(i, j);
+      out.push_back(out.back() + offsets_[s + 1] - offsets_[s]);
+    }
+  return out;
+}
+
+std::vector<MlsPatch> MlsMap::patches() const {
+  std::vector<MlsPatch> out;
+  out.reserve(patches_.size());
+  for (int j = 0; j < grid_.rows; ++j)
+    for (int i = 0; i < grid_.cols; ++i) {
+      const auto cell = Patches(i, j);
+      out.insert(out.end(), cell.begin(), cell.end());
+    }
+  return out;
+}
+
+MlsMap MlsMap::FromCells(const MapGrid& grid, const MlsMapParams& params,
+                         const std::vector<std::vector<MlsPatch>>& cells) {
+  std::vector<uint32_t> offsets;
+  offsets.reserve(cells.size() + 1);
+  offsets.push_back(0);
+  std::vector<MlsPatch> patches;
+  for (const auto& cell : cells) {
+    patches.insert(patches.end(), cell.begin(), cell.end());
+    offsets.push_back(static_cast<uint32_t>(patches.size()));
+  }
+  return MlsMap(grid, params, std::move(offsets), std::move(patches));
+}
+
+double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range_m,
+                        bool use_pyramid) const {
+  const auto ray = internal::PrepareRay(grid_, o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), max_range_m,
+                                        double(pyramid_.global_min_bottom_m) - internal::kSkipSlackM,
+                                        double(pyramid_.global_max_top_m) + internal::kSkipSlackM);
+  if (!ray) return -1.0;
+  const uint32_t* offsets = offsets_.data();
+  const MlsPatch* patches = patches_.data();
+  const double oz = o.z(), dz = d.z();
+  const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
+  const CastCell* cast_cells = cast_cells_.data();
+  // Where the ray, inside the cell over [t0, t1] at heights [z_lo, z_hi], enters [bottom, top]; +inf if never.
+  auto interval_hit = [oz, dz, inv_dz](double bottom, double top, double t0, double t1, double z_lo, double z_hi,
+                                       bool origin_in_cell) -> double {
+    if (z_hi < bottom || z_lo > top) return std::numeric_limits<double>::infinity();
+    // Starting inside a solid is not entering it.
+    if (origin_in_cell && bottom < oz && oz < top) return std::numeric_limits<double>::infinity();
+    double t = t0;
+    if (dz > 0) t = std::max(t0, (bottom - oz) * inv_dz);
+    else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
+    return std::min(t, t1);
+  };
+  auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
+    const std::size_t c = Slot(i, j);
+    const CastCell cell = cast_cells[c];
+    const double z0 = oz + dz * t0, z1 = oz + dz * t1;
+    const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
+    double best = std::numeric_limits<double>::infinity();
+    if (!std::isnan(cell.depth_m)) {
+      const double top = cell.top_m;
+      best = interval_hit(top - double(cell.depth_m), top, t0, t1, z_lo, z_hi, origin_in_cell);
+    } else {
+      for (uint32_t p = offsets[c]; p < offsets[c + 1]; ++p) {
+        const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
+        best = std::min(best, interval_hit(bottom, top, t0, t1, z_lo, z_hi, origin_in_cell));
+      }
+    }
+    return best < std::numeric_limits<double>::infinity() ? best : -1.0;
+  };
+  return internal::WalkGrid(grid_, pyramid_, *ray, use_pyramid, cell_hit);
+}
+
+std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                   double max_range_m) const {
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, true));
+}
+
+std::optional<double> MlsMap::CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                        double max_range_m) const {
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, false));
+}
+
+void MlsMap::CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
+                       int threads) const {
+  internal::ParallelCast(rays, max_range_m, ranges_m_out, threads,
+                         [this](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r) {
+                           return CastImpl(o, d, r, true);
+                         });
+}
+
+std::span<const MlsPatch> MlsMap::PatchesAt(double x_m, double y_m) const {
+  const auto cell = grid_.CellOf(x_m, y_m);
+  if (!cell) return {};
+  return Patches(cell->first, cell->second);
+}
+
+std::vector<double> MlsMap::GroundHeights(double x_m, double y_m) const {
+  std::vector<double> heights;
+  const auto patches = PatchesAt(x_m, y_m);
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const double free_above_m =
+        k + 1 < patches.size() ? double(patches[k + 1].bottom_m()) - patches[k].z_m : std::numeric_limits<double>::infinity();
+    if (free_above_m >= params_.clearance_m && patches[k].depth_m <= params_.max_ground_depth_m)
+      heights.push_back(patches[k].z_m);
+  }
+  return heights;
+}
+
+MapBounds MlsMap::Bounds() const { return {grid_.origin_x_m, grid_.origin_y_m, grid_.max_x_m(), grid_.max_y_m()}; }
+
+std::size_t MlsMap::OccupiedCells() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) n += offsets_[c + 1] > offsets_[c] ? 1 : 0;
+  return n;
+}
+
+std::size_t MlsMap::MultiLevelCells() const {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) n += offsets_[c + 1] - offsets_[c] > 1 ? 1 : 0;
+  return n;
+}
+
+std::size_t MlsMap::MemoryBytes() const {
+  return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
+         cast_cells_.capacity() * sizeof(CastCell) + pyramid_.MemoryBytes();
+}
+
+}  // namespace simloc

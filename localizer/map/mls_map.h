@@ -1,0 +1,117 @@
+// MlsMap: a multi-level surface map (Triebel et al.; the active-MCL paper): per cell an ascending list of
+// patches, each a vertical interval [z_m - depth_m, z_m] that is occupied (depth 0: a horizontal surface).
+// So a bridge cell holds the road and the deck, a tree cell the ground and the canopy. Rays hit a patch where
+// they pass through its interval while inside its cell (exact DDA over cells). Storage is CSR: per-cell offsets
+// into one packed patch array. Immutable after construction.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "localizer/map/internal/map_grid.h"
+#include "localizer/map/map.h"
+
+namespace simloc {
+
+struct MlsPatch {
+  float z_m = 0.0f;          // top of the occupied interval
+  float depth_m = 0.0f;      // vertical extent below the top, >= 0
+  float variance_m2 = 0.0f;  // spread of the surface heights that formed the patch
+  float bottom_m() const { return z_m - depth_m; }
+};
+
+struct MlsMapParams {
+  // Builders merge occupied intervals whose vertical gap is below this into one patch. 0.3 m is under the
+  // robot's 0.36 m chassis top, so no gap the robot could stand in is closed, yet it swallows sensor noise,
+  // bumps, touching primitives and foliage holes that a laser rarely sees through.
+  double gap_threshold_m = 0.3;
+  // A patch top is drivable when at least this much free space lies above it: the robot with its laser head.
+  double clearance_m = 0.6;
+  // Patches deeper than this are walls, trunks or buildings: their tops are not ground.
+  double max_ground_depth_m = 1.0;
+  int pyramid_factor = 4;  // cells per block side per pyramid level
+  int pyramid_levels = 3;  // 0 disables the acceleration
+};
+
+// One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).
+struct ZInterval {
+  double bottom_m = 0.0;
+  double top_m = 0.0;
+};
+
+// Merges intervals whose gaps are below gap_threshold_m into patches, ascending. top: the mean of the
+// contributing tops when they differ by less than 5 cm (one smooth surface such as sloped terrain, where the
+// mean is the unbiased height), else the highest (an edge, e.g. a wall over the ground: nothing may stick out
+// above the patch); depth down to the lowest bottom; variance of the contributing tops.
+std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, double gap_threshold_m);
+
+class MlsMap final : public Map {
+ public:
+  // cell_offsets: NumCells() + 1 ascending offsets, patches of cell c are patches[offsets[c] .. offsets[c+1]),
+  // ascending and non-overlapping. Throws InputError when inconsistent.
+  MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
+         std::vector<MlsPatch> patches);
+  // Convenience for code and tests that build per-cell lists (grid order).
+  static MlsMap FromCells(const MapGrid& grid, const MlsMapParams& params,
+                          const std::vector<std::vector<MlsPatch>>& cells);
+
+  std::optional<double> Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                             double max_range_m) const override;
+  void CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
+                 int threads) const override;
+  std::vector<double> GroundHeights(double x_m, double y_m) const override;
+  MapBounds Bounds() const override;
+  std::string Kind() const override { return "mls"; }
+
+  // Same model without the pyramid, cell by cell; tests compare the two.
+  std::optional<double> CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
+                                  double max_range_m) const;
+
+  std::span<const MlsPatch> Patches(int i, int j) const {
+    const std::size_t c = Slot(i, j);
+    return {patches_.data() + offsets_[c], patches_.data() + offsets_[c + 1]};
+  }
+  // Patches of the cell containing (x, y); empty outside the map.
+  std::span<const MlsPatch> PatchesAt(double x_m, double y_m) const;
+
+  const MapGrid& grid() const { return grid_; }
+  const MlsMapParams& params() const { return params_; }
+  // The storage in row-major CSR (as the constructor takes it and map files hold it); copies.
+  std::vector<uint32_t> cell_offsets() const;
+  std::vector<MlsPatch> patches() const;
+  std::size_t NumPatches() const { return patches_.size(); }
+  std::size_t OccupiedCells() const;
+  std::size_t MultiLevelCells() const;  // cells with more than one patch
+  std::size_t MemoryBytes() const;
+
+ private:
+  double CastImpl(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction, double max_range_m,
+                  bool use_pyramid) const;
+
+  // In memory the cells are stored in 4 x 4 tiles (slot = tile * 16 + cell in tile), so the cells a fan of
+  // beams touches near each other share cache lines; the grid is padded to whole tiles with empty cells.
+  static constexpr int kTile = 4;
+  // Indices are never negative, so unsigned arithmetic turns / and % into shifts and masks.
+  std::size_t Slot(int i, int j) const {
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+    return ((uj / kTile) * tiles_x_ + ui / kTile) * (kTile * kTile) + (uj % kTile) * kTile + ui % kTile;
+  }
+
+  MapGrid grid_;
+  MlsMapParams params_;
+  std::size_t tiles_x_ = 0;
+  std::vector<uint32_t> offsets_;  // per slot, NumSlots + 1
+  std::vector<MlsPatch> patches_;  // in slot order
+  // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
+  // -inf for empty cells, or depth NaN for cells with several patches (then the CSR is walked).
+  struct CastCell {
+    float top_m, depth_m;
+  };
+  std::vector<CastCell> cast_cells_;
+  internal::ZRangePyramid pyramid_;
+};
+
+}  // namespace simloc

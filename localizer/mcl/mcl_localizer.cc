@@ -1,0 +1,177 @@
+// Passive MCL localizer: message handling, update scheduling and estimate propagation.
+#include "localizer/mcl/mcl_localizer.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+
+namespace simloc {
+
+void ConvergedSwitch::ValidateOrThrow() const {
+  beam.ValidateOrThrow();
+  if (!(max_spread_m > 0.0) || !std::isfinite(max_spread_m))
+    throw InputError("", 0, "converged.max_spread_m", "must be a finite number > 0");
+}
+
+void MclParams::ValidateOrThrow() const {
+  filter.ValidateOrThrow();
+  beam.ValidateOrThrow();
+  if (converged) converged->ValidateOrThrow();
+  if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
+  if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
+  if (global_region && !(global_region->max_x_m > global_region->min_x_m && global_region->max_y_m > global_region->min_y_m))
+    throw InputError("", 0, "init.region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+  if (!(update_min_trans_m >= 0.0) || !(update_min_rot_rad >= 0.0))
+    throw InputError("", 0, "update_min_trans_m", "update thresholds must be >= 0");
+  if (max_scans_per_update < 1) throw InputError("", 0, "max_scans_per_update", "must be >= 1");
+}
+
+MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& params,
+                           std::unique_ptr<MeasurementModel> model)
+    : map_(std::move(map)), params_(params), model_(std::move(model)), filter_(map_, params.filter) {
+  params_.ValidateOrThrow();
+  if (!model_) {
+    model_ = std::make_unique<BeamModel>(map_, params_.beam);
+    own_model_ = true;
+  }
+  if (params_.init == MclParams::InitMode::kTracking) {
+    filter_.InitGaussian(params_.T_world_base_init, params_.init_sigma_xy_m, params_.init_sigma_yaw_rad, imu_);
+  } else {
+    filter_.InitUniform(params_.global_region.value_or(map_->Bounds()), imu_);
+  }
+  estimate_at_update_ = filter_.Estimate(0.0);
+}
+
+void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) {
+  if (!model) return;
+  model_ = std::move(model);
+  own_model_ = false;
+}
+
+void MclLocalizer::MaybeSwitchToConvergedModel() {
+  if (!params_.converged || converged_model_ || !own_model_) return;
+  // Only the x-y spread matters here; ComputePoseMoments (clustering.h) would also take three circular means
+  // (six sin/cos per particle), every update, over up to 500,000 particles.
+  const ParticleSet& s = filter_.particles();
+  const std::vector<double> w = filter_.Weights();
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) mx += w[i] * s.x_m[i], my += w[i] * s.y_m[i];
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Eigen::Vector2d d(s.x_m[i] - mx, s.y_m[i] - my);
+    cov += w[i] * d * d.transpose();
+  }
+  const double spread_m = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()(1)));
+  if (!(spread_m < params_.converged->max_spread_m)) return;
+  model_ = std::make_unique<BeamModel>(map_, params_.converged->beam);
+  filter_.SetAnneal(AnnealParams{});
+  converged_model_ = true;
+}
+
+void MclLocalizer::OnOdometry(const Odometry& odometry) { latest_odometry_ = odometry; }
+
+void MclLocalizer::OnImu(const Imu& imu) {
+  imu_.valid = true;
+  imu_.roll_rad = imu.roll_rad;
+  imu_.pitch_rad = imu.pitch_rad;
+}
+
+void MclLocalizer::OnLaserScan(const LaserScan& scan) {
+  // Motion is only known relative to an odometry reading, so the first update waits for one.
+  if (!latest_odometry_) return;
+  const Eigen::Isometry3d T_odom_now = latest_odometry_->T_odom_base;
+  OdometryIncrement increment;
+  if (updated_once_) {
+    increment = DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m);
+    const double rot = std::abs(WrapAngle(increment.rot1_rad + increment.rot2_rad));
+    const double turned = std::max(rot, std::abs(increment.rot1_rad));
+    if (std::abs(increment.trans_m) < params_.update_min_trans_m && turned < params_.update_min_rot_rad) {
+      KeepPending(scan, T_odom_now);
+      return;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (updated_once_) {
+    filter_.Predict(increment, imu_);
+  } else {
+    filter_.FollowTerrainOnly(imu_);
+  }
+  // The kept scans, then this one, each with its laser pose in the base frame now: T_base_now_laser =
+  // T_odom_now^-1 * T_odom_then * T_base_laser.
+  std::vector<LaserScan> scans;
+  scans.reserve(pending_.size() + 1);
+  const Eigen::Isometry3d T_base_now_odom = T_odom_now.inverse();
+  for (PendingScan& kept : pending_) {
+    scans.push_back(std::move(kept.scan));
+    scans.back().T_base_laser = T_base_now_odom * kept.T_odom_base * scans.back().T_base_laser;
+  }
+  scans.push_back(scan);
+  pending_.clear();
+  pending_stride_ = 1;
+  pending_arrivals_ = 0;
+  const CorrectionResult result = filter_.Correct(*model_, scans);
+  const auto end = std::chrono::steady_clock::now();
+
+  T_odom_base_at_update_ = T_odom_now;
+  updated_once_ = true;
+  estimate_at_update_ = result.estimate;
+  UpdateDiagnostics d;
+  d.stamp_s = scan.stamp_s;
+  d.update_index = update_index_++;
+  d.num_particles = static_cast<int>(filter_.particles().size());
+  d.effective_sample_size = result.effective_sample_size;
+  d.weight_entropy = result.weight_entropy;
+  d.resampled = result.resampled;
+  d.converged_model = converged_model_;
+  d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  diagnostics_.push_back(d);
+  if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
+  // Decided after the update, so the next one uses the new model.
+  MaybeSwitchToConvergedModel();
+}
+
+void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base) {
+  const std::size_t capacity = static_cast<std::size_t>(params_.max_scans_per_update - 1);
+  if (capacity == 0) return;
+  if (pending_arrivals_++ % pending_stride_ != 0) return;
+  if (pending_.size() == capacity) {
+    // Full: keep every other one and take only every other arrival from now on.
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < pending_.size(); i += 2) pending_[kept++] = std::move(pending_[i]);
+    pending_.resize(kept);
+    pending_stride_ *= 2;
+    pending_arrivals_ = 1;
+  }
+  pending_.push_back({scan, T_odom_base});
+}
+
+PoseEstimate MclLocalizer::Estimate() const {
+  PoseEstimate e = estimate_at_update_;
+  if (!updated_once_ || !latest_odometry_) return e;
+  // Carry the estimate forward by the planar odometry motion since the last update, in the estimate's heading.
+  const Eigen::Isometry3d T_delta = T_odom_base_at_update_->inverse() * latest_odometry_->T_odom_base;
+  const double dx = T_delta.translation().x(), dy = T_delta.translation().y();
+  const double dyaw = RpyFromRotation(T_delta.linear()).yaw_rad;
+  Rpy rpy = RpyFromRotation(e.T_world_base.linear());
+  const double c = std::cos(rpy.yaw_rad), s = std::sin(rpy.yaw_rad);
+  Eigen::Vector3d t = e.T_world_base.translation();
+  t.x() += c * dx - s * dy;
+  t.y() += s * dx + c * dy;
+  rpy.yaw_rad = WrapAngle(rpy.yaw_rad + dyaw);
+  e.T_world_base = MakePose(t, rpy);
+  e.stamp_s = latest_odometry_->stamp_s;
+  return e;
+}
+
+std::vector<UpdateDiagnostics> MclLocalizer::TakeDiagnostics() {
+  std::vector<UpdateDiagnostics> out;
+  out.swap(diagnostics_);
+  return out;
+}
+
+}  // namespace simloc

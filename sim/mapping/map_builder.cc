@@ -1,0 +1,423 @@
+// Map builders: aerial survey -> ElevationMap, geometry probes -> MlsMap, points -> MlsMap (see map_builder.h).
+#include "sim/mapping/map_builder.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "localizer/common/input_error.h"
+
+namespace simloc::sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+uint64_t SplitMix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+// Uniform in (0, 1) from (seed, stream, index): a counter-based generator, independent of evaluation order.
+double HashUniform(uint64_t seed, uint64_t stream, uint64_t index) {
+  const uint64_t h = SplitMix64(SplitMix64(seed ^ SplitMix64(stream)) ^ index);
+  return (static_cast<double>(h >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+double HashGaussian(uint64_t seed, uint64_t stream, uint64_t index) {
+  const double u1 = HashUniform(seed, stream, 2 * index), u2 = HashUniform(seed, stream, 2 * index + 1);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+constexpr uint64_t kStreamHeightNoise = 1, kStreamThinMiss = 2;
+
+int ResolveThreads(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
+
+// Which parts of the ground plane any shape's bounding box covers, on a fine raster with every box grown by one
+// raster cell. Probes outside it see only the terrain, whose exact surface Heightfield::HeightAt gives without a
+// ray cast; on campus that skips most of the probes.
+class ShapeCoverage {
+ public:
+  ShapeCoverage(const WorldDescription& world, double resolution_m) : res_m_(resolution_m) {
+    const Eigen::AlignedBox3d box = world.Bounds();
+    x0_ = box.min().x() - 2 * res_m_;
+    y0_ = box.min().y() - 2 * res_m_;
+    cols_ = static_cast<int>(std::ceil((box.max().x() + 2 * res_m_ - x0_) / res_m_)) + 1;
+    rows_ = static_cast<int>(std::ceil((box.max().y() + 2 * res_m_ - y0_) / res_m_)) + 1;
+    covered_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
+    for (const Shape& shape : world.shapes) {
+      const Eigen::AlignedBox3d b = ShapeBounds(shape);
+      const int i0 = std::max(0, static_cast<int>(std::floor((b.min().x() - x0_) / res_m_)) - 1);
+      const int j0 = std::max(0, static_cast<int>(std::floor((b.min().y() - y0_) / res_m_)) - 1);
+      const int i1 = std::min(cols_ - 1, static_cast<int>(std::floor((b.max().x() - x0_) / res_m_)) + 1);
+      const int j1 = std::min(rows_ - 1, static_cast<int>(std::floor((b.max().y() - y0_) / res_m_)) + 1);
+      for (int j = j0; j <= j1; ++j)
+        std::fill(covered_.begin() + static_cast<std::ptrdiff_t>(j) * cols_ + i0,
+                  covered_.begin() + static_cast<std::ptrdiff_t>(j) * cols_ + i1 + 1, 1);
+    }
+  }
+  bool Covered(double x_m, double y_m) const {
+    const double fi = std::floor((x_m - x0_) / res_m_), fj = std::floor((y_m - y0_) / res_m_);
+    if (!(fi >= 0 && fj >= 0 && fi < cols_ && fj < rows_)) return false;
+    return covered_[static_cast<std::size_t>(fj) * cols_ + static_cast<std::size_t>(fi)] != 0;
+  }
+
+ private:
+  double res_m_, x0_ = 0, y0_ = 0;
+  int cols_ = 0, rows_ = 0;
+  std::vector<uint8_t> covered_;
+};
+
+// The terrain height under (x, y), or nullopt outside the heightfield.
+std::optional<double> TerrainHeight(const Heightfield& terrain, double x_m, double y_m) {
+  if (terrain.cols < 2 || terrain.rows < 2) return std::nullopt;
+  if (x_m < terrain.origin_x_m || x_m > terrain.max_x_m() || y_m < terrain.origin_y_m || y_m > terrain.max_y_m())
+    return std::nullopt;
+  return terrain.HeightAt(x_m, y_m);
+}
+
+[[noreturn]] void Bad(const std::string& key, const std::string& reason) {
+  throw InputError("<map builder>", 0, key, reason);
+}
+
+}  // namespace
+
+MapGrid GridCoveringWorld(const WorldDescription& world, double cell_m) {
+  if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0, got " + std::to_string(cell_m));
+  const Eigen::AlignedBox3d box = world.Bounds();
+  if (box.isEmpty()) Bad("world", "the world is empty");
+  MapGrid grid;
+  grid.cell_m = cell_m;
+  grid.origin_x_m = box.min().x();
+  grid.origin_y_m = box.min().y();
+  // A hair of tolerance so that 195 m / 0.1 m gives 1950 cells, not 1951.
+  const double cols = std::ceil((box.max().x() - box.min().x()) / cell_m - 1e-6);
+  const double rows = std::ceil((box.max().y() - box.min().y()) / cell_m - 1e-6);
+  if (cols * rows > 4e8) Bad("cell_m", "cell size " + std::to_string(cell_m) + " m gives too many cells");
+  grid.cols = std::max(1, static_cast<int>(cols));
+  grid.rows = std::max(1, static_cast<int>(rows));
+  return grid;
+}
+
+AerialSurveyParams AerialSurveyParams::Exact(double cell_m) {
+  AerialSurveyParams p;
+  p.cell_m = cell_m;
+  p.height_noise_sigma_m = 0.0;
+  p.offset_x_m = p.offset_y_m = 0.0;
+  p.miss_thin_probability = 0.0;
+  return p;
+}
+
+void AerialSurveyParams::Validate() const {
+  if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
+  if (samples_per_axis < 1 || samples_per_axis > 16) Bad("samples_per_axis", "must be in 1..16");
+  if (!(height_noise_sigma_m >= 0)) Bad("height_noise_sigma_m", "must be >= 0");
+  if (!std::isfinite(offset_x_m) || !std::isfinite(offset_y_m)) Bad("offset", "must be finite");
+  if (!(miss_thin_probability >= 0 && miss_thin_probability <= 1)) Bad("miss_thin_probability", "must be in [0, 1]");
+  if (!(thin_max_width_m >= 0)) Bad("thin_max_width_m", "must be >= 0");
+}
+
+void GeometryMlsParams::Validate() const {
+  if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
+  if (samples_per_axis < 2 || samples_per_axis > 16) Bad("samples_per_axis", "must be in 2..16");
+  if (!(terrain_depth_m >= 0)) Bad("terrain_depth_m", "must be >= 0");
+  if (!(map.gap_threshold_m >= 0) || !(map.clearance_m >= 0) || !(map.max_ground_depth_m >= 0))
+    Bad("map", "MLS thresholds must be >= 0");
+}
+
+ElevationMap BuildAerialElevationMap(const WorldRaycaster& caster, const AerialSurveyParams& params, int threads) {
+  params.Validate();
+  const WorldDescription& world = caster.world();
+  const MapGrid grid = GridCoveringWorld(world, params.cell_m);
+  const Eigen::AlignedBox3d box = world.Bounds();
+  const double z_top = box.max().z() + 1.0, range = box.max().z() - box.min().z() + 2.0;
+
+  // Thin shapes the survey misses, decided once per shape.
+  std::vector<uint8_t> missed(world.shapes.size(), 0);
+  bool any_missed = false;
+  for (std::size_t s = 0; s < world.shapes.size(); ++s) {
+    const Eigen::AlignedBox3d b = ShapeBounds(world.shapes[s]);
+    const bool thin = b.sizes().x() < params.thin_max_width_m && b.sizes().y() < params.thin_max_width_m;
+    if (thin && HashUniform(params.seed, kStreamThinMiss, s) < params.miss_thin_probability) {
+      missed[s] = 1;
+      any_missed = true;
+    }
+  }
+
+  const ShapeCoverage coverage(world, 0.05);
+  std::vector<float> heights(grid.NumCells(), std::numeric_limits<float>::quiet_NaN());
+  const int n = params.samples_per_axis;
+  const long num_cells = static_cast<long>(grid.NumCells());
+#pragma omp parallel for schedule(dynamic, 64) num_threads(ResolveThreads(threads))
+  for (long c = 0; c < num_cells; ++c) {
+    const int i = static_cast<int>(c % grid.cols), j = static_cast<int>(c / grid.cols);
+    double best = -kInf;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        const double x = grid.origin_x_m + (i + (a + 0.5) / n) * grid.cell_m - params.offset_x_m;
+        const double y = grid.origin_y_m + (j + (b + 0.5) / n) * grid.cell_m - params.offset_y_m;
+        if (!coverage.Covered(x, y)) {
+          if (const auto h = TerrainHeight(world.terrain, x, y)) best = std::max(best, *h);
+          continue;
+        }
+        const Eigen::Vector3d o(x, y, z_top), d(0, 0, -1);
+        if (!any_missed) {
+          if (const auto hit = caster.CastFirst(o, d, range)) best = std::max(best, z_top - hit->range_m);
+          continue;
+        }
+        for (const RayCrossing& crossing : caster.CastAll(o, d, range)) {
+          if (crossing.shape >= 0 && missed[crossing.shape]) continue;
+          best = std::max(best, z_top - crossing.range_m);
+          break;
+        }
+      }
+    if (best > -kInf) {
+      const double noise =
+          params.height_noise_sigma_m > 0 ? params.height_noise_sigma_m * HashGaussian(params.seed, kStreamHeightNoise, c) : 0.0;
+      heights[c] = static_cast<float>(best + noise);
+    }
+  }
+  return ElevationMap(grid, std::move(heights));
+}
+
+std::vector<ZInterval> VerticalIntervals(const WorldRaycaster& caster, double x_m, double y_m, double z_top_m,
+                                         double z_bottom_m, double terrain_depth_m) {
+  std::vector<ZInterval> intervals;
+  const auto crossings = caster.CastAll({x_m, y_m, z_top_m}, {0, 0, -1}, z_top_m - z_bottom_m);
+  int inside = 0;
+  double top = 0;
+  for (const RayCrossing& c : crossings) {
+    const double z = z_top_m - c.range_m;
+    if (c.shape < 0) {
+      if (!c.entering) continue;  // the underside of the terrain is never seen
+      if (inside > 0) intervals.push_back({z, top});
+      intervals.push_back({z - terrain_depth_m, z});
+      return intervals;
+    }
+    if (c.entering) {
+      if (inside++ == 0) top = z;
+    } else if (inside > 0 && --inside == 0) {
+      intervals.push_back({z, top});
+    }
+  }
+  if (inside > 0) intervals.push_back({z_bottom_m, top});
+  return intervals;
+}
+
+MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParams& params, int threads) {
+  params.Validate();
+  const WorldDescription& world = caster.world();
+  const MapGrid grid = GridCoveringWorld(world, params.cell_m);
+  const Eigen::AlignedBox3d box = world.Bounds();
+  const double z_top = box.max().z() + 1.0, z_bottom = box.min().z() - 1.0;
+  const int num_threads = ResolveThreads(threads);
+
+  // Probes sit on a lattice with (n - 1) steps per cell, so a cell and its neighbour share their edge probes.
+  const int steps = params.samples_per_axis - 1;
+  const int lattice_cols = grid.cols * steps + 1;
+  const double spacing = grid.cell_m / steps;
+  const ShapeCoverage coverage(world, spacing);
+  auto probe = [&](int a, int b, std::vector<ZInterval>& out) {
+    const double x = grid.origin_x_m + a * spacing, y = grid.origin_y_m + b * spacing;
+    if (coverage.Covered(x, y)) {
+      out = VerticalIntervals(caster, x, y, z_top, z_bottom, params.terrain_depth_m);
+    } else {
+      out.clear();
+      if (const auto h = TerrainHeight(world.terrain, x, y)) out.push_back({*h - params.terrain_depth_m, *h});
+    }
+  };
+
+  // One parallel loop over chunks of cell rows (a parallel region per row spins idle threads); each chunk walks
+  // its lattice rows with a rolling band, so only the rows where chunks meet are probed twice.
+  constexpr int kChunkRows = 8;
+  const int num_chunks = (grid.rows + kChunkRows - 1) / kChunkRows;
+  struct Chunk {
+    std::vector<uint32_t> counts;
+    std::vector<MlsPatch> patches;
+  };
+  std::vector<Chunk> chunks(num_chunks);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads)
+  for (int chunk = 0; chunk < num_chunks; ++chunk) {
+    Chunk& out = chunks[chunk];
+    std::vector<std::vector<std::vector<ZInterval>>> band(steps + 1, std::vector<std::vector<ZInterval>>(lattice_cols));
+    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
+    for (int a = 0; a < lattice_cols; ++a) probe(a, j_begin * steps, band[0][a]);
+    std::vector<ZInterval> intervals;
+    for (int j = j_begin; j < j_end; ++j) {
+      for (int r = 1; r <= steps; ++r)
+        for (int a = 0; a < lattice_cols; ++a) probe(a, j * steps + r, band[r][a]);
+      for (int i = 0; i < grid.cols; ++i) {
+        intervals.clear();
+        for (int r = 0; r <= steps; ++r)
+          for (int a = i * steps; a <= i * steps + steps; ++a)
+            intervals.insert(intervals.end(), band[r][a].begin(), band[r][a].end());
+        const auto cell = PatchesFromIntervals(intervals, params.map.gap_threshold_m);
+        out.counts.push_back(static_cast<uint32_t>(cell.size()));
+        out.patches.insert(out.patches.end(), cell.begin(), cell.end());
+      }
+      std::swap(band[0], band[steps]);
+    }
+  }
+
+  std::vector<uint32_t> offsets;
+  offsets.reserve(grid.NumCells() + 1);
+  offsets.push_back(0);
+  std::size_t total = 0;
+  for (const Chunk& c : chunks) total += c.patches.size();
+  std::vector<MlsPatch> patches;
+  patches.reserve(total);
+  for (Chunk& c : chunks) {
+    for (uint32_t n : c.counts) offsets.push_back(offsets.back() + n);
+    patches.insert(patches.end(), c.patches.begin(), c.patches.end());
+    c = Chunk{};
+  }
+  return MlsMap(grid, params.map, std::move(offsets), std::move(patches));
+}
+
+MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points, const PointsMlsParams& params) {
+  MapGrid grid;
+  if (params.grid) {
+    grid = *params.grid;
+  } else {
+    if (!(params.cell_m > 0) || !std::isfinite(params.cell_m)) Bad("cell_m", "cell size must be > 0");
+    if (points.empty()) Bad("points", "no points to build a map from");
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+    for (const auto& p : points) {
+      if (!p.allFinite()) continue;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    if (!(lo.x() <= hi.x())) Bad("points", "no finite points");
+    grid.cell_m = params.cell_m;
+    grid.origin_x_m = std::floor(lo.x() / params.cell_m) * params.cell_m;
+    grid.origin_y_m = std::floor(lo.y() / params.cell_m) * params.cell_m;
+    grid.cols = static_cast<int>(std::floor((hi.x() - grid.origin_x_m) / params.cell_m)) + 1;
+    grid.rows = static_cast<int>(std::floor((hi.y() - grid.origin_y_m) / params.cell_m)) + 1;
+    if (double(grid.cols) * grid.rows > 4e8) Bad("cell_m", "the points span too many cells");
+  }
+  // Counting sort of the points into cells.
+  std::vector<uint32_t> cell_of(points.size(), UINT32_MAX);
+  std::vector<uint32_t> start(grid.NumCells() + 1, 0);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k].allFinite()) continue;
+    const auto cell = grid.CellOf(points[k].x(), points[k].y());
+    if (!cell) continue;
+    cell_of[k] = static_cast<uint32_t>(grid.Index(cell->first, cell->second));
+    ++start[cell_of[k] + 1];
+  }
+  for (std::size_t c = 0; c < grid.NumCells(); ++c) start[c + 1] += start[c];
+  std::vector<float> z_sorted(start.back());
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (cell_of[k] != UINT32_MAX) z_sorted[fill[cell_of[k]]++] = points[k].z();
+
+  std::vector<uint32_t> offsets{0};
+  offsets.reserve(grid.NumCells() + 1);
+  std::vector<MlsPatch> patches;
+  std::vector<ZInterval> intervals;
+  for (std::size_t c = 0; c < grid.NumCells(); ++c) {
+    intervals.clear();
+    for (uint32_t k = start[c]; k < start[c + 1]; ++k) intervals.push_back({z_sorted[k], z_sorted[k]});
+    const auto cell = PatchesFromIntervals(intervals, params.map.gap_threshold_m);
+    patches.insert(patches.end(), cell.begin(), cell.end());
+    offsets.push_back(static_cast<uint32_t>(patches.size()));
+  }
+  return MlsMap(grid, params.map, std::move(offsets), std::move(patches));
+}
+
+std::vector<Eigen::Vector3f> ReadPlyPoints(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, "", "cannot open the PLY file");
+  std::string line;
+  int line_no = 0;
+  auto fail = [&](const std::string& reason) -> void { throw InputError(path.string(), line_no, "", reason); };
+  std::getline(in, line);
+  ++line_no;
+  if (line.rfind("ply", 0) != 0) fail("not a PLY file");
+  bool binary = false, in_vertex = false, seen_vertex = false;
+  std::size_t vertices = 0;
+  struct Property {
+    std::string type, name;
+  };
+  std::vector<Property> props;
+  const std::map<std::string, int> sizes = {{"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},
+                                            {"short", 2},  {"ushort", 2}, {"int16", 2},  {"uint16", 2},
+                                            {"int", 4},    {"uint", 4},   {"int32", 4},  {"uint32", 4},
+                                            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string word;
+    ls >> word;
+    if (word == "end_header") break;
+    if (word == "format") {
+      std::string format;
+      ls >> format;
+      if (format == "binary_little_endian") binary = true;
+      else if (format != "ascii") fail("unsupported PLY format '" + format + "'");
+    } else if (word == "element") {
+      std::string name;
+      std::size_t count = 0;
+      ls >> name >> count;
+      in_vertex = name == "vertex";
+      if (in_vertex) {
+        if (seen_vertex || !props.empty()) fail("the vertex element must come first");
+        vertices = count;
+        seen_vertex = true;
+      } else if (!seen_vertex) {
+        fail("the vertex element must come first");
+      }
+    } else if (word == "property" && in_vertex) {
+      Property p;
+      ls >> p.type >> p.name;
+      if (p.type == "list") fail("list properties in the vertex element are not supported");
+      if (!sizes.count(p.type)) fail("unknown PLY type '" + p.type + "'");
+      props.push_back(p);
+    }
+  }
+  if (!seen_vertex) fail("no vertex element");
+  int ix = -1, iy = -1, iz = -1;
+  for (std::size_t k = 0; k < props.size(); ++k) {
+    if (props[k].name == "x") ix = static_cast<int>(k);
+    if (props[k].name == "y") iy = static_cast<int>(k);
+    if (props[k].name == "z") iz = static_cast<int>(k);
+  }
+  if (ix < 0 || iy < 0 || iz < 0) fail("the vertices have no x, y, z properties");
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(std::min<std::size_t>(vertices, 100000000));
+  std::vector<double> values(props.size());
+  std::vector<char> buf(64);
+  for (std::size_t v = 0; v < vertices; ++v) {
+    for (std::size_t k = 0; k < props.size(); ++k) {
+      if (!binary) {
+        if (!(in >> values[k])) fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " vertices");
+        continue;
+      }
+      const std::string& t = props[k].type;
+      const int size = sizes.at(t);
+      if (!in.read(buf.data(), size)) fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " vertices");
+      auto get = [&](auto tag) {
+        decltype(tag) x;
+        std::memcpy(&x, buf.data(), sizeof(x));
+        return static_cast<double>(x);
+      };
+      if (t == "float" || t == "float32") values[k] = get(float{});
+      else if (t == "double" || t == "float64") values[k] = get(double{});
+      else if (t == "char" || t == "int8") values[k] = get(int8_t{});
+      else if (t == "uchar" || t == "uint8") values[k] = get(uint8_t{});
+      else if (t == "short" || t == "int16") values[k] = get(int16_t{});
+      else if (t == "ushort" || t == "uint16") values[k] = get(uint16_t{});
+      else if (t == "int" || t == "int32") values[k] = get(int32_t{});
+      else values[k] = get(uint32_t{});
+    }
+    points.emplace_back(values[ix], values[iy], values[iz]);
+  }
+  return points;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,74 @@
+// Map builders: the localizer's maps made from the simulated world. An aerial survey gives the COAG paper's
+// 2.5-D elevation map (highest surface per cell, with a configurable aerial-LIDAR error); vertical probes with
+// every crossing give the exact multi-level MLS truth; points from a simulated mapping run give the MLS map a
+// ground robot would build. Random errors are counter-based hashes of (seed, cell or shape), so a map depends
+// on the seed only, never on the thread count.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "localizer/map/elevation_map.h"
+#include "localizer/map/mls_map.h"
+#include "sim/world/world_description.h"
+#include "sim/world/world_raycaster.h"
+
+namespace simloc::sim {
+
+// A grid of cell_m cells covering the world's horizontal bounds. Throws InputError when cell_m is not > 0.
+MapGrid GridCoveringWorld(const WorldDescription& world, double cell_m);
+
+// Aerial LIDAR survey. Defaults resemble the inaccurate aerial map of the COAG paper: 0.25 m cells, 0.1 m height
+// noise, a 0.3 m / -0.2 m misregistration and half the thin objects (poles, thin trunks) missed.
+struct AerialSurveyParams {
+  double cell_m = 0.25;
+  int samples_per_axis = 3;               // samples x samples probes per cell, at the sub-cell centres
+  double height_noise_sigma_m = 0.1;      // Gaussian, independent per cell
+  double offset_x_m = 0.3;                // misregistration: the map shows at x what the world has at x - offset
+  double offset_y_m = -0.2;
+  double miss_thin_probability = 0.5;     // per thin shape
+  double thin_max_width_m = 0.3;          // shapes narrower than this in x and y are thin
+  uint64_t seed = 0;
+
+  // The same survey without any error.
+  static AerialSurveyParams Exact(double cell_m = 0.25);
+  void Validate() const;  // InputError for bad values
+};
+
+ElevationMap BuildAerialElevationMap(const WorldRaycaster& world, const AerialSurveyParams& params, int threads = 0);
+
+// Exact multi-level truth from vertical probes with all crossings.
+struct GeometryMlsParams {
+  double cell_m = 0.1;
+  // Probes per cell side including both cell edges (shared with the neighbours), so terrain intervals reach
+  // the cell borders and neighbouring patches leave no gap a grazing ray could slip through.
+  int samples_per_axis = 3;
+  double terrain_depth_m = 0.1;  // the terrain is a surface: its interval is [h - terrain_depth_m, h]
+  MlsMapParams map;
+  void Validate() const;
+};
+
+MlsMap BuildMlsFromGeometry(const WorldRaycaster& world, const GeometryMlsParams& params, int threads = 0);
+
+// Occupied intervals along one vertical probe at (x, y) from z_top_m down to z_bottom_m: solids as
+// [leaving, entering] pairs, the terrain as [h - terrain_depth_m, h]; nothing below the terrain.
+std::vector<ZInterval> VerticalIntervals(const WorldRaycaster& world, double x_m, double y_m, double z_top_m,
+                                         double z_bottom_m, double terrain_depth_m);
+
+// MLS map from world-frame points (a mapping run's scans): points binned into cells, clustered per cell by the
+// gap threshold into patches (top = highest point, depth down to the lowest, variance of the heights).
+struct PointsMlsParams {
+  double cell_m = 0.1;
+  std::optional<MapGrid> grid;  // default: the points' bounding box
+  MlsMapParams map;
+};
+
+MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points_world, const PointsMlsParams& params);
+
+// x, y, z of the vertices of a PLY file (ascii or binary_little_endian, float or double coordinates).
+std::vector<Eigen::Vector3f> ReadPlyPoints(const std::filesystem::path& path);
+
+}  // namespace simloc::sim

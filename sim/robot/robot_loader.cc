@@ -1,0 +1,242 @@
+// Robot file parser (see robot_loader.h and docs/formats.md "Robot files"). Every section parser applies the keys
+// that are present on top of the current values, so loading a file (on top of the defaults) and overriding from
+// a scenario (on top of the loaded robot) are one code path.
+#include "sim/robot/robot_loader.h"
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+
+namespace simloc::sim {
+namespace {
+
+// Camera body (x forward, y left, z up) to optical frame (z forward, x right, y down).
+Eigen::Matrix3d R_body_optical() {
+  Eigen::Matrix3d R;
+  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return R;
+}
+
+double Positive(const YamlReader& r, std::string_view key, double current) { return r.GetPositive(key, current); }
+double NonNegative(const YamlReader& r, std::string_view key, double current) {
+  return r.GetNonNegative(key, current);
+}
+double Deg(const YamlReader& r, std::string_view key, double current_rad) {
+  return DegToRad(r.Get<double>(key, RadToDeg(current_rad)));
+}
+double PositiveDeg(const YamlReader& r, std::string_view key, double current_rad) {
+  return DegToRad(r.GetPositive(key, RadToDeg(current_rad)));
+}
+double NonNegativeDeg(const YamlReader& r, std::string_view key, double current_rad) {
+  return DegToRad(r.GetNonNegative(key, RadToDeg(current_rad)));
+}
+int PositiveInt(const YamlReader& r, std::string_view key, int current) {
+  const int v = r.Get<int>(key, current);
+  if (v <= 0) r.Fail(key, "must be a positive integer, got " + std::to_string(v));
+  return v;
+}
+
+// `key: {xyz: [x, y, z], rpy_deg: [roll, pitch, yaw]}`; either part may be left out to keep its current value.
+// `to_frame` post-multiplies the rotation (the camera's optical frame); the file gives the body orientation.
+Eigen::Isometry3d Pose(const YamlReader& r, std::string_view key, const Eigen::Isometry3d& current,
+                       const Eigen::Matrix3d& to_frame = Eigen::Matrix3d::Identity()) {
+  std::optional<YamlReader> c = r.OptionalChild(key);
+  if (!c) return current;
+  if (!c->IsMap()) r.Fail(key, "expected a mapping with xyz and/or rpy_deg");
+  Eigen::Isometry3d T = current;
+  if (std::optional<Eigen::VectorXd> xyz = c->OptionalVector("xyz", 3)) T.translation() = *xyz;
+  if (std::optional<Eigen::VectorXd> rpy = c->OptionalVector("rpy_deg", 3)) {
+    T.linear() = RotationFromRpy({DegToRad((*rpy)[0]), DegToRad((*rpy)[1]), DegToRad((*rpy)[2])}) * to_frame;
+  }
+  c->Finish();
+  return T;
+}
+
+void ParseBody(const YamlReader& r, BodyParams& p) {
+  if (std::optional<Eigen::VectorXd> size = r.OptionalVector("size_m", 3)) {
+    for (int i = 0; i < 3; ++i) {
+      if (!((*size)[i] > 0)) r.Fail("size_m", "every size must be positive");
+    }
+    p.size_m = *size;
+  }
+  p.mass_kg = Positive(r, "mass_kg", p.mass_kg);
+  p.ground_clearance_m = Positive(r, "ground_clearance_m", p.ground_clearance_m);
+}
+
+void ParseWheels(const YamlReader& r, WheelParams& p) {
+  p.radius_m = Positive(r, "radius_m", p.radius_m);
+  p.width_m = Positive(r, "width_m", p.width_m);
+  p.mass_kg = Positive(r, "mass_kg", p.mass_kg);
+  p.track_m = Positive(r, "track_m", p.track_m);
+  p.wheelbase_m = Positive(r, "wheelbase_m", p.wheelbase_m);
+  p.friction = Positive(r, "friction", p.friction);
+  p.max_torque_nm = Positive(r, "max_torque_nm", p.max_torque_nm);
+}
+
+void ParseLimits(const YamlReader& r, DriveLimits& p) {
+  p.max_speed_mps = Positive(r, "max_speed_mps", p.max_speed_mps);
+  p.max_yaw_rate_rps = PositiveDeg(r, "max_yaw_rate_deg_s", p.max_yaw_rate_rps);
+  p.max_accel_mps2 = Positive(r, "max_accel_mps2", p.max_accel_mps2);
+}
+
+void ParsePanTilt(const YamlReader& r, PanTiltParams& p) {
+  p.T_base_pantilt = Pose(r, "mount", p.T_base_pantilt);
+  p.T_pantilt_laser = Pose(r, "laser_offset", p.T_pantilt_laser);
+  p.tilt_min_rad = Deg(r, "tilt_min_deg", p.tilt_min_rad);
+  p.tilt_max_rad = Deg(r, "tilt_max_deg", p.tilt_max_rad);
+  p.pan_min_rad = Deg(r, "pan_min_deg", p.pan_min_rad);
+  p.pan_max_rad = Deg(r, "pan_max_deg", p.pan_max_rad);
+  p.max_rate_rps = PositiveDeg(r, "max_rate_deg_s", p.max_rate_rps);
+  p.max_accel_rps2 = PositiveDeg(r, "max_accel_deg_s2", p.max_accel_rps2);
+  p.encoder_resolution_rad = NonNegativeDeg(r, "encoder_resolution_deg", p.encoder_resolution_rad);
+  p.encoder_noise_rad = NonNegativeDeg(r, "encoder_noise_deg", p.encoder_noise_rad);
+}
+
+void ParseLaser(const YamlReader& r, LaserParams& p) {
+  p.beams = PositiveInt(r, "beams", p.beams);
+  if (p.beams < 2) r.Fail("beams", "a scan needs at least 2 beams");
+  p.fov_rad = DegToRad(r.GetInRange("fov_deg", 1e-3, 360.0, RadToDeg(p.fov_rad)));
+  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
+  p.max_range_m = Positive(r, "max_range_m", p.max_range_m);
+  p.range_noise_m = NonNegative(r, "range_noise_m", p.range_noise_m);
+  p.dropout_probability = r.GetInRange("dropout_probability", 0.0, 1.0, p.dropout_probability);
+}
+
+void ParseImu(const YamlReader& r, ImuParams& p) {
+  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
+  p.gyro_noise_rps = NonNegative(r, "gyro_noise_rad_s", p.gyro_noise_rps);
+  p.gyro_bias_walk_rps = NonNegative(r, "gyro_bias_walk_rad_s", p.gyro_bias_walk_rps);
+  p.accel_noise_mps2 = NonNegative(r, "accel_noise_mps2", p.accel_noise_mps2);
+  p.accel_bias_walk_mps2 = NonNegative(r, "accel_bias_walk_mps2", p.accel_bias_walk_mps2);
+  p.attitude_noise_rad = NonNegativeDeg(r, "attitude_noise_deg", p.attitude_noise_rad);
+}
+
+void ParseOdometry(const YamlReader& r, OdometryParams& p) {
+  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
+  p.encoder_ticks_per_rev = PositiveInt(r, "encoder_ticks_per_rev", p.encoder_ticks_per_rev);
+  p.scale_error_left = r.GetInRange("scale_error_left", -0.5, 0.5, p.scale_error_left);
+  p.scale_error_right = r.GetInRange("scale_error_right", -0.5, 0.5, p.scale_error_right);
+  p.track_error = r.GetInRange("track_error", -0.5, 0.5, p.track_error);
+  p.noise_per_tick = NonNegative(r, "noise_per_tick", p.noise_per_tick);
+}
+
+void ParseCamera(const YamlReader& r, CameraParams& p) {
+  p.enabled = r.Get<bool>("enabled", p.enabled);
+  p.width_px = PositiveInt(r, "width", p.width_px);
+  p.height_px = PositiveInt(r, "height", p.height_px);
+  p.hfov_rad = DegToRad(r.GetInRange("hfov_deg", 1.0, 179.0, RadToDeg(p.hfov_rad)));
+  // Explicit intrinsics come together or not at all; 0 means "derive from hfov".
+  const bool any_intrinsic = r.Has("fx") || r.Has("fy") || r.Has("cx") || r.Has("cy");
+  if (any_intrinsic) {
+    for (const char* key : {"fx", "fy", "cx", "cy"}) {
+      if (!r.Has(key)) r.Fail(key, "fx, fy, cx and cy must be given together");
+    }
+    p.fx_px = Positive(r, "fx", p.fx_px);
+    p.fy_px = Positive(r, "fy", p.fy_px);
+    p.cx_px = Positive(r, "cx", p.cx_px);
+    p.cy_px = Positive(r, "cy", p.cy_px);
+  }
+  if (std::optional<Eigen::VectorXd> d = r.OptionalVector("distortion", 5)) {
+    p.k1 = (*d)[0];
+    p.k2 = (*d)[1];
+    p.p1 = (*d)[2];
+    p.p2 = (*d)[3];
+    p.k3 = (*d)[4];
+  }
+  p.pixel_noise = NonNegative(r, "pixel_noise", p.pixel_noise);
+  p.rate_hz = NonNegative(r, "rate_hz", p.rate_hz);
+  p.on_pan_tilt = r.Get<bool>("on_pan_tilt", p.on_pan_tilt);
+  p.T_base_camera = Pose(r, "mount", p.T_base_camera, R_body_optical());
+}
+
+// Runs `parse` on section `key` when present and rejects its unknown keys.
+template <typename Params, typename Parse>
+void Section(const YamlReader& top, std::string_view key, Params& params, Parse parse) {
+  std::optional<YamlReader> s = top.OptionalChild(key);
+  if (!s) return;
+  if (!s->IsMap()) top.Fail(key, "expected a mapping of keys to values");
+  parse(*s, params);
+  s->Finish();
+}
+
+void ApplySections(RobotDescription& robot, const YamlReader& r) {
+  Section(r, "body", robot.body, ParseBody);
+  Section(r, "wheels", robot.wheels, ParseWheels);
+  Section(r, "limits", robot.limits, ParseLimits);
+  Section(r, "pan_tilt", robot.pan_tilt, ParsePanTilt);
+  Section(r, "laser", robot.laser, ParseLaser);
+  Section(r, "imu", robot.imu, ParseImu);
+  Section(r, "odometry", robot.odometry, ParseOdometry);
+  Section(r, "camera", robot.camera, ParseCamera);
+}
+
+// Cross-field checks name the key that breaks them, with its line.
+void CheckOrdered(const YamlReader& r, const char* section, const char* min_key, const char* max_key, double lo,
+                  double hi) {
+  if (lo <= hi) return;
+  std::optional<YamlReader> s = r.OptionalChild(section);
+  const char* key = s && s->Has(max_key) ? max_key : min_key;
+  const std::string reason = std::string(min_key) + " must not exceed " + max_key;
+  if (s && (s->Has(min_key) || s->Has(max_key))) s->Fail(key, reason);
+  throw InputError(r.file(), r.line(), std::string(section) + "." + max_key, reason);
+}
+
+void CheckConsistent(const RobotDescription& robot, const YamlReader& r) {
+  CheckOrdered(r, "pan_tilt", "tilt_min_deg", "tilt_max_deg", robot.pan_tilt.tilt_min_rad,
+               robot.pan_tilt.tilt_max_rad);
+  CheckOrdered(r, "pan_tilt", "pan_min_deg", "pan_max_deg", robot.pan_tilt.pan_min_rad, robot.pan_tilt.pan_max_rad);
+  const WheelParams& w = robot.wheels;
+  const BodyParams& b = robot.body;
+  auto fail = [&](const char* section, const char* key, const std::string& reason) {
+    std::optional<YamlReader> s = r.OptionalChild(section);
+    if (s && s->Has(key)) s->Fail(key, reason);
+    throw InputError(r.file(), r.line(), std::string(section) + "." + key, reason);
+  };
+  if (w.radius_m <= b.ground_clearance_m) {
+    fail("wheels", "radius_m", "the wheel radius must exceed the chassis ground clearance");
+  }
+  if (w.track_m + w.width_m > 2.5 * b.size_m.y()) fail("wheels", "track_m", "track is far wider than the body");
+  if (w.wheelbase_m >= b.size_m.x() + 2.0 * w.radius_m) {
+    fail("wheels", "wheelbase_m", "wheelbase is longer than the body and wheels allow");
+  }
+}
+
+}  // namespace
+
+void ApplyRobotOverrides(RobotDescription& robot, const YamlReader& section) {
+  if (!section.IsMap()) section.FailHere("expected a mapping of robot sections");
+  RobotDescription updated = robot;  // all or nothing: a failed override leaves `robot` untouched
+  ApplySections(updated, section);
+  CheckConsistent(updated, section);
+  robot = std::move(updated);
+}
+
+RobotDescription LoadRobotFromString(const std::string& yaml, const std::string& name) {
+  const YamlReader r = YamlReader::LoadString(yaml, name);
+  RobotDescription robot;
+  robot.source = name;
+  robot.name = r.Get<std::string>("name", std::filesystem::path(name).stem().string());
+  ApplyRobotOverrides(robot, r);
+  r.Finish();
+  return robot;
+}
+
+RobotDescription LoadRobot(const std::filesystem::path& path) {
+  const YamlReader r = YamlReader::LoadFile(path);
+  RobotDescription robot;
+  robot.source = path.string();
+  robot.name = r.Get<std::string>("name", path.stem().string());
+  ApplyRobotOverrides(robot, r);
+  r.Finish();
+  return robot;
+}
+
+void ValidateRobot(const RobotDescription& robot) {
+  const YamlReader empty = YamlReader::LoadString("{}", robot.source.empty() ? "<robot>" : robot.source);
+  CheckConsistent(robot, empty);
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,238 @@
+// Strict parsing of the scenario's `localizer:` and `expect:` sections.
+#include "sim/scenario/localizer_config.h"
+
+#include <cstdlib>
+#include <string>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "sim/common/data_paths.h"
+#include "sim/scenario/scenario_runner.h"
+
+namespace simloc::sim {
+namespace {
+
+// Rethrows a params validator's complaint with the section's file and line.
+template <typename F>
+void ValidateAt(const YamlReader& section, F&& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    section.Fail(e.key(), e.reason());
+  }
+}
+
+void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
+  const bool has_file = r.Has("file"), has_build = r.Has("build");
+  if (has_file == has_build) r.FailHere("give exactly one of `file` or `build`");
+  if (has_file) {
+    const std::filesystem::path f = r.Get<std::string>("file");
+    spec.file = f.is_absolute() ? f : r.Directory() / f;
+    if (!std::filesystem::exists(spec.file)) r.Fail("file", "map file not found: " + spec.file.string());
+  } else {
+    const YamlReader b = r.Child("build");
+    spec.kind = b.GetEnum("kind", {"mls", "elevation"}, "mls");
+    spec.source = b.GetEnum("source", {"geometry", "aerial", "scans"}, spec.kind == "mls" ? "geometry" : "aerial");
+    spec.cell_m = b.GetPositive("cell_m", spec.kind == "mls" ? 0.1 : 0.25);
+    if (spec.cell_m < 0.02 || spec.cell_m > 5.0) b.Fail("cell_m", "must be in [0.02, 5] m");
+    b.Finish();
+  }
+  if (auto dir = r.Optional<std::string>("cache_dir")) {
+    const std::filesystem::path d = *dir;
+    spec.cache_dir = d.is_absolute() ? d : r.Directory() / d;
+  } else {
+    spec.cache_dir = DefaultMapCacheDir();
+  }
+  (void)scenario;
+  r.Finish();
+}
+
+void ParseAlgorithm(const YamlReader& r, MclParams& p) {
+  const std::string kind = r.GetEnum("kind", {"passive"}, "passive");
+  (void)kind;
+  const bool has_tilt = r.Has("tilt_deg"), has_sweep = r.Has("sweep");
+  if (has_tilt && has_sweep) r.FailHere("give either `tilt_deg` or `sweep`, not both");
+  if (has_sweep) {
+    const YamlReader s = r.Child("sweep");
+    p.sensing.kind = SensingRequest::Kind::kTiltSweep;
+    p.sensing.sweep_from_rad = DegToRad(s.GetInRange("from_deg", -90, 90, 0.0));
+    p.sensing.sweep_to_rad = DegToRad(s.GetInRange("to_deg", -90, 90, -45.0));
+    p.sensing.sweep_rate_rps = DegToRad(s.GetPositive("rate_deg_s", 30.0));
+    if (p.sensing.sweep_from_rad == p.sensing.sweep_to_rad) s.Fail("to_deg", "must differ from from_deg");
+    s.Finish();
+  } else {
+    p.sensing.kind = SensingRequest::Kind::kTiltAngle;
+    p.sensing.tilt_rad = DegToRad(r.GetInRange("tilt_deg", -90, 90, 0.0));
+  }
+  r.Finish();
+}
+
+void ParseInit(const YamlReader& r, MclParams& p) {
+  const bool has_tracking = r.Has("tracking"), has_global = r.Has("global");
+  if (has_tracking == has_global) r.FailHere("give exactly one of `tracking` or `global`");
+  if (has_tracking) {
+    const YamlReader t = r.Child("tracking");
+    p.init = MclParams::InitMode::kTracking;
+    p.init_sigma_xy_m = t.GetNonNegative("sigma_xy_m", 0.3);
+    p.init_sigma_yaw_rad = DegToRad(t.GetNonNegative("sigma_yaw_deg", 5.0));
+    t.Finish();
+  } else {
+    const YamlReader g = r.Child("global");
+    p.init = MclParams::InitMode::kGlobal;
+    if (auto region = g.OptionalVector("region", 4)) {
+      const Eigen::VectorXd& v = *region;
+      if (!(v[2] > v[0] && v[3] > v[1])) g.Fail("region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+      p.global_region = MapBounds{v[0], v[1], v[2], v[3]};
+    }
+    g.Finish();
+  }
+  r.Finish();
+}
+
+void ParseMotion(const YamlReader& r, OdometryMotionParams& m) {
+  m.alpha1 = r.GetNonNegative("alpha1", m.alpha1);
+  m.alpha2 = r.GetNonNegative("alpha2", m.alpha2);
+  m.alpha3 = r.GetNonNegative("alpha3", m.alpha3);
+  m.alpha4 = r.GetNonNegative("alpha4", m.alpha4);
+  m.jitter_xy_m = r.GetNonNegative("jitter_xy_m", m.jitter_xy_m);
+  m.jitter_yaw_rad = DegToRad(r.GetNonNegative("jitter_yaw_deg", RadToDeg(m.jitter_yaw_rad)));
+  r.Finish();
+}
+
+void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
+  preset = r.GetEnum("preset", {"mls", "coag"}, "mls");
+  if (preset == "coag") b = CoagBeamModelParams();
+  b.sigma_m = r.GetPositive("sigma_m", b.sigma_m);
+  b.alpha_hit = r.GetNonNegative("alpha_hit", b.alpha_hit);
+  b.alpha_short = r.GetNonNegative("alpha_short", b.alpha_short);
+  b.lambda_short_per_m = r.GetPositive("lambda_short_per_m", b.lambda_short_per_m);
+  b.alpha_rand = r.GetNonNegative("alpha_rand", b.alpha_rand);
+  b.alpha_max = r.GetNonNegative("alpha_max", b.alpha_max);
+  b.max_beams = r.Get<int>("max_beams", b.max_beams);
+  b.max_range_m = r.GetPositive("max_range_m", b.max_range_m);
+  b.min_range_m = r.GetNonNegative("min_range_m", b.min_range_m);
+  b.log_likelihood_scale = r.GetPositive("log_likelihood_scale", b.log_likelihood_scale);
+  b.truncate_sigmas = r.GetNonNegative("truncate_sigmas", b.truncate_sigmas);
+  ValidateAt(r, [&] { b.ValidateOrThrow(); });
+  r.Finish();
+}
+
+}  // namespace
+
+std::filesystem::path DefaultMapCacheDir() {
+  if (const char* env = std::getenv("SIMLOC_MAP_CACHE"); env && *env) return env;
+  return DataDirectory() / "build" / "map_cache";
+}
+
+LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& scenario) {
+  if (!section.IsMap()) section.FailHere("expected a mapping");
+  LocalizerConfig c;
+  MclParams& p = c.mcl;
+  ParseMap(section.Child("map"), scenario, c.map);
+  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, p);
+  p.filter.num_particles = section.Get<int>("particles", 1000);
+  if (p.filter.num_particles < 1 || p.filter.num_particles > 5'000'000)
+    section.Fail("particles", "must be in [1, 5000000]");
+  ParseInit(section.Child("init"), p);
+  if (auto noise = section.OptionalChild("noise")) {
+    if (auto m = noise->OptionalChild("motion")) ParseMotion(*m, p.filter.motion);
+    if (auto b = noise->OptionalChild("beam")) ParseBeam(*b, p.beam, c.beam_preset);
+    noise->Finish();
+  }
+  p.filter.terrain.use_imu_attitude = section.Get<bool>("use_imu_attitude", true);
+  p.filter.resample_ess_fraction = section.GetInRange("resample_ess_fraction", 0.0, 1.0, p.filter.resample_ess_fraction);
+  if (auto u = section.OptionalChild("update")) {
+    p.update_min_trans_m = u->GetNonNegative("min_trans_m", p.update_min_trans_m);
+    p.update_min_rot_rad = DegToRad(u->GetNonNegative("min_rot_deg", RadToDeg(p.update_min_rot_rad)));
+    p.max_scans_per_update = u->Get<int>("max_scans", p.max_scans_per_update);
+    if (p.max_scans_per_update < 1 || p.max_scans_per_update > 1000)
+      u->Fail("max_scans", "must be an integer in [1, 1000], got " + std::to_string(p.max_scans_per_update));
+    u->Finish();
+  }
+  if (auto k = section.OptionalChild("kld")) {
+    KldParams& kld = p.filter.kld;
+    kld.enabled = k->Get<bool>("enabled", true);
+    kld.min_particles = k->Get<int>("min_particles", kld.min_particles);
+    kld.epsilon = k->GetPositive("epsilon", kld.epsilon);
+    kld.z = k->GetPositive("z", kld.z);
+    kld.bin_xy_m = k->GetPositive("bin_xy_m", kld.bin_xy_m);
+    kld.bin_yaw_rad = DegToRad(k->GetPositive("bin_yaw_deg", RadToDeg(kld.bin_yaw_rad)));
+    ValidateAt(*k, [&] { kld.ValidateOrThrow(); });
+    k->Finish();
+  }
+  if (auto a = section.OptionalChild("anneal")) {
+    AnnealParams& anneal = p.filter.anneal;
+    anneal.enabled = a->Get<bool>("enabled", true);
+    anneal.min_gain = a->GetPositive("min_gain", anneal.min_gain);
+    anneal.max_gain = a->GetPositive("max_gain", anneal.max_gain);
+    anneal.ess_fraction = a->GetPositive("ess_fraction", anneal.ess_fraction);
+    ValidateAt(*a, [&] { anneal.ValidateOrThrow(); });
+    a->Finish();
+  }
+  if (auto cv = section.OptionalChild("converged")) {
+    ConvergedSwitch sw;
+    sw.max_spread_m = cv->GetPositive("max_spread_m", sw.max_spread_m);
+    std::string preset;
+    if (auto b = cv->OptionalChild("beam")) ParseBeam(*b, sw.beam, preset);
+    ValidateAt(*cv, [&] { sw.ValidateOrThrow(); });
+    cv->Finish();
+    p.converged = sw;
+  }
+  p.beam.threads = section.Get<int>("threads", 0);
+  if (p.converged) p.converged->beam.threads = p.beam.threads;
+  section.Finish();
+
+  p.filter.seed = DeriveSeed(scenario.seed, "localizer");
+  p.T_world_base_init = scenario.T_world_base_start;
+  ValidateAt(section, [&] { p.ValidateOrThrow(); });
+  return c;
+}
+
+const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
+  static const std::vector<std::pair<std::string, bool>> metrics = {
+      {"position_error_mean_m", false},        {"position_error_rms_m", false},
+      {"position_error_max_m", false},         {"position_error_final_m", false},
+      {"position_error_mean_converged_m", false}, {"yaw_error_mean_deg", false},
+      {"yaw_error_rms_deg", false},            {"yaw_error_max_deg", false},
+      {"yaw_error_final_deg", false},          {"yaw_error_mean_converged_deg", false},
+      {"converged_within_updates", false},     {"convergence_rate_final", false},
+      {"global_success", true},                {"updates", false},
+      {"update_wall_time_mean_ms", false}};
+  return metrics;
+}
+
+std::vector<Expectation> ParseExpectations(const YamlReader& section) {
+  if (!section.IsMap()) section.FailHere("expected a mapping of metric: {max|min|equals: value}");
+  std::vector<Expectation> out;
+  for (const std::string& key : section.Keys()) {
+    bool known = false, boolean = false;
+    for (const auto& [name, is_bool] : KnownExpectationMetrics())
+      if (name == key) known = true, boolean = is_bool;
+    if (!known) {
+      std::string list;
+      for (const auto& [name, is_bool] : KnownExpectationMetrics()) list += (list.empty() ? "" : ", ") + name;
+      section.Fail(key, "unknown metric (known: " + list + ")");
+    }
+    const YamlReader e = section.Child(key);
+    if (!e.IsMap()) e.FailHere(boolean ? "expected {equals: true|false}" : "expected {max: X} or {min: X}");
+    Expectation x;
+    x.metric = key;
+    x.file = e.file();
+    x.line = e.line();
+    if (boolean) {
+      x.op = Expectation::Op::kEquals;
+      x.equals_value = e.Get<bool>("equals");
+    } else {
+      const bool has_max = e.Has("max"), has_min = e.Has("min");
+      if (has_max == has_min) e.FailHere("give exactly one of `max` or `min`");
+      x.op = has_max ? Expectation::Op::kMax : Expectation::Op::kMin;
+      x.value = e.Get<double>(has_max ? "max" : "min");
+    }
+    e.Finish();
+    out.push_back(x);
+  }
+  section.Finish();
+  return out;
+}
+
+}  // namespace simloc::sim

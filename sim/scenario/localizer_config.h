@@ -1,0 +1,54 @@
+// LocalizerConfig: a scenario's `localizer:` and `expect:` sections as typed, validated data (format:
+// docs/localizer.md). `localizer:` names the map (a map file, or a map built from the scenario's world and
+// cached), the algorithm (passive MCL with a fixed tilt or a tilt sweep), the particle count, the
+// initialisation (tracking around the start pose or global over a region), the noise parameters and the
+// attitude source. `expect:` lists checks on the run's metrics ({max: X}, {min: X} or {equals: B}). Both are
+// parsed strictly: unknown keys, wrong types and out-of-range values throw InputError with file, line and key.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "localizer/mcl/mcl_localizer.h"
+#include "sim/scenario/scenario.h"
+#include "sim/common/yaml_reader.h"
+
+namespace simloc::sim {
+
+struct MapSpec {
+  std::filesystem::path file;  // a map file; empty when built
+  std::string kind = "mls";    // build: mls | elevation
+  std::string source = "geometry";  // build: geometry | aerial | scans
+  double cell_m = 0.1;
+  std::filesystem::path cache_dir;  // build: where built maps are cached
+};
+
+struct LocalizerConfig {
+  MapSpec map;
+  MclParams mcl;  // T_world_base_init is the scenario's start pose; seeds derive from the scenario seed
+  std::string beam_preset = "mls";  // mls | coag (which defaults the noise.beam keys start from)
+};
+
+// One `expect:` entry: metric name, comparison and threshold.
+struct Expectation {
+  std::string metric;  // e.g. position_error_mean_m
+  enum class Op { kMax, kMin, kEquals };
+  Op op = Op::kMax;
+  double value = 0.0;        // kMax / kMin
+  bool equals_value = false; // kEquals (boolean metrics)
+  std::string file;
+  int line = 0;
+};
+
+// Metric names `expect:` understands, with whether they are boolean.
+const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics();
+
+// Default folder for built maps: $SIMLOC_MAP_CACHE, else <data dir>/build/map_cache.
+std::filesystem::path DefaultMapCacheDir();
+
+LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& scenario);
+std::vector<Expectation> ParseExpectations(const YamlReader& section);
+
+}  // namespace simloc::sim

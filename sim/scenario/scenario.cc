@@ -1,0 +1,227 @@
+// Strict parsing of scenario files, including the world and robot they name.
+#include "sim/scenario/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "localizer/common/pose.h"
+#include "sim/common/data_paths.h"
+#include "sim/robot/robot_loader.h"
+#include "sim/world/world_loader.h"
+
+namespace simloc::sim {
+namespace {
+
+std::vector<Eigen::Vector2d> ParsePoints(const YamlReader& list) {
+  std::vector<Eigen::Vector2d> pts;
+  for (const YamlReader& item : list.Items()) {
+    const std::vector<YamlReader> xy = item.IsSequence() ? item.Items() : std::vector<YamlReader>{};
+    if (xy.size() != 2) item.FailHere("expected a point [x, y] in metres");
+    pts.emplace_back(xy[0].As<double>(), xy[1].As<double>());
+  }
+  return pts;
+}
+
+// The route of a waypoints or stop_scan_go controller: literal points or a named world path.
+RouteSpec ParseRoute(const YamlReader& r, const WorldDescription& world) {
+  RouteSpec route;
+  const bool has_points = r.Has("points");
+  const bool has_path = r.Has("path");
+  if (has_points == has_path) r.FailHere("give exactly one of `points` or `path`");
+  bool default_loop = false;
+  if (has_points) {
+    route.points_m = ParsePoints(r.Child("points"));
+  } else {
+    route.path_name = r.Get<std::string>("path");
+    const WorldPath* path = world.FindPath(route.path_name);
+    if (path == nullptr) {
+      std::string names;
+      for (const WorldPath& p : world.paths) names += (names.empty() ? "" : ", ") + p.name;
+      r.Fail("path", "world '" + world.name + "' has no path '" + route.path_name + "'" +
+                         (names.empty() ? std::string(" (it has no paths)") : " (paths: " + names + ")"));
+    }
+    route.points_m = path->points_m;
+    default_loop = path->closed;
+  }
+  if (route.points_m.size() < 2) r.Fail(has_points ? "points" : "path", "a route needs at least 2 points");
+  route.speed_mps = r.GetPositive("speed_mps", route.speed_mps);
+  route.loop = r.Get<bool>("loop", default_loop);
+  const int laps = r.Get<int>("laps", 1);
+  if (laps < 0) r.Fail("laps", "must not be negative (0 = loop until duration_s)");
+  if (r.Has("laps") && !route.loop) r.Fail("laps", "only a looping route (loop: true) has laps");
+  route.laps = laps;
+  route.lookahead_m = r.GetPositive("lookahead_m", route.lookahead_m);
+  route.goal_tolerance_m = r.GetPositive("goal_tolerance_m", route.goal_tolerance_m);
+  return route;
+}
+
+ControllerSpec ParseController(const YamlReader& c, const WorldDescription& world) {
+  ControllerSpec spec;
+  if (!c.IsMap()) c.FailHere("expected one of: waypoints, velocity_script, stop_scan_go");
+  std::vector<std::string> keys = c.Keys();
+  std::erase(keys, std::string("follow"));
+  if (keys.size() != 1) c.FailHere("give exactly one controller: waypoints, velocity_script or stop_scan_go");
+  const std::string& kind = keys.front();
+  spec.follow_estimate = c.GetEnum("follow", {"ground_truth", "estimate"}, "ground_truth") == "estimate";
+  if (spec.follow_estimate && kind == "velocity_script") {
+    c.Fail("follow", "a velocity_script does not steer on a pose (follow: estimate needs waypoints or stop_scan_go)");
+  }
+  if (kind == "waypoints" || kind == "stop_scan_go") {
+    const YamlReader r = c.Child(kind);
+    spec.kind = kind == "waypoints" ? ControllerSpec::Kind::kWaypoints : ControllerSpec::Kind::kStopScanGo;
+    spec.route = ParseRoute(r, world);
+    if (spec.kind == ControllerSpec::Kind::kStopScanGo) spec.every_m = r.GetPositive("every_m");
+    r.Finish();
+  } else if (kind == "velocity_script") {
+    const YamlReader list = c.Child(kind);
+    spec.kind = ControllerSpec::Kind::kVelocityScript;
+    for (const YamlReader& item : list.Items()) {
+      VelocitySegment seg;
+      seg.duration_s = item.GetPositive("duration_s");
+      seg.v_mps = item.Get<double>("v_mps", 0.0);
+      seg.omega_rps = DegToRad(item.Get<double>("omega_deg_s", 0.0));
+      item.Finish();
+      spec.script.push_back(seg);
+    }
+    if (spec.script.empty()) c.Fail(kind, "the script needs at least one segment");
+  } else {
+    c.Fail(kind, "unknown controller '" + kind + "' (expected one of: waypoints, velocity_script, stop_scan_go)");
+  }
+  c.Finish();
+  return spec;
+}
+
+PanTiltSpec ParsePanTilt(const YamlReader& r) {
+  PanTiltSpec spec;
+  const std::string mode = r.GetEnum("mode", {"fixed", "sweep", "localizer"}, "fixed");
+  spec.mode = mode == "fixed" ? PanTiltSpec::Mode::kFixed
+              : mode == "sweep" ? PanTiltSpec::Mode::kSweep
+                                : PanTiltSpec::Mode::kLocalizer;
+  spec.tilt_rad = DegToRad(r.GetInRange("tilt_deg", -90.0, 90.0, RadToDeg(spec.tilt_rad)));
+  spec.sweep_from_rad = DegToRad(r.GetInRange("sweep_from_deg", -90.0, 90.0, RadToDeg(spec.sweep_from_rad)));
+  spec.sweep_to_rad = DegToRad(r.GetInRange("sweep_to_deg", -90.0, 90.0, RadToDeg(spec.sweep_to_rad)));
+  spec.rate_rps = DegToRad(r.GetPositive("rate_deg_s", RadToDeg(spec.rate_rps)));
+  if (spec.mode == PanTiltSpec::Mode::kSweep && spec.sweep_from_rad == spec.sweep_to_rad) {
+    r.Fail("sweep_to_deg", "a sweep needs two different angles");
+  }
+  r.Finish();
+  return spec;
+}
+
+std::filesystem::path ResolveExisting(const YamlReader& r, const std::string& key, const std::string& value,
+                                      const std::string& kind) {
+  const std::filesystem::path file = ResolveDataFile(value, kind, r.Directory());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    const bool is_path = value.find('/') != std::string::npos || value.ends_with(".yaml");
+    r.Fail(key, is_path ? "file not found: " + file.string()
+                        : "unknown " + kind.substr(0, kind.size() - 1) + " '" + value + "' (no " + file.string() + ")");
+  }
+  return file;
+}
+
+void CheckRate(const YamlReader& r, const char* what, double rate_hz, double physics_hz) {
+  if (rate_hz > physics_hz) {
+    r.Fail("physics_hz", std::string(what) + " rate " + std::to_string(rate_hz) + " Hz exceeds physics_hz " +
+                             std::to_string(physics_hz));
+  }
+}
+
+Scenario ParseScenario(const YamlReader& r) {
+  Scenario s;
+  s.source = r.file();
+  s.name = r.Get<std::string>("name", std::filesystem::path(r.file()).stem().string());
+  s.seed = r.Get<uint64_t>("seed", 0);
+  s.duration_s = r.GetPositive("duration_s");
+  if (s.duration_s > kMaxScenarioDurationS) r.Fail("duration_s", "must be at most 1e6 s (about 11 days)");
+  s.physics_hz = r.Get<double>("physics_hz", 240.0);
+  if (!(s.physics_hz >= 240.0 && s.physics_hz <= 5000.0)) r.Fail("physics_hz", "must be in [240, 5000] Hz");
+
+  s.world_file = ResolveExisting(r, "world", r.Get<std::string>("world"), "worlds");
+  s.world = LoadWorld(s.world_file);
+  s.robot_file = ResolveExisting(r, "robot", r.Get<std::string>("robot", "pioneer2at"), "robots");
+  s.robot = LoadRobot(s.robot_file);
+
+  if (std::optional<YamlReader> sensors = r.OptionalChild("sensors")) {
+    static const std::vector<std::string> kAllowed = {"laser", "imu", "odometry", "pan_tilt", "camera"};
+    for (const std::string& key : sensors->Keys()) {
+      if (std::find(kAllowed.begin(), kAllowed.end(), key) == kAllowed.end()) {
+        sensors->Fail(key, "unknown sensor section (expected one of: laser, imu, odometry, pan_tilt, camera)");
+      }
+    }
+    ApplyRobotOverrides(s.robot, *sensors);
+    sensors->Finish();
+  }
+  CheckRate(r, "laser", s.robot.laser.rate_hz, s.physics_hz);
+  CheckRate(r, "imu", s.robot.imu.rate_hz, s.physics_hz);
+  CheckRate(r, "odometry", s.robot.odometry.rate_hz, s.physics_hz);
+
+  s.controller = ParseController(r.Child("controller"), s.world);
+  const bool has_route = s.controller.kind != ControllerSpec::Kind::kVelocityScript;
+
+  // Start pose: explicit, or the first route point facing the second.
+  double x = 0, y = 0, yaw = 0;
+  std::optional<double> z;
+  std::optional<YamlReader> start = r.OptionalChild("start");
+  const bool at_path_start = start ? start->Get<bool>("at_path_start", false) : has_route;
+  if (at_path_start) {
+    if (!has_route) start->Fail("at_path_start", "needs a route (waypoints or stop_scan_go controller)");
+    for (const char* key : {"x", "y", "yaw_deg"}) {
+      if (start && start->Has(key)) start->Fail(key, "not allowed together with at_path_start: true");
+    }
+    const auto& pts = s.controller.route.points_m;
+    x = pts[0].x();
+    y = pts[0].y();
+    yaw = std::atan2(pts[1].y() - pts[0].y(), pts[1].x() - pts[0].x());
+  } else if (start) {
+    x = start->Get<double>("x");
+    y = start->Get<double>("y");
+    yaw = DegToRad(start->Get<double>("yaw_deg", 0.0));
+  }
+  if (start) {
+    z = start->Optional<double>("z");
+    start->Finish();
+  }
+  const double z_m = z ? *z : s.world.terrain.HeightAt(x, y);
+  s.T_world_base_start = MakePose(x, y, z_m, 0.0, 0.0, yaw);
+
+  // The same place in other light (the coarse-to-fine paper's "bad illumination"): over the world's own.
+  if (std::optional<YamlReader> light = r.OptionalChild("lighting")) ApplyLighting(s.world.lighting, *light);
+  if (std::optional<YamlReader> pt = r.OptionalChild("pan_tilt")) s.pan_tilt = ParsePanTilt(*pt);
+  if (s.controller.kind == ControllerSpec::Kind::kStopScanGo && s.pan_tilt.mode != PanTiltSpec::Mode::kSweep) {
+    r.Fail("pan_tilt", "stop_scan_go needs pan_tilt mode: sweep (the sweep done at each stop)");
+  }
+  if (std::optional<YamlReader> out = r.OptionalChild("outputs")) {
+    s.outputs.points_ply = out->Get<bool>("points_ply", s.outputs.points_ply);
+    s.outputs.scans = out->Get<bool>("scans", s.outputs.scans);
+    s.outputs.scans_csv = out->Get<bool>("scans_csv", s.outputs.scans_csv);
+    out->Finish();
+  }
+  s.localizer_section = r.OptionalChild("localizer");
+  if (s.controller.follow_estimate && !s.localizer_section) {
+    r.Child("controller").Fail("follow", "follow: estimate needs a `localizer:` section (there is no estimate)");
+  }
+  if (s.robot.camera.enabled) CheckRate(r, "camera", s.robot.camera.rate_hz, s.physics_hz);
+  s.expect_section = r.OptionalChild("expect");
+  r.Finish();
+  return s;
+}
+
+}  // namespace
+
+const char* PanTiltModeName(PanTiltSpec::Mode mode) {
+  switch (mode) {
+    case PanTiltSpec::Mode::kFixed: return "fixed";
+    case PanTiltSpec::Mode::kSweep: return "sweep";
+    case PanTiltSpec::Mode::kLocalizer: return "localizer";
+  }
+  return "?";
+}
+
+Scenario LoadScenario(const std::filesystem::path& path) { return ParseScenario(YamlReader::LoadFile(path)); }
+
+Scenario LoadScenarioFromString(const std::string& yaml, const std::string& name) {
+  return ParseScenario(YamlReader::LoadString(yaml, name));
+}
+
+}  // namespace simloc::sim

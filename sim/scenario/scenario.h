@@ -1,0 +1,69 @@
+// Scenario: one closed-loop experiment as typed, validated data: which world and robot, the seed, how long,
+// where the robot starts, how it is driven, how the pan/tilt unit moves, sensor overrides and what to write.
+// LoadScenario parses scenarios/*.yaml strictly (format: docs/formats.md, "Scenario files") and also loads the
+// world and the robot it names, so a Scenario is complete and self-consistent. The `localizer:` and `expect:`
+// sections are kept raw for their own parsers (sim/localizer_config.h), which check them strictly.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sim/control/controller.h"
+#include "sim/robot/robot_description.h"
+#include "sim/world/world_description.h"
+#include "sim/common/yaml_reader.h"
+
+namespace simloc::sim {
+
+struct PanTiltSpec {
+  enum class Mode { kFixed, kSweep, kLocalizer };
+  Mode mode = Mode::kFixed;
+  double tilt_rad = 0.0;             // fixed (and localizer mode until the first request)
+  double sweep_from_rad = 0.0;       // sweep and stop_scan_go
+  double sweep_to_rad = -0.785398163397448;  // -45 deg: upwards, as in COAG
+  double rate_rps = 0.5235987755982988;      // 30 deg/s
+};
+
+const char* PanTiltModeName(PanTiltSpec::Mode mode);
+
+struct OutputSpec {
+  bool points_ply = true;
+  bool scans = true;
+  bool scans_csv = false;
+};
+
+// Longest accepted duration_s: keeps the tick count far from integer overflow and a typo from running for years.
+inline constexpr double kMaxScenarioDurationS = 1e6;
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path source;  // the scenario file (empty when built in code)
+  uint64_t seed = 0;
+  double duration_s = 60.0;
+  double physics_hz = 240.0;
+
+  std::filesystem::path world_file;
+  WorldDescription world;
+  std::filesystem::path robot_file;
+  RobotDescription robot;  // with the `sensors:` overrides applied
+
+  // x, y and yaw as given (or the route start); z from `z` or the terrain height. Physics settles the rest.
+  Eigen::Isometry3d T_world_base_start = Eigen::Isometry3d::Identity();
+  ControllerSpec controller;
+  PanTiltSpec pan_tilt;
+  OutputSpec outputs;
+
+  // Reserved sections, recorded raw (their keys are checked by their own parsers).
+  std::optional<YamlReader> localizer_section;
+  std::optional<YamlReader> expect_section;
+};
+
+Scenario LoadScenario(const std::filesystem::path& path);
+// Same from text; `name` stands in for the file name in errors and relative world/robot paths are taken
+// relative to its directory.
+Scenario LoadScenarioFromString(const std::string& yaml, const std::string& name = "<string>");
+
+}  // namespace simloc::sim

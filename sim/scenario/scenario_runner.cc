@@ -1,0 +1,338 @@
+// The closed loop: controller -> physics -> pan/tilt -> sensors -> localizer and sinks, at the physics rate.
+#include "sim/scenario/scenario_runner.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "localizer/common/pose.h"
+#include "sim/sensors/camera_sensor.h"
+#include "sim/sensors/imu_sensor.h"
+#include "sim/sensors/laser_scanner.h"
+#include "sim/sensors/pan_tilt_unit.h"
+#include "sim/physics/physics_world.h"
+#include "sim/sensors/wheel_odometry.h"
+#include "sim/world/world_raycaster.h"
+
+namespace simloc::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Tick schedule of one periodic sensor: sample k is due at tick ceil(k * f / r). Computed from k every time.
+class TickSchedule {
+ public:
+  TickSchedule(double rate_hz, double physics_hz) : rate_hz_(rate_hz), physics_hz_(physics_hz) {}
+  bool Due(int64_t tick) {
+    if (rate_hz_ <= 0) return false;
+    if (tick < DueTick(next_k_)) return false;
+    while (DueTick(next_k_) <= tick) ++next_k_;
+    return true;
+  }
+
+ private:
+  int64_t DueTick(int64_t k) const {
+    // The tiny slack keeps exact multiples (k * 240 / 75 = 16 at k = 5) on their own tick despite rounding.
+    const long double ticks = static_cast<long double>(k) * physics_hz_ / rate_hz_;
+    return static_cast<int64_t>(std::ceil(ticks - 1e-9L));
+  }
+  double rate_hz_;
+  double physics_hz_;
+  int64_t next_k_ = 0;
+};
+
+double YawOf(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+bool SameRequest(const SensingRequest& a, const SensingRequest& b) {
+  return a.kind == b.kind && a.tilt_rad == b.tilt_rad && a.sweep_from_rad == b.sweep_from_rad &&
+         a.sweep_to_rad == b.sweep_to_rad && a.sweep_rate_rps == b.sweep_rate_rps;
+}
+
+}  // namespace
+
+uint64_t DeriveSeed(uint64_t scenario_seed, std::string_view stream_name) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char c : stream_name) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  uint64_t z = scenario_seed ^ h;  // SplitMix64 finaliser: decorrelates nearby seeds
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+struct ScenarioRunner::Impl {
+  Impl(const Scenario& s, Localizer* loc, RunnerParams p)
+      : scenario(s),
+        localizer(loc),
+        params(p),
+        physics(s.world, s.robot, s.T_world_base_start, s.physics_hz),
+        raycaster(s.world),
+        pan_tilt(s.robot.pan_tilt, DeriveSeed(s.seed, "pan_tilt"), s.pan_tilt.tilt_rad, 0.0),
+        laser(s.robot.laser, DeriveSeed(s.seed, "laser"), p.laser_threads),
+        imu(s.robot.imu, DeriveSeed(s.seed, "imu")),
+        odometry(s.robot.odometry, s.robot.wheels, DeriveSeed(s.seed, "odometry")),
+        controller(MakeController(s.controller, s.robot.limits)),
+        laser_schedule(s.robot.laser.rate_hz, s.physics_hz),
+        imu_schedule(s.robot.imu.rate_hz, s.physics_hz),
+        odometry_schedule(s.robot.odometry.rate_hz, s.physics_hz),
+        groundtruth_schedule(p.groundtruth_hz, s.physics_hz),
+        camera_wanted(s.robot.camera.enabled && (s.robot.camera.rate_hz > 0 || loc != nullptr)),
+        camera_schedule(camera_wanted ? s.robot.camera.rate_hz : 0.0, s.physics_hz),
+        follow_estimate(p.controller_uses_estimate || s.controller.follow_estimate),
+        end_tick(std::llround(s.duration_s * s.physics_hz)) {
+    // Bad camera parameters are input errors before the run, not in the middle of it.
+    if (camera_wanted) CameraIntrinsicsFromParams(s.robot.camera, CameraSource());
+    const Eigen::Isometry3d T0 = physics.T_world_base();
+    T_world_odom = MakePose(T0.translation().x(), T0.translation().y(), T0.translation().z(), 0.0, 0.0, YawOf(T0));
+    switch (s.pan_tilt.mode) {
+      case PanTiltSpec::Mode::kFixed:
+      case PanTiltSpec::Mode::kLocalizer: pan_tilt.CommandTilt(s.pan_tilt.tilt_rad); break;
+      case PanTiltSpec::Mode::kSweep:
+        if (s.controller.kind == ControllerSpec::Kind::kStopScanGo) {
+          pan_tilt.CommandTilt(s.pan_tilt.sweep_from_rad);
+        } else {
+          pan_tilt.CommandTiltSweep(s.pan_tilt.sweep_from_rad, s.pan_tilt.sweep_to_rad, s.pan_tilt.rate_rps);
+        }
+        break;
+    }
+  }
+
+  double TickTime(int64_t t) const { return static_cast<double>(t) / scenario.physics_hz; }
+
+  void EmitGroundTruth(double stamp_s) {
+    if (last_groundtruth_tick == tick) return;
+    last_groundtruth_tick = tick;
+    const Eigen::Isometry3d T = physics.T_world_base();
+    for (RunSink* sink : sinks) sink->OnGroundTruth(stamp_s, T);
+  }
+
+  std::string CameraSource() const {
+    return scenario.robot.source.empty() ? std::string("robot") : scenario.robot.source;
+  }
+
+  // Renders the camera at the current tick from the true pose and hands the image to the localizer and sinks.
+  void CaptureImage(RunStats& stats) {
+    const Clock::time_point t0 = Clock::now();
+    if (!camera) {
+      camera = std::make_unique<WorldCamera>(scenario.world, scenario.robot.camera, DeriveSeed(scenario.seed, "camera"),
+                                             CameraSource());
+    }
+    // The true joint angles: the camera has no encoder stream of its own, and reading the laser's encoders here
+    // would shift their noise sequence.
+    const PanTiltState& joints = pan_tilt.state();
+    const Eigen::Isometry3d T_base_camera =
+        CameraMount(scenario.robot.camera, scenario.robot.pan_tilt, joints.tilt_rad, joints.pan_rad);
+    const Eigen::Isometry3d T_world_base = physics.T_world_base();
+    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera);
+    stats.camera_wall_s += Seconds(Clock::now() - t0);
+    ++stats.images;
+    last_image_tick = tick;
+    const Eigen::Isometry3d T_world_camera = T_world_base * T_base_camera;
+    for (RunSink* sink : sinks) sink->OnImage(image, T_world_camera);
+    if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnImage(image); });
+  }
+
+  void ApplyLocalizerRequest(RunStats& stats) {
+    if (localizer == nullptr) return;
+    const bool follow_tilt = scenario.pan_tilt.mode == PanTiltSpec::Mode::kLocalizer;
+    if (!follow_tilt && !scenario.robot.camera.enabled) return;
+    const SensingRequest req = localizer->NextRequest();
+    if (req.kind == SensingRequest::Kind::kCaptureImage) {
+      if (!scenario.robot.camera.enabled) {
+        ++stats.ignored_image_requests;
+      } else if (last_image_tick != tick) {  // at most one picture per tick; a standing request gets the next
+        ++stats.requested_images;
+        CaptureImage(stats);
+      }
+      return;
+    }
+    if (!follow_tilt) return;
+    if (req.kind == SensingRequest::Kind::kNone || SameRequest(req, last_request)) return;
+    last_request = req;
+    if (req.kind == SensingRequest::Kind::kTiltAngle) pan_tilt.CommandTilt(req.tilt_rad);
+    if (req.kind == SensingRequest::Kind::kTiltSweep) {
+      pan_tilt.CommandTiltSweep(req.sweep_from_rad, req.sweep_to_rad, req.sweep_rate_rps);
+    }
+  }
+
+  // Samples every sensor due at the current tick.
+  void Sense(RunStats& stats) {
+    const double t = TickTime(tick);
+    if (groundtruth_schedule.Due(tick)) EmitGroundTruth(t);
+    if (odometry_schedule.Due(tick)) {
+      std::array<double, 4> wheels{};
+      for (int w = 0; w < PhysicsWorld::kNumWheels; ++w) wheels[w] = physics.wheel_angle_rad(w);
+      const Odometry odo = odometry.Update(t, wheels);
+      T_odom_base_latest = odo.T_odom_base;
+      ++stats.odometry_samples;
+      for (RunSink* sink : sinks) sink->OnOdometry(odo, T_world_odom);
+      if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnOdometry(odo); });
+    }
+    if (imu_schedule.Due(tick)) {
+      ImuTruth truth;
+      truth.T_world_base = physics.T_world_base();
+      truth.angular_velocity_world_rps = physics.angular_velocity_world_rps();
+      truth.linear_acceleration_world_mps2 = physics.linear_acceleration_world_mps2();
+      const Imu sample = imu.Sample(t, truth, last_imu_s ? t - *last_imu_s : 0.0);
+      last_imu_s = t;
+      ++stats.imu_samples;
+      for (RunSink* sink : sinks) sink->OnImu(sample);
+      if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnImu(sample); });
+    }
+    if (laser_schedule.Due(tick)) {
+      EmitGroundTruth(t);
+      LaserPoseAtScan pose;
+      pose.T_world_base = physics.T_world_base();
+      pose.T_base_laser_true = pan_tilt.T_base_laser();
+      pose.tilt_encoder_rad = pan_tilt.ReadTiltEncoder();
+      pose.pan_encoder_rad = pan_tilt.ReadPanEncoder();
+      pose.T_base_laser_measured = LaserPoseInBase(scenario.robot.pan_tilt, pose.tilt_encoder_rad, pose.pan_encoder_rad);
+      const Clock::time_point t0 = Clock::now();
+      const LaserScan scan = laser.Scan(raycaster, t, pose);
+      stats.laser_wall_s += Seconds(Clock::now() - t0);
+      ++stats.scans;
+      stats.rays = laser.rays_cast();
+      const ScanTruth truth{pose.T_world_base, pose.T_base_laser_true};
+      for (RunSink* sink : sinks) sink->OnLaserScan(scan, truth);
+      if (localizer != nullptr) {
+        TimedLocalizer(stats, [&] { localizer->OnLaserScan(scan); });
+        last_estimate = localizer->Estimate();
+        if (last_estimate.valid) {
+          last_valid_estimate = last_estimate;
+          T_odom_base_at_estimate = T_odom_base_latest;
+        }
+        for (RunSink* sink : sinks) sink->OnEstimate(last_estimate);
+      }
+    }
+    if (camera_schedule.Due(tick)) CaptureImage(stats);
+    ApplyLocalizerRequest(stats);
+  }
+
+  // The pose the controller steers on: truth, or what the robot knows (see RunnerParams).
+  Eigen::Isometry3d ControllerPose() const {
+    if (!follow_estimate) return physics.T_world_base();
+    if (!last_valid_estimate) return T_world_odom * T_odom_base_latest;
+    // Odometry increments are planar in the odometry frame; applied in the estimate's frame as the robot moved.
+    return last_valid_estimate->T_world_base * (T_odom_base_at_estimate.inverse() * T_odom_base_latest);
+  }
+
+  template <typename F>
+  void TimedLocalizer(RunStats& stats, F&& f) {
+    const Clock::time_point t0 = Clock::now();
+    f();
+    stats.localizer_wall_s += Seconds(Clock::now() - t0);
+  }
+
+  const Scenario& scenario;
+  Localizer* localizer;
+  RunnerParams params;
+  PhysicsWorld physics;
+  WorldRaycaster raycaster;
+  PanTiltUnit pan_tilt;
+  LaserScanner laser;
+  ImuSensor imu;
+  WheelOdometry odometry;
+  std::unique_ptr<Controller> controller;
+  TickSchedule laser_schedule, imu_schedule, odometry_schedule, groundtruth_schedule;
+  bool camera_wanted;
+  TickSchedule camera_schedule;  // rate 0 unless the camera is wanted
+  std::unique_ptr<WorldCamera> camera;  // created by the first capture
+  int64_t last_image_tick = -1;
+  bool follow_estimate;
+  int64_t end_tick;
+  int64_t tick = 0;
+  int64_t last_groundtruth_tick = -1;
+  bool started = false;
+  bool scan_sweep_requested = false;
+  std::optional<double> last_imu_s;
+  SensingRequest last_request;
+  PoseEstimate last_estimate;
+  std::optional<PoseEstimate> last_valid_estimate;
+  Eigen::Isometry3d T_odom_base_latest = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_odom_base_at_estimate = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();
+  std::vector<RunSink*> sinks;
+};
+
+ScenarioRunner::ScenarioRunner(const Scenario& scenario, Localizer* localizer, RunnerParams params) {
+  const Clock::time_point t0 = Clock::now();
+  impl_ = std::make_unique<Impl>(scenario, localizer, params);
+  stats_.setup_wall_s = Seconds(Clock::now() - t0);
+}
+
+ScenarioRunner::~ScenarioRunner() = default;
+
+void ScenarioRunner::AddSink(RunSink* sink) { impl_->sinks.push_back(sink); }
+
+double ScenarioRunner::time_s() const { return impl_->TickTime(impl_->tick); }
+const PhysicsWorld& ScenarioRunner::physics() const { return impl_->physics; }
+const PanTiltUnit& ScenarioRunner::pan_tilt() const { return impl_->pan_tilt; }
+const Eigen::Isometry3d& ScenarioRunner::T_world_odom() const { return impl_->T_world_odom; }
+
+bool ScenarioRunner::Step() {
+  if (finished_) return false;
+  Impl& m = *impl_;
+  const Clock::time_point wall0 = Clock::now();
+  if (!m.started) {
+    m.started = true;
+    m.Sense(stats_);
+  }
+  const double dt = 1.0 / m.scenario.physics_hz;
+
+  ControllerInput in;
+  in.t_s = m.TickTime(m.tick);
+  in.dt_s = dt;
+  in.T_world_base = m.ControllerPose();
+  in.speed_mps = m.physics.T_world_base().linear().col(0).dot(m.physics.linear_velocity_world_mps());
+  in.scan_complete = m.scan_sweep_requested && !m.pan_tilt.sweeping();
+  const ControllerOutput cmd = m.controller->Update(in);
+  if (m.scenario.controller.kind == ControllerSpec::Kind::kStopScanGo) {
+    if (cmd.scanning && !m.scan_sweep_requested) {
+      m.pan_tilt.CommandTiltSweep(m.scenario.pan_tilt.sweep_from_rad, m.scenario.pan_tilt.sweep_to_rad,
+                                  m.scenario.pan_tilt.rate_rps, 2);
+      m.scan_sweep_requested = true;
+    } else if (!cmd.scanning) {
+      m.scan_sweep_requested = false;
+    }
+  }
+  m.physics.SetVelocityCommand(cmd.v_mps, cmd.omega_rps);
+
+  const Clock::time_point p0 = Clock::now();
+  m.physics.Step();
+  stats_.physics_wall_s += Seconds(Clock::now() - p0);
+  m.pan_tilt.Step(dt);
+  ++m.tick;
+  ++stats_.steps;
+  if (m.physics.in_contact_with_obstacle()) ++stats_.obstacle_contact_steps;
+  m.Sense(stats_);
+
+  stats_.sim_time_s = m.TickTime(m.tick);
+  stats_.route_progress_m = m.controller->route_progress_m();
+  stats_.route_done = m.controller->done();
+  stats_.wall_time_s += Seconds(Clock::now() - wall0);
+  if (m.tick >= m.end_tick || stats_.route_done) finished_ = true;
+  return !finished_;
+}
+
+const RunStats& ScenarioRunner::Run(const std::function<void(const RunStats&)>& progress) {
+  const int64_t ticks_per_report = std::max<int64_t>(1, std::llround(impl_->scenario.physics_hz));
+  while (Step()) {
+    if (progress && impl_->tick % ticks_per_report == 0) progress(stats_);
+  }
+  if (progress) progress(stats_);
+  return stats_;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,848 @@
+// World loader: world YAML -> WorldDescription, expanding composites and scatter into primitives
+// (format: docs/formats.md, "World files").
+#include "sim/world/world_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <set>
+
+#include "sim/world/internal/world_terrain.h"
+#include "sim/common/yaml_reader.h"
+
+namespace simloc::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr long kMaxTerrainSamples = 40'000'000;  // ~160 MB of floats: refuse larger grids instead of dying
+constexpr int kMaxScatterCount = 20'000;
+constexpr int kMaxRepeat = 1000;  // boards in a shelf, pillars per side, canopy spheres, ...
+
+const std::vector<std::string> kTextureNames = {"none",   "brick",  "concrete", "bark",   "foliage",
+                                                "grass",  "asphalt", "wood",    "carpet", "painted_wall",
+                                                "poster", "metal",  "tile"};
+const std::vector<std::string> kObjectKinds = {"box",  "cylinder", "sphere", "capsule", "tree",  "building",
+                                               "bridge", "wall",   "pole",   "ramp",    "desk",  "shelf",
+                                               "cabinet", "poster"};
+
+Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy_rad) {
+  // Fixed X-Y-Z (roll first, yaw last): R = Rz(yaw) * Ry(pitch) * Rx(roll).
+  return (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d GetColor(const YamlReader& r, std::string_view key, const Eigen::Vector3d& fallback,
+                         double max_value = 1.0) {
+  const std::optional<Eigen::VectorXd> v = r.OptionalVector(key, 3);
+  if (!v) return fallback;
+  for (int i = 0; i < 3; ++i) {
+    if (!((*v)[i] >= 0.0 && (*v)[i] <= max_value)) {
+      r.Fail(key, "colour components must be in [0, " + std::to_string(max_value) + "]");
+    }
+  }
+  return *v;
+}
+
+Eigen::Vector2d GetPoint2(const YamlReader& r, std::string_view key) {
+  const Eigen::VectorXd v = r.GetVector(key, 2);
+  return {v[0], v[1]};
+}
+
+std::vector<Eigen::Vector2d> GetPoints2(const YamlReader& r, std::string_view key, std::size_t min_count) {
+  const YamlReader list = r.Child(key);
+  if (!list.IsSequence()) r.Fail(key, "expected a list of [x, y] points");
+  std::vector<Eigen::Vector2d> points;
+  for (const YamlReader& item : list.Items()) {
+    const std::vector<YamlReader> xy = item.IsSequence() ? item.Items() : std::vector<YamlReader>{};
+    if (xy.size() != 2) item.FailHere("expected a point [x, y]");
+    points.emplace_back(xy[0].As<double>(), xy[1].As<double>());
+  }
+  if (points.size() < min_count) r.Fail(key, "needs at least " + std::to_string(min_count) + " points");
+  return points;
+}
+
+// A number, or a [lo, hi] range to draw from uniformly.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+Range GetPositiveRange(const YamlReader& r, std::string_view key, Range fallback) {
+  if (!r.Has(key)) {
+    r.Optional<std::string>(key);  // marks the key as read when it is present but null
+    return fallback;
+  }
+  const YamlReader c = r.Child(key);
+  Range range;
+  if (c.IsSequence()) {
+    const Eigen::VectorXd v = r.GetVector(key, 2);
+    range = {v[0], v[1]};
+  } else {
+    const double v = c.As<double>();
+    range = {v, v};
+  }
+  if (!(range.lo > 0 && range.hi >= range.lo)) r.Fail(key, "expected a positive number or a range [lo, hi] with 0 < lo <= hi");
+  return range;
+}
+
+// Portable uniform draws (std:: distributions differ between standard libraries).
+double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
+double Draw(std::mt19937_64& rng, Range r) { return r.lo + (r.hi - r.lo) * Uniform01(rng); }
+
+// An `include:` chain longer than this is a mistake (or a cycle through differently spelled paths).
+constexpr std::size_t kMaxIncludeDepth = 8;
+
+WorldDescription LoadWorldFile(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain);
+
+// The file `root`'s `include:` names (relative to root's file), checked against the chain of canonical paths
+// of the files including it (outermost first, root's own last): it must exist, not be in the chain, and not
+// nest deeper than kMaxIncludeDepth. Fails at root's `include` key.
+std::filesystem::path ResolveInclude(const YamlReader& root, const std::vector<std::filesystem::path>& chain) {
+  const std::string name = root.Get<std::string>("include");
+  std::filesystem::path file(name);
+  if (file.is_relative()) file = root.Directory() / file;
+  std::error_code ec;
+  if (name.empty() || !std::filesystem::is_regular_file(file, ec))
+    root.Fail("include", "no world file '" + file.string() + "'");
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  std::string trail;
+  for (const auto& f : chain) trail += f.filename().string() + " -> ";
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+    root.Fail("include", "includes itself: " + trail + canonical.filename().string());
+  if (chain.size() >= kMaxIncludeDepth)
+    root.Fail("include", "more than " + std::to_string(kMaxIncludeDepth) + " nested includes: " + trail + "...");
+  return file;
+}
+
+class Loader {
+ public:
+  // chain: the canonical paths of the files including this one, outermost first (cycle detection).
+  Loader(const YamlReader& root, std::vector<std::filesystem::path>* chain) : root_(root), chain_(chain) {}
+
+  WorldDescription Load() {
+    int object_index_offset = 0;
+    if (root_.Has("include")) {
+      // The included world, fully expanded, is the start of this one.
+      world_ = LoadWorldFile(ResolveInclude(root_, *chain_), *chain_);
+      included_ = true;
+      object_index_offset = static_cast<int>(world_.objects.size());
+    }
+    world_.name = root_.Get<std::string>("name", std::filesystem::path(root_.file()).stem().string());
+    if (included_) {
+      // The included world's scatter and procedural terrain were drawn with its seed; a second seed here
+      // could only mislead.
+      if (root_.Has("seed")) root_.Fail("seed", "a world with `include:` keeps the seed of the world it includes");
+    } else {
+      const int64_t seed = root_.Get<int64_t>("seed", 0);
+      if (seed < 0 || seed > 0xFFFFFFFFll) root_.Fail("seed", "must be in [0, 4294967295]");
+      world_.seed = static_cast<uint32_t>(seed);
+    }
+    if (auto l = root_.OptionalChild("lighting")) ParseLighting(*l);
+    ParseMaterials();
+    if (auto p = root_.OptionalChild("paths")) ParsePaths(*p);
+    if (!included_) {
+      ParseTerrain();
+    } else if (root_.Has("terrain")) {
+      root_.Fail("terrain", "the terrain comes from the included world; a world with `include:` cannot replace it");
+    }
+    if (auto o = root_.OptionalChild("objects")) {
+      const std::vector<YamlReader> items = o->Items();
+      for (std::size_t i = 0; i < items.size(); ++i) ParseObject(items[i], static_cast<int>(i), object_index_offset);
+    }
+    if (auto s = root_.OptionalChild("scatter")) {
+      const std::vector<YamlReader> items = s->Items();
+      for (std::size_t i = 0; i < items.size(); ++i) ParseScatter(items[i], static_cast<int>(i));
+    }
+    root_.Finish();
+    return std::move(world_);
+  }
+
+ private:
+  // ---- lighting, materials, paths ----
+  void ParseLighting(const YamlReader& r) { ApplyLighting(world_.lighting, r); }
+
+  void ParseMaterials() {
+    // An included world already has its materials, the fallback first; these are added after them.
+    if (!included_) {
+      Material fallback;
+      fallback.name = "default";
+      world_.materials.push_back(fallback);
+    }
+    const std::optional<YamlReader> list = root_.OptionalChild("materials");
+    if (!list) return;
+    for (const YamlReader& r : list->Items()) {
+      Material m;
+      m.name = r.Get<std::string>("name");
+      if (m.name.empty()) r.Fail("name", "must not be empty");
+      m.color_rgb = GetColor(r, "color", m.color_rgb);
+      const std::string tex = r.GetEnum("texture", kTextureNames, "none");
+      m.texture = static_cast<TextureKind>(std::find(kTextureNames.begin(), kTextureNames.end(), tex) - kTextureNames.begin());
+      m.texture_scale_m = r.GetPositive("texture_scale_m", m.texture_scale_m);
+      m.texture_seed = r.Get<uint32_t>("texture_seed", 0);
+      m.roughness = r.GetInRange("roughness", 0.0, 1.0, m.roughness);
+      r.Finish();
+      if (m.name == "default" && !user_default_ && !included_) {
+        world_.materials[0] = m;  // the file may restyle the fallback material
+        user_default_ = true;
+        continue;
+      }
+      if (world_.FindMaterial(m.name) >= 0) r.Fail("name", "duplicate material '" + m.name + "'");
+      world_.materials.push_back(m);
+    }
+  }
+
+  int MaterialIndex(const YamlReader& r, std::string_view key) const {
+    const std::string name = r.Get<std::string>(key);
+    const int index = world_.FindMaterial(name);
+    if (index < 0) r.Fail(key, "unknown material '" + name + "'");
+    return index;
+  }
+  int MaterialIndex(const YamlReader& r, std::string_view key, int fallback) const {
+    if (r.Has(key)) return MaterialIndex(r, key);
+    r.Optional<std::string>(key);  // marks an explicit null as read
+    return fallback;
+  }
+
+  void ParsePaths(const YamlReader& list) {
+    for (const YamlReader& r : list.Items()) {
+      WorldPath p;
+      p.name = r.Get<std::string>("name");
+      if (world_.FindPath(p.name)) r.Fail("name", "duplicate path '" + p.name + "'");
+      p.points_m = GetPoints2(r, "points", 2);
+      p.closed = r.Get<bool>("closed", false);
+      if (p.closed && p.points_m.size() < 3) r.Fail("points", "a closed path needs at least 3 points");
+      p.width_m = r.GetPositive("width_m", p.width_m);
+      p.material = MaterialIndex(r, "material", 0);
+      r.Finish();
+      world_.paths.push_back(std::move(p));
+    }
+  }
+
+  // ---- terrain ----
+  internal::GridSpec ParseGrid(const YamlReader& r, double default_cell_m) {
+    internal::GridSpec g;
+    const Eigen::Vector2d size = GetPoint2(r, "size");
+    if (!(size.x() > 0 && size.y() > 0)) r.Fail("size", "must be positive");
+    g.size_x_m = size.x();
+    g.size_y_m = size.y();
+    const Eigen::Vector2d origin = r.Has("origin") ? GetPoint2(r, "origin") : Eigen::Vector2d(-size / 2);
+    g.origin_x_m = origin.x();
+    g.origin_y_m = origin.y();
+    g.cell_m = r.GetPositive("cell_m", default_cell_m);
+    if ((size.x() / g.cell_m + 1) * (size.y() / g.cell_m + 1) > kMaxTerrainSamples) {
+      r.Fail("cell_m", "grid too fine: more than " + std::to_string(kMaxTerrainSamples) + " samples");
+    }
+    return g;
+  }
+
+  void ParseTerrain() {
+    const std::optional<YamlReader> t = root_.OptionalChild("terrain");
+    if (!t) {
+      world_.terrain = internal::MakeFlatTerrain(internal::GridSpec{}, 0.0);
+      return;
+    }
+    const int material = MaterialIndex(*t, "material", 0);
+    const bool has_flat = t->Has("flat"), has_map = t->Has("heightmap"), has_proc = t->Has("procedural");
+    if (has_flat + has_map + has_proc != 1) {
+      t->FailHere("terrain needs exactly one of 'flat', 'heightmap' or 'procedural'");
+    }
+    if (has_flat) {
+      const YamlReader f = t->Child("flat");
+      const internal::GridSpec g = ParseGrid(f, 1.0);
+      world_.terrain = internal::MakeFlatTerrain(g, f.Get<double>("height_m", 0.0));
+      f.Finish();
+    } else if (has_map) {
+      ParseHeightmap(t->Child("heightmap"));
+    } else {
+      const YamlReader p = t->Child("procedural");
+      internal::ProceduralTerrainParams params;
+      params.grid = ParseGrid(p, 0.5);
+      params.base_height_m = p.Get<double>("base_height_m", 0.0);
+      params.seed = p.Get<uint64_t>("seed", world_.seed);
+      params.max_slope_deg = p.GetInRange("max_slope_deg", 0.0, 89.0, 89.0);
+      if (auto octaves = p.OptionalChild("octaves")) {
+        for (const YamlReader& o : octaves->Items()) {
+          internal::NoiseOctave oct;
+          oct.wavelength_m = o.GetPositive("wavelength_m");
+          oct.amplitude_m = o.GetNonNegative("amplitude_m", 1.0);
+          o.Finish();
+          params.octaves.push_back(oct);
+        }
+      }
+      world_.terrain = internal::GenerateProceduralTerrain(params);
+      if (auto f = p.OptionalChild("flatten_paths")) {
+        internal::FlattenParams fp;
+        fp.margin_m = f->GetInRange("margin_m", 0.0, 100.0, fp.margin_m);
+        fp.blend_m = f->GetInRange("blend_m", 0.0, 100.0, fp.blend_m);
+        fp.smooth_m = f->GetInRange("smooth_m", 0.0, 1000.0, fp.smooth_m);
+        fp.max_slope_deg = f->GetInRange("max_slope_deg", 0.0, 89.0, fp.max_slope_deg);
+        std::vector<std::string> names;
+        if (f->Has("paths")) {
+          for (const YamlReader& n : f->Child("paths").Items()) {
+            const std::string name = n.As<std::string>();
+            if (!world_.FindPath(name)) n.FailHere("unknown path '" + name + "'");
+            names.push_back(name);
+          }
+        } else {
+          for (const WorldPath& wp : world_.paths) names.push_back(wp.name);
+        }
+        f->Finish();
+        for (const std::string& name : names) internal::FlattenAlongPath(*world_.FindPath(name), fp, &world_.terrain);
+      }
+      p.Finish();
+    }
+    world_.terrain.material = material;
+    t->Finish();
+  }
+
+  void ParseHeightmap(const YamlReader& r) {
+    const std::string file = r.Get<std::string>("file");
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = root_.Directory() / path;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) r.Fail("file", "heightmap file not found: " + path.string());
+    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (image.empty()) r.Fail("file", "cannot read heightmap image " + path.string());
+    if (image.channels() != 1 || (image.depth() != CV_16U && image.depth() != CV_8U)) {
+      r.Fail("file", "heightmap must be a single-channel 8- or 16-bit image (16-bit PNG recommended)");
+    }
+    if (image.cols < 2 || image.rows < 2) r.Fail("file", "heightmap must be at least 2 x 2 pixels");
+    const double cell_m = r.GetPositive("cell_m");
+    const double z_min = r.Get<double>("z_min_m", 0.0);
+    const double z_max = r.Get<double>("z_max_m");
+    if (!(z_max >= z_min)) r.Fail("z_max_m", "must not be below z_min_m");
+    Heightfield& hf = world_.terrain;
+    hf.cols = image.cols;
+    hf.rows = image.rows;
+    hf.cell_m = cell_m;
+    const Eigen::Vector2d extent((hf.cols - 1) * cell_m, (hf.rows - 1) * cell_m);
+    const Eigen::Vector2d origin = r.Has("origin") ? GetPoint2(r, "origin") : Eigen::Vector2d(-extent / 2);
+    hf.origin_x_m = origin.x();
+    hf.origin_y_m = origin.y();
+    const double full_scale = image.depth() == CV_16U ? 65535.0 : 255.0;
+    hf.heights_m.resize(static_cast<std::size_t>(hf.cols) * hf.rows);
+    for (int row = 0; row < image.rows; ++row) {
+      const int j = hf.rows - 1 - row;  // image top row is the north (+y) edge, so the PNG reads like a map
+      for (int i = 0; i < image.cols; ++i) {
+        const double v = image.depth() == CV_16U ? image.at<uint16_t>(row, i) : image.at<uint8_t>(row, i);
+        hf.heights_m[static_cast<std::size_t>(j) * hf.cols + i] = static_cast<float>(z_min + v / full_scale * (z_max - z_min));
+      }
+    }
+    r.Finish();
+  }
+
+  // ---- objects ----
+  // Adds primitives to the world for one object, given in the object's frame.
+  struct Emitter {
+    Loader* loader;
+    Eigen::Isometry3d T_world_object;
+    bool ground_extension;  // grounded parts reach down to the lowest terrain under them
+    int object;
+
+    Shape& Add(ShapeKind kind, const Eigen::Vector3d& center_object, const Eigen::Matrix3d& R_object_shape, int material) {
+      Shape s;
+      s.kind = kind;
+      s.T_world_shape = T_world_object * (Eigen::Translation3d(center_object) * Eigen::Isometry3d(R_object_shape));
+      s.material = material;
+      s.object = object;
+      loader->world_.shapes.push_back(s);
+      return loader->world_.shapes.back();
+    }
+    void Box(const Eigen::Vector3d& center, const Eigen::Vector3d& half, int material,
+             const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+      Add(ShapeKind::kBox, center, R, material).half_extents_m = half;
+    }
+    // How far below the object's base plane the terrain drops under the footprint (<= 0).
+    double GroundDrop(const Eigen::Vector2d& center_xy, const Eigen::Vector2d& half_xy) const {
+      if (!ground_extension) return 0.0;
+      const Heightfield& t = loader->world_.terrain;
+      const int n = std::clamp(static_cast<int>(std::ceil(2 * half_xy.maxCoeff() / t.cell_m)) + 1, 2, 40);
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < n; ++a) {
+        for (int b = 0; b < n; ++b) {
+          const Eigen::Vector3d p_object(center_xy.x() + half_xy.x() * (2.0 * a / (n - 1) - 1),
+                                         center_xy.y() + half_xy.y() * (2.0 * b / (n - 1) - 1), 0.0);
+          const Eigen::Vector3d p = T_world_object * p_object;
+          lowest = std::min(lowest, t.HeightAt(p.x(), p.y()) - p.z());
+        }
+      }
+      return lowest < 0 ? lowest - 0.05 : 0.0;  // a little deeper so no gap shows at the foot
+    }
+    // A box standing on the ground with its top at top_z.
+    void GroundedBox(const Eigen::Vector2d& center_xy, const Eigen::Vector2d& half_xy, double top_z, int material) {
+      const double bottom = GroundDrop(center_xy, half_xy);
+      Box({center_xy.x(), center_xy.y(), 0.5 * (top_z + bottom)}, {half_xy.x(), half_xy.y(), 0.5 * (top_z - bottom)}, material);
+    }
+    void GroundedCylinder(const Eigen::Vector2d& center_xy, double radius, double top_z, int material) {
+      const double bottom = GroundDrop(center_xy, {radius, radius});
+      Shape& s = Add(ShapeKind::kCylinder, {center_xy.x(), center_xy.y(), 0.5 * (top_z + bottom)},
+                     Eigen::Matrix3d::Identity(), material);
+      s.radius_m = radius;
+      s.half_height_m = 0.5 * (top_z - bottom);
+    }
+    void Sphere(const Eigen::Vector3d& center, double radius, int material) {
+      Add(ShapeKind::kSphere, center, Eigen::Matrix3d::Identity(), material).radius_m = radius;
+    }
+  };
+
+  Eigen::Vector3d GetSize3(const YamlReader& r, std::string_view key) const {
+    const Eigen::VectorXd v = r.GetVector(key, 3);
+    if (!(v.minCoeff() > 0)) r.Fail(key, "all sizes must be positive");
+    return v;
+  }
+  Eigen::Vector2d GetSize2(const YamlReader& r, std::string_view key) const {
+    const Eigen::VectorXd v = r.GetVector(key, 2);
+    if (!(v.minCoeff() > 0)) r.Fail(key, "all sizes must be positive");
+    return v;
+  }
+  int GetCount(const YamlReader& r, std::string_view key, int fallback, int lo, int hi) const {
+    const int v = r.Get<int>(key, fallback);
+    if (v < lo || v > hi) r.Fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+
+  // name_offset: objects already there from an included world, so default names stay unique.
+  void ParseObject(const YamlReader& r, int index, int name_offset) {
+    if (!r.Has("kind")) r.Get<std::string>("kind");  // throws "required key is missing"
+    const std::string kind = r.GetEnum("kind", kObjectKinds, "");
+    const std::string name = r.Get<std::string>("name", kind + std::to_string(name_offset + index));
+    const bool primitive = kind == "box" || kind == "cylinder" || kind == "sphere" || kind == "capsule";
+    if (kind == "wall") {
+      BeginObject(kind, name);
+      ParseWall(r);
+      EndObject();
+      r.Finish();
+      return;
+    }
+    if (r.Has("xyz") == r.Has("xy")) r.FailHere("give the position as exactly one of 'xyz' or 'xy'");
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+    if (r.Has("xyz")) {
+      xyz = r.GetVector("xyz", 3);
+    } else {
+      xyz.head<2>() = GetPoint2(r, "xy");
+    }
+    const Eigen::Vector3d rpy = r.OptionalVector("rpy_deg", 3).value_or(Eigen::Vector3d::Zero()) * kDegToRad;
+    const bool on_ground = r.Get<bool>("on_ground", !primitive);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = RotationFromRpy(rpy);
+    T.translation() = xyz;
+    if (on_ground) T.translation().z() += world_.terrain.HeightAt(xyz.x(), xyz.y());
+    BeginObject(kind, name);
+    Emitter e{this, T, on_ground, static_cast<int>(world_.objects.size()) - 1};
+    if (primitive) {
+      ParsePrimitive(r, kind, &e);
+      if (on_ground) {
+        // Lift so the lowest point of the shape sits xyz.z above the terrain.
+        Shape& s = world_.shapes.back();
+        s.T_world_shape.translation().z() += s.T_world_shape.translation().z() - ShapeBounds(s).min().z();
+      }
+    } else {
+      ParseComposite(r, kind, &e);
+    }
+    EndObject();
+    r.Finish();
+  }
+
+  void BeginObject(const std::string& kind, const std::string& name) {
+    WorldObject o;
+    o.kind = kind;
+    o.name = name;
+    o.first_shape = static_cast<int>(world_.shapes.size());
+    world_.objects.push_back(o);
+  }
+  void EndObject() {
+    WorldObject& o = world_.objects.back();
+    o.num_shapes = static_cast<int>(world_.shapes.size()) - o.first_shape;
+  }
+
+  void ParsePrimitive(const YamlReader& r, const std::string& kind, Emitter* e) {
+    const int material = MaterialIndex(r, "material");
+    if (kind == "box") {
+      e->Box(Eigen::Vector3d::Zero(), GetSize3(r, "size") / 2, material);
+    } else if (kind == "sphere") {
+      e->Sphere(Eigen::Vector3d::Zero(), r.GetPositive("radius_m"), material);
+    } else {
+      Shape& s = e->Add(kind == "cylinder" ? ShapeKind::kCylinder : ShapeKind::kCapsule, Eigen::Vector3d::Zero(),
+                        Eigen::Matrix3d::Identity(), material);
+      s.radius_m = r.GetPositive("radius_m");
+      s.half_height_m = r.GetPositive("height_m") / 2;
+    }
+  }
+
+  void ParseComposite(const YamlReader& r, const std::string& kind, Emitter* e) {
+    const int material = MaterialIndex(r, "material");
+    if (kind == "tree") {
+      TreeParams p;
+      p.trunk_radius_m = r.GetPositive("trunk_radius_m", p.trunk_radius_m);
+      p.trunk_height_m = r.GetPositive("trunk_height_m", p.trunk_height_m);
+      p.canopy_radius_m = r.GetPositive("canopy_radius_m", p.canopy_radius_m);
+      p.canopy_spheres = GetCount(r, "canopy_spheres", p.canopy_spheres, 1, 16);
+      p.canopy_material = MaterialIndex(r, "canopy_material");
+      EmitTree(p, material, e);
+    } else if (kind == "pole") {
+      const double radius = r.GetPositive("radius_m", 0.08);
+      const double height = r.GetPositive("height_m", 4.0);
+      const double head = r.GetNonNegative("head_radius_m", 0.0);
+      EmitPole(radius, height, head, material, e);
+    } else if (kind == "building") {
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      double top = size.z();
+      e->GroundedBox({0, 0}, size.head<2>() / 2, top, material);
+      if (auto u = r.OptionalChild("upper_floor")) {
+        const double h = u->GetPositive("height_m");
+        const double o = u->GetNonNegative("overhang_m", 1.0);
+        const int m = MaterialIndex(*u, "material", material);
+        u->Finish();
+        e->Box({0, 0, top + h / 2}, {size.x() / 2 + o, size.y() / 2 + o, h / 2}, m);
+        top += h;
+      }
+      if (auto eaves = r.OptionalChild("eaves")) {
+        const double o = eaves->GetNonNegative("overhang_m", 0.6);
+        const double t = eaves->GetPositive("thickness_m", 0.2);
+        const int m = MaterialIndex(*eaves, "material", material);
+        eaves->Finish();
+        double half_x = size.x() / 2 + o, half_y = size.y() / 2 + o;
+        if (r.Has("upper_floor")) {
+          const Shape& upper = world_.shapes.back();
+          half_x = upper.half_extents_m.x() + o;
+          half_y = upper.half_extents_m.y() + o;
+        }
+        e->Box({0, 0, top + t / 2}, {half_x, half_y, t / 2}, m);
+      }
+    } else if (kind == "bridge") {
+      const double length = r.GetPositive("length_m");
+      const double width = r.GetPositive("width_m");
+      const double thickness = r.GetPositive("deck_thickness_m", 0.4);
+      const double clearance = r.GetPositive("clearance_m");
+      const double pillar_r = r.GetPositive("pillar_radius_m", 0.3);
+      const int per_side = GetCount(r, "pillars_per_side", 2, 2, kMaxRepeat);
+      const double railing = r.GetNonNegative("railing_height_m", 0.0);
+      const int pillar_material = MaterialIndex(r, "pillar_material", material);
+      if (2 * pillar_r >= length || 2 * pillar_r >= width) r.Fail("pillar_radius_m", "pillars do not fit under the deck");
+      e->Box({0, 0, clearance + thickness / 2}, {length / 2, width / 2, thickness / 2}, material);
+      for (int side = -1; side <= 1; side += 2) {
+        for (int k = 0; k < per_side; ++k) {
+          const double x = -length / 2 + pillar_r + (length - 2 * pillar_r) * k / (per_side - 1);
+          e->GroundedCylinder({x, side * (width / 2 - pillar_r)}, pillar_r, clearance, pillar_material);
+        }
+        if (railing > 0) {
+          e->Box({0, side * (width / 2 - 0.03), clearance + thickness + railing / 2}, {length / 2, 0.03, railing / 2},
+                 pillar_material);
+        }
+      }
+    } else if (kind == "ramp") {
+      const double length = r.GetPositive("length_m");
+      const double width = r.GetPositive("width_m");
+      const double angle = r.GetInRange("angle_deg", 0.1, 45.0, 10.0) * kDegToRad;
+      const double thickness = r.GetPositive("thickness_m", 0.3);
+      const double platform = r.GetNonNegative("platform_length_m", 0.0);
+      const double rise = length * std::tan(angle);
+      // The top face runs from the ground line at x = 0 to (length, rise); extending it by `bury` below
+      // ground makes the foot meet the terrain without a step.
+      const double bury = thickness / std::sin(angle) + 0.1;
+      const double slope_len = length / std::cos(angle) + bury;
+      const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle));
+      const Eigen::Vector3d normal(-std::sin(angle), 0, std::cos(angle));
+      const Eigen::Vector3d top_mid = along * (0.5 * slope_len - bury);
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      e->Box(top_mid - normal * (thickness / 2), {slope_len / 2, width / 2, thickness / 2}, material, R);
+      if (platform > 0) e->GroundedBox({length + platform / 2, 0}, {platform / 2, width / 2}, rise, material);
+    } else if (kind == "desk") {
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      const double top_t = r.GetPositive("top_thickness_m", 0.04);
+      const double leg = r.GetPositive("leg_size_m", 0.05);
+      if (top_t >= size.z() || 2 * leg >= size.x() || 2 * leg >= size.y()) r.Fail("size", "too small for its top and legs");
+      e->Box({0, 0, size.z() - top_t / 2}, {size.x() / 2, size.y() / 2, top_t / 2}, material);
+      for (int sx = -1; sx <= 1; sx += 2) {
+        for (int sy = -1; sy <= 1; sy += 2) {
+          e->GroundedBox({sx * (size.x() / 2 - leg / 2), sy * (size.y() / 2 - leg / 2)}, {leg / 2, leg / 2},
+                         size.z() - top_t, material);
+        }
+      }
+    } else if (kind == "shelf") {
+      // Open side faces local +x; the back panel is at -x.
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      const int boards = GetCount(r, "boards", 4, 1, kMaxRepeat);
+      const double t = r.GetPositive("board_thickness_m", 0.03);
+      if (3 * t >= size.x() || 3 * t >= size.y() || (boards + 1) * t >= size.z()) r.Fail("size", "too small for its boards");
+      const Eigen::Vector2d half = size.head<2>() / 2;
+      e->GroundedBox({0, -half.y() + t / 2}, {half.x(), t / 2}, size.z(), material);
+      e->GroundedBox({0, half.y() - t / 2}, {half.x(), t / 2}, size.z(), material);
+      e->GroundedBox({-half.x() + t / 2, 0}, {t / 2, half.y() - t}, size.z(), material);
+      for (int k = 0; k < boards; ++k) {
+        const double z = 0.05 + (size.z() - 0.05 - t) * k / std::max(1, boards - 1) + t / 2;
+        e->Box({t / 2, 0, z}, {half.x() - t / 2, half.y() - t, t / 2}, material);
+      }
+    } else if (kind == "cabinet") {
+      // Doors face local +x.
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      const int door_material = MaterialIndex(r, "door_material", material);
+      e->GroundedBox({-0.01, 0}, {size.x() / 2 - 0.01, size.y() / 2}, size.z(), material);
+      e->Box({size.x() / 2 - 0.01, 0, size.z() / 2 + 0.02}, {0.01, size.y() / 2 - 0.01, size.z() / 2 - 0.04}, door_material);
+    } else if (kind == "poster") {
+      // Base = bottom centre of the poster; its face looks along local +x.
+      const Eigen::Vector2d size = GetSize2(r, "size");
+      const double t = r.GetPositive("thickness_m", 0.005);
+      e->Box({t / 2, 0, size.y() / 2}, {t / 2, size.x() / 2, size.y() / 2}, material);
+    }
+  }
+
+  struct TreeParams {
+    double trunk_radius_m = 0.2;
+    double trunk_height_m = 2.5;  // clear height under the canopy
+    double canopy_radius_m = 2.0;
+    int canopy_spheres = 1;
+    int canopy_material = 0;
+  };
+
+  void EmitTree(const TreeParams& p, int trunk_material, Emitter* e) {
+    const double r = p.canopy_radius_m;
+    e->GroundedCylinder({0, 0}, p.trunk_radius_m, p.trunk_height_m + 0.5 * r, trunk_material);
+    e->Sphere({0, 0, p.trunk_height_m + r}, r, p.canopy_material);
+    for (int k = 1; k < p.canopy_spheres; ++k) {
+      const double a = 2 * kPi * (k - 1) / (p.canopy_spheres - 1);
+      e->Sphere({0.6 * r * std::cos(a), 0.6 * r * std::sin(a), p.trunk_height_m + 1.1 * r}, 0.65 * r, p.canopy_material);
+    }
+  }
+
+  void EmitPole(double radius, double height, double head, int material, Emitter* e) {
+    e->GroundedCylinder({0, 0}, radius, height, material);
+    if (head > 0) e->Sphere({0, 0, height}, head, material);
+  }
+
+  void ParseWall(const YamlReader& r) {
+    const Eigen::Vector2d from = GetPoint2(r, "from"), to = GetPoint2(r, "to");
+    const double length = (to - from).norm();
+    if (length < 1e-6) r.Fail("to", "wall has zero length");
+    const double height = r.GetPositive("height_m");
+    const double thickness = r.GetPositive("thickness_m", 0.2);
+    const int material = MaterialIndex(r, "material");
+    const bool on_ground = r.Get<bool>("on_ground", true);
+    const double z = r.Get<double>("z", 0.0);
+    // Gaps along the wall (doors), as [start, end] distances from `from`.
+    std::vector<std::pair<double, double>> gaps;
+    std::vector<double> lintel_heights;
+    if (auto doors = r.OptionalChild("doors")) {
+      for (const YamlReader& d : doors->Items()) {
+        const double at = d.Get<double>("at_m");
+        const double w = d.GetPositive("width_m");
+        const double h = d.GetNonNegative("height_m", 0.0);
+        d.Finish();
+        if (at - w / 2 < 0 || at + w / 2 > length) d.Fail("at_m", "door does not fit inside the wall");
+        if (h >= height) d.Fail("height_m", "door must be lower than the wall");
+        gaps.emplace_back(at - w / 2, at + w / 2);
+        lintel_heights.push_back(h);
+      }
+    }
+    std::vector<std::size_t> order(gaps.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gaps[a].first < gaps[b].first; });
+    const Eigen::Vector2d mid = 0.5 * (from + to);
+    const double yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = RotationFromRpy({0, 0, yaw});
+    T.translation() = Eigen::Vector3d(mid.x(), mid.y(), z + (on_ground ? world_.terrain.HeightAt(mid.x(), mid.y()) : 0.0));
+    Emitter e{this, T, on_ground, static_cast<int>(world_.objects.size()) - 1};
+    double start = 0.0;
+    auto segment = [&](double a, double b) {
+      if (b - a > 1e-6) e.GroundedBox({0.5 * (a + b) - length / 2, 0}, {0.5 * (b - a), thickness / 2}, height, material);
+    };
+    for (std::size_t i : order) {
+      if (gaps[i].first < start - 1e-9) r.Fail("doors", "doors overlap");
+      segment(start, gaps[i].first);
+      if (lintel_heights[i] > 0) {
+        const double h = height - lintel_heights[i];
+        e.Box({0.5 * (gaps[i].first + gaps[i].second) - length / 2, 0, lintel_heights[i] + h / 2},
+              {0.5 * (gaps[i].second - gaps[i].first), thickness / 2, h / 2}, material);
+      }
+      start = gaps[i].second;
+    }
+    segment(start, length);
+  }
+
+  // ---- scatter ----
+  void ParseScatter(const YamlReader& r, int index) {
+    if (!r.Has("template")) r.Get<std::string>("template");  // throws "required key is missing"
+    const std::string templ = r.GetEnum("template", {"tree", "pole"}, "");
+    const int count = GetCount(r, "count", 0, 0, kMaxScatterCount);
+    const uint64_t seed = r.Get<uint64_t>("seed", static_cast<uint64_t>(world_.seed) * 1000003ull + index);
+    const double spacing = r.GetNonNegative("min_spacing_m", 0.0);
+    const double path_clearance = r.GetNonNegative("path_clearance_m", 1.0);
+    const double object_clearance = r.GetNonNegative("object_clearance_m", 1.0);
+    const int material = MaterialIndex(r, "material");
+    // Region: a rectangle [xmin, ymin, xmax, ymax] or a polygon.
+    const YamlReader region = r.Child("region");
+    std::vector<Eigen::Vector2d> polygon;
+    Eigen::AlignedBox2d box;
+    if (region.Has("rectangle") == region.Has("polygon")) region.FailHere("region needs exactly one of 'rectangle' or 'polygon'");
+    if (region.Has("rectangle")) {
+      const Eigen::VectorXd v = region.GetVector("rectangle", 4);
+      if (!(v[2] > v[0] && v[3] > v[1])) region.Fail("rectangle", "expected [xmin, ymin, xmax, ymax] with max > min");
+      box = Eigen::AlignedBox2d(Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3]));
+    } else {
+      polygon = GetPoints2(region, "polygon", 3);
+      for (const auto& p : polygon) box.extend(p);
+    }
+    region.Finish();
+    TreeParams tree;
+    Range trunk_r{0.15, 0.3}, trunk_h{2.3, 3.5}, canopy_r{1.5, 3.0}, pole_r{0.06, 0.1}, pole_h{3.0, 5.0}, head_r{0, 0};
+    if (templ == "tree") {
+      trunk_r = GetPositiveRange(r, "trunk_radius_m", trunk_r);
+      trunk_h = GetPositiveRange(r, "trunk_height_m", trunk_h);
+      canopy_r = GetPositiveRange(r, "canopy_radius_m", canopy_r);
+      tree.canopy_spheres = GetCount(r, "canopy_spheres", 1, 1, 16);
+      tree.canopy_material = MaterialIndex(r, "canopy_material");
+    } else {
+      pole_r = GetPositiveRange(r, "radius_m", pole_r);
+      pole_h = GetPositiveRange(r, "height_m", pole_h);
+      if (r.Has("head_radius_m")) head_r = GetPositiveRange(r, "head_radius_m", head_r);
+    }
+    r.Finish();
+
+    // Ground-level obstacles present before this scatter (canopies, decks and eaves are high up).
+    std::vector<Eigen::AlignedBox2d> obstacles;
+    for (const Shape& s : world_.shapes) {
+      const Eigen::AlignedBox3d b = ShapeBounds(s);
+      const Eigen::Vector3d c = b.center();
+      if (b.min().z() < world_.terrain.HeightAt(c.x(), c.y()) + 2.0) {
+        obstacles.emplace_back(b.min().head<2>(), b.max().head<2>());
+      }
+    }
+    // Buckets over the region so each attempt checks only nearby trunks and obstacles (large counts stay fast).
+    const double max_radius = templ == "tree" ? trunk_r.hi : pole_r.hi;
+    const double bucket = std::max({spacing, 2.0, std::sqrt(box.volume() / std::max(1, count))});
+    const Eigen::Vector2d b0 = box.min();
+    const int bnx = std::min(2048, static_cast<int>(std::ceil(box.sizes().x() / bucket)) + 1);
+    const int bny = std::min(2048, static_cast<int>(std::ceil(box.sizes().y() / bucket)) + 1);
+    auto bucket_index = [&](double v, double origin, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - origin) / bucket)), 0, n - 1);
+    };
+    std::vector<std::vector<Eigen::Vector2d>> placed_in(static_cast<std::size_t>(bnx) * bny);
+    std::vector<std::vector<int>> obstacles_in(static_cast<std::size_t>(bnx) * bny);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const double grow = object_clearance + max_radius;
+      const Eigen::AlignedBox2d& ob = obstacles[k];
+      if (ob.exteriorDistance(box.center()) > box.diagonal().norm() / 2 + grow) continue;
+      for (int by = bucket_index(ob.min().y() - grow, b0.y(), bny); by <= bucket_index(ob.max().y() + grow, b0.y(), bny); ++by)
+        for (int bx = bucket_index(ob.min().x() - grow, b0.x(), bnx); bx <= bucket_index(ob.max().x() + grow, b0.x(), bnx); ++bx)
+          obstacles_in[static_cast<std::size_t>(by) * bnx + bx].push_back(static_cast<int>(k));
+    }
+    std::mt19937_64 rng(seed);
+    int placed_count = 0;
+    const long max_attempts = 200L * std::max(1, count) + 10000;
+    long attempts = 0;
+    while (placed_count < count) {
+      if (++attempts > max_attempts) {
+        r.Fail("count", "could place only " + std::to_string(placed_count) + " of " + std::to_string(count) +
+                            " objects in the region with the given spacing and clearances");
+      }
+      const Eigen::Vector2d p(Draw(rng, {box.min().x(), box.max().x()}), Draw(rng, {box.min().y(), box.max().y()}));
+      const double radius = Draw(rng, templ == "tree" ? trunk_r : pole_r);
+      const double yaw = Draw(rng, {0, 2 * kPi});
+      const double size_u = Uniform01(rng), size_v = Uniform01(rng), size_w = Uniform01(rng);
+      if (!polygon.empty() && !InsidePolygon(polygon, p)) continue;
+      const int bx = bucket_index(p.x(), b0.x(), bnx), by = bucket_index(p.y(), b0.y(), bny);
+      bool ok = true;
+      for (int y = std::max(0, by - 1); ok && y <= std::min(bny - 1, by + 1); ++y)
+        for (int x = std::max(0, bx - 1); ok && x <= std::min(bnx - 1, bx + 1); ++x)
+          for (const Eigen::Vector2d& q : placed_in[static_cast<std::size_t>(y) * bnx + x]) ok = ok && (p - q).norm() >= spacing;
+      for (int k : obstacles_in[static_cast<std::size_t>(by) * bnx + bx]) {
+        ok = ok && obstacles[k].exteriorDistance(p) - radius >= object_clearance;
+      }
+      for (const WorldPath& path : world_.paths) ok = ok && path.DistanceM(p) - path.width_m / 2 - radius >= path_clearance;
+      if (!ok) continue;
+      placed_in[static_cast<std::size_t>(by) * bnx + bx].push_back(p);
+      const int k = placed_count++;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = RotationFromRpy({0, 0, yaw});
+      T.translation() = Eigen::Vector3d(p.x(), p.y(), world_.terrain.HeightAt(p.x(), p.y()));
+      BeginObject(templ, templ + "_s" + std::to_string(index) + "_" + std::to_string(k));
+      Emitter e{this, T, true, static_cast<int>(world_.objects.size()) - 1};
+      if (templ == "tree") {
+        TreeParams t = tree;
+        t.trunk_radius_m = radius;
+        t.trunk_height_m = trunk_h.lo + (trunk_h.hi - trunk_h.lo) * size_u;
+        t.canopy_radius_m = canopy_r.lo + (canopy_r.hi - canopy_r.lo) * size_v;
+        EmitTree(t, material, &e);
+      } else {
+        EmitPole(radius, pole_h.lo + (pole_h.hi - pole_h.lo) * size_u, head_r.lo + (head_r.hi - head_r.lo) * size_w,
+                 material, &e);
+      }
+      EndObject();
+    }
+  }
+
+  static bool InsidePolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+    bool inside = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+      if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
+          p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x()) {
+        inside = !inside;
+      }
+    }
+    return inside;
+  }
+
+  const YamlReader& root_;
+  std::vector<std::filesystem::path>* chain_;
+  WorldDescription world_;
+  bool user_default_ = false;
+  bool included_ = false;  // world_ started as an included world
+};
+
+WorldDescription LoadWorldFile(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain) {
+  const YamlReader root = YamlReader::LoadFile(file);
+  std::error_code ec;
+  chain.push_back(std::filesystem::weakly_canonical(file, ec));
+  WorldDescription world = Loader(root, &chain).Load();
+  chain.pop_back();
+  world.source = file;
+  // This file first, then what it includes (the included world's own list).
+  world.source_files.insert(world.source_files.begin(), file);
+  return world;
+}
+
+}  // namespace
+
+WorldDescription LoadWorld(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> chain;
+  return LoadWorldFile(file, chain);
+}
+
+WorldDescription LoadWorldFromString(const std::string& yaml, const std::string& name) {
+  const YamlReader root = YamlReader::LoadString(yaml, name);
+  std::vector<std::filesystem::path> chain;
+  return Loader(root, &chain).Load();
+}
+
+std::vector<std::filesystem::path> WorldSourceFiles(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> files, chain;
+  std::filesystem::path current = file;
+  for (;;) {
+    const YamlReader root = YamlReader::LoadFile(current);
+    std::error_code ec;
+    chain.push_back(std::filesystem::weakly_canonical(current, ec));
+    files.push_back(current);
+    if (!root.Has("include")) return files;
+    current = ResolveInclude(root, chain);
+  }
+}
+
+void ApplyLighting(Lighting& l, const YamlReader& r) {
+  if (auto d = r.OptionalVector("sun_direction", 3)) {
+    if (d->norm() < 1e-9) r.Fail("sun_direction", "must not be the zero vector");
+    l.sun_direction = d->normalized();
+  }
+  l.sun_color = GetColor(r, "sun_color", l.sun_color, 10.0);
+  l.ambient = GetColor(r, "ambient", l.ambient, 10.0);
+  l.sky_zenith = GetColor(r, "sky_zenith", l.sky_zenith);
+  l.sky_horizon = GetColor(r, "sky_horizon", l.sky_horizon);
+  r.Finish();
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,201 @@
+// Map files: both kinds round-trip exactly, and every class of bad file (missing, truncated, corrupted,
+// wrong magic, wrong version, bad cell size, trailing bytes) throws InputError naming the file and the defect.
+#include "localizer/map/map_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <unistd.h>
+
+#include "localizer/map/elevation_map.h"
+#include "localizer/common/input_error.h"
+#include "localizer/map/mls_map.h"
+
+namespace simloc {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir() { return fs::temp_directory_path() / ("simloc_map_io_test_" + std::to_string(::getpid())); }
+
+fs::path TempPath(const std::string& name) {
+  fs::create_directories(TempDir());
+  return TempDir() / name;
+}
+
+class RemoveTempDir : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(TempDir()); }
+};
+const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
+
+MlsMap SmallMls() {
+  MapGrid grid{0.2, -3.0, 4.0, 7, 5};
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    cells[c].push_back({0.01f * c, 0.1f, 0.002f});
+    if (c % 3 == 0) cells[c].push_back({4.0f + 0.01f * c, 0.5f, 0.01f});
+  }
+  cells[11].clear();
+  MlsMapParams params;
+  params.clearance_m = 0.7;
+  params.gap_threshold_m = 0.25;
+  return MlsMap::FromCells(grid, params, cells);
+}
+
+ElevationMap SmallElevation() {
+  MapGrid grid{0.25, 1.0, -2.0, 6, 4};
+  std::vector<float> h(grid.NumCells());
+  for (std::size_t c = 0; c < h.size(); ++c) h[c] = 0.1f * c;
+  h[5] = std::numeric_limits<float>::quiet_NaN();
+  return ElevationMap(grid, h);
+}
+
+std::vector<char> ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void WriteBytes(const fs::path& path, const std::vector<char>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Expects LoadMap to throw an InputError naming the file whose message contains `what`.
+void ExpectBadFile(const fs::path& path, const std::string& what) {
+  try {
+    LoadMap(path);
+    ADD_FAILURE() << "no error for " << path << " (expected '" << what << "')";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIoTest, MlsRoundTripsExactly) {
+  const MlsMap map = SmallMls();
+  const fs::path path = TempPath("round.slmap");
+  SaveMap(map, path);
+  const LoadedMap loaded = LoadMapWithInfo(path);
+  ASSERT_EQ(loaded.map->Kind(), "mls");
+  const auto& back = dynamic_cast<const MlsMap&>(*loaded.map);
+  EXPECT_EQ(back.grid().cell_m, map.grid().cell_m);
+  EXPECT_EQ(back.grid().origin_x_m, map.grid().origin_x_m);
+  EXPECT_EQ(back.grid().cols, map.grid().cols);
+  EXPECT_EQ(back.grid().rows, map.grid().rows);
+  EXPECT_EQ(back.cell_offsets(), map.cell_offsets());
+  const std::vector<MlsPatch> back_patches = back.patches(), patches = map.patches();
+  ASSERT_EQ(back_patches.size(), patches.size());
+  EXPECT_EQ(std::memcmp(back_patches.data(), patches.data(), patches.size() * sizeof(MlsPatch)), 0);
+  EXPECT_FLOAT_EQ(back.params().clearance_m, 0.7);
+  EXPECT_FLOAT_EQ(back.params().gap_threshold_m, 0.25);
+  EXPECT_EQ(loaded.info.num_patches, map.patches().size());
+  EXPECT_EQ(loaded.info.file_bytes, fs::file_size(path));
+  EXPECT_EQ(back.GroundHeights(-2.9, 4.1), map.GroundHeights(-2.9, 4.1));
+  EXPECT_EQ(back.Cast({-2.5, 4.5, 2.0}, {0, 0, 1}, 10.0), map.Cast({-2.5, 4.5, 2.0}, {0, 0, 1}, 10.0));
+}
+
+TEST(MapIoTest, ElevationRoundTripsExactlyIncludingUnknownCells) {
+  const ElevationMap map = SmallElevation();
+  const fs::path path = TempPath("round_elev.slmap");
+  SaveMap(map, path);
+  const auto loaded = LoadMap(path);
+  ASSERT_EQ(loaded->Kind(), "elevation");
+  const auto& back = dynamic_cast<const ElevationMap&>(*loaded);
+  ASSERT_EQ(back.heights_m().size(), map.heights_m().size());
+  EXPECT_EQ(std::memcmp(back.heights_m().data(), map.heights_m().data(), map.heights_m().size() * sizeof(float)), 0);
+  EXPECT_TRUE(std::isnan(back.heights_m()[5]));
+  // Saving the loaded map again gives the same bytes.
+  const fs::path again = TempPath("round_elev2.slmap");
+  SaveMap(back, again);
+  EXPECT_EQ(ReadBytes(path), ReadBytes(again));
+}
+
+TEST(MapIoTest, TruncatedFilesAreRejected) {
+  const fs::path good = TempPath("good.slmap");
+  SaveMap(SmallMls(), good);
+  const std::vector<char> bytes = ReadBytes(good);
+  for (std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{50}, kMapFileHeaderBytes, bytes.size() - 1}) {
+    const fs::path bad = TempPath("truncated_" + std::to_string(keep) + ".slmap");
+    WriteBytes(bad, std::vector<char>(bytes.begin(), bytes.begin() + keep));
+    ExpectBadFile(bad, keep < 8 ? "not a simloc map" : "truncated");
+  }
+}
+
+TEST(MapIoTest, CorruptedPayloadFailsTheChecksum) {
+  const fs::path good = TempPath("good2.slmap");
+  SaveMap(SmallElevation(), good);
+  std::vector<char> bytes = ReadBytes(good);
+  bytes[kMapFileHeaderBytes + 17] ^= 0x40;
+  const fs::path bad = TempPath("corrupt.slmap");
+  WriteBytes(bad, bytes);
+  ExpectBadFile(bad, "checksum");
+  // A corrupted origin in the header is covered by the checksum as well.
+  bytes = ReadBytes(good);
+  bytes[25] ^= 0x01;
+  WriteBytes(bad, bytes);
+  ExpectBadFile(bad, "checksum");
+}
+
+TEST(MapIoTest, WrongMagicKindVersionAndCellAreRejected) {
+  const fs::path good = TempPath("good3.slmap");
+  SaveMap(SmallMls(), good);
+  const std::vector<char> bytes = ReadBytes(good);
+  const fs::path bad = TempPath("bad_header.slmap");
+
+  std::vector<char> b = bytes;
+  b[0] = 'X';
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "not a simloc map");
+
+  b = bytes;
+  b[6] = 'Q';
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "kind");
+
+  b = bytes;
+  const uint32_t version = 7;
+  std::memcpy(b.data() + 8, &version, sizeof(version));
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "version 7");
+
+  for (double cell : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    b = bytes;
+    std::memcpy(b.data() + 16, &cell, sizeof(cell));
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "must be > 0");
+  }
+
+  b = bytes;
+  const int32_t cols = 0;
+  std::memcpy(b.data() + 40, &cols, sizeof(cols));
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "grid size");
+
+  b = bytes;
+  b.push_back(0);
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "trailing");
+
+  ExpectBadFile(TempPath("does_not_exist.slmap"), "no such map file");
+}
+
+TEST(MapIoTest, PreviewMarksMultiLevelCells) {
+  const MlsMap map = SmallMls();
+  const fs::path png = TempPath("preview.png");
+  WriteMapPreviewPng(map, png);
+  const cv::Mat image = cv::imread(png.string());
+  ASSERT_EQ(image.cols, 7);
+  ASSERT_EQ(image.rows, 5);
+  // Cell 0 = (0, 0) has two patches: bottom-left pixel is magenta (BGR 255, 0, 255); cell 1 has one.
+  EXPECT_EQ(image.at<cv::Vec3b>(4, 0), cv::Vec3b(255, 0, 255));
+  EXPECT_NE(image.at<cv::Vec3b>(4, 1), cv::Vec3b(255, 0, 255));
+  // Cell 11 = (4, 1) is unknown: dark grey.
+  EXPECT_EQ(image.at<cv::Vec3b>(3, 4), cv::Vec3b(40, 40, 40));
+}
+
+}  // namespace
+}  // namespace simloc

@@ -1,0 +1,221 @@
+// MlsMap: exact casting against an independent brute-force ray/box intersection over every patch, pyramid walk
+// equal to the plain walk, multi-level GroundHeights (bridge, canopy, low ceiling, wall), patch formation.
+#include "localizer/map/mls_map.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "localizer/common/input_error.h"
+#include "tests/localizer/test_support/map_test_util.h"
+
+namespace simloc {
+namespace {
+
+constexpr double kTolerance = 1e-9;
+
+// Ground with random overhangs (decks, canopies), thin horizontal surfaces and walls.
+MlsMap RandomMap(int cols, int rows, double cell_m, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  MapGrid grid{cell_m, 0.7, -2.2, cols, rows};
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      auto& cell = cells[grid.Index(i, j)];
+      const float r = u(rng);
+      if (r < 0.03f) continue;  // unknown
+      const float ground = 0.4f * std::sin(0.04f * i) + 0.2f * std::cos(0.09f * j);
+      if (r < 0.08f) {  // wall from the ground up
+        cell.push_back({ground + 1.0f + 2.0f * u(rng), 1.0f + 2.0f * u(rng), 0.0f});
+        continue;
+      }
+      cell.push_back({ground, 0.1f, 0.001f});
+      if (r > 0.75f) cell.push_back({ground + 1.0f + 0.3f * u(rng), 0.0f, 0.0f});  // thin shelf
+      if (r > 0.85f) cell.push_back({ground + 3.0f + 2.0f * u(rng), 0.3f + u(rng), 0.01f});  // deck or canopy
+    }
+  return MlsMap::FromCells(grid, MlsMapParams{}, cells);
+}
+
+std::optional<double> BruteForce(const MlsMap& map, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                 double max_range) {
+  const MapGrid& g = map.grid();
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i)
+      for (const MlsPatch& p : map.Patches(i, j)) {
+        const double lo[3] = {g.origin_x_m + i * g.cell_m, g.origin_y_m + j * g.cell_m, double(p.z_m) - p.depth_m};
+        const double hi[3] = {lo[0] + g.cell_m, lo[1] + g.cell_m, p.z_m};
+        if (o.x() >= lo[0] && o.x() < hi[0] && o.y() >= lo[1] && o.y() < hi[1] && o.z() > lo[2] && o.z() < hi[2])
+          continue;  // starting inside is not entering
+        if (const auto t = map_test::RayBoxEntry(o, d, lo, hi, max_range)) best = std::min(best, *t);
+      }
+  if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
+  return best;
+}
+
+using map_test::RandomDirection;
+
+TEST(MlsMapTest, CastMatchesBruteForceIntervalModel) {
+  const MlsMap map = RandomMap(40, 36, 0.25, 4);
+  std::mt19937 rng(8);
+  const MapBounds b = map.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m - 2, b.max_x_m + 2), uy(b.min_y_m - 2, b.max_y_m + 2),
+      uz(-0.5, 6.0);
+  int hits = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+    const Eigen::Vector3d d = RandomDirection(rng, 1.5);
+    const auto expected = BruteForce(map, o, d, 15.0);
+    const auto got = map.Cast(o, d, 15.0);
+    ASSERT_EQ(expected.has_value(), got.has_value()) << "ray " << k;
+    if (expected) {
+      EXPECT_NEAR(*expected, *got, kTolerance) << "ray " << k;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
+TEST(MlsMapTest, PyramidWalkEqualsPlainWalkExactly) {
+  const MlsMap map = RandomMap(400, 300, 0.1, 12);
+  std::mt19937 rng(6);
+  const MapBounds b = map.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uz(0.0, 6.0);
+  int hits = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+    const Eigen::Vector3d d = RandomDirection(rng, 0.8);
+    const auto plain = map.CastPlain(o, d, 30.0);
+    const auto fast = map.Cast(o, d, 30.0);
+    ASSERT_EQ(plain.has_value(), fast.has_value()) << "ray " << k;
+    if (plain) {
+      ASSERT_EQ(*plain, *fast) << "ray " << k;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 5000);
+}
+
+TEST(MlsMapTest, RayPassesUnderADeckAndHitsThePillarBeyond) {
+  MapGrid grid{1.0, 0.0, 0.0, 10, 1};
+  std::vector<std::vector<MlsPatch>> cells(10);
+  for (int i = 0; i < 10; ++i) cells[i].push_back({0.0f, 0.05f, 0.0f});  // road
+  for (int i = 2; i < 6; ++i) cells[i].push_back({5.0f, 0.5f, 0.0f});    // deck [4.5, 5]
+  cells[8] = {{5.0f, 5.05f, 0.0f}};                                      // pillar from the road to the deck
+  const MlsMap map = MlsMap::FromCells(grid, MlsMapParams{}, cells);
+  const auto under = map.Cast({0.5, 0.5, 1.0}, {1, 0, 0}, 20);
+  ASSERT_TRUE(under);
+  EXPECT_NEAR(*under, 7.5, kTolerance);
+  // Looking up from under the deck hits its bottom.
+  const auto up = map.Cast({3.5, 0.5, 1.0}, {0, 0, 1}, 20);
+  ASSERT_TRUE(up);
+  EXPECT_NEAR(*up, 3.5, kTolerance);
+  // From above, the deck top.
+  const auto down = map.Cast({3.5, 0.5, 8.0}, {0, 0, -1}, 20);
+  ASSERT_TRUE(down);
+  EXPECT_NEAR(*down, 3.0, kTolerance);
+}
+
+TEST(MlsMapTest, DepthZeroPatchIsHitWhenTheRayCrossesItsHeight) {
+  MapGrid grid{1.0, 0.0, 0.0, 4, 1};
+  std::vector<std::vector<MlsPatch>> cells(4);
+  cells[2].push_back({1.0f, 0.0f, 0.0f});
+  const MlsMap map = MlsMap::FromCells(grid, MlsMapParams{}, cells);
+  const Eigen::Vector3d d = Eigen::Vector3d(1, 0, -0.5).normalized();
+  // z = 2 - 0.5 (x - 0.5) crosses 1 at x = 2.5, inside cell 2.
+  const auto r = map.Cast({0.5, 0.5, 2.0}, d, 20);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(*r, 2.0 / d.x(), kTolerance);
+  // Crossing z = 1 at x = 1.5 (cell 1, empty) never meets the shelf.
+  EXPECT_FALSE(map.Cast({0.5, 0.5, 1.5}, d, 20));
+}
+
+TEST(MlsMapTest, GroundHeightsAreTheTopsWithClearanceAbove) {
+  MapGrid grid{1.0, 0.0, 0.0, 5, 1};
+  MlsMapParams params;
+  params.clearance_m = 0.6;
+  params.max_ground_depth_m = 1.0;
+  std::vector<std::vector<MlsPatch>> cells(5);
+  cells[0] = {{0.0f, 0.05f, 0.0f}, {5.0f, 0.6f, 0.0f}};  // road under a bridge deck: both drivable
+  cells[1] = {{0.0f, 0.05f, 0.0f}, {8.0f, 5.0f, 0.1f}};  // ground under a canopy: only the ground
+  cells[2] = {{0.0f, 0.05f, 0.0f}, {0.9f, 0.4f, 0.0f}};  // 0.45 m under a table top: neither drivable
+  cells[3] = {{3.0f, 3.05f, 0.0f}};                      // wall from the ground: no ground
+  const MlsMap map = MlsMap::FromCells(grid, params, cells);
+  EXPECT_EQ(map.GroundHeights(0.5, 0.5), (std::vector<double>{0.0, 5.0}));
+  EXPECT_EQ(map.GroundHeights(1.5, 0.5), (std::vector<double>{0.0}));
+  EXPECT_EQ(map.GroundHeights(2.5, 0.5), (std::vector<double>{0.9f}));
+  EXPECT_TRUE(map.GroundHeights(3.5, 0.5).empty());
+  EXPECT_TRUE(map.GroundHeights(4.5, 0.5).empty());
+  EXPECT_TRUE(map.GroundHeights(9.5, 0.5).empty());
+  EXPECT_EQ(map.MultiLevelCells(), 3u);
+  EXPECT_EQ(map.OccupiedCells(), 4u);
+}
+
+TEST(MlsMapTest, PatchesFromIntervalsMergesGapsBelowTheThreshold) {
+  const auto patches = PatchesFromIntervals({{4.5, 5.0}, {-0.1, 0.0}, {-0.08, 0.02}, {0.1, 0.2}, {4.9, 5.1}}, 0.3);
+  ASSERT_EQ(patches.size(), 2u);
+  EXPECT_FLOAT_EQ(patches[0].z_m, 0.2f);
+  EXPECT_FLOAT_EQ(patches[0].depth_m, 0.3f);
+  EXPECT_FLOAT_EQ(patches[1].z_m, 5.1f);
+  EXPECT_FLOAT_EQ(patches[1].depth_m, 0.6f);
+  EXPECT_NEAR(patches[1].variance_m2, 0.0025, 1e-6);
+  // Zero-depth intervals and a zero threshold keep distinct heights apart.
+  EXPECT_EQ(PatchesFromIntervals({{1, 1}, {1, 1}, {2, 2}}, 0.0).size(), 2u);
+  EXPECT_TRUE(PatchesFromIntervals({}, 0.3).empty());
+  // A smooth surface (tops within 5 cm) takes the mean top.
+  const auto smooth = PatchesFromIntervals({{-0.1, 0.0}, {-0.08, 0.02}, {-0.06, 0.04}}, 0.3);
+  ASSERT_EQ(smooth.size(), 1u);
+  EXPECT_NEAR(smooth[0].z_m, 0.02, 1e-6);
+  EXPECT_NEAR(smooth[0].depth_m, 0.12, 1e-6);
+}
+
+TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {
+  const MlsMap map = RandomMap(200, 200, 0.1, 10);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(1, 20), uy(-2, 17), uz(0.0, 4.0);
+  std::vector<Ray> rays(5000);
+  for (auto& ray : rays) {
+    ray.origin_m = Eigen::Vector3f(ux(rng), uy(rng), uz(rng));
+    ray.direction = RandomDirection(rng, 0.8).cast<float>();
+  }
+  // Every other ray carries its own, shorter limit; the batch must stop it there like a single cast would.
+  std::uniform_real_distribution<float> ulimit(0.5f, 40.0f);
+  for (std::size_t k = 0; k < rays.size(); k += 2) rays[k].max_range_m = ulimit(rng);
+  std::vector<float> one(rays.size()), two(rays.size()), all(rays.size());
+  map.CastBatch(rays, 30.0, one, 1);
+  map.CastBatch(rays, 30.0, two, 2);
+  map.CastBatch(rays, 30.0, all, 0);
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    ASSERT_EQ(one[k], two[k]);
+    ASSERT_EQ(one[k], all[k]);
+    const double limit_m = std::min(30.0, static_cast<double>(rays[k].max_range_m));
+    const auto single = map.Cast(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), limit_m);
+    ASSERT_EQ(one[k], single ? static_cast<float>(*single) : -1.0f);
+  }
+}
+
+TEST(MlsMapTest, NonFiniteRaysMissInsteadOfHanging) {
+  const MlsMap map = RandomMap(20, 20, 0.1, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {nan, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({nan, 0.0, 1.0}, {1.0, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {inf, 0.0, 0.0}, 10.0));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, nan));
+  EXPECT_FALSE(map.Cast({1.0, 0.0, 1.0}, {1.0, 0.0, 0.0}, -1.0));
+}
+
+TEST(MlsMapTest, RejectsInconsistentStorage) {
+  const MapGrid grid{0.1, 0, 0, 2, 1};
+  EXPECT_THROW(MlsMap(grid, {}, {0, 1}, {{0, 0, 0}}), InputError);               // too few offsets
+  EXPECT_THROW(MlsMap(grid, {}, {0, 2, 1}, {{0, 0, 0}}), InputError);            // descending
+  EXPECT_THROW(MlsMap(grid, {}, {0, 2, 2}, {{1, 0, 0}, {1.5, 1, 0}}), InputError);  // overlapping
+  EXPECT_THROW(MlsMap(grid, {}, {0, 1, 1}, {{1, -1, 0}}), InputError);           // negative depth
+  EXPECT_THROW(MlsMap(MapGrid{-0.1, 0, 0, 2, 1}, {}, {0, 0, 0}, {}), InputError);
+}
+
+}  // namespace
+}  // namespace simloc

@@ -1,0 +1,263 @@
+// MclLocalizer through its message interface: update scheduling by odometry distance, diagnostics, the
+// estimate carried forward by odometry, global localization in a small room, and byte-identical results for
+// any thread count.
+#include "localizer/mcl/mcl_localizer.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+#include <numbers>
+
+#include "localizer/common/pose.h"
+#include "tests/localizer/test_support/mcl_test_map.h"
+
+namespace simloc {
+namespace {
+
+using testing::BoxWorldMap;
+
+struct DriveResult {
+  std::vector<UpdateDiagnostics> diagnostics;
+  PoseEstimate estimate;
+  Eigen::Isometry3d truth;
+  ParticleSet particles;
+};
+
+// Drives a rectangle-ish loop in the room: 0.05 m per scan, turning at the corners.
+DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3d truth) {
+  std::mt19937_64 sim_rng(99);
+  Eigen::Isometry3d odom = Eigen::Isometry3d::Identity();
+  DriveResult out;
+  for (int k = 0; k < scans; ++k) {
+    const double t = 0.1 * k;
+    const double turn = (k % 60 == 59) ? std::numbers::pi / 2 : 0.0;
+    const Eigen::Isometry3d step = MakePose(0.05, 0, 0, 0, 0, turn);
+    truth = truth * step;
+    // Odometry: 2 % long and slightly curved.
+    odom = odom * MakePose(0.051, 0.0005, 0, 0, 0, turn * 1.02);
+    Odometry o;
+    o.stamp_s = t;
+    o.T_odom_base = odom;
+    mcl.OnOdometry(o);
+    mcl.OnLaserScan(testing::SimulateScan(map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0), &sim_rng, t));
+    auto d = mcl.TakeDiagnostics();
+    out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
+  }
+  out.estimate = mcl.Estimate();
+  out.truth = truth;
+  out.particles = mcl.particles();
+  return out;
+}
+
+MclParams TrackingParams(const Eigen::Isometry3d& start) {
+  MclParams p;
+  p.filter.num_particles = 300;
+  p.filter.seed = 5;
+  p.filter.terrain.use_imu_attitude = false;
+  p.beam.max_beams = 30;
+  p.T_world_base_init = start;
+  p.init_sigma_xy_m = 0.2;
+  p.init_sigma_yaw_rad = DegToRad(5);
+  p.sensing.kind = SensingRequest::Kind::kTiltAngle;
+  p.sensing.tilt_rad = DegToRad(-3);
+  return p;
+}
+
+TEST(MclLocalizerTest, TracksARoomLoopAndSchedulesUpdatesByDistance) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  EXPECT_EQ(mcl.NextRequest().kind, SensingRequest::Kind::kTiltAngle);
+  const DriveResult r = Drive(mcl, *map, 200, start);
+  // 0.05 m per scan and update_min_trans 0.15 m: an update every third scan, plus the first scan.
+  EXPECT_NEAR(static_cast<double>(r.diagnostics.size()), 200 / 3.0, 3.0);
+  for (const auto& d : r.diagnostics) {
+    EXPECT_EQ(d.num_particles, 300);
+    EXPECT_GT(d.effective_sample_size, 0.0);
+    EXPECT_LE(d.weight_entropy, std::log(300.0) + 1e-9);
+  }
+  ASSERT_TRUE(r.estimate.valid);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.2);
+  const double yaw_err = WrapAngle(RpyFromRotation(r.estimate.T_world_base.linear()).yaw_rad -
+                                   RpyFromRotation(r.truth.linear()).yaw_rad);
+  EXPECT_LT(std::abs(yaw_err), DegToRad(3));
+}
+
+TEST(MclLocalizerTest, IdenticalForAnyThreadCount) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclParams p = TrackingParams(start);
+  p.beam.threads = 1;
+  MclLocalizer one(map, p);
+  p.beam.threads = 2;
+  MclLocalizer two(map, p);
+  const DriveResult a = Drive(one, *map, 40, start), b = Drive(two, *map, 40, start);
+  EXPECT_EQ(a.particles.x_m, b.particles.x_m);
+  EXPECT_EQ(a.particles.yaw_rad, b.particles.yaw_rad);
+  EXPECT_EQ(a.particles.log_weight, b.particles.log_weight);
+}
+
+// Global start over the whole room: 8,000 particles, 20 beams.
+MclParams GlobalParams() {
+  MclParams p = TrackingParams(Eigen::Isometry3d::Identity());
+  p.init = MclParams::InitMode::kGlobal;
+  p.filter.num_particles = 8000;
+  p.beam.max_beams = 20;
+  return p;
+}
+
+TEST(MclLocalizerTest, GlobalLocalizationInTheRoom) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = GlobalParams();
+  MclLocalizer mcl(map, p);
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  const DriveResult r = Drive(mcl, *map, 150, start);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.3);
+  int within = 0;
+  for (std::size_t i = 0; i < r.particles.size(); ++i)
+    within += std::hypot(r.particles.x_m[i] - r.truth.translation().x(), r.particles.y_m[i] - r.truth.translation().y()) < 1.0;
+  EXPECT_GT(within / 8000.0, 0.95);
+}
+
+TEST(MclLocalizerTest, ObserverSeesEveryUpdate) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  int seen = 0;
+  mcl.SetUpdateObserver([&](const UpdateDiagnostics& d, const ParticleSet& s, const PoseEstimate& e) {
+    EXPECT_EQ(d.update_index, seen++);
+    EXPECT_EQ(s.size(), 300u);
+    EXPECT_TRUE(e.valid);
+  });
+  Drive(mcl, *map, 30, start);
+  EXPECT_EQ(seen, mcl.update_count());
+  EXPECT_GT(seen, 5);
+}
+
+// Records the scans of every update instead of scoring them.
+class RecordingModel final : public MeasurementModel {
+ public:
+  explicit RecordingModel(std::vector<std::vector<LaserScan>>* calls) : calls_(calls) {}
+  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet&, std::span<double> out) const override {
+    calls_->emplace_back(scans.begin(), scans.end());
+    std::fill(out.begin(), out.end(), 0.0);
+  }
+  std::string Name() const override { return "recording"; }
+
+ private:
+  std::vector<std::vector<LaserScan>>* calls_;
+};
+
+// Odometry straight ahead, step_m per scan, and an empty scan (stamped like the odometry) after each reading.
+void DriveStraight(MclLocalizer& mcl, int scans, double step_m, double period_s, const Eigen::Isometry3d& T_base_laser) {
+  for (int k = 0; k < scans; ++k) {
+    Odometry o;
+    o.stamp_s = period_s * k;
+    o.T_odom_base = MakePose(step_m * k, 0, 0, 0, 0, 0);
+    mcl.OnOdometry(o);
+    LaserScan scan;
+    scan.stamp_s = o.stamp_s;
+    scan.T_base_laser = T_base_laser;
+    mcl.OnLaserScan(scan);
+  }
+}
+
+TEST(MclLocalizerTest, KeptScansReachTheUpdateInItsBaseFrame) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.max_scans_per_update = 16;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
+  // Straight ahead 0.04 m per scan: updates at 0 and then every 0.16 m (4 scans), 3 kept scans each.
+  DriveStraight(mcl, 9, 0.04, 0.1, T_base_laser);
+  ASSERT_EQ(calls.size(), 3u);
+  EXPECT_EQ(calls[0].size(), 1u);
+  for (int u = 1; u <= 2; ++u) {
+    ASSERT_EQ(calls[u].size(), 4u) << "update " << u;
+    for (int s = 0; s < 4; ++s) {
+      // A scan taken (3 - s) steps before the update sees its laser that far behind the base now.
+      const Eigen::Isometry3d& T = calls[u][s].T_base_laser;
+      EXPECT_NEAR(T.translation().x(), 0.1 - 0.04 * (3 - s), 1e-12) << "update " << u << " scan " << s;
+      EXPECT_NEAR(T.translation().z(), 0.5, 1e-12);
+      EXPECT_NEAR(calls[u][s].stamp_s, 0.1 * (4 * (u - 1) + 1 + s), 1e-12);
+    }
+  }
+}
+
+TEST(MclLocalizerTest, KeptScansAreThinnedEvenlyToTheCap) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.max_scans_per_update = 5;
+  p.update_min_trans_m = 1.0;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  // 0.01 m per scan: the second update comes 100 scans after the first, far more than the cap.
+  DriveStraight(mcl, 101, 0.01, 0.01, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(calls.size(), 2u);
+  ASSERT_LE(calls[1].size(), 5u);
+  ASSERT_GE(calls[1].size(), 3u);
+  // Oldest first, ending with the triggering scan, spread over the interval rather than bunched at its end.
+  for (std::size_t s = 1; s < calls[1].size(); ++s) EXPECT_LT(calls[1][s - 1].stamp_s, calls[1][s].stamp_s);
+  EXPECT_NEAR(calls[1].back().stamp_s, 1.0, 1e-12);
+  EXPECT_LT(calls[1].front().stamp_s, 0.1);
+}
+
+TEST(MclLocalizerTest, OneScanPerUpdateByDefault) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, TrackingParams(MakePose(3, 2, 0, 0, 0, 0)), std::make_unique<RecordingModel>(&calls));
+  Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  ASSERT_FALSE(calls.empty());
+  for (const auto& c : calls) EXPECT_EQ(c.size(), 1u);
+}
+
+TEST(MclLocalizerTest, SwitchesToTheConvergedModelOnceTheParticlesAgree) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = GlobalParams();
+  p.beam.sigma_m = 0.4;
+  p.beam.log_likelihood_scale = 0.2;
+  p.converged = ConvergedSwitch{};
+  p.converged->max_spread_m = 0.3;
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclLocalizer switching(map, p);
+  const DriveResult r = Drive(switching, *map, 150, start);
+  // Off while the particles are spread over the room, then on for good.
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_FALSE(r.diagnostics.front().converged_model);
+  EXPECT_TRUE(r.diagnostics.back().converged_model);
+  for (std::size_t i = 1; i < r.diagnostics.size(); ++i)
+    EXPECT_GE(r.diagnostics[i].converged_model, r.diagnostics[i - 1].converged_model) << "update " << i;
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.3);
+  // The sharp model leaves the set tighter than the tempered one does on the same drive.
+  p.converged.reset();
+  MclLocalizer tempered(map, p);
+  const DriveResult t = Drive(tempered, *map, 150, start);
+  for (const auto& d : t.diagnostics) EXPECT_FALSE(d.converged_model);
+  auto spread = [](const ParticleSet& s) {
+    double mx = 0, my = 0, v = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) mx += s.x_m[i] / s.size(), my += s.y_m[i] / s.size();
+    for (std::size_t i = 0; i < s.size(); ++i) v += (std::pow(s.x_m[i] - mx, 2) + std::pow(s.y_m[i] - my, 2)) / s.size();
+    return std::sqrt(v);
+  };
+  EXPECT_LT(spread(r.particles), 0.7 * spread(t.particles));
+}
+
+TEST(MclLocalizerTest, AModelSetFromOutsideIsNeverSwitched) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.converged = ConvergedSwitch{};
+  p.converged->max_spread_m = 100.0;  // would switch after the first update
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  EXPECT_GT(calls.size(), 5u);  // the recording model saw every update
+  for (const auto& d : mcl.TakeDiagnostics()) EXPECT_FALSE(d.converged_model);
+}
+
+}  // namespace
+}  // namespace simloc

@@ -1,0 +1,229 @@
+// Beam model: the shape of the mixture (hit peak, short exponential, uniform floor, max-range point mass) and
+// the batched likelihood on a map (true pose beats offset poses; identical for any thread count).
+#include "localizer/models/beam_model.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "localizer/common/pose.h"
+#include "tests/localizer/test_support/mcl_test_map.h"
+
+namespace simloc {
+namespace {
+
+using testing::SimulateScan;
+
+constexpr double kZMax = 40.0;
+
+BeamModelParams FourPartParams() {
+  BeamModelParams p;
+  p.sigma_m = 0.2;
+  p.alpha_hit = 0.8;
+  p.alpha_short = 0.1;
+  p.lambda_short_per_m = 0.5;
+  p.alpha_rand = 0.05;
+  p.alpha_max = 0.05;
+  return p;
+}
+
+TEST(BeamModelTest, HitPartPeaksAtThePredictedRange) {
+  const BeamModelParams p = FourPartParams();
+  const double at = BeamLogLikelihood(p, 10.0, false, 10.0, false, kZMax);
+  EXPECT_GT(at, BeamLogLikelihood(p, 10.1, false, 10.0, false, kZMax));
+  EXPECT_GT(at, BeamLogLikelihood(p, 9.9, false, 10.0, false, kZMax));
+  // Symmetric Gaussian apart from the short part, which only exists before the prediction.
+  const double expected = std::log(p.alpha_hit / (p.sigma_m * std::sqrt(2 * std::numbers::pi)) + p.alpha_rand / kZMax);
+  EXPECT_NEAR(at, expected, 1e-9);
+}
+
+TEST(BeamModelTest, ShortReadingsBeatLongReadingsByTheExponential) {
+  const BeamModelParams p = FourPartParams();
+  // 3 m before and after a 10 m prediction: the Gaussian is negligible, so the ratio is the short part.
+  const double before = BeamLogLikelihood(p, 7.0, false, 10.0, false, kZMax);
+  const double after = BeamLogLikelihood(p, 13.0, false, 10.0, false, kZMax);
+  const double expected_before = std::log(p.alpha_short * p.lambda_short_per_m * std::exp(-p.lambda_short_per_m * 7.0) +
+                                          p.alpha_rand / kZMax);
+  EXPECT_NEAR(before, expected_before, 1e-6);
+  EXPECT_NEAR(after, std::log(p.alpha_rand / kZMax), 1e-6);
+  EXPECT_GT(before, after);
+}
+
+TEST(BeamModelTest, UniformFloorBoundsTheLossOfAnyBeam) {
+  BeamModelParams p = FourPartParams();
+  p.alpha_short = 0.0;
+  EXPECT_NEAR(BeamLogLikelihood(p, 30.0, false, 2.0, false, kZMax), std::log(p.alpha_rand / kZMax), 1e-9);
+}
+
+TEST(BeamModelTest, MaxRangePointMass) {
+  const BeamModelParams p = FourPartParams();
+  // Measured max, predicted a wall at 10 m: only the point mass remains.
+  EXPECT_NEAR(BeamLogLikelihood(p, kZMax, true, 10.0, false, kZMax), std::log(p.alpha_max), 1e-9);
+  // Measured max and predicted max agree: the hit peak adds to the point mass.
+  EXPECT_NEAR(BeamLogLikelihood(p, kZMax, true, 0.0, true, kZMax),
+              std::log(p.alpha_max + p.alpha_hit / (p.sigma_m * std::sqrt(2 * std::numbers::pi))), 1e-9);
+}
+
+TEST(BeamModelTest, CoagPresetIsThePapersValues) {
+  const BeamModelParams p = CoagBeamModelParams();
+  EXPECT_DOUBLE_EQ(p.alpha_hit, 0.05);
+  EXPECT_DOUBLE_EQ(p.alpha_rand, 0.001);
+  EXPECT_DOUBLE_EQ(p.alpha_max, 0.005);
+  EXPECT_DOUBLE_EQ(p.sigma_m * p.sigma_m, 1.0);
+  EXPECT_NO_THROW(p.ValidateOrThrow());
+}
+
+TEST(BeamModelTest, SelectsEvenlySpreadBeams) {
+  EXPECT_EQ(SelectBeams(181, 0).size(), 181u);
+  const auto five = SelectBeams(181, 5);
+  EXPECT_EQ(five, (std::vector<int>{0, 45, 90, 135, 180}));
+}
+
+// A cloud of particles around `truth`, offset up to 1.5 m and 0.3 rad, so that many beams predict far beyond or
+// short of what the truth measured.
+ParticleSet OffsetCloud(const Eigen::Isometry3d& truth, int n) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d t = truth.translation();
+  const double yaw = std::atan2(truth.linear()(1, 0), truth.linear()(0, 0));
+  ParticleSet s;
+  s.Resize(n);
+  for (int i = 0; i < n; ++i) s.Set(i, Particle{t.x() + 1.5 * u(rng), t.y() + 1.5 * u(rng), t.z(), 0, 0, yaw + 0.3 * u(rng), 0});
+  return s;
+}
+
+// Rounds to single precision through memory: GCC 12 at -O3 folds an inlined double -> float -> double round trip
+// of Eigen vectors into nothing.
+double ToFloat(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+Eigen::Vector3d ToFloat(const Eigen::Vector3d& v) { return {ToFloat(v.x()), ToFloat(v.y()), ToFloat(v.z())}; }
+
+// The per-beam reference: BeamLogLikelihood of every used beam against a single full-range cast.
+double ReferenceLogLikelihood(const Map& map, const BeamModelParams& p, const LaserScan& scan,
+                              const Eigen::Isometry3d& T_world_base) {
+  const double z_max = std::min(p.max_range_m, scan.max_range_m);
+  const Eigen::Isometry3d T_world_laser = T_world_base * scan.T_base_laser;
+  double sum = 0.0;
+  for (int b : SelectBeams(static_cast<int>(scan.ranges_m.size()), p.max_beams)) {
+    const bool measured_max = scan.max_range[b] || scan.ranges_m[b] >= z_max;
+    if (!measured_max && scan.ranges_m[b] < p.min_range_m) continue;
+    const Eigen::Vector3d dir =
+        T_world_laser.linear() * Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0);
+    // Single precision like the batch's rays and ranges: the short part switches on at exactly z < z*, so a
+    // reading equal to its prediction must compare equal here too.
+    const auto predicted = map.Cast(ToFloat(T_world_laser.translation()), ToFloat(dir), z_max);
+    const double z_star = predicted ? ToFloat(*predicted) : z_max;
+    sum += BeamLogLikelihood(p, scan.ranges_m[b], measured_max, z_star, !predicted, z_max);
+  }
+  return p.log_likelihood_scale * sum;
+}
+
+TEST(BeamModelTest, BatchedScoreEqualsTheSumOfPerBeamLogsWithoutTruncation) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, DegToRad(5), 0);
+  const LaserScan scan = SimulateScan(*map, MakePose(9, 6, 0, 0, 0, 0.3), T_base_laser);
+  const ParticleSet cloud = OffsetCloud(MakePose(9, 6, 0, 0, 0, 0.3), 64);
+  // The usual mixture, the COAG preset (tiny floor, long products) and a model without a random floor, whose
+  // badly predicted beams underflow in linear space and take the exact log-sum-exp path.
+  BeamModelParams no_floor = FourPartParams();
+  no_floor.alpha_rand = 0.0;
+  no_floor.alpha_short = 0.0;
+  no_floor.sigma_m = 0.05;
+  for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams(), no_floor}) {
+    p.truncate_sigmas = 0.0;
+    p.max_beams = 0;
+    std::vector<double> batched(cloud.size());
+    BeamModel(map, p).LogLikelihoods(scan, cloud, batched);
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const double reference = ReferenceLogLikelihood(*map, p, scan, cloud.T_world_base(i));
+      ASSERT_NEAR(batched[i], reference, 1e-9 * std::max(1.0, std::abs(reference))) << "particle " << i;
+    }
+  }
+}
+
+TEST(BeamModelTest, TruncatedCastsMoveTheScoreByLessThanTheirBound) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);  // level: the beams reach the walls
+  const LaserScan scan = SimulateScan(*map, MakePose(9, 6, 0, 0, 0, 0.3), T_base_laser);
+  const ParticleSet cloud = OffsetCloud(MakePose(9, 6, 0, 0, 0, 0.3), 64);
+  for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams()}) {
+    p.max_beams = 0;
+    p.truncate_sigmas = 0.0;
+    std::vector<double> full(cloud.size()), truncated(cloud.size());
+    BeamModel(map, p).LogLikelihoods(scan, cloud, full);
+    p.truncate_sigmas = 6.0;
+    BeamModel(map, p).LogLikelihoods(scan, cloud, truncated);
+    // Per beam, the Gaussian part left out is below c_hit exp(-18) against a floor of at least alpha_rand / z_max.
+    const double c_hit = p.alpha_hit / (p.sigma_m * std::sqrt(2 * std::numbers::pi));
+    const double per_beam_bound = c_hit * std::exp(-18.0) / (p.alpha_rand / std::min(p.max_range_m, scan.max_range_m));
+    int beams_cut_short = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      EXPECT_LE(std::abs(truncated[i] - full[i]), 181 * per_beam_bound + 1e-9) << "particle " << i;
+      // The test means something only if some predictions really lie beyond the truncation point.
+      const Eigen::Isometry3d T_world_laser = cloud.T_world_base(i) * T_base_laser;
+      for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
+        const Eigen::Vector3d dir =
+            T_world_laser.linear() * Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0);
+        const auto predicted = map->Cast(T_world_laser.translation(), dir, 80.0);
+        if (!scan.max_range[b] && predicted.value_or(80.0) > scan.ranges_m[b] + 6.0 * p.sigma_m) ++beams_cut_short;
+      }
+    }
+    EXPECT_GT(beams_cut_short, 20) << "sigma " << p.sigma_m;
+  }
+}
+
+TEST(BeamModelTest, ScansOfOneUpdateAddUpWhenEveryBeamIsUsed) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
+  // Two tilts of a sweep, as the localizer hands them over: each with its own laser pose in the base frame.
+  const LaserScan level = SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0));
+  const LaserScan down = SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0));
+  const ParticleSet cloud = OffsetCloud(truth, 32);
+  BeamModelParams p = FourPartParams();
+  p.max_beams = 0;
+  const BeamModel model(map, p);
+  std::vector<double> a(cloud.size()), b(cloud.size()), both(cloud.size());
+  model.LogLikelihoods(level, cloud, a);
+  model.LogLikelihoods(down, cloud, b);
+  const std::vector<LaserScan> scans = {level, down};
+  model.LogLikelihoods(scans, cloud, both);
+  for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_NEAR(both[i], a[i] + b[i], 1e-9 * std::abs(a[i] + b[i]));
+  // With a budget, the beams come from both scans, so the result is neither scan's alone.
+  p.max_beams = 40;
+  const BeamModel budget(map, p);
+  budget.LogLikelihoods(scans, cloud, both);
+  budget.LogLikelihoods(level, cloud, a);
+  budget.LogLikelihoods(down, cloud, b);
+  int differs = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) differs += both[i] != a[i] && both[i] != b[i];
+  EXPECT_EQ(differs, static_cast<int>(cloud.size()));
+}
+
+TEST(BeamModelTest, TruePoseScoresHighestAndThreadsDoNotMatter) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, DegToRad(5), 0);  // tilted down a little
+  const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
+  const LaserScan scan = SimulateScan(*map, truth, T_base_laser);
+  ParticleSet s;
+  s.Resize(5);
+  const double dx[] = {0, 0.3, 0, 0, 1.0}, dyaw[] = {0, 0, 0.1, 0, 0}, dy[] = {0, 0, 0, -0.3, 1.0};
+  for (int i = 0; i < 5; ++i) s.Set(i, Particle{9 + dx[i], 6 + dy[i], 0, 0, 0, 0.3 + dyaw[i], 0});
+  BeamModelParams params;
+  params.threads = 1;
+  std::vector<double> one(5), two(5);
+  BeamModel(map, params).LogLikelihoods(scan, s, one);
+  params.threads = 2;
+  params.particles_per_chunk = 2;  // also exercises chunking
+  BeamModel(map, params).LogLikelihoods(scan, s, two);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(one[i], two[i]);
+  for (int i = 1; i < 5; ++i) EXPECT_GT(one[0], one[i] + 5.0) << "particle " << i;
+}
+
+}  // namespace
+}  // namespace simloc

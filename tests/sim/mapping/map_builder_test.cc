@@ -1,0 +1,266 @@
+// Map builders: the geometry MLS map holds every level (road and deck under a bridge, floor and roof under an
+// overhang) while the aerial elevation map of the same cells holds only the top; builds are deterministic and
+// independent of the thread count; MLS ray casts agree with the exact world ray caster.
+#include "sim/mapping/map_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <unistd.h>
+
+#include "localizer/common/pose.h"
+#include "localizer/common/input_error.h"
+#include "sim/mapping/map_cache.h"
+#include "sim/world/world_loader.h"
+#include "sim/world/world_raycaster.h"
+
+namespace simloc::sim {
+namespace {
+
+constexpr double kHeightTolerance = 0.02;
+
+// Flat ground, a bridge (deck 4.0 .. 4.5 m over x in [-3, 3], y in [-2, 2]), a roof slab on nothing at
+// 2.5 .. 2.7 m and a thin pole.
+const char* kWorldYaml = R"(
+name: builder_test
+materials:
+  - {name: concrete}
+terrain:
+  flat: {size: [20, 16], cell_m: 1.0}
+objects:
+  - {kind: bridge, xy: [0, 0], length_m: 6, width_m: 4, clearance_m: 4, deck_thickness_m: 0.5, material: concrete}
+  - {kind: box, xyz: [6, 5, 2.6], size: [3, 3, 0.2], material: concrete}
+  - {kind: pole, xy: [-6, -5], radius_m: 0.08, height_m: 4, material: concrete}
+)";
+
+class MapBuilderTest : public ::testing::Test {
+ protected:
+  MapBuilderTest() : world_(LoadWorldFromString(kWorldYaml, "builder_test.yaml")), caster_(world_) {}
+  WorldDescription world_;
+  WorldRaycaster caster_;
+};
+
+TEST_F(MapBuilderTest, VerticalIntervalsUnderTheBridgeAreRoadAndDeck) {
+  const auto iv = VerticalIntervals(caster_, 0.3, 0.4, 10.0, -5.0, 0.1);
+  ASSERT_EQ(iv.size(), 2u);
+  EXPECT_NEAR(iv[0].top_m, 4.5, 1e-6);
+  EXPECT_NEAR(iv[0].bottom_m, 4.0, 1e-6);
+  EXPECT_NEAR(iv[1].top_m, 0.0, 1e-6);
+  EXPECT_NEAR(iv[1].bottom_m, -0.1, 1e-6);
+}
+
+TEST_F(MapBuilderTest, GeometryMlsHoldsEveryLevelAndElevationOnlyTheTop) {
+  const MlsMap mls = BuildMlsFromGeometry(caster_, GeometryMlsParams{});
+  const ElevationMap elevation = BuildAerialElevationMap(caster_, AerialSurveyParams::Exact());
+  // Under the deck.
+  auto patches = mls.PatchesAt(0.35, 0.45);
+  ASSERT_EQ(patches.size(), 2u);
+  EXPECT_NEAR(patches[0].z_m, 0.0, kHeightTolerance);
+  EXPECT_NEAR(patches[1].z_m, 4.5, kHeightTolerance);
+  EXPECT_NEAR(patches[1].depth_m, 0.5, kHeightTolerance);
+  const auto ground = mls.GroundHeights(0.35, 0.45);
+  ASSERT_EQ(ground.size(), 2u);
+  EXPECT_NEAR(ground[0], 0.0, kHeightTolerance);
+  EXPECT_NEAR(ground[1], 4.5, kHeightTolerance);
+  const auto top = elevation.GroundHeights(0.35, 0.45);
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_NEAR(top[0], 4.5, kHeightTolerance);
+  // Under the roof slab.
+  patches = mls.PatchesAt(6.05, 5.05);
+  ASSERT_EQ(patches.size(), 2u);
+  EXPECT_NEAR(patches[0].z_m, 0.0, kHeightTolerance);
+  EXPECT_NEAR(patches[1].z_m, 2.7, kHeightTolerance);
+  EXPECT_NEAR(elevation.GroundHeights(6.05, 5.05).at(0), 2.7, kHeightTolerance);
+  // Open ground: one level in both.
+  EXPECT_EQ(mls.PatchesAt(-5.0, 5.0).size(), 1u);
+  EXPECT_NEAR(elevation.GroundHeights(-5.0, 5.0).at(0), 0.0, kHeightTolerance);
+  // The pole is a wall-like patch: its cell has no ground.
+  patches = mls.PatchesAt(-6.0, -5.0);
+  ASSERT_EQ(patches.size(), 1u);
+  EXPECT_NEAR(patches[0].z_m, 4.0, kHeightTolerance);
+  EXPECT_TRUE(mls.GroundHeights(-6.0, -5.0).empty());
+  EXPECT_GT(mls.MultiLevelCells(), 1500u);  // 24 m^2 of deck and 9 m^2 of roof at 0.1 m
+}
+
+TEST_F(MapBuilderTest, AerialErrorsAreSeededAndThreadIndependent) {
+  AerialSurveyParams params;  // default errors
+  const ElevationMap a = BuildAerialElevationMap(caster_, params, 1);
+  const ElevationMap b = BuildAerialElevationMap(caster_, params, 2);
+  // Bitwise, so that unknown (NaN) cells compare equal.
+  auto same = [](const ElevationMap& x, const ElevationMap& y) {
+    return x.heights_m().size() == y.heights_m().size() &&
+           std::memcmp(x.heights_m().data(), y.heights_m().data(), x.heights_m().size() * sizeof(float)) == 0;
+  };
+  EXPECT_TRUE(same(a, b));
+  EXPECT_TRUE(same(a, BuildAerialElevationMap(caster_, params, 2)));
+  params.seed = 99;
+  EXPECT_FALSE(same(a, BuildAerialElevationMap(caster_, params, 2)));
+  // The noise has about the configured sigma over open ground.
+  double sum_sq = 0;
+  int n = 0;
+  for (int j = 0; j < a.grid().rows; ++j)
+    for (int i = 0; i < a.grid().cols; ++i) {
+      const double x = a.grid().origin_x_m + (i + 0.5) * a.grid().cell_m, y = a.grid().origin_y_m + (j + 0.5) * a.grid().cell_m;
+      if (std::abs(x) < 5 || std::abs(y) < 4 || std::hypot(x + 6, y + 5) < 1 || std::hypot(x - 6, y - 5) < 3 || std::abs(x) > 9 || std::abs(y) > 7) continue;
+      sum_sq += double(a.HeightAt(i, j)) * a.HeightAt(i, j);
+      ++n;
+    }
+  ASSERT_GT(n, 500);
+  EXPECT_NEAR(std::sqrt(sum_sq / n), params.height_noise_sigma_m, 0.02);
+}
+
+TEST_F(MapBuilderTest, AerialSurveyMissesThinObjectsWithTheGivenProbability) {
+  AerialSurveyParams params = AerialSurveyParams::Exact();
+  params.miss_thin_probability = 1.0;
+  EXPECT_NEAR(BuildAerialElevationMap(caster_, params).GroundHeights(-6.0, -5.0).at(0), 0.0, kHeightTolerance);
+  params.miss_thin_probability = 0.0;
+  EXPECT_NEAR(BuildAerialElevationMap(caster_, params).GroundHeights(-6.0, -5.0).at(0), 4.0, kHeightTolerance);
+  // Misregistration shifts the bridge in the map.
+  params.offset_x_m = 1.0;
+  const ElevationMap shifted = BuildAerialElevationMap(caster_, params);
+  EXPECT_NEAR(shifted.GroundHeights(3.6, 0.0).at(0), 4.5, kHeightTolerance);
+  EXPECT_NEAR(shifted.GroundHeights(-2.6, 0.0).at(0), 0.0, kHeightTolerance);
+}
+
+TEST_F(MapBuilderTest, GeometryMlsIsThreadIndependent) {
+  GeometryMlsParams params;
+  params.cell_m = 0.2;
+  const MlsMap a = BuildMlsFromGeometry(caster_, params, 1);
+  const MlsMap b = BuildMlsFromGeometry(caster_, params, 2);
+  EXPECT_EQ(a.cell_offsets(), b.cell_offsets());
+  const std::vector<MlsPatch> pa = a.patches(), pb = b.patches();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    EXPECT_EQ(pa[k].z_m, pb[k].z_m);
+    EXPECT_EQ(pa[k].depth_m, pb[k].depth_m);
+  }
+}
+
+TEST_F(MapBuilderTest, MlsRayCastsAgreeWithTheExactWorld) {
+  const MlsMap mls = BuildMlsFromGeometry(caster_, GeometryMlsParams{});
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> ux(-8, 8), uy(-6, 6), uyaw(-M_PI, M_PI), utilt(-0.6, 0.6);
+  std::vector<double> errors;
+  for (int p = 0; p < 200; ++p) {
+    const Eigen::Vector3d o(ux(rng), uy(rng), 0.5);
+    const double yaw = uyaw(rng), tilt = utilt(rng);
+    for (int b = 0; b < 36; ++b) {
+      const double a = -M_PI / 2 + M_PI * b / 35;
+      const Eigen::Vector3d d = RotationFromRpy({0, tilt, yaw}) * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+      const auto truth = caster_.CastFirst(o, d, 30.0);
+      if (!truth) continue;
+      const auto cast = mls.Cast(o, d, 30.0);
+      errors.push_back(cast ? std::abs(*cast - truth->range_m) : 30.0);
+    }
+  }
+  ASSERT_GT(errors.size(), 2000u);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.05);
+  EXPECT_GT(double(std::lower_bound(errors.begin(), errors.end(), 0.1) - errors.begin()) / errors.size(), 0.9);
+}
+
+TEST(MapBuilderPointsTest, PointsClusterIntoLevelsByTheGapThreshold) {
+  std::vector<Eigen::Vector3f> points;
+  for (int k = 0; k < 100; ++k) {
+    const float x = 0.01f * k, y = 0.005f * k;
+    points.emplace_back(x, y, 0.01f * (k % 3));        // ground, 2 cm of noise
+    if (x < 0.5f) points.emplace_back(x, y, 3.0f + 0.02f * (k % 2));  // a deck above half of it
+  }
+  PointsMlsParams params;
+  params.cell_m = 0.25;
+  const MlsMap map = BuildMlsFromPoints(points, params);
+  const auto under = map.PatchesAt(0.1, 0.05);
+  ASSERT_EQ(under.size(), 2u);
+  // Smooth surfaces take the mean height of their points.
+  EXPECT_NEAR(under[0].z_m, 0.01, 2e-3);
+  EXPECT_NEAR(under[1].z_m, 3.01, 2e-3);
+  EXPECT_EQ(map.PatchesAt(0.9, 0.45).size(), 1u);
+  EXPECT_EQ(map.GroundHeights(0.1, 0.05).size(), 2u);
+}
+
+// The project's own worlds: every elevated shape of bridge.yaml and overhang.yaml (a deck, a roof) has cells
+// holding the floor and that shape in MLS and only the top in the elevation map.
+void CheckElevatedShapes(const std::string& name) {
+  const std::filesystem::path file = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / (name + ".yaml");
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
+  const WorldDescription world = LoadWorld(file);
+  const WorldRaycaster caster(world);
+  const MlsMap mls = BuildMlsFromGeometry(caster, GeometryMlsParams{});
+  const ElevationMap elevation = BuildAerialElevationMap(caster, AerialSurveyParams::Exact(0.1));
+  int checked = 0;
+  for (const Shape& shape : world.shapes) {
+    const Eigen::AlignedBox3d box = ShapeBounds(shape);
+    const Eigen::Vector3d c = box.center();
+    const double ground = world.terrain.HeightAt(c.x(), c.y());
+    if (box.min().z() < ground + 1.0 || box.sizes().x() < 1.0 || box.sizes().y() < 1.0) continue;
+    // The exact column at the centre: the floor and the shape, with free space between.
+    const auto iv = VerticalIntervals(caster, c.x(), c.y(), box.max().z() + 5, ground - 5, 0.1);
+    if (iv.size() < 2) continue;  // something stands under its centre (a pillar)
+    const auto patches = mls.PatchesAt(c.x(), c.y());
+    ASSERT_GE(patches.size(), 2u) << name << ": shape at " << c.transpose();
+    EXPECT_NEAR(patches.front().z_m, iv.back().top_m, kHeightTolerance) << name;
+    EXPECT_NEAR(patches.back().z_m, iv.front().top_m, kHeightTolerance) << name;
+    const auto top = elevation.GroundHeights(c.x(), c.y());
+    ASSERT_EQ(top.size(), 1u);
+    EXPECT_NEAR(top[0], iv.front().top_m, kHeightTolerance) << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1) << name << " has no elevated shape with free space under it";
+}
+
+TEST(MapCacheTest, AWorldAndItsFileShareOneCacheEntry) {
+  // simloc run keys by the loaded world, simloc map and the benchmarks by the file: the same entry.
+  const std::filesystem::path file = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
+  const std::filesystem::path cache = std::filesystem::temp_directory_path();
+  EXPECT_EQ(MapCachePath(LoadWorld(file), "mls", "geometry", 0.1, cache), MapCachePath(file, "mls", "geometry", 0.1, cache));
+  // A world built in code has no files; its name stands in.
+  const WorldDescription in_code = LoadWorldFromString("name: tiny\n", "tiny.yaml");
+  EXPECT_TRUE(in_code.source_files.empty());
+  EXPECT_NE(MapCachePath(in_code, "mls", "geometry", 0.1, cache), MapCachePath(file, "mls", "geometry", 0.1, cache));
+}
+
+TEST(MapCacheTest, EditingAnIncludedWorldChangesTheKey) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("simloc_map_cache_include_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [10, 10], cell_m: 1}}\n";
+  std::ofstream(dir / "top.yaml") << "include: base.yaml\n";
+  const auto before = MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir);
+  std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [12, 10], cell_m: 1}}\n";
+  EXPECT_NE(before, MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {
+  const std::filesystem::path world = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / ("simloc_map_cache_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(cache);
+  const auto path = MapCachePath(world, "elevation", "aerial", 0.5, cache);
+  {
+    const auto a = LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache);
+    ASSERT_TRUE(std::filesystem::exists(path));
+    EXPECT_EQ(a->Kind(), "elevation");
+    EXPECT_EQ(a.get(), LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache).get());  // shared in-process
+  }
+  EXPECT_NE(path, MapCachePath(world, "elevation", "aerial", 0.5, cache, 7));  // the seed is part of the key
+  EXPECT_NE(path, MapCachePath(world, "mls", "geometry", 0.5, cache));
+  std::filesystem::resize_file(path, 100);  // damaged: rebuilt, not an error
+  EXPECT_EQ(LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache)->Kind(), "elevation");
+  EXPECT_GT(std::filesystem::file_size(path), 100u);
+  EXPECT_THROW(LoadOrBuildMap(world, "mls", "aerial", 0.1, cache), InputError);
+  EXPECT_THROW(LoadOrBuildMap(world, "mls", "geometry", 0.0, cache), InputError);
+  EXPECT_THROW(LoadOrBuildMap(world, "voxel", "geometry", 0.1, cache), InputError);
+  std::filesystem::remove_all(cache);
+}
+
+TEST(MapBuilderWorldsTest, BridgeCellsHoldRoadAndDeck) { CheckElevatedShapes("bridge"); }
+TEST(MapBuilderWorldsTest, OverhangCellsHoldFloorAndRoof) { CheckElevatedShapes("overhang"); }
+
+}  // namespace
+}  // namespace simloc::sim

@@ -1,0 +1,179 @@
+// LocalizerConfig: the `localizer:` and `expect:` sections parse into typed parameters, and every kind of bad
+// input is an InputError naming file, line and key.
+#include "sim/scenario/localizer_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "localizer/common/pose.h"
+
+namespace simloc::sim {
+namespace {
+
+Scenario TinyScenario() {
+  Scenario s;
+  s.seed = 42;
+  s.T_world_base_start = MakePose(1, 2, 0, 0, 0, 0.5);
+  return s;
+}
+
+LocalizerConfig Parse(const std::string& yaml) {
+  const YamlReader r = YamlReader::LoadString(yaml, "loc.yaml");
+  return ParseLocalizerConfig(r, TinyScenario());
+}
+
+InputError ParseError(const std::string& yaml) {
+  try {
+    Parse(yaml);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << yaml;
+  return InputError("", 0, "", "");
+}
+
+TEST(LocalizerConfigTest, FullTrackingSection) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls, source: geometry, cell_m: 0.2}, cache_dir: /tmp/simloc_cache_test}
+algorithm: {kind: passive, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}}
+particles: 1234
+init: {tracking: {sigma_xy_m: 0.4, sigma_yaw_deg: 10}}
+noise:
+  motion: {alpha1: 0.1, alpha2: 0.02, alpha3: 0.03, alpha4: 0.04, jitter_xy_m: 0.0, jitter_yaw_deg: 0.5}
+  beam: {sigma_m: 0.3, max_beams: 90, max_range_m: 30, alpha_rand: 0.02}
+use_imu_attitude: false
+resample_ess_fraction: 0.7
+update: {min_trans_m: 0.3, min_rot_deg: 10, max_scans: 8}
+)");
+  EXPECT_EQ(c.map.kind, "mls");
+  EXPECT_DOUBLE_EQ(c.map.cell_m, 0.2);
+  EXPECT_EQ(c.map.cache_dir, "/tmp/simloc_cache_test");
+  EXPECT_EQ(c.mcl.sensing.kind, SensingRequest::Kind::kTiltSweep);
+  EXPECT_NEAR(c.mcl.sensing.sweep_to_rad, DegToRad(-45), 1e-12);
+  EXPECT_EQ(c.mcl.filter.num_particles, 1234);
+  EXPECT_EQ(c.mcl.init, MclParams::InitMode::kTracking);
+  EXPECT_DOUBLE_EQ(c.mcl.init_sigma_xy_m, 0.4);
+  EXPECT_NEAR(c.mcl.init_sigma_yaw_rad, DegToRad(10), 1e-12);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.motion.alpha4, 0.04);
+  EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 0.3);
+  EXPECT_EQ(c.mcl.beam.max_beams, 90);
+  EXPECT_DOUBLE_EQ(c.mcl.beam.alpha_rand, 0.02);
+  EXPECT_FALSE(c.mcl.filter.terrain.use_imu_attitude);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.resample_ess_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(c.mcl.update_min_trans_m, 0.3);
+  EXPECT_EQ(c.mcl.max_scans_per_update, 8);
+  // The start pose and a seed derived from the scenario's.
+  EXPECT_NEAR(c.mcl.T_world_base_init.translation().y(), 2.0, 1e-12);
+  EXPECT_NE(c.mcl.filter.seed, 42u);
+}
+
+TEST(LocalizerConfigTest, GlobalWithCoagPresetAndFixedTilt) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: elevation}}
+algorithm: {tilt_deg: -3}
+init: {global: {region: [0, 0, 50, 40]}}
+noise: {beam: {preset: coag}}
+)");
+  EXPECT_EQ(c.map.kind, "elevation");
+  EXPECT_EQ(c.map.source, "aerial");
+  EXPECT_DOUBLE_EQ(c.map.cell_m, 0.25);
+  EXPECT_EQ(c.mcl.sensing.kind, SensingRequest::Kind::kTiltAngle);
+  EXPECT_NEAR(c.mcl.sensing.tilt_rad, DegToRad(-3), 1e-12);
+  EXPECT_EQ(c.mcl.init, MclParams::InitMode::kGlobal);
+  ASSERT_TRUE(c.mcl.global_region.has_value());
+  EXPECT_DOUBLE_EQ(c.mcl.global_region->max_x_m, 50);
+  EXPECT_DOUBLE_EQ(c.mcl.beam.alpha_rand, 0.001);
+  EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 1.0);
+}
+
+TEST(LocalizerConfigTest, ConvergedSection) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {global: {}}
+noise: {beam: {sigma_m: 0.5, log_likelihood_scale: 0.1}}
+converged: {max_spread_m: 0.4, beam: {sigma_m: 0.25, max_beams: 50}}
+threads: 1
+)");
+  ASSERT_TRUE(c.mcl.converged.has_value());
+  EXPECT_DOUBLE_EQ(c.mcl.converged->max_spread_m, 0.4);
+  EXPECT_DOUBLE_EQ(c.mcl.converged->beam.sigma_m, 0.25);
+  EXPECT_EQ(c.mcl.converged->beam.max_beams, 50);
+  // Not inherited from the global model: the converged one starts from the tracking defaults.
+  EXPECT_DOUBLE_EQ(c.mcl.converged->beam.log_likelihood_scale, 1.0);
+  EXPECT_EQ(c.mcl.converged->beam.threads, 1);
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.converged.has_value());
+}
+
+TEST(LocalizerConfigTest, AnnealSection) {
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.filter.anneal.enabled);
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {global: {}}
+anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.25}
+)");
+  EXPECT_TRUE(c.mcl.filter.anneal.enabled);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.min_gain, 0.1);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.max_gain, 10.0);
+  EXPECT_DOUBLE_EQ(c.mcl.filter.anneal.ess_fraction, 0.25);
+  EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {min_gain: 2, max_gain: 1}\n"),
+               InputError);
+  EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {gain: 2}\n"), InputError);
+}
+
+TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
+  struct Case {
+    std::string yaml, key_part;
+    int line;
+  };
+  const Case cases[] = {
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nparticle: 10\n", "particle", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {sigma_xy_m: -1}}\n", "sigma_xy_m", 2},
+      {"map: {build: {kind: octree}}\ninit: {tracking: {}}\n", "kind", 1},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}, global: {}}\n", "init", 2},
+      {"map: {build: {kind: mls}, file: x.slmap}\ninit: {tracking: {}}\n", "map", 1},
+      {"map: {file: /nonexistent/map.slmap}\ninit: {tracking: {}}\n", "file", 1},
+      {"map: {build: {kind: mls}}\ninit: {global: {region: [5, 0, 1, 1]}}\n", "region", 2},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nparticles: 0\n", "particles", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nparticles: many\n", "particles", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {alpha_rand: 0, alpha_max: 0}}\n", "alpha_rand", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active}\n", "kind", 3},
+      {"map: {build: {kind: mls, cell_m: 0}}\ninit: {tracking: {}}\n", "cell_m", 1},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 0}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {max_spread_m: 0}\n", "max_spread_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {beam: {sigma_m: -1}}\n", "sigma_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {spread: 1}\n", "spread", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 2.5}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {truncate_sigmas: -1}}\n", "truncate_sigmas", 3},
+  };
+  for (const Case& c : cases) {
+    const InputError e = ParseError(c.yaml);
+    EXPECT_EQ(e.file(), "loc.yaml") << c.yaml;
+    EXPECT_EQ(e.line(), c.line) << c.yaml << e.what();
+    EXPECT_NE(e.key().find(c.key_part), std::string::npos) << c.yaml << " -> " << e.what();
+  }
+}
+
+TEST(LocalizerConfigTest, Expectations) {
+  const YamlReader r = YamlReader::LoadString(
+      "position_error_mean_m: {max: 0.3}\nconverged_within_updates: {max: 20}\nglobal_success: {equals: true}\n"
+      "convergence_rate_final: {min: 0.9}\n",
+      "e.yaml");
+  const auto e = ParseExpectations(r);
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0].metric, "position_error_mean_m");
+  EXPECT_EQ(e[0].op, Expectation::Op::kMax);
+  EXPECT_DOUBLE_EQ(e[0].value, 0.3);
+  EXPECT_EQ(e[0].line, 1);
+  EXPECT_EQ(e[2].op, Expectation::Op::kEquals);
+  EXPECT_TRUE(e[2].equals_value);
+  EXPECT_EQ(e[3].op, Expectation::Op::kMin);
+  for (const char* bad : {"position_error_mean: {max: 1}\n", "position_error_mean_m: {max: 1, min: 0}\n",
+                          "global_success: {max: 1}\n", "yaw_error_mean_deg: 2\n",
+                          "position_error_mean_m: {max: 0.3, maxx: 1}\n"}) {
+    EXPECT_THROW(ParseExpectations(YamlReader::LoadString(bad, "e.yaml")), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace simloc::sim
