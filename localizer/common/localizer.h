@@ -3,10 +3,12 @@
 // particle sets; maps are shared read-only.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "localizer/common/messages.h"
+#include "localizer/common/particle.h"
 
 namespace simloc {
 
@@ -35,6 +37,11 @@ class Localizer {
   virtual SensingRequest NextRequest() const = 0;
   // Diagnostics of the updates done since the last call, oldest first.
   virtual std::vector<UpdateDiagnostics> TakeDiagnostics() = 0;
+
+  // Called after each update with its diagnostics, the particles (after resampling) and the estimate; for
+  // evaluation and visualisation (particle snapshots), never for control.
+  using UpdateObserver = std::function<void(const UpdateDiagnostics&, const ParticleSet&, const PoseEstimate&)>;
+  virtual void SetUpdateObserver(UpdateObserver observer) = 0;
 };
 
 }  // namespace simloc

@@ -62,9 +62,17 @@ struct Image {
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
 };
 
+// What the localizer itself believes of its estimate, from its own data (never from ground truth):
+// kTracking: the scans are explained as the model expects and the particles agree; kUncertain: several
+// hypotheses or a wide spread (a global start, a symmetric place); kLost: the scans are not explained by the
+// map at the estimate (a wrong map, a kidnapped robot). Thresholds: docs/localizer.md.
+enum class EstimateStatus { kTracking, kUncertain, kLost };
+const char* EstimateStatusName(EstimateStatus status);  // "tracking", "uncertain", "lost"
+
 struct PoseEstimate {
   double stamp_s = 0.0;
   bool valid = false;
+  EstimateStatus status = EstimateStatus::kUncertain;
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   // Order x, y, z, roll, pitch, yaw (metres, radians).
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "localizer/common/messages.h"
-#include "localizer/filter/particle.h"
+#include "localizer/common/particle.h"
 
 namespace simloc {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "localizer/common/messages.h"
-#include "localizer/filter/particle.h"
+#include "localizer/common/particle.h"
 
 namespace simloc {
 

@@ -16,7 +16,7 @@
 #include "localizer/map/map.h"
 #include "localizer/filter/measurement_model.h"
 #include "localizer/filter/motion_model.h"
-#include "localizer/filter/particle.h"
+#include "localizer/common/particle.h"
 #include "localizer/filter/resampling.h"
 
 namespace simloc {

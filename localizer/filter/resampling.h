@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "localizer/filter/particle.h"
+#include "localizer/common/particle.h"
 
 namespace simloc {
 

@@ -58,9 +58,6 @@ struct MclParams {
 
 class MclLocalizer final : public Localizer {
  public:
-  // Called after each update with its diagnostics, the particles (after resampling) and the estimate.
-  using UpdateObserver = std::function<void(const UpdateDiagnostics&, const ParticleSet&, const PoseEstimate&)>;
-
   // model: nullptr means a BeamModel on `map` with params.beam.
   MclLocalizer(std::shared_ptr<const Map> map, const MclParams& params, std::unique_ptr<MeasurementModel> model = nullptr);
 
@@ -73,7 +70,7 @@ class MclLocalizer final : public Localizer {
   std::vector<UpdateDiagnostics> TakeDiagnostics() override;
 
   void SetMeasurementModel(std::unique_ptr<MeasurementModel> model);
-  void SetUpdateObserver(UpdateObserver observer) { observer_ = std::move(observer); }
+  void SetUpdateObserver(UpdateObserver observer) override { observer_ = std::move(observer); }
   void InjectParticles(std::span<const Particle> particles) { filter_.Inject(particles); }
   const ParticleSet& particles() const { return filter_.particles(); }
   int update_count() const { return update_index_; }

@@ -1,5 +1,5 @@
 // ParticleSet accessors.
-#include "localizer/filter/particle.h"
+#include "localizer/common/particle.h"
 
 #include "localizer/common/pose.h"
 
