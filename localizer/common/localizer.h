@@ -41,7 +41,7 @@ class Localizer {
   // Called after each update with its diagnostics, the particles (after resampling) and the estimate; for
   // evaluation and visualisation (particle snapshots), never for control.
   using UpdateObserver = std::function<void(const UpdateDiagnostics&, const ParticleSet&, const PoseEstimate&)>;
-  virtual void SetUpdateObserver(UpdateObserver observer) = 0;
+  virtual void SetUpdateObserver(UpdateObserver /*observer*/) {}
 };
 
 }  // namespace simloc
