@@ -25,9 +25,9 @@ simloc_module(simloc_sim_scenario scenario PUBLIC simloc_sim_world simloc_sim_ro
 # recording: run folders, datasets.
 simloc_module(simloc_sim_recording recording PUBLIC simloc_sim_scenario nlohmann_json::nlohmann_json
               PRIVATE ${OpenCV_LIBS})
-# evaluation: closed-loop evaluation, expectations, plots.
+# evaluation: closed-loop evaluation (localizer factory, map, snapshots, metrics files, plots, expectations).
 simloc_module(simloc_sim_evaluation evaluation PUBLIC simloc_sim_scenario simloc_sim_recording
-              simloc_sim_mapping simloc_localizer nlohmann_json::nlohmann_json PRIVATE ${OpenCV_LIBS})
+              simloc_sim_mapping simloc_localizer PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # bench: benchmark engines.
 simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics)
 

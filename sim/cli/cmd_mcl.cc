@@ -23,7 +23,7 @@
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
 #include "sim/scenario/localizer_config.h"
-#include "sim/evaluation/run_evaluation.h"
+#include "sim/evaluation/localizer_map.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/world_loader.h"
 

@@ -12,10 +12,10 @@
 #include "localizer/common/pose.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
+#include "sim/evaluation/closed_loop_evaluation.h"
 #include "sim/evaluation/expectations.h"
 #include "sim/physics/physics_world.h"
 #include "sim/recording/recorder.h"
-#include "sim/evaluation/run_evaluation.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/scenario_runner.h"
 
@@ -159,8 +159,8 @@ void PrintProgress(const sim::RunStats& st, double duration_s) {
 void RunCommand(const RunOptions& o, CliContext& ctx) {
   sim::Scenario scenario = sim::LoadScenario(o.scenario);
   ApplyOverrides(scenario, o.seed, o.duration_s);
-  // Wiring point for the localizer: sim/localizer_config.h builds one from scenario.localizer_section and
-  // sim/run_evaluation.h turns scenario.expect_section into more ExpectationResults.
+  // The localizer and its evaluation come from the scenario's localizer: and expect: sections
+  // (sim/evaluation/closed_loop_evaluation.h); the expectations become more ExpectationResults.
   std::unique_ptr<sim::ClosedLoopEvaluation> evaluation = sim::ClosedLoopEvaluation::Create(scenario, &std::cerr);
   Localizer* localizer = evaluation ? evaluation->localizer() : nullptr;
 

@@ -12,7 +12,7 @@
 #include "localizer/common/input_error.h"
 #include "sim/cli/commands.h"
 #include "sim/robot/robot_loader.h"
-#include "sim/evaluation/run_evaluation.h"
+#include "sim/evaluation/evaluation_sections.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/world_loader.h"
 #include "sim/common/yaml_reader.h"
@@ -78,10 +78,11 @@ std::string Validate(const std::filesystem::path& file) {
                             "', " + sim::ControllerKindName(s.controller.kind) + ")";
       // The localizer and expectation sections too, short of building the map.
       if (const auto sections = sim::ParseEvaluationSections(s)) {
-        const MclParams& mcl = sections->first.mcl;
-        summary += ", localizer: " + std::to_string(mcl.filter.num_particles) + " particles, " +
+        const LocalizerSpec spec = sim::LocalizerSpecFromConfig(sections->localizer);
+        const MclParams& mcl = spec.mcl;
+        summary += ", localizer: " + spec.algorithm + ", " + std::to_string(mcl.filter.num_particles) + " particles, " +
                    (mcl.init == MclParams::InitMode::kGlobal ? "global" : "tracking") + ", " +
-                   std::to_string(sections->second.size()) + " expectations";
+                   std::to_string(sections->expectations.size()) + " expectations";
       }
       return summary;
     }

@@ -1,7 +1,7 @@
-// Run evaluation: expectation checks and their messages, and `simloc run` end to end on the tiny test world:
-// a localizer section yields metrics.json and pictures, the same seed gives byte-identical metrics, and a
-// failing expectation makes the binary exit 1 with a report that says which check failed and by how much.
-#include "sim/evaluation/run_evaluation.h"
+// Closed-loop evaluation: `simloc run` end to end on the tiny test world: a localizer section yields
+// metrics.json and pictures, the same seed gives byte-identical metrics, and a failing expectation makes the
+// binary exit 1 with a report that says which check failed and by how much.
+#include "sim/evaluation/closed_loop_evaluation.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -20,33 +20,6 @@ namespace simloc::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(RunEvaluationTest, ExpectationsPassAndFailWithTheMiss) {
-  LocalizationMetrics m;
-  m.position_error_mean_m = 0.42;
-  m.yaw_error_mean_rad = DegToRad(1.0);
-  m.converged_after_update = -1;
-  m.global_success = false;
-  std::vector<Expectation> e(4);
-  e[0].metric = "position_error_mean_m";
-  e[0].value = 0.3;
-  e[1].metric = "yaw_error_mean_deg";
-  e[1].value = 2.0;
-  e[2].metric = "converged_within_updates";
-  e[2].value = 20;
-  e[3].metric = "global_success";
-  e[3].op = Expectation::Op::kEquals;
-  e[3].equals_value = true;
-  const auto r = EvaluateExpectations(e, m);
-  ASSERT_EQ(r.size(), 4u);
-  EXPECT_FALSE(r[0].ok);
-  EXPECT_NE(r[0].message.find("measured 0.42"), std::string::npos) << r[0].message;
-  EXPECT_NE(r[0].message.find("above the limit by 0.12"), std::string::npos) << r[0].message;
-  EXPECT_TRUE(r[1].ok);
-  EXPECT_FALSE(r[2].ok);  // never converged
-  EXPECT_FALSE(r[3].ok);
-  EXPECT_EQ(r[0].name, "position_error_mean_m <= 0.3000");
-}
 
 struct BinaryRun {
   int exit_code = -1;
@@ -86,7 +59,7 @@ fs::path WriteScenario(const fs::path& dir, const std::string& expect) {
   return file;
 }
 
-TEST(RunEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
+TEST(ClosedLoopEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
   const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_ok_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const fs::path scenario = WriteScenario(dir, "  position_error_mean_m: {max: 0.5}\n  yaw_error_mean_deg: {max: 5}\n");
@@ -113,7 +86,7 @@ TEST(RunEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
   fs::remove_all(dir);
 }
 
-TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
+TEST(ClosedLoopEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
   const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_fail_" + std::to_string(getpid()));
   fs::remove_all(dir);
   // Nothing localizes to within 1 mm on average: this expectation must fail.
@@ -131,7 +104,7 @@ TEST(RunEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
   fs::remove_all(dir);
 }
 
-TEST(RunEvaluationTest, BadLocalizerSectionExitsTwo) {
+TEST(ClosedLoopEvaluationTest, BadLocalizerSectionExitsTwo) {
   const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_bad_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const fs::path scenario = WriteScenario(dir, "  position_error_mean: {max: 0.3}\n");

@@ -1,0 +1,92 @@
+// Closed-loop evaluation: wires the localizer factory, the recording of a run, the metrics, their files, the
+// pictures and the expectation checks.
+#include "sim/evaluation/closed_loop_evaluation.h"
+
+#include <ostream>
+#include <utility>
+
+#include "localizer/common/input_error.h"
+#include "sim/evaluation/expectation_checks.h"
+#include "sim/evaluation/localizer_map.h"
+#include "sim/evaluation/metrics_json.h"
+#include "sim/recording/recorder.h"
+
+namespace simloc::sim {
+
+std::unique_ptr<ClosedLoopEvaluation> ClosedLoopEvaluation::Create(const Scenario& scenario, std::ostream* log,
+                                                                   const EvaluationParams& params) {
+  std::optional<EvaluationSections> sections = ParseEvaluationSections(scenario);
+  if (!sections) return nullptr;
+  std::shared_ptr<const Map> map = LoadLocalizerMap(sections->localizer.map, scenario, log);
+  return std::make_unique<ClosedLoopEvaluation>(scenario, std::move(*sections), std::move(map), params);
+}
+
+ClosedLoopEvaluation::ClosedLoopEvaluation(const Scenario& scenario, EvaluationSections sections,
+                                           std::shared_ptr<const Map> map, const EvaluationParams& params)
+    : scenario_(scenario), sections_(std::move(sections)), map_(std::move(map)), params_(params),
+      snapshots_(params.snapshots) {
+  try {
+    localizer_ = MakeLocalizer(LocalizerSpecFromConfig(sections_.localizer), map_);
+  } catch (const InputError& e) {
+    // The localizer's own checks (e.g. a region with no drivable ground) point at the scenario section.
+    if (!scenario_.localizer_section) throw;
+    scenario_.localizer_section->Fail(e.key(), e.reason());
+  }
+  localizer_->SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& particles, const PoseEstimate&) {
+    diagnostics_.push_back(d);
+    snapshots_.Add(d, particles);
+  });
+}
+
+void ClosedLoopEvaluation::OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) {
+  std::vector<StampedPose>& truth = trajectories_.ground_truth;
+  if (!truth.empty() && stamp_s <= truth.back().stamp_s) {
+    truth.back().T_world_base = T_world_base;  // the same instant logged twice (rate and scan time)
+    return;
+  }
+  truth.push_back({stamp_s, T_world_base});
+}
+
+void ClosedLoopEvaluation::OnOdometry(const Odometry& odometry, const Eigen::Isometry3d& T_world_odom) {
+  trajectories_.odometry.push_back({odometry.stamp_s, T_world_odom * odometry.T_odom_base});
+}
+
+void ClosedLoopEvaluation::OnEstimate(const PoseEstimate& estimate) {
+  if (!estimate.valid) return;
+  std::vector<StampedPose>& estimates = trajectories_.estimates;
+  if (!estimates.empty() && estimate.stamp_s <= estimates.back().stamp_s) {
+    estimates.back().T_world_base = estimate.T_world_base;
+    return;
+  }
+  estimates.push_back({estimate.stamp_s, estimate.T_world_base});
+}
+
+std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesystem::path& out_dir, std::ostream* log) {
+  // Diagnostics also arrive through the observer; drain the localizer's queue so it does not grow.
+  localizer_->TakeDiagnostics();
+  metrics_ = ComputeMetrics(trajectories_.ground_truth, trajectories_.estimates, snapshots_.snapshots(), diagnostics_);
+  std::filesystem::create_directories(out_dir);
+  const LocalizerConfig& config = sections_.localizer;
+  std::vector<ExpectationResult> results = EvaluateExpectations(sections_.expectations, metrics_);
+
+  MetricsRunInfo info;
+  info.map_kind = map_->Kind();
+  info.map = config.map;
+  info.particles = config.mcl.filter.num_particles;
+  info.global_init = config.mcl.init == MclParams::InitMode::kGlobal;
+  info.convergence_rate_from_subsampled_snapshots = snapshots_.any_subsampled();
+  WriteFileAtomically(out_dir / "metrics.json", MetricsJsonText(metrics_, diagnostics_, info, results));
+  WriteFileAtomically(out_dir / "timing.json",
+                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams));
+  if (params_.plots) {
+    try {
+      WriteTrajectoryPng(out_dir / "trajectory.png", *map_, trajectories_);
+    } catch (const std::exception& e) {
+      if (log) *log << "warning: trajectory.png: " << e.what() << "\n";
+    }
+    WritePlots(out_dir, scenario_.name, metrics_, diagnostics_, log);
+  }
+  return results;
+}
+
+}  // namespace simloc::sim

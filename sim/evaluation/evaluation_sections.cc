@@ -1,0 +1,27 @@
+// Scenario sections -> typed evaluation structs.
+#include "sim/evaluation/evaluation_sections.h"
+
+#include <utility>
+
+namespace simloc::sim {
+
+std::optional<EvaluationSections> ParseEvaluationSections(const Scenario& scenario) {
+  if (!scenario.localizer_section) {
+    if (scenario.expect_section)
+      scenario.expect_section->FailHere("expectations need a `localizer:` section to measure against");
+    return std::nullopt;
+  }
+  EvaluationSections sections;
+  sections.localizer = ParseLocalizerConfig(*scenario.localizer_section, scenario);
+  if (scenario.expect_section) sections.expectations = ParseExpectations(*scenario.expect_section);
+  return sections;
+}
+
+LocalizerSpec LocalizerSpecFromConfig(const LocalizerConfig& config) {
+  LocalizerSpec spec;
+  spec.algorithm = "mcl";
+  spec.mcl = config.mcl;
+  return spec;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,73 @@
+// Expectation checks against localization metrics, with messages that say the miss.
+#include "sim/evaluation/expectation_checks.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "sim/evaluation/internal/format_fixed.h"
+
+namespace simloc::sim {
+
+using internal::Fixed;
+
+double ExpectationMetricValue(const std::string& metric, const LocalizationMetrics& m) {
+  if (metric == "position_error_mean_m") return m.position_error_mean_m;
+  if (metric == "position_error_rms_m") return m.position_error_rms_m;
+  if (metric == "position_error_max_m") return m.position_error_max_m;
+  if (metric == "position_error_final_m") return m.position_error_final_m;
+  if (metric == "position_error_mean_converged_m") return m.position_error_mean_converged_m;
+  if (metric == "yaw_error_mean_deg") return RadToDeg(m.yaw_error_mean_rad);
+  if (metric == "yaw_error_rms_deg") return RadToDeg(m.yaw_error_rms_rad);
+  if (metric == "yaw_error_max_deg") return RadToDeg(m.yaw_error_max_rad);
+  if (metric == "yaw_error_final_deg") return RadToDeg(m.yaw_error_final_rad);
+  if (metric == "yaw_error_mean_converged_deg") return RadToDeg(m.yaw_error_mean_converged_rad);
+  // Never converged counts as infinitely many updates.
+  if (metric == "converged_within_updates")
+    return m.converged_after_update < 0 ? std::numeric_limits<double>::infinity() : m.converged_after_update;
+  if (metric == "convergence_rate_final") return m.convergence_rate.empty() ? 0.0 : m.convergence_rate.back();
+  if (metric == "global_success") return m.global_success ? 1.0 : 0.0;
+  if (metric == "updates") return m.num_updates;
+  if (metric == "update_wall_time_mean_ms") return m.wall_time_mean_ms;
+  throw InputError("", 0, metric, "unknown metric");
+}
+
+std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectation>& expectations,
+                                                    const LocalizationMetrics& m) {
+  std::vector<ExpectationResult> results;
+  for (const Expectation& e : expectations) {
+    const double v = ExpectationMetricValue(e.metric, m);
+    ExpectationResult r;
+    std::ostringstream msg;
+    msg << std::setprecision(4);
+    if (e.op == Expectation::Op::kEquals) {
+      const bool value = v != 0.0;
+      r.name = e.metric + " == " + (e.equals_value ? "true" : "false");
+      r.ok = value == e.equals_value;
+      msg << "measured " << (value ? "true" : "false");
+      if (e.metric == "global_success")
+        msg << " (R = 1.0 " << (value ? "at update " + std::to_string(m.success_update) : "never reached")
+            << " within 15 resampling steps; final R " << (m.convergence_rate.empty() ? 0.0 : m.convergence_rate.back())
+            << ")";
+    } else {
+      const bool is_max = e.op == Expectation::Op::kMax;
+      r.name = e.metric + (is_max ? " <= " : " >= ") + Fixed(e.value, 4);
+      r.ok = is_max ? v <= e.value : v >= e.value;
+      msg << "measured " << v;
+      if (!r.ok) {
+        const double miss = std::abs(v - e.value);
+        msg << ", " << (is_max ? "above" : "below") << " the limit by " << miss;
+        if (e.value != 0.0 && std::isfinite(miss)) msg << " (" << std::setprecision(3) << 100.0 * miss / std::abs(e.value) << " %)";
+      }
+    }
+    msg << " [" << e.file << ":" << e.line << "]";
+    r.message = msg.str();
+    results.push_back(r);
+  }
+  return results;
+}
+
+}  // namespace simloc::sim

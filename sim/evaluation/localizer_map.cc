@@ -1,0 +1,23 @@
+// Map file or built-and-cached map for a scenario's localizer.
+#include "sim/evaluation/localizer_map.h"
+
+#include "localizer/common/input_error.h"
+#include "localizer/map/map_io.h"
+#include "sim/mapping/map_cache.h"
+
+namespace simloc::sim {
+
+std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario& scenario, std::ostream* log) {
+  if (!spec.file.empty()) return std::shared_ptr<const Map>(LoadMap(spec.file));
+  if (spec.source == "scans")
+    throw InputError(scenario.source.string(), 0, "localizer.map.build.source",
+                     "building from scans inside `simloc run` is not supported; build it with `simloc map build "
+                     "--source scans` and give `file:`");
+  if (spec.kind == "mls" && spec.source != "geometry")
+    throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
+  // Only the aerial survey draws errors; every other map of a world is the same whatever the seed.
+  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? scenario.world.seed : 0;
+  return LoadOrBuildMap(scenario.world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,75 @@
+// metrics.json and timing.json through nlohmann-json.
+#include "sim/evaluation/metrics_json.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "localizer/common/pose.h"
+
+namespace simloc::sim {
+namespace {
+
+// Rounded to 1e-6 so that the last bits of a floating-point sum never make two equal runs differ in text.
+double Round(double v) { return std::round(v * 1e6) / 1e6; }
+
+nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics) {
+  nlohmann::json per_update = nlohmann::json::array();
+  for (std::size_t i = 0; i < diagnostics.size(); ++i) {
+    const UpdateDiagnostics& d = diagnostics[i];
+    nlohmann::json u = {{"update", d.update_index},
+                        {"stamp_s", Round(d.stamp_s)},
+                        {"particles", d.num_particles},
+                        {"ess", Round(d.effective_sample_size)},
+                        {"entropy", Round(d.weight_entropy)},
+                        {"resampled", d.resampled},
+                        {"converged_model", d.converged_model}};
+    if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
+    per_update.push_back(u);
+  }
+  return per_update;
+}
+
+}  // namespace
+
+std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics,
+                            const MetricsRunInfo& info, const std::vector<ExpectationResult>& expectations) {
+  nlohmann::json j = {
+      {"estimates", m.num_estimates},
+      {"updates", m.num_updates},
+      {"position_error_m",
+       {{"mean", Round(m.position_error_mean_m)}, {"rms", Round(m.position_error_rms_m)},
+        {"max", Round(m.position_error_max_m)}, {"final", Round(m.position_error_final_m)},
+        {"mean_converged", Round(m.position_error_mean_converged_m)}}},
+      {"yaw_error_deg",
+       {{"mean", Round(RadToDeg(m.yaw_error_mean_rad))}, {"rms", Round(RadToDeg(m.yaw_error_rms_rad))},
+        {"max", Round(RadToDeg(m.yaw_error_max_rad))}, {"final", Round(RadToDeg(m.yaw_error_final_rad))},
+        {"mean_converged", Round(RadToDeg(m.yaw_error_mean_converged_rad))}}},
+      {"converged_after_update", m.converged_after_update},
+      {"global_success", m.global_success},
+      {"success_update", m.success_update},
+      {"convergence_rate_final", m.convergence_rate.empty() ? 0.0 : Round(m.convergence_rate.back())},
+      {"per_update", PerUpdateJson(m, diagnostics)}};
+  j["convergence_rate_from_subsampled_snapshots"] = info.convergence_rate_from_subsampled_snapshots;
+  j["map"] = {{"kind", info.map_kind},
+              {"file", info.map.file.string()},
+              {"build_kind", info.map.kind},
+              {"build_source", info.map.source},
+              {"cell_m", info.map.cell_m}};
+  j["particles"] = info.particles;
+  j["init"] = info.global_init ? "global" : "tracking";
+  nlohmann::json expect = nlohmann::json::array();
+  for (const ExpectationResult& r : expectations) expect.push_back({{"name", r.name}, {"ok", r.ok}, {"message", r.message}});
+  j["expectations"] = expect;
+  return j.dump(2) + "\n";
+}
+
+std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beams_per_update) {
+  const nlohmann::json timing = {{"update_wall_time_mean_ms", m.wall_time_mean_ms},
+                                 {"update_wall_time_max_ms", m.wall_time_max_ms},
+                                 {"updates", m.num_updates},
+                                 {"particles", particles},
+                                 {"beams_per_update", beams_per_update}};
+  return timing.dump(2) + "\n";
+}
+
+}  // namespace simloc::sim
