@@ -28,8 +28,11 @@ simloc_module(simloc_sim_recording recording PUBLIC simloc_sim_scenario nlohmann
 # evaluation: closed-loop evaluation (localizer factory, map, snapshots, metrics files, plots, expectations).
 simloc_module(simloc_sim_evaluation evaluation PUBLIC simloc_sim_scenario simloc_sim_recording
               simloc_sim_mapping simloc_localizer PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-# bench: benchmark engines.
-simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics)
+# bench: benchmark engines (physics, closed-loop simulation, MCL update, map ray casting, map agreement,
+# rendering); options, printing and JSON stay in cli/.
+simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics simloc_sim_world simloc_sim_scenario
+              simloc_localizer_map simloc_localizer_filter simloc_localizer_models
+              PRIVATE simloc_sim_scene simloc_sim_sensors OpenMP::OpenMP_CXX)
 
 add_library(simloc_sim INTERFACE)
 target_link_libraries(simloc_sim INTERFACE simloc_sim_common simloc_sim_world simloc_sim_robot

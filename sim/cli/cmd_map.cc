@@ -1,8 +1,8 @@
 // simloc map build | info | render: building localizer maps from worlds, inspecting and previewing map files;
 // simloc bench raycast: map ray-casting speed on 181-beam fans from ground poses;
-// simloc bench map-agreement: how well map ray casts agree with the simulator's exact laser.
+// simloc bench map-agreement: how well map ray casts agree with the simulator's exact laser. The benchmark
+// engines are in sim/bench/ (raycast_bench.h, map_agreement_bench.h); this file parses, calls and prints.
 #include <omp.h>
-#include <time.h>
 
 #include <cstdlib>
 
@@ -24,6 +24,10 @@
 #include "localizer/map/map_io.h"
 #include "localizer/map/mls_map.h"
 #include "localizer/common/pose.h"
+#include "sim/bench/map_agreement_bench.h"
+#include "sim/bench/ray_fans.h"
+#include "sim/bench/raycast_bench.h"
+#include "sim/cli/bench_report.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
 #include "sim/scenario/localizer_config.h"
@@ -32,29 +36,12 @@
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/scenario_runner.h"
 #include "sim/world/world_loader.h"
-#include "sim/world/world_raycaster.h"
 
 namespace simloc::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-// CPU seconds of the whole process: with other jobs on the machine, rays per CPU second is the figure that does
-// not depend on how much of the cores we were given.
-double ProcessCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-double LoadAverage() {
-  double load[1] = {0};
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
-}
-
-constexpr int kFanBeams = 181;
-constexpr double kFanRangeM = 30.0;
-constexpr double kSensorHeightM = 0.5;
-constexpr double kMaxTiltRad = 45.0 * M_PI / 180.0;
 
 [[noreturn]] void BadOption(const std::string& option, const std::string& reason) {
   throw InputError("<command line>", 0, option, reason);
@@ -271,36 +258,6 @@ void RenderCommand(const std::string& file, const std::string& out) {
   std::printf("wrote %s\n", out.c_str());
 }
 
-// --- fans of beams ----------------------------------------------------------------------------------------
-// 181 beams over 180 deg in the sensor's x-y plane (x forward), in the world frame.
-void AppendFan(const Eigen::Isometry3d& T_world_sensor, std::vector<Ray>& rays) {
-  const Eigen::Vector3f origin = T_world_sensor.translation().cast<float>();
-  for (int b = 0; b < kFanBeams; ++b) {
-    const double a = -M_PI / 2 + M_PI * b / (kFanBeams - 1);
-    const Eigen::Vector3d d = T_world_sensor.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-    rays.push_back({origin, d.normalized().cast<float>()});
-  }
-}
-
-// Random sensor poses 0.5 m over the drivable surfaces of `ground`, random yaw, tilt -45..+45 deg.
-std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const MapBounds b = ground.Bounds();
-  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uyaw(-M_PI, M_PI),
-      utilt(-kMaxTiltRad, kMaxTiltRad);
-  std::vector<Eigen::Isometry3d> poses;
-  for (int attempt = 0; static_cast<int>(poses.size()) < count; ++attempt) {
-    if (attempt > 1000 * count + 10000) throw InputError("<map>", 0, "", "the map has almost no drivable ground");
-    const double x = ux(rng), y = uy(rng);
-    const std::vector<double> heights = ground.GroundHeights(x, y);
-    if (heights.empty()) continue;
-    const double h = heights[std::uniform_int_distribution<std::size_t>(0, heights.size() - 1)(rng)];
-    const double yaw = uyaw(rng), tilt = utilt(rng);
-    poses.push_back(MakePose(x, y, h + kSensorHeightM, 0.0, tilt, yaw));
-  }
-  return poses;
-}
-
 std::vector<Eigen::Isometry3d> ReadTumPoses(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, 0, "", "cannot open the pose file");
@@ -344,66 +301,50 @@ void BenchRaycast(const RaycastOptions& o) {
   const auto map = LoadMap(o.map);
   const double load_s = SecondsSince(t_load);
   const std::vector<Eigen::Isometry3d> poses =
-      o.poses.empty() ? RandomGroundPoses(*map, o.fans, o.seed) : ReadTumPoses(o.poses);
+      o.poses.empty() ? sim::RandomGroundPoses(*map, o.fans, o.seed) : ReadTumPoses(o.poses);
   std::vector<Ray> rays;
-  rays.reserve(poses.size() * kFanBeams);
-  for (const auto& T : poses) AppendFan(T, rays);
+  rays.reserve(poses.size() * sim::kFanBeams);
+  for (const auto& T : poses) sim::AppendFan(T, rays);
 
-  const std::vector<int> thread_counts = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
-  std::vector<float> reference;
-  nlohmann::json runs = nlohmann::json::array();
-  bool identical = true;
-  for (int threads : thread_counts) {
-    std::vector<float> ranges(rays.size());
-    map->CastBatch(rays, kFanRangeM, ranges, threads);  // warm-up
-    int passes = 0;
-    const auto t0 = Clock::now();
-    const double cpu0 = ProcessCpuSeconds();
-    double elapsed = 0;
-    do {
-      map->CastBatch(rays, kFanRangeM, ranges, threads);
-      ++passes;
-      elapsed = SecondsSince(t0);
-    } while (elapsed < o.min_seconds);
-    const double cpu = ProcessCpuSeconds() - cpu0;
-    if (reference.empty()) reference = ranges;
-    else identical = identical && reference == ranges;
-    const double rays_cast = passes * double(rays.size());
-    runs.push_back({{"threads", threads},
-                    {"rays_per_s", rays_cast / elapsed},
-                    {"rays_per_cpu_s", cpu > 0 ? rays_cast / cpu : 0.0},
-                    {"cpu_per_wall", cpu / elapsed},
-                    {"passes", passes}});
-  }
-  std::size_t hits = 0;
-  for (float r : reference) hits += r >= 0 ? 1 : 0;
+  sim::RaycastBenchParams params;
+  if (o.threads > 0) params.thread_counts = {o.threads};
+  params.max_range_m = sim::kFanRangeM;
+  params.min_seconds = o.min_seconds;
+  const sim::RaycastBenchResult r = sim::RunRaycastBench(*map, rays, params);
 
   if (!o.dump.empty()) {
     std::ofstream out(o.dump);
     if (!out) BadOption("--dump", "cannot write " + o.dump);
-    out << "# simloc bench raycast dump: one ray per line; range_m -1 = no hit within " << kFanRangeM << " m\n";
+    out << "# simloc bench raycast dump: one ray per line; range_m -1 = no hit within " << sim::kFanRangeM << " m\n";
     out << "ox_m,oy_m,oz_m,dx,dy,dz,range_m\n";
     char line[256];
     for (std::size_t k = 0; k < rays.size(); ++k) {
-      const Ray& r = rays[k];
-      std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.6f\n", r.origin_m.x(), r.origin_m.y(),
-                    r.origin_m.z(), r.direction.x(), r.direction.y(), r.direction.z(), reference[k]);
+      const Ray& ray = rays[k];
+      std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.6f\n", ray.origin_m.x(), ray.origin_m.y(),
+                    ray.origin_m.z(), ray.direction.x(), ray.direction.y(), ray.direction.z(), r.ranges_m[k]);
       out << line;
     }
   }
 
+  nlohmann::json runs = nlohmann::json::array();
+  for (const sim::RaycastRun& run : r.runs)
+    runs.push_back({{"threads", run.threads},
+                    {"rays_per_s", run.rays_per_s},
+                    {"rays_per_cpu_s", run.rays_per_cpu_s},
+                    {"cpu_per_wall", run.cpu_per_wall},
+                    {"passes", run.passes}});
   nlohmann::json j = {{"map", o.map},
                       {"kind", map->Kind()},
                       {"memory_bytes", MapMemoryBytes(*map)},
                       {"load_time_s", load_s},
                       {"poses", poses.size()},
                       {"rays", rays.size()},
-                      {"beams_per_fan", kFanBeams},
-                      {"max_range_m", kFanRangeM},
-                      {"hit_fraction", double(hits) / rays.size()},
-                      {"identical_across_threads", identical},
-                      {"load_average_1min", LoadAverage()},
+                      {"beams_per_fan", sim::kFanBeams},
+                      {"max_range_m", sim::kFanRangeM},
+                      {"hit_fraction", double(r.hits) / rays.size()},
+                      {"identical_across_threads", r.identical_across_threads},
                       {"runs", runs}};
+  AddMachineLoadJson(j, r.load);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return;
@@ -411,13 +352,12 @@ void BenchRaycast(const RaycastOptions& o) {
   std::printf("map:        %s (%s, %s in memory, loaded in %.3f s)\n", o.map.c_str(), map->Kind().c_str(),
               Mb(MapMemoryBytes(*map)).c_str(), load_s);
   std::printf("rays:       %zu (%zu fans of %d beams, %.0f m, %s poses), %.1f%% hit\n", rays.size(), poses.size(),
-              kFanBeams, kFanRangeM, o.poses.empty() ? "random ground" : "given", 100.0 * hits / rays.size());
-  for (const auto& r : runs)
-    std::printf("threads %d:  %.2f M rays/s wall clock (%.2f M rays per CPU second, %.2f cores busy)\n",
-                r["threads"].get<int>(), r["rays_per_s"].get<double>() / 1e6, r["rays_per_cpu_s"].get<double>() / 1e6,
-                r["cpu_per_wall"].get<double>());
-  std::printf("load average: %.2f (other jobs on the machine lower the wall-clock figures)\n", LoadAverage());
-  std::printf("identical across thread counts: %s\n", identical ? "yes" : "NO");
+              sim::kFanBeams, sim::kFanRangeM, o.poses.empty() ? "random ground" : "given", 100.0 * r.hits / rays.size());
+  for (const sim::RaycastRun& run : r.runs)
+    std::printf("threads %d:  %.2f M rays/s wall clock (%.2f M rays per CPU second, %.2f cores busy)\n", run.threads,
+                run.rays_per_s / 1e6, run.rays_per_cpu_s / 1e6, run.cpu_per_wall);
+  std::printf("%s\n", MachineLoadLine(r.load).c_str());
+  std::printf("identical across thread counts: %s\n", r.identical_across_threads ? "yes" : "NO");
 }
 
 // --- bench map-agreement --------------------------------------------------------------------------------------
@@ -432,20 +372,6 @@ struct AgreementOptions {
   std::vector<std::string> extra_maps;  // further map files to compare (e.g. an MLS map from scans)
 };
 
-struct Agreement {
-  std::string name;
-  double median_m = 0, p95_m = 0, within_10cm = 0, truth_hits = 0, both_miss = 0;
-  double map_time_s = 0;
-  bool built = false;
-};
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
 void BenchMapAgreement(const AgreementOptions& o) {
   if (o.poses < 1) BadOption("--poses", "must be >= 1");
   CheckedCell(o.mls_cell_m, 0.1);
@@ -453,7 +379,6 @@ void BenchMapAgreement(const AgreementOptions& o) {
   const std::filesystem::path world_file = ResolveWorld(o.world);
   const std::filesystem::path cache = o.cache.empty() ? sim::DefaultMapCacheDir() : std::filesystem::path(o.cache);
   const sim::WorldDescription world = sim::LoadWorld(world_file);
-  const sim::WorldRaycaster caster(world);
 
   struct Entry {
     std::string name, kind, source;
@@ -462,93 +387,66 @@ void BenchMapAgreement(const AgreementOptions& o) {
   const std::vector<Entry> entries = {{"mls_geometry", "mls", "geometry", o.mls_cell_m},
                                       {"elevation_aerial", "elevation", "aerial", o.elevation_cell_m},
                                       {"elevation_exact", "elevation", "geometry", o.elevation_cell_m}};
-  std::vector<std::shared_ptr<const Map>> maps;
-  std::vector<Agreement> results;
+  struct Loaded {
+    std::string name;
+    std::shared_ptr<const Map> map;
+    double cell_m = 0, time_s = 0;
+    const char* how = "file";  // built | cache | file
+  };
+  std::vector<Loaded> maps;
   for (const Entry& e : entries) {
-    Agreement a;
-    a.name = e.name;
-    a.built = !std::filesystem::exists(sim::MapCachePath(world_file, e.kind, e.source, e.cell, cache));
+    Loaded l{e.name, nullptr, e.cell, 0, "cache"};
+    if (!std::filesystem::exists(sim::MapCachePath(world_file, e.kind, e.source, e.cell, cache))) l.how = "built";
     const auto t0 = Clock::now();
-    maps.push_back(sim::LoadOrBuildMap(world_file, e.kind, e.source, e.cell, cache));
-    a.map_time_s = SecondsSince(t0);
-    results.push_back(a);
+    l.map = sim::LoadOrBuildMap(world_file, e.kind, e.source, e.cell, cache);
+    l.time_s = SecondsSince(t0);
+    maps.push_back(l);
   }
-  std::vector<double> cells;
-  for (const Entry& e : entries) cells.push_back(e.cell);
   for (const std::string& file : o.extra_maps) {
-    Agreement a;
-    a.name = std::filesystem::path(file).filename().string();
+    Loaded l{std::filesystem::path(file).filename().string(), nullptr, 0, 0, "file"};
     const auto t0 = Clock::now();
-    maps.push_back(LoadMap(file));
-    a.map_time_s = SecondsSince(t0);
-    results.push_back(a);
-    cells.push_back(MapJson(*maps.back()).value("cell_m", 0.0));
+    l.map = LoadMap(file);
+    l.time_s = SecondsSince(t0);
+    l.cell_m = MapJson(*l.map).value("cell_m", 0.0);
+    maps.push_back(l);
   }
+  std::vector<const Map*> map_ptrs;
+  for (const Loaded& l : maps) map_ptrs.push_back(l.map.get());
+  const sim::MapAgreementResult r = sim::RunMapAgreement(world, map_ptrs, o.poses, o.seed);
 
-  // Poses on the exact multi-level ground, shared by every map.
-  const std::vector<Eigen::Isometry3d> poses = RandomGroundPoses(*maps[0], o.poses, o.seed);
-  std::vector<Ray> rays;
-  for (const auto& T : poses) AppendFan(T, rays);
-  std::vector<double> truth(rays.size());
-  const long n = static_cast<long>(rays.size());
-#pragma omp parallel for schedule(dynamic, 181)
-  for (long k = 0; k < n; ++k) {
-    const auto hit = caster.CastFirst(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), kFanRangeM);
-    truth[k] = hit ? hit->range_m : -1.0;
-  }
-  for (std::size_t m = 0; m < maps.size(); ++m) {
-    std::vector<float> ranges(rays.size());
-    maps[m]->CastBatch(rays, kFanRangeM, ranges, 0);
-    std::vector<double> errors;
-    std::size_t misses = 0, both_miss = 0;
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-      if (truth[k] < 0) {
-        ++misses;
-        both_miss += ranges[k] < 0 ? 1 : 0;
-        continue;
-      }
-      const double r = ranges[k] < 0 ? kFanRangeM : ranges[k];
-      errors.push_back(std::abs(r - truth[k]));
-    }
-    Agreement& a = results[m];
-    a.median_m = Quantile(errors, 0.5);
-    a.p95_m = Quantile(errors, 0.95);
-    a.within_10cm = errors.empty() ? 0 : double(std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.1; })) / errors.size();
-    a.truth_hits = double(errors.size()) / rays.size();
-    a.both_miss = misses ? double(both_miss) / misses : 1.0;
-  }
-
-  nlohmann::json j = {{"world", world_file.string()}, {"poses", poses.size()}, {"beams", rays.size()},
-                      {"max_range_m", kFanRangeM}, {"tilt_deg", {-45, 45}}, {"sensor_height_m", kSensorHeightM},
+  nlohmann::json j = {{"world", world_file.string()}, {"poses", r.poses}, {"beams", r.beams},
+                      {"max_range_m", sim::kFanRangeM}, {"tilt_deg", {-45, 45}}, {"sensor_height_m", sim::kFanSensorHeightM},
                       {"seed", o.seed}, {"maps", nlohmann::json::array()}};
-  for (std::size_t m = 0; m < results.size(); ++m) {
-    const Agreement& a = results[m];
-    nlohmann::json mj = MapJson(*maps[m]);
-    mj["name"] = a.name;
-    mj["median_abs_error_m"] = a.median_m;
-    mj["p95_abs_error_m"] = a.p95_m;
-    mj["share_within_0_1m"] = a.within_10cm;
-    mj["share_truth_hits"] = a.truth_hits;
-    mj["share_misses_agreeing"] = a.both_miss;
-    mj[a.built ? "build_time_s" : "load_time_s"] = a.map_time_s;
+  AddMachineLoadJson(j, r.load);
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const sim::MapAgreement& a = r.maps[m];
+    nlohmann::json mj = MapJson(*maps[m].map);
+    mj["name"] = maps[m].name;
+    mj["median_abs_error_m"] = a.median_abs_error_m;
+    mj["p95_abs_error_m"] = a.p95_abs_error_m;
+    mj["share_within_0_1m"] = a.share_within_0_1m;
+    mj["share_truth_hits"] = a.share_truth_hits;
+    mj["share_misses_agreeing"] = a.share_misses_agreeing;
+    mj[std::string(maps[m].how) == "built" ? "build_time_s" : "load_time_s"] = maps[m].time_s;
     j["maps"].push_back(mj);
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::printf("world %s: %zu random ground poses, %zu beams (181-beam fans, tilt -45..+45 deg, %.0f m)\n",
-              world_file.string().c_str(), poses.size(), rays.size(), kFanRangeM);
+  std::printf("world %s: %d random ground poses, %zu beams (181-beam fans, tilt -45..+45 deg, %.0f m)\n",
+              world_file.string().c_str(), r.poses, r.beams, sim::kFanRangeM);
   std::printf("error |map - exact laser| over beams whose exact ray hits (%.1f%% of beams); a map miss counts as %.0f m\n",
-              100 * results[0].truth_hits, kFanRangeM);
+              100 * r.maps[0].share_truth_hits, sim::kFanRangeM);
   std::printf("%-18s %7s %10s %9s %10s %12s %s\n", "map", "cell_m", "median_m", "p95_m", "<=0.1m", "misses_agree",
               "map time");
-  for (std::size_t m = 0; m < results.size(); ++m) {
-    const Agreement& a = results[m];
-    std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", a.name.c_str(), cells[m], a.median_m,
-                a.p95_m, 100 * a.within_10cm, 100 * a.both_miss, a.map_time_s,
-                m >= entries.size() ? "file" : a.built ? "built" : "cache");
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const sim::MapAgreement& a = r.maps[m];
+    std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", maps[m].name.c_str(), maps[m].cell_m,
+                a.median_abs_error_m, a.p95_abs_error_m, 100 * a.share_within_0_1m, 100 * a.share_misses_agreeing,
+                maps[m].time_s, maps[m].how);
   }
+  std::printf("%s\n", MachineLoadLine(r.load).c_str());
 }
 
 }  // namespace

@@ -22,6 +22,9 @@
 #include "localizer/common/pose.h"
 #include "render/renderer.h"
 #include "sim/sensors/camera_sensor.h"
+#include "sim/bench/machine_load.h"
+#include "sim/bench/render_bench.h"
+#include "sim/cli/bench_report.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
 #include "sim/recording/dataset_loader.h"
@@ -123,16 +126,6 @@ render::Lighting PickLighting(const WorldDescription& world, const std::string& 
   render::Lighting l = light == "bad" ? sim::BadRenderLighting(world.lighting) : sim::RenderLightingFromWorld(world.lighting);
   l.shadows = shadows;
   return l;
-}
-
-// A camera pose looking along a world path at arclength s, `height_m` above the terrain.
-Isometry3 PathView(const WorldDescription& world, const sim::WorldPath& path, double s, double height_m,
-                   double pitch_rad) {
-  const Eigen::Vector2d p = path.PointAt(s);
-  const Eigen::Vector2d ahead = path.PointAt(s + 2.0);
-  const double yaw = std::atan2(ahead.y() - p.y(), ahead.x() - p.x());
-  const double z = (world.terrain.cols >= 2 ? world.terrain.HeightAt(p.x(), p.y()) : 0.0) + height_m;
-  return MakePose(p.x(), p.y(), z, 0.0, pitch_rad, yaw);
 }
 
 struct RenderOptions {
@@ -276,75 +269,30 @@ void RunDataset(const DatasetOptions& o) {
             << " Hz over " << stats.sim_time_s << " s simulated, " << wall << " s wall) to " << o.out << "\n";
 }
 
-struct BenchResult {
-  std::string world;
-  int width = 0, height = 0, frames = 0;
-  double fps = 0, ms_per_frame = 0;
-  double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame: load-independent cost
-  std::size_t triangles = 0;
-  double upload_s = 0, first_frame_s = 0;
-};
-
-BenchResult BenchOne(const std::string& world_name, const std::string& path_name, int width, int height, int frames) {
-  const WorldDescription world = LoadWorldArgument(world_name);
-  BenchResult r;
-  r.world = world_name;
-  r.width = width;
-  r.height = height;
-  r.frames = frames;
-  const auto t0 = std::chrono::steady_clock::now();
-  const render::Scene scene = sim::BuildRenderScene(world);
-  for (const auto& m : scene.meshes) r.triangles += m.indices.size() / 3;
-  auto renderer = render::MakeOsmesaRenderer({width, height, 2, 4096});
-  renderer->SetScene(scene);
-  renderer->SetLighting(sim::RenderLightingFromWorld(world.lighting));
-  r.upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sim::CameraParams cp;
-  cp.width_px = width;
-  cp.height_px = height;
-  const render::CameraModel cam = sim::CameraModelFromIntrinsics(sim::CameraIntrinsicsFromParams(cp));
-  const sim::WorldPath* path = world.FindPath(path_name);
-  sim::WorldPath fallback;
-  if (path == nullptr) {
-    // No route: circle the middle of the world.
-    const Eigen::Vector3d c = world.Bounds().center();
-    for (int i = 0; i < 16; ++i) {
-      const double a = 2 * std::numbers::pi * i / 16;
-      fallback.points_m.emplace_back(c.x() + 3 * std::cos(a), c.y() + 3 * std::sin(a));
-    }
-    fallback.closed = true;
-    path = &fallback;
-  }
-  auto view = [&](int i) { return PathView(world, *path, 0.5 * i, 0.6, 0.05) * sim::T_body_optical(); };
-  const auto tf = std::chrono::steady_clock::now();
-  renderer->Render(cam, view(0));  // builds the shadow map once
-  r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
-  for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
-  const auto t1 = std::chrono::steady_clock::now();
-  const std::clock_t c1 = std::clock();
-  for (int i = 0; i < frames; ++i) {
-    const render::RenderOutput out = renderer->Render(cam, view(4 + i));
-    if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
-  }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  r.fps = frames / s;
-  r.ms_per_frame = 1000.0 * s / frames;
-  r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC / frames;
-  return r;
-}
-
 void RunBench(bool json, int frames) {
-  std::vector<BenchResult> results;
-  for (const auto& [world, path] : {std::pair<std::string, std::string>{"campus", "main_loop"}, {"office", "office_tour"}}) {
-    for (const auto& [w, h] : {std::pair<int, int>{720, 576}, {640, 480}}) results.push_back(BenchOne(world, path, w, h, frames));
+  struct Case {
+    std::string world;
+    sim::RenderBenchResult r;
+  };
+  std::vector<Case> results;
+  const sim::MachineLoadMeter meter;
+  for (const auto& [world_name, path] : {std::pair<std::string, std::string>{"campus", "main_loop"}, {"office", "office_tour"}}) {
+    const WorldDescription world = LoadWorldArgument(world_name);
+    for (const auto& [w, h] : {std::pair<int, int>{720, 576}, {640, 480}}) {
+      sim::RenderBenchParams params;
+      params.path = path;
+      params.width_px = w;
+      params.height_px = h;
+      params.frames = frames;
+      results.push_back({world_name, sim::RunRenderBench(world, params)});
+    }
   }
+  const sim::MachineLoad load = meter.Finish();
   std::string description;
   {
     auto r = render::MakeOsmesaRenderer({16, 16, 2, 0});
     description = r->Description();
   }
-  double load[1] = {0.0};
-  if (getloadavg(load, 1) != 1) load[0] = -1.0;
   const char* threads_env = std::getenv("LP_NUM_THREADS");
   const std::string threads = threads_env ? threads_env : "2";
   if (json) {
@@ -354,22 +302,25 @@ void RunBench(bool json, int frames) {
     j["llvmpipe_threads"] = threads;
     j["readback"] = "rgb8 + float depth";
     j["target_fps_720x576"] = 30;
-    j["load_average_1min"] = load[0];  // other processes on the machine lower the wall-clock fps
+    AddMachineLoadJson(j, load);  // other processes on the machine lower the wall-clock fps
     j["cores"] = std::thread::hardware_concurrency();
-    for (const BenchResult& r : results) {
-      j["results"].push_back({{"world", r.world}, {"width", r.width}, {"height", r.height}, {"frames", r.frames},
+    for (const Case& c : results) {
+      const sim::RenderBenchResult& r = c.r;
+      j["results"].push_back({{"world", c.world}, {"width", r.width_px}, {"height", r.height_px}, {"frames", r.frames},
                               {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"cpu_ms_per_frame", r.cpu_ms_per_frame}, {"triangles", r.triangles},
                               {"scene_build_upload_s", r.upload_s}, {"first_frame_with_shadow_map_s", r.first_frame_s}});
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "renderer: " << description << ", " << threads << " llvmpipe threads; colour + depth read back; load average "
-              << load[0] << " on " << std::thread::hardware_concurrency() << " cores\n";
-    for (const BenchResult& r : results) {
+    std::cout << "renderer: " << description << ", " << threads << " llvmpipe threads; colour + depth read back; "
+              << std::thread::hardware_concurrency() << " cores\n";
+    for (const Case& c : results) {
+      const sim::RenderBenchResult& r = c.r;
       std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
-                  r.world.c_str(), r.width, r.height, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame, r.upload_s,
+                  c.world.c_str(), r.width_px, r.height_px, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame, r.upload_s,
                   r.first_frame_s);
     }
+    std::printf("%s\n", MachineLoadLine(load).c_str());
   }
 }
 
@@ -396,6 +347,7 @@ void RunBenchFeatures(const std::string& dir, const std::string& detector_name, 
     detector = cv::SIFT::create();
   }
   FeatureStats stats;
+  const sim::MachineLoadMeter meter;
   const auto t0 = std::chrono::steady_clock::now();
   for (const sim::DatasetFrame& f : dataset.frames) {
     const cv::Mat gray = cv::imread(f.rgb_file.string(), cv::IMREAD_GRAYSCALE);
@@ -405,6 +357,7 @@ void RunBenchFeatures(const std::string& dir, const std::string& detector_name, 
     stats.counts.push_back(static_cast<int>(keypoints.size()));
   }
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const sim::MachineLoad load = meter.Finish();
 
   std::vector<int> sorted = stats.counts;
   std::sort(sorted.begin(), sorted.end());
@@ -434,6 +387,7 @@ void RunBenchFeatures(const std::string& dir, const std::string& detector_name, 
     j["min_image"] = argmin;
     j["ms_per_image"] = 1000.0 * stats.seconds / n;
     j["counts"] = stats.counts;
+    AddMachineLoadJson(j, load);
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("%s: %d images %dx%d, %s%s\n", dataset.dir.string().c_str(), n, dataset.intrinsics.width_px,
@@ -442,6 +396,7 @@ void RunBenchFeatures(const std::string& dir, const std::string& detector_name, 
                 sorted.front(), Percentile(sorted, 5), Percentile(sorted, 50), Percentile(sorted, 95), sorted.back(), mean,
                 below_100, argmin);
     std::printf("%.1f ms per image\n", 1000.0 * stats.seconds / n);
+    std::printf("%s\n", MachineLoadLine(load).c_str());
   }
 }
 

@@ -1,5 +1,6 @@
 // simloc run SCENARIO --out DIR: runs a scenario headless as fast as possible and records it (sim/recorder.h);
-// simloc bench sim: the closed loop's speed on the campus loop (real-time factor, laser rays/s, time split).
+// simloc bench sim: the closed loop's speed on the campus loop (real-time factor, laser rays/s, time split;
+// the engine is sim/bench/sim_bench.h).
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,6 +11,8 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "sim/bench/sim_bench.h"
+#include "sim/cli/bench_report.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
 #include "sim/evaluation/closed_loop_evaluation.h"
@@ -226,21 +229,13 @@ struct BenchOptions {
 void BenchSimCommand(const BenchOptions& o) {
   const std::filesystem::path file =
       o.scenario.empty() ? sim::DataDirectory() / "scenarios" / "campus_loop.yaml" : std::filesystem::path(o.scenario);
-  sim::Scenario s = sim::LoadScenario(file);
-  s.duration_s = o.duration_s.value_or(60.0);
-  if (!(s.duration_s > 0 && s.duration_s <= sim::kMaxScenarioDurationS)) {
-    throw InputError("--duration", 0, "", "must be positive and at most 1e6 s");
-  }
-  // The benchmark's fixed configuration, whatever the scenario says.
-  s.physics_hz = 240.0;
-  s.robot.laser.rate_hz = 75.0;
-  s.robot.imu.rate_hz = 200.0;
-  s.robot.odometry.rate_hz = 50.0;
-  s.robot.camera.enabled = false;
-  sim::RunnerParams params;
+  sim::SimBenchParams params;
+  params.duration_s = o.duration_s.value_or(60.0);
   params.laser_threads = o.threads;
-  sim::ScenarioRunner runner(s, nullptr, params);
-  const sim::RunStats& st = runner.Run();
+  params.ValidateOrThrow();  // before loading the world
+  const sim::SimBenchResult r = sim::RunSimBench(sim::LoadScenario(file), params);
+  const sim::Scenario& s = r.scenario;
+  const sim::RunStats& st = r.stats;
   const double wall = st.wall_time_s > 0 ? st.wall_time_s : 1.0;
   if (o.json) {
     nlohmann::json j = StatsJson(st);
@@ -249,6 +244,7 @@ void BenchSimCommand(const BenchOptions& o) {
     j["time_split_fraction"] = {{"physics", st.physics_wall_s / wall},
                                 {"laser", st.laser_wall_s / wall},
                                 {"other", (st.other_wall_s() + st.localizer_wall_s) / wall}};
+    AddMachineLoadJson(j, r.load);
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -263,6 +259,7 @@ void BenchSimCommand(const BenchOptions& o) {
               100.0 * (st.other_wall_s() + st.localizer_wall_s) / wall, st.other_wall_s() + st.localizer_wall_s);
   std::printf("route progress: %.1f m, obstacle contact steps: %lld\n", st.route_progress_m,
               static_cast<long long>(st.obstacle_contact_steps));
+  std::printf("%s\n", MachineLoadLine(r.load).c_str());
 }
 
 }  // namespace

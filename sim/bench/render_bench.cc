@@ -1,0 +1,83 @@
+// The rendering benchmark (see render_bench.h).
+#include "sim/bench/render_bench.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <numbers>
+#include <stdexcept>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "render/renderer.h"
+#include "sim/scene/render_scene.h"
+#include "sim/sensors/camera_sensor.h"
+
+namespace simloc::sim {
+namespace {
+
+// A camera pose looking along a world path at arclength s, `height_m` above the terrain.
+Eigen::Isometry3d PathView(const WorldDescription& world, const WorldPath& path, double s, double height_m,
+                           double pitch_rad) {
+  const Eigen::Vector2d p = path.PointAt(s);
+  const Eigen::Vector2d ahead = path.PointAt(s + 2.0);
+  const double yaw = std::atan2(ahead.y() - p.y(), ahead.x() - p.x());
+  const double z = (world.terrain.cols >= 2 ? world.terrain.HeightAt(p.x(), p.y()) : 0.0) + height_m;
+  return MakePose(p.x(), p.y(), z, 0.0, pitch_rad, yaw);
+}
+
+}  // namespace
+
+void RenderBenchParams::ValidateOrThrow() const {
+  if (width_px < 2 || height_px < 2) throw InputError("<command line>", 0, "size", "must be at least 2 x 2 pixels");
+  if (frames < 1) throw InputError("<command line>", 0, "--frames", "must be >= 1");
+}
+
+RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenchParams& params) {
+  params.ValidateOrThrow();
+  RenderBenchResult r;
+  r.width_px = params.width_px;
+  r.height_px = params.height_px;
+  r.frames = params.frames;
+  const auto t0 = std::chrono::steady_clock::now();
+  const render::Scene scene = BuildRenderScene(world);
+  for (const auto& m : scene.meshes) r.triangles += m.indices.size() / 3;
+  auto renderer = render::MakeOsmesaRenderer({params.width_px, params.height_px, 2, 4096});
+  renderer->SetScene(scene);
+  renderer->SetLighting(RenderLightingFromWorld(world.lighting));
+  r.upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CameraParams cp;
+  cp.width_px = params.width_px;
+  cp.height_px = params.height_px;
+  const render::CameraModel cam = CameraModelFromIntrinsics(CameraIntrinsicsFromParams(cp));
+  const WorldPath* path = world.FindPath(params.path);
+  WorldPath fallback;
+  if (path == nullptr) {
+    // No route: circle the middle of the world.
+    const Eigen::Vector3d c = world.Bounds().center();
+    for (int i = 0; i < 16; ++i) {
+      const double a = 2 * std::numbers::pi * i / 16;
+      fallback.points_m.emplace_back(c.x() + 3 * std::cos(a), c.y() + 3 * std::sin(a));
+    }
+    fallback.closed = true;
+    path = &fallback;
+  }
+  auto view = [&](int i) { return PathView(world, *path, 0.5 * i, 0.6, 0.05) * T_body_optical(); };
+  const auto tf = std::chrono::steady_clock::now();
+  renderer->Render(cam, view(0));  // builds the shadow map once
+  r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
+  for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::clock_t c1 = std::clock();
+  for (int i = 0; i < params.frames; ++i) {
+    const render::RenderOutput out = renderer->Render(cam, view(4 + i));
+    if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  r.fps = params.frames / s;
+  r.ms_per_frame = 1000.0 * s / params.frames;
+  r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC / params.frames;
+  return r;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,31 @@
+// Off-screen rendering speed: frames per second of the OSMesa renderer (colour and depth read back) on views
+// along a world path, with the scene build and upload and the first frame (which builds the shadow map) timed
+// apart. For `simloc bench render`; the figures are measured, never asserted.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "sim/world/world_description.h"
+
+namespace simloc::sim {
+
+struct RenderBenchParams {
+  std::string path = "main_loop";  // world path to look along; a circle round the middle when missing
+  int width_px = 720, height_px = 576;
+  int frames = 60;  // timed, after the first frame and 3 warm-up frames; > 0
+  void ValidateOrThrow() const;
+};
+
+struct RenderBenchResult {
+  int width_px = 0, height_px = 0, frames = 0;
+  double fps = 0, ms_per_frame = 0;
+  double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame: load-independent cost
+  std::size_t triangles = 0;
+  double upload_s = 0, first_frame_s = 0;
+};
+
+// Throws std::runtime_error when the renderer returns no image.
+RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenchParams& params);
+
+}  // namespace simloc::sim

@@ -1,0 +1,59 @@
+// The MCL bench engine on a tiny room: one case per particle count with its own updates, the first case the
+// scaling reference, progress per case, and bad params refused. Timings are not asserted.
+#include "sim/bench/mcl_bench.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "tests/localizer/test_support/mcl_test_map.h"
+
+namespace simloc::sim {
+namespace {
+
+MclBenchParams TinyParams() {
+  MclBenchParams p;
+  p.particles = {20, 40};
+  p.beams = 11;
+  p.threads = 1;
+  p.T_base_laser = MakePose(0.17, 0, 0.49, 0, 0, 0);
+  p.seconds_per_size = 0.0;  // exactly min_updates per case
+  p.min_updates = 2;
+  p.poses = 3;
+  return p;
+}
+
+TEST(MclBenchTest, OneCasePerParticleCountWithItsUpdates) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  std::vector<int> seen;
+  const MclBenchResult r = RunMclBench(map, TinyParams(), [&](const MclBenchCase& c) { seen.push_back(c.particles); });
+  EXPECT_EQ(r.poses, 3);
+  ASSERT_EQ(r.cases.size(), 2u);
+  EXPECT_EQ(seen, (std::vector<int>{20, 40}));
+  for (const MclBenchCase& c : r.cases) {
+    EXPECT_EQ(c.updates, 2);
+    EXPECT_GT(c.mean_ms, 0.0);
+    EXPECT_LE(c.median_ms, c.max_ms);
+    EXPECT_GE(c.cpu_ms, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(r.cases[0].time_per_particle_vs_first, 1.0);
+  EXPECT_GE(r.load.load_average_1min, 0.0);
+}
+
+TEST(MclBenchTest, BadParamsAreRefused) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  MclBenchParams p = TinyParams();
+  p.particles = {10, 0};
+  EXPECT_THROW(RunMclBench(map, p), InputError);
+  p = TinyParams();
+  p.beams = 0;
+  EXPECT_THROW(RunMclBench(map, p), InputError);
+  p = TinyParams();
+  p.particles.clear();
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+}
+
+}  // namespace
+}  // namespace simloc::sim
