@@ -10,11 +10,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <system_error>
-#include <unistd.h>
 #include <vector>
 
-#include "localizer/map/elevation_map.h"
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/input_error.h"
+#include "localizer/map/elevation_map.h"
 #include "localizer/map/mls_map.h"
 
 namespace simloc {
@@ -105,21 +105,12 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   if (bytes_b) crc = crc32_z(crc, payload_b, bytes_b);
   Put<uint32_t>(header, kCrcOffset, static_cast<uint32_t>(crc));
 
-  // A per-process temporary name, so two processes filling the same cache entry do not interleave.
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) Fail(path, "", "cannot open for writing");
-    out.write(reinterpret_cast<const char*>(header.data()), static_cast<std::streamsize>(header.size()));
-    if (bytes_a) out.write(reinterpret_cast<const char*>(payload_a), static_cast<std::streamsize>(bytes_a));
-    if (bytes_b) out.write(reinterpret_cast<const char*>(payload_b), static_cast<std::streamsize>(bytes_b));
-    out.flush();
-    if (!out) Fail(path, "", "write failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) Fail(path, "", "cannot rename the temporary file into place: " + ec.message());
+  // A temporary unique to this writer, so two processes filling the same cache entry do not interleave.
+  AtomicFile out(path);
+  out.Write(header.data(), header.size());
+  if (bytes_a) out.Write(payload_a, bytes_a);
+  if (bytes_b) out.Write(payload_b, bytes_b);
+  out.Commit();
 }
 
 LoadedMap LoadMapWithInfo(const std::filesystem::path& path) {

@@ -3,8 +3,8 @@
 
 #include <cstdio>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/input_error.h"
-#include "sim/recording/recorder.h"
 
 namespace simloc::sim {
 namespace {
