@@ -26,6 +26,7 @@
 #include "localizer/common/pose.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
+#include "sim/common/ply.h"
 #include "sim/scenario/localizer_config.h"
 #include "sim/mapping/map_builder.h"
 #include "sim/mapping/map_cache.h"

@@ -5,11 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <limits>
-#include <map>
-#include <sstream>
 
 #include "localizer/common/input_error.h"
 
@@ -329,95 +325,5 @@ MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points, const Poin
   return MlsMap(grid, params.map, std::move(offsets), std::move(patches));
 }
 
-std::vector<Eigen::Vector3f> ReadPlyPoints(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the PLY file");
-  std::string line;
-  int line_no = 0;
-  auto fail = [&](const std::string& reason) -> void { throw InputError(path.string(), line_no, "", reason); };
-  std::getline(in, line);
-  ++line_no;
-  if (line.rfind("ply", 0) != 0) fail("not a PLY file");
-  bool binary = false, in_vertex = false, seen_vertex = false;
-  std::size_t vertices = 0;
-  struct Property {
-    std::string type, name;
-  };
-  std::vector<Property> props;
-  const std::map<std::string, int> sizes = {{"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},
-                                            {"short", 2},  {"ushort", 2}, {"int16", 2},  {"uint16", 2},
-                                            {"int", 4},    {"uint", 4},   {"int32", 4},  {"uint32", 4},
-                                            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream ls(line);
-    std::string word;
-    ls >> word;
-    if (word == "end_header") break;
-    if (word == "format") {
-      std::string format;
-      ls >> format;
-      if (format == "binary_little_endian") binary = true;
-      else if (format != "ascii") fail("unsupported PLY format '" + format + "'");
-    } else if (word == "element") {
-      std::string name;
-      std::size_t count = 0;
-      ls >> name >> count;
-      in_vertex = name == "vertex";
-      if (in_vertex) {
-        if (seen_vertex || !props.empty()) fail("the vertex element must come first");
-        vertices = count;
-        seen_vertex = true;
-      } else if (!seen_vertex) {
-        fail("the vertex element must come first");
-      }
-    } else if (word == "property" && in_vertex) {
-      Property p;
-      ls >> p.type >> p.name;
-      if (p.type == "list") fail("list properties in the vertex element are not supported");
-      if (!sizes.count(p.type)) fail("unknown PLY type '" + p.type + "'");
-      props.push_back(p);
-    }
-  }
-  if (!seen_vertex) fail("no vertex element");
-  int ix = -1, iy = -1, iz = -1;
-  for (std::size_t k = 0; k < props.size(); ++k) {
-    if (props[k].name == "x") ix = static_cast<int>(k);
-    if (props[k].name == "y") iy = static_cast<int>(k);
-    if (props[k].name == "z") iz = static_cast<int>(k);
-  }
-  if (ix < 0 || iy < 0 || iz < 0) fail("the vertices have no x, y, z properties");
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(std::min<std::size_t>(vertices, 100000000));
-  std::vector<double> values(props.size());
-  std::vector<char> buf(64);
-  for (std::size_t v = 0; v < vertices; ++v) {
-    for (std::size_t k = 0; k < props.size(); ++k) {
-      if (!binary) {
-        if (!(in >> values[k])) fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " vertices");
-        continue;
-      }
-      const std::string& t = props[k].type;
-      const int size = sizes.at(t);
-      if (!in.read(buf.data(), size)) fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " vertices");
-      auto get = [&](auto tag) {
-        decltype(tag) x;
-        std::memcpy(&x, buf.data(), sizeof(x));
-        return static_cast<double>(x);
-      };
-      if (t == "float" || t == "float32") values[k] = get(float{});
-      else if (t == "double" || t == "float64") values[k] = get(double{});
-      else if (t == "char" || t == "int8") values[k] = get(int8_t{});
-      else if (t == "uchar" || t == "uint8") values[k] = get(uint8_t{});
-      else if (t == "short" || t == "int16") values[k] = get(int16_t{});
-      else if (t == "ushort" || t == "uint16") values[k] = get(uint16_t{});
-      else if (t == "int" || t == "int32") values[k] = get(int32_t{});
-      else values[k] = get(uint32_t{});
-    }
-    points.emplace_back(values[ix], values[iy], values[iz]);
-  }
-  return points;
-}
 
 }  // namespace simloc::sim

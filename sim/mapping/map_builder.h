@@ -68,7 +68,4 @@ struct PointsMlsParams {
 
 MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points_world, const PointsMlsParams& params);
 
-// x, y, z of the vertices of a PLY file (ascii or binary_little_endian, float or double coordinates).
-std::vector<Eigen::Vector3f> ReadPlyPoints(const std::filesystem::path& path);
-
 }  // namespace simloc::sim

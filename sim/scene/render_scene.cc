@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <tuple>
 
-#include "localizer/common/input_error.h"
+#include "sim/common/ply.h"
 
 namespace simloc::sim {
 namespace {
@@ -481,42 +479,21 @@ void ExportScenePly(const render::Scene& scene, const std::filesystem::path& fil
     }
     colors.push_back(c);
   }
-  std::size_t vertices = 0, faces = 0;
+  PlyMesh mesh;
+  mesh.comment = "simloc world mesh, world frame (ENU), metres";
+  mesh.with_colors = true;
+  mesh.with_faces = true;
+  uint32_t base = 0;
   for (const RenderMesh& m : scene.meshes) {
-    vertices += m.positions_world_m.size();
-    faces += m.indices.size() / 3;
-  }
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(file.string(), 0, "--out", "cannot open the file for writing");
-    out << "ply\nformat binary_little_endian 1.0\ncomment simloc world mesh, world frame (ENU), metres\n"
-        << "element vertex " << vertices << "\nproperty float x\nproperty float y\nproperty float z\n"
-        << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-        << "element face " << faces << "\nproperty list uchar uint vertex_indices\nend_header\n";
-    static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
-    for (const RenderMesh& m : scene.meshes) {
-      const auto& c = colors.at(m.material);
-      for (const Eigen::Vector3f& p : m.positions_world_m) {
-        out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(float));
-        out.write(reinterpret_cast<const char*>(c.data()), 3);
-      }
+    const auto& c = colors.at(m.material);
+    mesh.vertices_m.insert(mesh.vertices_m.end(), m.positions_world_m.begin(), m.positions_world_m.end());
+    mesh.colors.insert(mesh.colors.end(), m.positions_world_m.size(), c);
+    for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+      mesh.faces.push_back({base + m.indices[i], base + m.indices[i + 1], base + m.indices[i + 2]});
     }
-    uint32_t base = 0;
-    for (const RenderMesh& m : scene.meshes) {
-      for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
-        const uint8_t three = 3;
-        const uint32_t idx[3] = {base + m.indices[i], base + m.indices[i + 1], base + m.indices[i + 2]};
-        out.write(reinterpret_cast<const char*>(&three), 1);
-        out.write(reinterpret_cast<const char*>(idx), sizeof(idx));
-      }
-      base += static_cast<uint32_t>(m.positions_world_m.size());
-    }
-    if (!out) throw InputError(file.string(), 0, "--out", "writing the file failed");
+    base += static_cast<uint32_t>(m.positions_world_m.size());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw InputError(file.string(), 0, "--out", "cannot rename the temporary file: " + ec.message());
+  WritePly(file, mesh, "--out");
 }
 
 }  // namespace simloc::sim
