@@ -22,9 +22,8 @@ simloc_module(simloc_sim_mapping mapping PUBLIC simloc_sim_world simloc_localize
 # scenario: scenario files, the closed-loop runner, the localizer section.
 simloc_module(simloc_sim_scenario scenario PUBLIC simloc_sim_world simloc_sim_robot simloc_sim_control
               simloc_sim_sensors simloc_sim_physics simloc_localizer_mcl)
-# recording: run folders, datasets.
-simloc_module(simloc_sim_recording recording PUBLIC simloc_sim_scenario nlohmann_json::nlohmann_json
-              PRIVATE ${OpenCV_LIBS})
+# recording: run folders, datasets (no JSON library: callers serialise, the recorder writes text).
+simloc_module(simloc_sim_recording recording PUBLIC simloc_sim_scenario PRIVATE ${OpenCV_LIBS})
 # evaluation: closed-loop evaluation, expectations, plots.
 simloc_module(simloc_sim_evaluation evaluation PUBLIC simloc_sim_scenario simloc_sim_recording
               simloc_sim_mapping simloc_localizer nlohmann_json::nlohmann_json PRIVATE ${OpenCV_LIBS})

@@ -6,27 +6,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "sim/common/ply.h"
 
 namespace simloc::sim {
 namespace {
 
-// "name.png" -> "name.tmp.png": OpenCV picks the encoder from the extension, so keep it last.
-std::filesystem::path TempName(const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp.replace_filename(path.stem().string() + ".tmp" + path.extension().string());
-  return tmp;
-}
-
-void Commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path.string(), 0, "--out", "cannot rename the temporary file: " + ec.message());
-}
+void Commit(const std::filesystem::path& tmp, const std::filesystem::path& path) { CommitTempFile(tmp, path, "--out"); }
 
 void WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
-  const std::filesystem::path tmp = TempName(path);
+  // OpenCV picks the encoder from the extension, so the temporary keeps it.
+  const std::filesystem::path tmp = UniqueTempPath(path, /*keep_extension=*/true);
   bool ok = false;
   try {
     // zlib level 4: most of level 9's size at a fraction of its time (OpenCV's default is 1).
@@ -66,7 +58,7 @@ void WriteDepthPng(const std::filesystem::path& path, int width_px, int height_p
 
 void WriteCalibrationYaml(const std::filesystem::path& path, const CameraIntrinsics& k,
                           const Eigen::Isometry3d& T_base_camera) {
-  const std::filesystem::path tmp = TempName(path);
+  const std::filesystem::path tmp = UniqueTempPath(path, /*keep_extension=*/true);
   try {
     cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
     if (!fs.isOpened()) throw InputError(path.string(), 0, "--out", "cannot open the calibration file");
@@ -94,9 +86,8 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& dir, const DatasetInfo
   if (ec || !std::filesystem::is_directory(dir_ / "camera" / "depth")) {
     throw InputError(dir_.string(), 0, "--out", "cannot create the dataset folders");
   }
-  poses_.open(dir_ / "camera" / "poses.tum.tmp");
-  if (!poses_) throw InputError(dir_.string(), 0, "--out", "cannot write camera/poses.tum");
-  poses_ << "# timestamp tx ty tz qx qy qz qw (T_world_camera, optical frame: z forward, x right, y down)\n";
+  poses_ = std::make_unique<AtomicFile>(dir_ / "camera" / "poses.tum", "--out");
+  poses_->out() << "# timestamp tx ty tz qx qy qz qw (T_world_camera, optical frame: z forward, x right, y down)\n";
 }
 
 DatasetWriter::~DatasetWriter() {
@@ -121,20 +112,18 @@ void DatasetWriter::AddWithCameraPose(const Image& image, const Eigen::Isometry3
   }
   WriteRgbPng(dir_ / "camera" / "rgb" / FrameName(count_, ".png"), w, h, image.rgb);
   if (!image.depth_m.empty()) WriteDepthPng(dir_ / "camera" / "depth" / FrameName(count_, ".png"), w, h, image.depth_m);
-  poses_ << TumLine(image.stamp_s, T_world_camera);
-  poses_.flush();
+  poses_->out() << TumLine(image.stamp_s, T_world_camera);
+  poses_->out().flush();
   ++count_;
 }
 
 void DatasetWriter::Finish() {
   if (finished_) return;
   finished_ = true;
-  poses_.close();
-  Commit(dir_ / "camera" / "poses.tum.tmp", dir_ / "camera" / "poses.tum");
-  const std::filesystem::path meta = dir_ / "meta.yaml";
-  const std::filesystem::path tmp = dir_ / "meta.yaml.tmp";
+  poses_->Commit();
+  AtomicFile meta(dir_ / "meta.yaml", "--out");
   {
-    std::ofstream out(tmp);
+    std::ofstream& out = meta.out();
     out << "# simloc camera dataset (docs/formats.md, Images/Datasets)\n"
         << "format: simloc-camera-dataset\nversion: 1\n"
         << "scenario: \"" << info_.scenario << "\"\n"
@@ -147,9 +136,8 @@ void DatasetWriter::Finish() {
     if (!info_.sensors_yaml.empty()) {
       out << "sweeps: " << info_.sweeps << "\n" << "sensors:\n" << info_.sensors_yaml;
     }
-    if (!out) throw InputError(meta.string(), 0, "--out", "cannot write meta.yaml");
   }
-  Commit(tmp, meta);
+  meta.Commit();
 }
 
 SweepPlySink::SweepPlySink(const std::filesystem::path& dir) : dir_(dir / "laser" / "sweeps") {
@@ -182,24 +170,14 @@ void SweepPlySink::OnLaserScan(const LaserScan& scan, const ScanTruth& truth) {
   }
 }
 
-// The PLY body is the vector's memory: three packed little-endian floats per point (x86-64).
-static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
-
 void SweepPlySink::Flush() {
   if (points_world_m_.empty()) return;
   char name[32];
   std::snprintf(name, sizeof(name), "%06d.ply", count_);
-  const std::filesystem::path path = dir_ / name;
-  const std::filesystem::path tmp = dir_ / (std::string(name) + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << "ply\nformat binary_little_endian 1.0\ncomment simloc tilt sweep, world frame, metres\nelement vertex "
-        << points_world_m_.size() << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-    out.write(reinterpret_cast<const char*>(points_world_m_.data()),
-              static_cast<std::streamsize>(points_world_m_.size() * sizeof(Eigen::Vector3f)));
-    if (!out) throw InputError(path.string(), 0, "--out", "cannot write sweep point cloud");
-  }
-  Commit(tmp, path);
+  PlyMesh cloud;
+  cloud.comment = "simloc tilt sweep, world frame, metres";
+  cloud.vertices_m = std::move(points_world_m_);
+  WritePly(dir_ / name, cloud, "--out");
   points_world_m_.clear();
   ++count_;
 }

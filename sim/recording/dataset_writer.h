@@ -7,20 +7,20 @@
 //   DIR/camera/calibration.yaml   OpenCV FileStorage: camera_matrix, distortion_coefficients, size, T_base_camera
 //   DIR/laser/sweeps/NNNNNN.ply   the points of one tilt sweep, world frame from ground truth
 //   DIR/meta.yaml                 what produced it: scenario, world, seed, counts, rates, frames, extrinsics
-// `simloc dataset` also writes the run's own files into DIR (sim/recorder.h): groundtruth.tum,
+// `simloc dataset` also writes the run's own files into DIR (sim/recording/recorder.h): groundtruth.tum,
 // odometry.tum, imu.csv, scans.bin and points.ply.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/messages.h"
+#include "sim/scenario/run_sink.h"
 #include "sim/sensors/camera_sensor.h"
-#include "sim/scenario/scenario_runner.h"
 
 namespace simloc::sim {
 
@@ -83,7 +83,7 @@ class DatasetWriter {
  private:
   std::filesystem::path dir_;
   DatasetInfo info_;
-  std::ofstream poses_;
+  std::unique_ptr<AtomicFile> poses_;  // camera/poses.tum, committed by Finish()
   int count_ = 0;
   bool calibration_written_ = false;
   bool finished_ = false;

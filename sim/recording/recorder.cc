@@ -8,54 +8,15 @@
 #include <optional>
 #include <vector>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "sim/common/ply.h"
 
 namespace simloc::sim {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "the binary formats are written little-endian as-is");
-
-// A file written under NAME.tmp and renamed to NAME on Commit(); dropped if never committed.
-class AtomicFile {
- public:
-  explicit AtomicFile(std::filesystem::path final_path)
-      : final_(std::move(final_path)), tmp_(final_.string() + ".tmp") {
-    out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw InputError(final_.string(), 0, "", "cannot write file");
-  }
-  ~AtomicFile() {
-    if (!committed_) {
-      out_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
-    }
-  }
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  std::ofstream& out() { return out_; }
-  void Write(const void* data, std::size_t bytes) { out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes)); }
-  template <typename T>
-  void Put(const T& value) {
-    Write(&value, sizeof(T));
-  }
-  void Commit() {
-    out_.flush();
-    const bool ok = static_cast<bool>(out_);
-    out_.close();
-    if (!ok) throw InputError(final_.string(), 0, "", "write failed (disk full?)");
-    std::filesystem::rename(tmp_, final_);
-    committed_ = true;
-  }
-  const std::filesystem::path& tmp_path() const { return tmp_; }
-
- private:
-  std::filesystem::path final_;
-  std::filesystem::path tmp_;
-  std::ofstream out_;
-  bool committed_ = false;
-};
 
 std::string Format(const char* fmt, auto... args) {
   char buf[512];
@@ -65,18 +26,12 @@ std::string Format(const char* fmt, auto... args) {
 
 }  // namespace
 
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  AtomicFile f(path);
-  f.out() << text;
-  f.Commit();
-}
-
 struct Recorder::Impl {
   RecorderOptions options;
   AtomicFile groundtruth, odometry, imu;
-  std::optional<AtomicFile> estimate, scans, scans_csv, points_data;
-  std::filesystem::path points_path;
-  int64_t points = 0;
+  std::optional<AtomicFile> estimate, scans, scans_csv;
+  std::optional<PlyPointStream> points;
+  int64_t points_committed = 0;  // points.ply's count, kept after Close() drops the stream
   int64_t scan_index = 0;
   int beams = -1;
   double last_flush_s = 0.0;
@@ -95,17 +50,15 @@ struct Recorder::Impl {
       scans_csv.emplace(dir / "scans.csv");
       scans_csv->out() << "scan,t_s,tilt_rad,pan_rad,beam,angle_rad,range_m,max_range\n";
     }
-    if (o.points_ply) {
-      points_path = dir / "points.ply";
-      points_data.emplace(dir / "points.ply.data");
-    }
+    if (o.points_ply) points.emplace(dir / "points.ply", "simloc scan points, world frame, from ground truth", "scan");
   }
 
   void Flush() {
     for (AtomicFile* f : {&groundtruth, &odometry, &imu}) f->out().flush();
-    for (std::optional<AtomicFile>* f : {&estimate, &scans, &scans_csv, &points_data}) {
+    for (std::optional<AtomicFile>* f : {&estimate, &scans, &scans_csv}) {
       if (*f) (*f)->out().flush();
     }
+    if (points) points->Flush();
   }
 };
 
@@ -118,7 +71,9 @@ Recorder::Recorder(const std::filesystem::path& dir, const RecorderOptions& opti
 
 Recorder::~Recorder() = default;
 
-int64_t Recorder::points_written() const { return impl_->points; }
+int64_t Recorder::points_written() const {
+  return impl_->points ? impl_->points->count() : impl_->points_committed;
+}
 
 void Recorder::OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) {
   impl_->groundtruth.out() << TumLine(stamp_s, T_world_base);
@@ -174,7 +129,7 @@ void Recorder::OnLaserScan(const LaserScan& scan, const ScanTruth& truth) {
                                    scan.ranges_m[i], static_cast<int>(scan.max_range[i]));
     }
   }
-  if (m.points_data) {
+  if (m.points) {
     const Eigen::Isometry3d T_world_laser = truth.T_world_base * truth.T_base_laser;
     const uint32_t index = static_cast<uint32_t>(m.scan_index);
     for (int i = 0; i < n; ++i) {
@@ -182,10 +137,7 @@ void Recorder::OnLaserScan(const LaserScan& scan, const ScanTruth& truth) {
       const double a = scan.angles_rad[i];
       const double r = scan.ranges_m[i];
       const Eigen::Vector3d p = T_world_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-      const float xyz[3] = {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
-      m.points_data->Write(xyz, sizeof(xyz));
-      m.points_data->Put<uint32_t>(index);
-      ++m.points;
+      m.points->Add(p.cast<float>(), index);
     }
   }
   ++m.scan_index;
@@ -208,24 +160,15 @@ void Recorder::Close() {
     m.scans->Commit();
   }
   if (m.scans_csv) m.scans_csv->Commit();
-  if (m.points_data) {
-    // The vertex count goes in the header, so the header is written last, in front of the finished body.
-    m.points_data->out().flush();
-    m.points_data->out().close();
-    AtomicFile ply(m.points_path);
-    ply.out() << "ply\nformat binary_little_endian 1.0\ncomment simloc scan points, world frame, from ground truth\n"
-              << "element vertex " << m.points << "\nproperty float x\nproperty float y\nproperty float z\n"
-              << "property uint scan\nend_header\n";
-    std::ifstream body(m.points_data->tmp_path(), std::ios::binary);
-    ply.out() << body.rdbuf();
-    if (m.points == 0) ply.out().clear();  // streaming an empty rdbuf sets failbit
-    ply.Commit();
-    m.points_data.reset();  // removes the body temporary
+  if (m.points) {
+    m.points->Commit();
+    m.points_committed = m.points->count();
+    m.points.reset();
   }
 }
 
-void Recorder::WriteJson(const std::string& name, const nlohmann::json& json) const {
-  WriteFileAtomically(dir_ / name, json.dump(2) + "\n");
+void Recorder::WriteText(const std::string& name, const std::string& text) const {
+  WriteFileAtomically(dir_ / name, text);
 }
 
 }  // namespace simloc::sim

@@ -1,17 +1,19 @@
 // Recorder: a RunSink that writes a run to a folder: groundtruth.tum, odometry.tum, estimate.tum (with a
 // localizer), imu.csv, scans.bin (+ optional scans.csv), points.ply and run.json (formats: docs/formats.md,
-// "Output files"). Every file is written under NAME.tmp and renamed to NAME only by Close(), so a crash or an
-// exception never leaves a half-written file under its final name; streams are flushed about every 5
-// simulated seconds so a long run's temporaries hold nearly everything if it dies.
+// "Output files"). Every file is an AtomicFile (localizer/common/atomic_file.h) renamed to its final name
+// only by Close(), so a crash or an exception never leaves a half-written file under its final name; streams
+// are flushed about every 5 simulated seconds so a long run's temporaries hold nearly everything if it dies.
+// It needs no JSON library: callers serialise, the recorder writes the text.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/scenario/scenario_runner.h"
+// atomic_file.h: WriteFileAtomically for the callers that found it here before it moved to localizer/common.
+#include "localizer/common/atomic_file.h"
+#include "sim/scenario/run_sink.h"
 
 namespace simloc::sim {
 
@@ -42,8 +44,14 @@ class Recorder final : public RunSink {
 
   // Finishes every file and renames it to its final name.
   void Close();
-  // Writes DIR/name atomically (pretty-printed JSON).
-  void WriteJson(const std::string& name, const nlohmann::json& json) const;
+  // Writes DIR/name atomically.
+  void WriteText(const std::string& name, const std::string& text) const;
+  // Writes DIR/name atomically as pretty-printed JSON: `json` is any value with dump(indent), such as an
+  // nlohmann::json, so this header needs no JSON library.
+  template <typename Json>
+  void WriteJson(const std::string& name, const Json& json) const {
+    WriteText(name, json.dump(2) + "\n");
+  }
 
   const std::filesystem::path& dir() const { return dir_; }
   int64_t points_written() const;
@@ -53,8 +61,5 @@ class Recorder final : public RunSink {
   std::filesystem::path dir_;
   std::unique_ptr<Impl> impl_;
 };
-
-// Writes `text` to path atomically (temporary + rename).
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace simloc::sim

@@ -20,6 +20,7 @@
 
 #include "localizer/common/localizer.h"
 #include "localizer/common/messages.h"
+#include "sim/scenario/run_sink.h"
 #include "sim/scenario/scenario.h"
 
 namespace simloc::sim {
@@ -30,27 +31,6 @@ class PanTiltUnit;
 // Seed of one random stream (a sensor, the world noise, ...) from the scenario seed and a fixed stream name,
 // so adding a stream never changes another's numbers. SplitMix64 over seed ^ FNV-1a(name).
 uint64_t DeriveSeed(uint64_t scenario_seed, std::string_view stream_name);
-
-// Ground truth of the laser at a scan, for sinks that need it (the point cloud is built from it).
-struct ScanTruth {
-  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();  // at the true joint angles
-};
-
-// Receives everything the run produces, in time order. Default methods ignore the message.
-class RunSink {
- public:
-  virtual ~RunSink() = default;
-  virtual void OnGroundTruth(double /*stamp_s*/, const Eigen::Isometry3d& /*T_world_base*/) {}
-  virtual void OnLaserScan(const LaserScan& /*scan*/, const ScanTruth& /*truth*/) {}
-  virtual void OnImu(const Imu& /*imu*/) {}
-  // T_world_odom: the odometry frame (the settled start pose, planar) in the world, for plotting.
-  virtual void OnOdometry(const Odometry& /*odometry*/, const Eigen::Isometry3d& /*T_world_odom*/) {}
-  virtual void OnEstimate(const PoseEstimate& /*estimate*/) {}
-  // T_world_camera: the TRUE optical-frame pose the image was rendered from (image.T_base_camera is the mount
-  // at the unit's true joint angles, so T_world_camera = T_world_base(truth) * image.T_base_camera).
-  virtual void OnImage(const Image& /*image*/, const Eigen::Isometry3d& /*T_world_camera*/) {}
-};
 
 struct RunnerParams {
   double groundtruth_hz = 50.0;
