@@ -1,7 +1,6 @@
 #include "localizer/common/atomic_file.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <set>
@@ -10,23 +9,15 @@
 #include <string>
 
 #include "localizer/common/input_error.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A folder of its own per test (and process), removed afterwards, so tests never share files under ctest -j.
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("simloc_atomic_file_" +
-                                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                        "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   static std::string Read(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -40,7 +31,8 @@ class AtomicFileTest : public ::testing::Test {
     return n;
   }
 
-  fs::path dir_;
+  simloc::test_support::TempDir tmp_{"atomic_file"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(AtomicFileTest, CommitPutsTheBytesUnderTheFinalNameAndLeavesNoTemporary) {

@@ -1,7 +1,6 @@
 #include "sim/common/ply.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "localizer/common/input_error.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -17,14 +17,6 @@ namespace fs = std::filesystem;
 
 class PlyTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("simloc_ply_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path Write(const std::string& name, const std::string& bytes) const {
     std::ofstream(dir_ / name, std::ios::binary) << bytes;
@@ -52,7 +44,8 @@ class PlyTest : public ::testing::Test {
     return std::string(reinterpret_cast<const char*>(&v), sizeof(T));
   }
 
-  fs::path dir_;
+  simloc::test_support::TempDir tmp_{"ply"};
+  const fs::path dir_ = tmp_.path();
 };
 
 PlyMesh ColouredTriangles() {

@@ -1,11 +1,13 @@
 #include "sim/recording/recorder.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
+
+#include <fstream>
 
 #include <stdexcept>
 
 #include "sim/common/ply.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -14,13 +16,6 @@ namespace fs = std::filesystem;
 
 class RecorderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("simloc_recorder_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Three beams straight ahead, left and back; the middle one has no return.
   static LaserScan Scan(double stamp_s) {
@@ -31,7 +26,8 @@ class RecorderTest : public ::testing::Test {
     scan.max_range = {0, 1, 0};
     return scan;
   }
-  fs::path dir_;
+  simloc::test_support::TempDir tmp_{"recorder"};
+  const fs::path dir_ = tmp_.path() / "run";  // the recorder creates it
 };
 
 TEST_F(RecorderTest, PointsPlyHoldsEveryReturnInTheWorldFrameWithItsScanIndex) {
