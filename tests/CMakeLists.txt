@@ -21,6 +21,7 @@ simloc_add_unit_tests(localizer simloc_localizer ${OpenCV_LIBS})
 simloc_add_unit_tests(render simloc_render)
 simloc_add_unit_tests(sim simloc_sim ${OpenCV_LIBS})
 add_subdirectory(scenarios)
+add_subdirectory(layering)
 # The physics test checks the Bullet terrain shape itself and the ray caster test checks the exact caster
 # against Bullet, so these two (alone beside sim/physics/) see Bullet.
 target_link_libraries(sim_physics_physics_world_test PRIVATE PkgConfig::BULLET)

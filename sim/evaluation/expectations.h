@@ -1,6 +1,6 @@
 // Expectations: the checks a run ends with, as plain results (name, ok, message), the exit code they imply and
 // their JUnit XML report for CI runners. The runner adds "run completed"; the localizer evaluation
-// (sim/run_evaluation.h) appends one result per `expect:` entry of the scenario.
+// (sim/evaluation/) appends one result per `expect:` entry of the scenario.
 #pragma once
 
 #include <filesystem>

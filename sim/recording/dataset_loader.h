@@ -1,4 +1,4 @@
-// Dataset loader: reads a camera dataset written by sim/dataset_writer.h (docs/formats.md, "Images/Datasets")
+// Dataset loader: reads a camera dataset written by sim/recording/dataset_writer.h (docs/formats.md, "Images/Datasets")
 // back into plain structs and simloc::Image, e.g. for image-database building and offline tests.
 #pragma once
 

@@ -1,0 +1,3 @@
+#pragma once
+#include "localizer/high/internal/detail.h"
+#include "localizer/low/low.h"
