@@ -5,11 +5,11 @@
 #include <ostream>
 #include <utility>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/input_error.h"
 #include "sim/evaluation/expectation_checks.h"
 #include "sim/evaluation/localizer_map.h"
 #include "sim/evaluation/metrics_json.h"
-#include "sim/recording/recorder.h"
 
 namespace simloc::sim {
 

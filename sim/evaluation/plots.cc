@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "localizer/common/atomic_file.h"
 #include "localizer/common/pose.h"
 #include "sim/evaluation/internal/format_fixed.h"
 
@@ -82,9 +83,10 @@ void WriteTrajectoryPng(const std::filesystem::path& file, const Map& map, const
   cv::putText(img, "ground truth", cv::Point(10, 20), font, 0.5, cv::Scalar(0, 170, 0), 1, cv::LINE_AA);
   cv::putText(img, "estimate", cv::Point(10, 40), font, 0.5, cv::Scalar(0, 0, 230), 1, cv::LINE_AA);
   cv::putText(img, "odometry", cv::Point(10, 60), font, 0.5, cv::Scalar(255, 120, 0), 1, cv::LINE_AA);
-  const std::string tmp = file.string() + ".tmp.png";
-  if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write " + tmp);
-  std::filesystem::rename(tmp, file);
+  // The temporary keeps the .png extension: OpenCV picks the encoder from it.
+  const std::filesystem::path tmp = UniqueTempPath(file, /*keep_extension=*/true);
+  if (!cv::imwrite(tmp.string(), img)) throw std::runtime_error("cannot write " + tmp.string());
+  CommitTempFile(tmp, file);
 }
 
 void WritePlots(const std::filesystem::path& out_dir, const std::string& title, const LocalizationMetrics& metrics,
