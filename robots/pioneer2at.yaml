@@ -43,13 +43,18 @@ laser:                             # SICK LMS 291: 181 beams at 1 deg over 180 d
   range_noise_m: 0.01
   dropout_probability: 0.0
 
+# An industrial MEMS AHRS of the Xsens MTi-3 class (data sheet: gyro noise 0.007 deg/s/sqrt(Hz), accelerometer
+# ~120 ug/sqrt(Hz), bias instability ~10 deg/h, roll/pitch ~0.2 deg static, ~0.5 deg dynamic). Noise densities:
+# the sigma of one sample is density * sqrt(rate_hz). Roll/pitch come from its complementary filter.
 imu:
   rate_hz: 200
-  gyro_noise_rad_s: 0.002
-  gyro_bias_walk_rad_s: 0.0001
-  accel_noise_mps2: 0.02
-  accel_bias_walk_mps2: 0.001
-  attitude_noise_deg: 0.17
+  gyro_noise_density_rad_s_sqrt_hz: 1.2e-4
+  gyro_bias_walk_rad_s_sqrt_s: 1.0e-5
+  gyro_bias_initial_rad_s: 1.0e-4
+  accel_noise_density_mps2_sqrt_hz: 1.2e-3
+  accel_bias_walk_mps2_sqrt_s: 3.0e-5
+  accel_bias_initial_mps2: 5.0e-3
+  attitude_time_constant_s: 10
 
 # Odometry calibrated the way a Pioneer's firmware is, to its effective skid-steer track: the simulated robot's
 # wheels slip sideways in turns, so it turns ~1.3x less than its wheels say (measured on the campus loop).

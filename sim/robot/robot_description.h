@@ -53,13 +53,22 @@ struct LaserParams {
   double dropout_probability = 0.0;
 };
 
+// A MEMS AHRS: gyros and accelerometers with white noise and drifting biases, and the roll/pitch of its own
+// attitude filter (sim/sensors/imu_sensor.h). Noises are densities, as data sheets give them: the white-noise
+// sigma of one sample is density * sqrt(rate_hz). Defaults: an industrial MEMS AHRS of the Xsens MTi-3 class
+// (gyro 0.007 deg/s/sqrt(Hz), accelerometer about 120 ug/sqrt(Hz), bias instability about 10 deg/h, roll/pitch
+// about 0.2 deg static and 0.5 deg dynamic).
 struct ImuParams {
   double rate_hz = 200.0;
-  double gyro_noise_rps = 0.002;            // white noise sigma per sample
-  double gyro_bias_walk_rps = 0.0001;       // bias random-walk sigma per sqrt(s)
-  double accel_noise_mps2 = 0.02;
-  double accel_bias_walk_mps2 = 0.001;
-  double attitude_noise_rad = 0.003;        // absolute roll/pitch output sigma
+  double gyro_noise_density_rps_sqrt_hz = 1.2e-4;    // rad/s/sqrt(Hz): 0.007 deg/s/sqrt(Hz)
+  double gyro_bias_walk_rps_sqrt_s = 1e-5;           // rad/s/sqrt(s): ~10 deg/h after 100 s
+  double gyro_bias_initial_rps = 1e-4;               // sigma of the turn-on bias left after calibration
+  double accel_noise_density_mps2_sqrt_hz = 1.2e-3;  // m/s^2/sqrt(Hz): ~120 ug/sqrt(Hz)
+  double accel_bias_walk_mps2_sqrt_s = 3e-5;         // m/s^2/sqrt(s)
+  double accel_bias_initial_mps2 = 5e-3;             // sigma of the turn-on bias (~0.5 mg)
+  // Attitude filter: the accelerometer's gravity direction corrects the integrated gyro with this time constant,
+  // so linear and centripetal acceleration tilt the output and gyro bias times this is a steady error.
+  double attitude_time_constant_s = 10.0;
 };
 
 struct OdometryParams {

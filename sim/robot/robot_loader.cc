@@ -107,11 +107,15 @@ void ParseLaser(const YamlReader& r, LaserParams& p) {
 
 void ParseImu(const YamlReader& r, ImuParams& p) {
   p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
-  p.gyro_noise_rps = NonNegative(r, "gyro_noise_rad_s", p.gyro_noise_rps);
-  p.gyro_bias_walk_rps = NonNegative(r, "gyro_bias_walk_rad_s", p.gyro_bias_walk_rps);
-  p.accel_noise_mps2 = NonNegative(r, "accel_noise_mps2", p.accel_noise_mps2);
-  p.accel_bias_walk_mps2 = NonNegative(r, "accel_bias_walk_mps2", p.accel_bias_walk_mps2);
-  p.attitude_noise_rad = NonNegativeDeg(r, "attitude_noise_deg", p.attitude_noise_rad);
+  p.gyro_noise_density_rps_sqrt_hz =
+      NonNegative(r, "gyro_noise_density_rad_s_sqrt_hz", p.gyro_noise_density_rps_sqrt_hz);
+  p.gyro_bias_walk_rps_sqrt_s = NonNegative(r, "gyro_bias_walk_rad_s_sqrt_s", p.gyro_bias_walk_rps_sqrt_s);
+  p.gyro_bias_initial_rps = NonNegative(r, "gyro_bias_initial_rad_s", p.gyro_bias_initial_rps);
+  p.accel_noise_density_mps2_sqrt_hz =
+      NonNegative(r, "accel_noise_density_mps2_sqrt_hz", p.accel_noise_density_mps2_sqrt_hz);
+  p.accel_bias_walk_mps2_sqrt_s = NonNegative(r, "accel_bias_walk_mps2_sqrt_s", p.accel_bias_walk_mps2_sqrt_s);
+  p.accel_bias_initial_mps2 = NonNegative(r, "accel_bias_initial_mps2", p.accel_bias_initial_mps2);
+  p.attitude_time_constant_s = Positive(r, "attitude_time_constant_s", p.attitude_time_constant_s);
 }
 
 void ParseOdometry(const YamlReader& r, OdometryParams& p) {

@@ -111,10 +111,10 @@ TEST(ScenarioTest, VelocityScriptAndStopScanGo) {
 TEST(ScenarioTest, SensorOverridesGoThroughTheRobotParser) {
   const Scenario s = Parse(kHeader + "controller:\n  waypoints: {path: square}\n"
                                      "sensors:\n  laser: {range_noise_m: 0.05, dropout_probability: 0.02}\n"
-                                     "  imu: {gyro_noise_rad_s: 0.01}\n");
+                                     "  imu: {gyro_noise_density_rad_s_sqrt_hz: 0.01}\n");
   EXPECT_EQ(s.robot.laser.range_noise_m, 0.05);
   EXPECT_EQ(s.robot.laser.dropout_probability, 0.02);
-  EXPECT_EQ(s.robot.imu.gyro_noise_rps, 0.01);
+  EXPECT_EQ(s.robot.imu.gyro_noise_density_rps_sqrt_hz, 0.01);
   EXPECT_EQ(s.robot.laser.beams, 181);  // untouched keys keep the robot file's values
   const InputError body = ParseError(kHeader + "controller:\n  waypoints: {path: square}\n"
                                                "sensors:\n  body: {mass_kg: 3}\n");
