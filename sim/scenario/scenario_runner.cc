@@ -15,6 +15,7 @@
 #include "sim/sensors/laser_scanner.h"
 #include "sim/sensors/pan_tilt_unit.h"
 #include "sim/physics/physics_world.h"
+#include "sim/scenario/tick_schedule.h"
 #include "sim/sensors/wheel_odometry.h"
 #include "sim/world/world_raycaster.h"
 
@@ -24,28 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-// Tick schedule of one periodic sensor: sample k is due at tick ceil(k * f / r). Computed from k every time.
-class TickSchedule {
- public:
-  TickSchedule(double rate_hz, double physics_hz) : rate_hz_(rate_hz), physics_hz_(physics_hz) {}
-  bool Due(int64_t tick) {
-    if (rate_hz_ <= 0) return false;
-    if (tick < DueTick(next_k_)) return false;
-    while (DueTick(next_k_) <= tick) ++next_k_;
-    return true;
-  }
-
- private:
-  int64_t DueTick(int64_t k) const {
-    // The tiny slack keeps exact multiples (k * 240 / 75 = 16 at k = 5) on their own tick despite rounding.
-    const long double ticks = static_cast<long double>(k) * physics_hz_ / rate_hz_;
-    return static_cast<int64_t>(std::ceil(ticks - 1e-9L));
-  }
-  double rate_hz_;
-  double physics_hz_;
-  int64_t next_k_ = 0;
-};
 
 double YawOf(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d x = T.linear().col(0);

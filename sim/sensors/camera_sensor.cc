@@ -151,15 +151,8 @@ CameraSensor::CameraSensor(const CameraParams& params, render::Renderer& rendere
 
 CameraSensor::~CameraSensor() = default;
 
-bool CameraSensor::PeriodicDue(int64_t tick, double step_hz) const {
-  if (!(params_.rate_hz > 0) || !(step_hz > 0)) return false;
-  const int64_t period = std::max<int64_t>(1, std::llround(step_hz / params_.rate_hz));
-  return tick % period == 0;
-}
-
 Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_base,
                             const Eigen::Isometry3d& T_base_camera) {
-  requested_ = false;
   const Eigen::Isometry3d T_world_camera = T_world_base * T_base_camera;
   Image image;
   image.stamp_s = stamp_s;

@@ -1,7 +1,7 @@
 // CameraSensor: the robot's camera. Renders the world through render::Renderer from the optical frame's pose,
 // then applies the lens (radial-tangential distortion, by remapping an ideal image rendered with a wider
 // canvas so no borders go black) and Gaussian pixel noise from its own seeded generator. Captures at a fixed
-// rate (integer physics ticks, no float drift) and/or on request. Produces simloc::Image.
+// rate and/or on request (the scenario runner schedules it). Produces simloc::Image.
 //
 // Frames: CameraParams::T_base_camera is the OPTICAL frame (z forward, x right, y down). When the camera sits
 // on the pan/tilt unit, that transform is taken relative to the unit's head, T_base_pantilt * Rz(pan) *
@@ -48,12 +48,8 @@ class CameraSensor {
   CameraSensor(const CameraSensor&) = delete;
   CameraSensor& operator=(const CameraSensor&) = delete;
 
-  // Periodic schedule: true on ticks that are multiples of round(step_hz / rate_hz); never when rate_hz == 0.
-  bool PeriodicDue(int64_t tick, double step_hz) const;
-  void RequestCapture() { requested_ = true; }
-  bool capture_requested() const { return requested_; }
-
-  // Renders one image (clears a pending request). T_base_camera: optical frame in the base frame.
+  // Renders one image. T_base_camera: optical frame in the base frame. When to capture (at rate_hz, on a
+  // localizer request) is the scenario runner's decision, on its one tick schedule (sim/scenario/tick_schedule.h).
   Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
@@ -65,7 +61,6 @@ class CameraSensor {
   CameraIntrinsics intrinsics_;
   render::Renderer& renderer_;
   std::mt19937_64 rng_;
-  bool requested_ = false;
   std::unique_ptr<Lens> lens_;  // null when there is no distortion
 };
 

@@ -1,5 +1,5 @@
-// Camera sensor: intrinsics and their validation, the lens model against OpenCV's projection, seeded noise,
-// scheduling and the pan/tilt mount.
+// Camera sensor: intrinsics and their validation, the lens model against OpenCV's projection, seeded noise and
+// the pan/tilt mount (the capture schedule is the runner's: tests/sim/scenario/tick_schedule_test.cc).
 #include "sim/sensors/camera_sensor.h"
 
 #include <gtest/gtest.h>
@@ -171,26 +171,6 @@ TEST(CameraSensorTest, PixelNoiseIsSeededWithTheConfiguredSigma) {
   }
   // Rounding adds 1/12 of a level squared.
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(9.0 + 1.0 / 12.0), 0.1);
-}
-
-TEST(CameraSensorTest, PeriodicScheduleAndRequests) {
-  const WorldDescription world = BoxWorld({6, 0, 1});
-  auto renderer = RendererFor(world);
-  CameraParams p = SmallCamera();
-  p.rate_hz = 10;
-  CameraSensor camera(p, *renderer, 1);
-  int due = 0;
-  for (int64_t tick = 0; tick < 240; ++tick) due += camera.PeriodicDue(tick, 240.0);
-  EXPECT_EQ(due, 10);
-  EXPECT_TRUE(camera.PeriodicDue(0, 240.0));
-  EXPECT_FALSE(camera.PeriodicDue(1, 240.0));
-  camera.RequestCapture();
-  EXPECT_TRUE(camera.capture_requested());
-  camera.Capture(0.5, Isometry3::Identity(), MakePose(0, 0, 1, 0, 0, 0) * T_body_optical());
-  EXPECT_FALSE(camera.capture_requested());
-  p.rate_hz = 0;
-  CameraSensor on_request(p, *renderer, 1);
-  for (int64_t tick = 0; tick < 240; ++tick) EXPECT_FALSE(on_request.PeriodicDue(tick, 240.0));
 }
 
 TEST(CameraSensorTest, MountFollowsThePanTiltUnit) {
