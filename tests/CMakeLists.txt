@@ -13,6 +13,11 @@ function(simloc_add_unit_tests layer)
     target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     target_compile_definitions(${target} PRIVATE SIMLOC_DATA_DIR="${SIMLOC_SOURCE_DIR}"
                                SIMLOC_BINARY="$<TARGET_FILE:simloc>")
+    # Sim tests run the real `simloc` binary (SIMLOC_BINARY): it is built before them, and a test whose
+    # binary is missing fails instead of skipping.
+    if(layer STREQUAL "sim")
+      add_dependencies(${target} simloc)
+    endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endfunction()

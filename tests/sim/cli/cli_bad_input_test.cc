@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/test_support/temp_dir.h"
+
 namespace {
 
 const std::filesystem::path kDataDir = std::filesystem::path(SIMLOC_DATA_DIR) / "tests" / "data";
@@ -20,8 +22,7 @@ struct Result {
 };
 
 Result RunBinary(const std::string& args) {
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / ("simloc_cli_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(tmp);
+  const simloc::test_support::ScopedTempDir tmp;
   const std::string err_file = (tmp / "stderr.txt").string();
   const std::string out_file = (tmp / "stdout.txt").string();
   const std::string cmd = "timeout 60 " + std::string(SIMLOC_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
@@ -34,7 +35,6 @@ Result RunBinary(const std::string& args) {
   so << o.rdbuf();
   r.err = se.str();
   r.out = so.str();
-  std::filesystem::remove_all(tmp);
   return r;
 }
 
@@ -77,7 +77,8 @@ void ExpectNamesFileLineKey(const std::string& err, const BadCase& c) {
 TEST_P(BadScenarioTest, RunExitsTwoNamingFileLineAndKey) {
   const BadCase& c = GetParam();
   const std::filesystem::path file = kDataDir / "bad_scenarios" / c.file;
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "simloc_bad_run_out";
+  const simloc::test_support::ScopedTempDir tmp;
+  const std::filesystem::path out = tmp / "out";
   const Result r = RunBinary("run " + file.string() + " --out " + out.string() + " --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   ExpectNamesFileLineKey(r.err, c);
@@ -127,17 +128,20 @@ TEST(CliTest, ValidateAcceptsGoodFilesAndReportsEachBadOne) {
 TEST(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(RunBinary("run").exit_code, 2);
   EXPECT_EQ(RunBinary("run " + (kDataDir / "scenarios" / "short_drive.yaml").string()).exit_code, 2);  // no --out
-  EXPECT_EQ(RunBinary("run /no/such/scenario.yaml --out /tmp/x").exit_code, 2);
+  const simloc::test_support::ScopedTempDir tmp;
+  const std::string never_written = (tmp / "never_written").string();
+  EXPECT_EQ(RunBinary("run /no/such/scenario.yaml --out " + never_written).exit_code, 2);
   EXPECT_EQ(RunBinary("validate /no/such/file.yaml").exit_code, 2);
   const std::string good = (kDataDir / "scenarios" / "short_drive.yaml").string();
-  EXPECT_EQ(RunBinary("run " + good + " --out /tmp/simloc_never_written --duration -1").exit_code, 2);
-  EXPECT_EQ(RunBinary("run " + good + " --out /tmp/simloc_never_written --seed minus").exit_code, 2);
+  EXPECT_EQ(RunBinary("run " + good + " --out " + never_written + " --duration -1").exit_code, 2);
+  EXPECT_EQ(RunBinary("run " + good + " --out " + never_written + " --seed minus").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(never_written));
   EXPECT_EQ(RunBinary("bench sim --scenario " + good + " --duration 0").exit_code, 2);
 }
 
 TEST(CliTest, RunWritesTheOutputsAndAJUnitReport) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / ("simloc_cli_run_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(out);
+  const simloc::test_support::ScopedTempDir tmp;
+  const std::filesystem::path out = tmp / "run";
   const Result r = RunBinary("run " + (kDataDir / "scenarios" / "short_drive.yaml").string() + " --out " +
                              out.string() + " --duration 1 --junit " + (out / "junit.xml").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -150,7 +154,6 @@ TEST(CliTest, RunWritesTheOutputsAndAJUnitReport) {
   ss << junit.rdbuf();
   EXPECT_NE(ss.str().find("<testcase classname=\"short_drive\" name=\"run completed\""), std::string::npos) << ss.str();
   EXPECT_NE(ss.str().find("failures=\"0\""), std::string::npos);
-  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/test_support/temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,15 +37,14 @@ Result RunSimloc(const std::string& args) {
 class MapCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("simloc_map_cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = tmp_.path();
     std::ofstream(dir_ / "w.yaml") << "name: cli_test\n"
                                       "materials:\n  - {name: concrete}\n"
                                       "terrain:\n  flat: {size: [8, 6], cell_m: 1.0}\n"
                                       "objects:\n  - {kind: box, xyz: [1, 1, 2.5], size: [2, 2, 0.2], material: concrete}\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string P(const std::string& name) const { return (dir_ / name).string(); }
+  simloc::test_support::ScopedTempDir tmp_;
   fs::path dir_;
 };
 

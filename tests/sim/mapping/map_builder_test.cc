@@ -17,6 +17,7 @@
 #include "sim/mapping/map_cache.h"
 #include "sim/world/world_loader.h"
 #include "sim/world/world_raycaster.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -215,7 +216,8 @@ void CheckElevatedShapes(const std::string& name) {
 TEST(MapCacheTest, AWorldAndItsFileShareOneCacheEntry) {
   // simloc run keys by the loaded world, simloc map and the benchmarks by the file: the same entry.
   const std::filesystem::path file = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
-  const std::filesystem::path cache = std::filesystem::temp_directory_path();
+  const test_support::ScopedTempDir tmp;
+  const std::filesystem::path& cache = tmp.path();  // only paths are computed; nothing is written
   EXPECT_EQ(MapCachePath(LoadWorld(file), "mls", "geometry", 0.1, cache), MapCachePath(file, "mls", "geometry", 0.1, cache));
   // A world built in code has no files; its name stands in.
   const WorldDescription in_code = LoadWorldFromString("name: tiny\n", "tiny.yaml");
@@ -224,23 +226,19 @@ TEST(MapCacheTest, AWorldAndItsFileShareOneCacheEntry) {
 }
 
 TEST(MapCacheTest, EditingAnIncludedWorldChangesTheKey) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("simloc_map_cache_include_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test_support::ScopedTempDir tmp;
+  const std::filesystem::path& dir = tmp.path();
   std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [10, 10], cell_m: 1}}\n";
   std::ofstream(dir / "top.yaml") << "include: base.yaml\n";
   const auto before = MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir);
   std::ofstream(dir / "base.yaml") << "terrain: {flat: {size: [12, 10], cell_m: 1}}\n";
   EXPECT_NE(before, MapCachePath(dir / "top.yaml", "elevation", "geometry", 0.5, dir));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {
   const std::filesystem::path world = std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "flat_box.yaml";
-  const std::filesystem::path cache =
-      std::filesystem::temp_directory_path() / ("simloc_map_cache_test_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(cache);
+  const test_support::ScopedTempDir tmp;
+  const std::filesystem::path cache = tmp / "cache";  // the cache creates its folder
   const auto path = MapCachePath(world, "elevation", "aerial", 0.5, cache);
   {
     const auto a = LoadOrBuildMap(world, "elevation", "aerial", 0.5, cache);
@@ -256,7 +254,6 @@ TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {
   EXPECT_THROW(LoadOrBuildMap(world, "mls", "aerial", 0.1, cache), InputError);
   EXPECT_THROW(LoadOrBuildMap(world, "mls", "geometry", 0.0, cache), InputError);
   EXPECT_THROW(LoadOrBuildMap(world, "voxel", "geometry", 0.1, cache), InputError);
-  std::filesystem::remove_all(cache);
 }
 
 TEST(MapBuilderWorldsTest, BridgeCellsHoldRoadAndDeck) { CheckElevatedShapes("bridge"); }

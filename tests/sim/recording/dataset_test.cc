@@ -12,6 +12,7 @@
 #include "sim/sensors/camera_sensor.h"
 #include "sim/recording/dataset_loader.h"
 #include "sim/recording/dataset_writer.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -37,12 +38,9 @@ Image SyntheticImage(int index) {
 
 class DatasetTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("simloc_dataset_test_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  // The writers create the dataset folder themselves: it does not exist yet.
+  test_support::ScopedTempDir tmp_;
+  std::filesystem::path dir_ = tmp_ / "dataset";
 };
 
 TEST_F(DatasetTest, RoundTrip) {
@@ -107,7 +105,8 @@ std::string ReadFile(const std::filesystem::path& p) {
 
 // End to end through the real binary and the scenario runner: a short drive, twice with the same seed.
 TEST_F(DatasetTest, SimlocDatasetIsDeterministicAndLoadsBack) {
-  if (!std::filesystem::exists(SIMLOC_BINARY)) GTEST_SKIP() << "simloc binary not built";
+  // tests/CMakeLists.txt builds the binary before this test: missing means broken, not skipped.
+  ASSERT_TRUE(std::filesystem::exists(SIMLOC_BINARY)) << SIMLOC_BINARY;
   const std::string scenario = std::string(SIMLOC_DATA_DIR) + "/tests/data/scenarios/short_drive.yaml";
   auto run = [&](const std::filesystem::path& out, const std::string& threads) {
     const std::string cmd = "LP_NUM_THREADS=" + threads + " " + std::string(SIMLOC_BINARY) + " dataset " + scenario +

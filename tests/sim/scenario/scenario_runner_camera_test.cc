@@ -20,6 +20,7 @@
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/scenario_runner.h"
 #include "sim/world/world_raycaster.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -168,8 +169,7 @@ std::string ReadFile(const std::filesystem::path& file) {
 }
 
 std::filesystem::path RecordRun(const Scenario& s, const std::string& name, RunStats* stats) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("simloc_runner_camera_test_" + std::to_string(::getpid())) / name;
+  const std::filesystem::path dir = test_support::ProcessTempDir() / name;
   std::filesystem::remove_all(dir);
   RecorderOptions opt;
   opt.points_ply = false;
@@ -208,7 +208,6 @@ TEST(ScenarioRunnerCameraTest, ImagesDoNotChangeTheRestOfTheRunAndLaserOnlyRunsN
     EXPECT_EQ(ref, ReadFile(c / file)) << file;
   }
   EXPECT_EQ(st_without.scans, st_with.scans);
-  std::filesystem::remove_all(a.parent_path());
 }
 
 TEST(ScenarioRunnerCameraTest, RequestsWithTheCameraDisabledAreCountedAndIgnored) {

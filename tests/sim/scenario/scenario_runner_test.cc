@@ -18,15 +18,16 @@
 #include "sim/physics/physics_world.h"
 #include "sim/recording/recorder.h"
 #include "sim/scenario/scenario.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(SIMLOC_DATA_DIR) / "tests" / "data" / "scenarios";
 
+// A fresh folder inside this test process's own temporary directory (removed at exit).
 std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("simloc_runner_test_" + std::to_string(::getpid())) / name;
+  const std::filesystem::path dir = test_support::ProcessTempDir() / name;
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -62,13 +63,8 @@ class RunnerFilesTest : public testing::Test {
     other.seed = s.seed + 1;
     RunToDir(other, TempDir("c"));
   }
-  static void TearDownTestSuite() {
-    delete stats_;
-    std::filesystem::remove_all(TempDir("a").parent_path());
-  }
-  static std::filesystem::path Dir(const std::string& name) {
-    return std::filesystem::temp_directory_path() / ("simloc_runner_test_" + std::to_string(::getpid())) / name;
-  }
+  static void TearDownTestSuite() { delete stats_; }
+  static std::filesystem::path Dir(const std::string& name) { return test_support::ProcessTempDir() / name; }
   static RunStats* stats_;
 };
 RunStats* RunnerFilesTest::stats_ = nullptr;

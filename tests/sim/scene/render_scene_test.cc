@@ -22,6 +22,7 @@
 #include "localizer/common/pose.h"
 #include "sim/sensors/camera_sensor.h"
 #include "sim/world/world_raycaster.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -237,7 +238,8 @@ TEST(RenderSceneTest, PlyExportHoldsEveryTriangle) {
     vertices += m.positions_world_m.size();
     faces += m.indices.size() / 3;
   }
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "simloc_render_scene_test.ply";
+  const test_support::ScopedTempDir tmp;
+  const std::filesystem::path file = tmp / "scene.ply";
   ExportScenePly(scene, file);
   std::ifstream in(file, std::ios::binary);
   std::string line, header;
@@ -246,7 +248,6 @@ TEST(RenderSceneTest, PlyExportHoldsEveryTriangle) {
   EXPECT_NE(header.find("element face " + std::to_string(faces) + "\n"), std::string::npos);
   const std::size_t body_start = static_cast<std::size_t>(in.tellg());
   EXPECT_EQ(std::filesystem::file_size(file), body_start + vertices * 15 + faces * 13);
-  std::filesystem::remove(file);
   EXPECT_THROW(ExportScenePly(scene, "/nonexistent_dir/x.ply"), simloc::InputError);
 }
 
@@ -262,9 +263,11 @@ std::pair<int, std::string> RunSimloc(const std::string& args) {
 }
 
 TEST(RenderCliTest, BadInputExitsTwoNamingFileAndKey) {
-  if (!std::filesystem::exists(SIMLOC_BINARY)) GTEST_SKIP() << "simloc binary not built";
+  // tests/CMakeLists.txt builds the binary before this test: missing means broken, not skipped.
+  ASSERT_TRUE(std::filesystem::exists(SIMLOC_BINARY)) << SIMLOC_BINARY;
   const std::string world = std::string(SIMLOC_DATA_DIR) + "/worlds/flat_box.yaml";
-  const std::string out = (std::filesystem::temp_directory_path() / "simloc_render_cli_test.png").string();
+  const test_support::ScopedTempDir tmp;
+  const std::string out = (tmp / "render.png").string();
   struct Case {
     std::string args, must_contain;
   } cases[] = {
@@ -285,7 +288,6 @@ TEST(RenderCliTest, BadInputExitsTwoNamingFileAndKey) {
   const auto [ok_code, ok_err] = RunSimloc("render " + world + " --pose 0,0,1,0,0,0 --width 64 --height 48 --out " + out);
   EXPECT_EQ(ok_code, 0) << ok_err;
   EXPECT_TRUE(std::filesystem::exists(out));
-  std::filesystem::remove(out);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "localizer/common/input_error.h"
 #include "sim/world/internal/world_terrain.h"
 #include "sim/world/world_raycaster.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -312,8 +313,8 @@ terrain:
 }
 
 TEST(WorldLoaderTest, HeightmapPngRowsAreNorthUp) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "simloc_world_loader_test";
-  std::filesystem::create_directories(dir);
+  const test_support::ScopedTempDir tmp;
+  const std::filesystem::path& dir = tmp.path();
   cv::Mat image(3, 4, CV_16U, cv::Scalar(0));
   image.at<uint16_t>(0, 3) = 65535;  // top-right pixel = north-east corner
   ASSERT_TRUE(cv::imwrite((dir / "hm.png").string(), image));
@@ -323,15 +324,13 @@ TEST(WorldLoaderTest, HeightmapPngRowsAreNorthUp) {
   EXPECT_EQ(w.terrain.rows, 3);
   EXPECT_NEAR(w.terrain.HeightAt(6, 4), 4.0, 1e-6);
   EXPECT_NEAR(w.terrain.HeightAt(0, 0), -1.0, 1e-6);
-  std::filesystem::remove_all(dir);
 }
 
 // A base world and a world that includes it, written to a fresh folder.
 class WorldIncludeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("simloc_include_test_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
+    dir_ = tmp_.path();
     std::filesystem::create_directories(dir_ / "base");
     Write("base/room.yaml", R"(name: room
 seed: 9
@@ -346,11 +345,11 @@ objects:
   - {kind: sphere, material: wood, xyz: [6, 3, 1], radius_m: 0.5}
 )");
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path Write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
+  test_support::ScopedTempDir tmp_;
   std::filesystem::path dir_;
 };
 
