@@ -317,10 +317,26 @@ TEST(RecorderTest, AbandonedRecorderLeavesNoFinalFiles) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(DeriveSeedTest, StreamsDifferAndAreStable) {
-  EXPECT_NE(DeriveSeed(1, "laser"), DeriveSeed(1, "imu"));
-  EXPECT_NE(DeriveSeed(1, "laser"), DeriveSeed(2, "laser"));
-  EXPECT_EQ(DeriveSeed(1, "laser"), DeriveSeed(1, "laser"));
+// Golden values (FNV-1a 64 of the name, XOR the seed, SplitMix64 finaliser, computed once): a change to the
+// derivation changes every recorded run, so it must show up here, not only in the scenario numbers.
+TEST(DeriveSeedTest, MatchesTheGoldenValues) {
+  EXPECT_EQ(DeriveSeed(1, "laser"), 0x3cc904e0777349ebull);
+  EXPECT_EQ(DeriveSeed(1, "imu"), 0x75fbfda294e1d0d3ull);
+  EXPECT_EQ(DeriveSeed(2, "laser"), 0xfdc875b0c84a378full);
+  EXPECT_EQ(DeriveSeed(14, "localizer"), 0x50d309d22f5d72daull);
+  EXPECT_EQ(DeriveSeed(0, ""), 0x4ea0537ff367da6bull);
+}
+
+TEST(DeriveSeedTest, EveryStreamAndSeedGetsItsOwnSeed) {
+  std::set<uint64_t> seen;
+  int pairs = 0;
+  for (const char* name : {"laser", "imu", "odometry", "pan_tilt", "camera", "localizer", "aerial_map"}) {
+    for (uint64_t seed = 0; seed <= 100; ++seed) {
+      seen.insert(DeriveSeed(seed, name));
+      ++pairs;
+    }
+  }
+  EXPECT_EQ(static_cast<int>(seen.size()), pairs);
 }
 
 }  // namespace
