@@ -68,7 +68,7 @@ class LayeringTableTest : public ::testing::Test {
     ParseRules(dir_ / "a.md", errors);
     return errors;
   }
-  simloc::test_support::TempDir tmp_{"layering"};
+  simloc::test_support::ScopedTempDir tmp_;
   const fs::path dir_ = tmp_.path();
 };
 

@@ -31,7 +31,7 @@ class AtomicFileTest : public ::testing::Test {
     return n;
   }
 
-  simloc::test_support::TempDir tmp_{"atomic_file"};
+  simloc::test_support::ScopedTempDir tmp_;
   const fs::path dir_ = tmp_.path();
 };
 

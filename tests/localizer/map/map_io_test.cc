@@ -14,24 +14,14 @@
 #include "localizer/map/elevation_map.h"
 #include "localizer/common/input_error.h"
 #include "localizer/map/mls_map.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir() { return fs::temp_directory_path() / ("simloc_map_io_test_" + std::to_string(::getpid())); }
-
-fs::path TempPath(const std::string& name) {
-  fs::create_directories(TempDir());
-  return TempDir() / name;
-}
-
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(TempDir()); }
-};
-const auto* const kRemoveTempDir = ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
+fs::path TempPath(const std::string& name) { return test_support::ProcessTempDir() / name; }
 
 MlsMap SmallMls() {
   MapGrid grid{0.2, -3.0, 4.0, 7, 5};

@@ -44,7 +44,7 @@ class PlyTest : public ::testing::Test {
     return std::string(reinterpret_cast<const char*>(&v), sizeof(T));
   }
 
-  simloc::test_support::TempDir tmp_{"ply"};
+  simloc::test_support::ScopedTempDir tmp_;
   const fs::path dir_ = tmp_.path();
 };
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "localizer/common/pose.h"
+#include "tests/test_support/temp_dir.h"
 
 namespace simloc::sim {
 namespace {
@@ -60,8 +61,8 @@ fs::path WriteScenario(const fs::path& dir, const std::string& expect) {
 }
 
 TEST(ClosedLoopEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
-  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_ok_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const test_support::ScopedTempDir tmp;
+  const fs::path& dir = tmp.path();
   const fs::path scenario = WriteScenario(dir, "  position_error_mean_m: {max: 0.5}\n  yaw_error_mean_deg: {max: 5}\n");
   const BinaryRun a = RunBinary("run " + scenario.string() + " --out " + (dir / "a").string() + " --junit " +
                           (dir / "a" / "junit.xml").string());
@@ -83,12 +84,11 @@ TEST(ClosedLoopEvaluationTest, SimlocRunEvaluatesAndIsDeterministic) {
   };
   EXPECT_EQ(slurp(dir / "a" / "metrics.json"), slurp(dir / "b" / "metrics.json"));
   EXPECT_EQ(slurp(dir / "a" / "estimate.tum"), slurp(dir / "b" / "estimate.tum"));
-  fs::remove_all(dir);
 }
 
 TEST(ClosedLoopEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
-  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_fail_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const test_support::ScopedTempDir tmp;
+  const fs::path& dir = tmp.path();
   // Nothing localizes to within 1 mm on average: this expectation must fail.
   const fs::path scenario = WriteScenario(dir, "  position_error_mean_m: {max: 0.001}\n  yaw_error_mean_deg: {max: 10}\n");
   const BinaryRun r = RunBinary("run " + scenario.string() + " --out " + (dir / "out").string() + " --junit " +
@@ -101,18 +101,16 @@ TEST(ClosedLoopEvaluationTest, FailingExpectationExitsOneWithAReadableReport) {
   std::stringstream ss;
   ss << junit.rdbuf();
   EXPECT_NE(ss.str().find("<failure"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(ClosedLoopEvaluationTest, BadLocalizerSectionExitsTwo) {
-  const fs::path dir = fs::temp_directory_path() / ("simloc_run_evaluation_test_bad_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const test_support::ScopedTempDir tmp;
+  const fs::path& dir = tmp.path();
   const fs::path scenario = WriteScenario(dir, "  position_error_mean: {max: 0.3}\n");
   const BinaryRun r = RunBinary("run " + scenario.string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("loc.yaml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("position_error_mean"), std::string::npos) << r.output;
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ class RecorderTest : public ::testing::Test {
     scan.max_range = {0, 1, 0};
     return scan;
   }
-  simloc::test_support::TempDir tmp_{"recorder"};
+  simloc::test_support::ScopedTempDir tmp_;
   const fs::path dir_ = tmp_.path() / "run";  // the recorder creates it
 };
 
