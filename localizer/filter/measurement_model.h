@@ -1,26 +1,69 @@
-// MeasurementModel: the pluggable seam for p(z | x). The particle filter asks it for the log-likelihood of
-// the laser scans of one update for every particle at once, so implementations can batch their ray casts (the
-// beam model), look distances up in a field, or use only classified beams (COAG, later) without the filter
-// changing.
+// MeasurementModel: the pluggable seam for p(z | x). A model consumes beams as plain data (BeamSet, in the base
+// frame of the update) and answers in three steps that can be used apart: which beams of the update's scans it
+// uses (SelectBeams), the ranges it predicts for them from each particle (PredictRanges, the ray casts) and the
+// log-likelihood of each measured beam given a predicted range (ScoreBeams). The particle filter asks for the
+// per-particle sum (LogLikelihoods) of all particles at once, so a model can fuse the steps in an optimised
+// path (the beam model does) as long as the three agree; an information-gain computation (active sensing)
+// reuses PredictRanges and ScoreBeams of the very model that weighs the particles, and a beam classifier (COAG)
+// labels the BeamSet before it is scored.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string>
 
+#include "localizer/common/beam_set.h"
 #include "localizer/common/messages.h"
 #include "localizer/common/particle.h"
 
 namespace simloc {
 
+// How well a set of beams is explained at one pose, against what the model itself expects (health signal).
+struct BeamFit {
+  int beams = 0;
+  double mean_log_likelihood = std::numeric_limits<double>::quiet_NaN();  // per beam [nats]
+  // E[log p(z | z*)] per beam when z is drawn from the model at the predicted ranges [nats]; NaN when the model
+  // cannot say.
+  double expected_mean_log_likelihood = std::numeric_limits<double>::quiet_NaN();
+  // Share of the beams whose reading the hit (obstacle) part of the model explains best; NaN when the model has
+  // no such part.
+  double hit_share = std::numeric_limits<double>::quiet_NaN();
+};
+
 class MeasurementModel {
  public:
   virtual ~MeasurementModel() = default;
-  // log p(scans | particle i) -> log_likelihood_out[i]; log_likelihood_out.size() == particles.size(). The
-  // scans are those of one update, each expressed in the base frame at the update: scan.T_base_laser already
-  // carries the odometry motion between the scan and the update. Implementations must give the same numbers
+
+  // The beams of one update's scans that this model uses (default: all). The scans are those of one update,
+  // each expressed in the base frame at the update: scan.T_base_laser already carries the odometry motion
+  // between the scan and the update.
+  virtual BeamSet SelectBeams(std::span<const LaserScan> scans) const { return BeamSetFromScans(scans); }
+
+  // predicted_m_out[p * beams.size() + j]: the range beam j is predicted to measure from particle p, in
+  // [0, model max range]; the max range means no return. predicted_m_out.size() == particles.size() *
+  // beams.size(). Models may stop a cast where the score no longer depends on it (the beam model's truncation)
+  // and report that point; a beam with a NaN range is always cast to the max range.
+  virtual void PredictRanges(const BeamSet& beams, const ParticleSet& particles,
+                             std::span<float> predicted_m_out) const = 0;
+  // beam_log_likelihood_out[i] = log p(z_j | predicted_m[i]) for j = i % beams.size(), including any scale the
+  // model applies to its sum, so the per-pose sums are LogLikelihoods. predicted_m holds one block of
+  // beams.size() values per pose, as PredictRanges writes them. Beams with a NaN range score 0.
+  virtual void ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
+                          std::span<double> beam_log_likelihood_out) const = 0;
+  // log p(beams | particle i) -> log_likelihood_out[i]; log_likelihood_out.size() == particles.size().
+  // Default: PredictRanges, ScoreBeams and the sum per particle. Implementations must give the same numbers
   // whatever the thread count.
-  virtual void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
-                              std::span<double> log_likelihood_out) const = 0;
+  virtual void LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,
+                              std::span<double> log_likelihood_out) const;
+  // The fit of the beams at one pose with its predicted ranges (one block); default: the mean of ScoreBeams,
+  // no expectation, no hit share.
+  virtual BeamFit Fit(const BeamSet& beams, std::span<const float> predicted_m) const;
+
+  // LogLikelihoods(SelectBeams(scans), ...).
+  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
+                      std::span<double> log_likelihood_out) const {
+    LogLikelihoods(SelectBeams(scans), particles, log_likelihood_out);
+  }
   void LogLikelihoods(const LaserScan& scan, const ParticleSet& particles, std::span<double> log_likelihood_out) const {
     LogLikelihoods(std::span<const LaserScan>(&scan, 1), particles, log_likelihood_out);
   }

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <omp.h>
 
@@ -130,66 +133,157 @@ std::vector<int> SelectBeams(int beam_count, int max_beams) {
   return beams;
 }
 
+BeamExpectation ExpectedBeamLogLikelihood(const BeamModelParams& params, double predicted_m, bool predicted_max,
+                                          double z_max_m) {
+  const BeamTerms terms(params, z_max_m);
+  const double z_star = predicted_max ? z_max_m : std::clamp(predicted_m, 0.0, z_max_m);
+  // The mixture read as a generative model: with probability alpha_hit / total a reading N(z*, sigma) (at or
+  // beyond z_max: a max reading, below 0: 0), alpha_short / total an exponential reading truncated to [0, z*],
+  // alpha_rand / total a uniform one on [0, z_max], alpha_max / total a max reading. Midpoint rules on fixed
+  // grids (41 points over +-5 sigma, 64 over the short part, 400 over the uniform part) keep the error far
+  // below the margins the health signal uses (docs/localizer.md).
+  const double total = params.alpha_hit + params.alpha_short + params.alpha_rand + params.alpha_max;
+  double mean = 0.0, hit = 0.0;
+  auto add = [&](double probability, double z, bool is_max) {
+    if (probability <= 0.0) return;
+    if (!is_max && z >= z_max_m) is_max = true;
+    const double zz = is_max ? z_max_m : std::max(0.0, z);
+    mean += probability * terms.Log(zz, is_max, z_star);
+    // The hit part explains the reading best when it is the largest of the parts.
+    const double d = zz - z_star;
+    const double hit_part = terms.c_hit * std::exp(-d * d * terms.inv_two_sigma2);
+    const double short_part = !is_max && zz < z_star ? terms.ShortPart(zz, false) : 0.0;
+    const double floor_part = is_max ? terms.c_max : terms.c_rand;
+    if (hit_part > short_part && hit_part > floor_part) hit += probability;
+  };
+  if (params.alpha_hit > 0.0) {
+    constexpr int kSteps = 41;
+    const double sigma = params.sigma_m, lo = -5.0, step = 10.0 / kSteps;
+    double norm = 0.0;
+    std::vector<double> g(kSteps);
+    for (int i = 0; i < kSteps; ++i) {
+      const double u = lo + (i + 0.5) * step;
+      g[i] = std::exp(-0.5 * u * u);
+      norm += g[i];
+    }
+    for (int i = 0; i < kSteps; ++i)
+      add(params.alpha_hit / total * g[i] / norm, z_star + (lo + (i + 0.5) * step) * sigma, false);
+  }
+  if (params.alpha_short > 0.0 && z_star > 0.0) {
+    constexpr int kSteps = 64;
+    const double lambda = params.lambda_short_per_m, step = z_star / kSteps;
+    const double mass = 1.0 - std::exp(-lambda * z_star);
+    for (int i = 0; i < kSteps; ++i) {
+      const double a = i * step, b = a + step;
+      const double pi = (std::exp(-lambda * a) - std::exp(-lambda * b)) / mass;
+      add(params.alpha_short / total * pi, 0.5 * (a + b), false);
+    }
+  }
+  if (params.alpha_rand > 0.0) {
+    constexpr int kSteps = 400;
+    const double step = z_max_m / kSteps;
+    for (int i = 0; i < kSteps; ++i) add(params.alpha_rand / total / kSteps, (i + 0.5) * step, false);
+  }
+  add(params.alpha_max / total, z_max_m, true);
+  return {mean, hit};
+}
+
+// The per-beam inputs of one BeamSet that the cast and the score share.
+struct BeamModel::Prepared {
+  double z_max = 0.0;
+  std::vector<double> measured;
+  std::vector<uint8_t> measured_max;
+  std::vector<uint8_t> unmeasured;  // NaN range: cast to z_max, score 0
+  // Each beam's cast limit: max range for max-range readings, else the truncation point beyond the reading.
+  std::vector<float> limit_m;
+  std::vector<double> short_part;
+};
+
+BeamModel::Prepared BeamModel::Prepare(const BeamSet& beams) const {
+  Prepared prep;
+  prep.z_max = std::min(params_.max_range_m, beams.max_range_m);
+  const std::size_t k = beams.size();
+  prep.measured.resize(k);
+  prep.measured_max.resize(k);
+  prep.unmeasured.resize(k);
+  prep.limit_m.resize(k);
+  prep.short_part.resize(k);
+  const BeamTerms terms(params_, prep.z_max);
+  for (std::size_t j = 0; j < k; ++j) {
+    prep.unmeasured[j] = std::isnan(beams.range_m[j]);
+    prep.measured_max[j] = !prep.unmeasured[j] && (beams.no_return[j] || beams.range_m[j] >= prep.z_max);
+    prep.measured[j] = prep.measured_max[j] || prep.unmeasured[j]
+                           ? prep.z_max
+                           : std::min(static_cast<double>(beams.range_m[j]), prep.z_max);
+    const double limit = prep.measured_max[j] || prep.unmeasured[j] || params_.truncate_sigmas <= 0.0
+                             ? prep.z_max
+                             : std::min(prep.z_max, prep.measured[j] + params_.truncate_sigmas * params_.sigma_m);
+    prep.limit_m[j] = static_cast<float>(limit);
+    prep.short_part[j] = terms.ShortPart(prep.measured[j], prep.measured_max[j]);
+  }
+  return prep;
+}
+
 BeamModel::BeamModel(std::shared_ptr<const Map> map, const BeamModelParams& params)
     : map_(std::move(map)), params_(params) {
   params_.ValidateOrThrow();
 }
 
-void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
-                               std::span<double> log_likelihood_out) const {
-  const int n = static_cast<int>(particles.size());
-  std::fill(log_likelihood_out.begin(), log_likelihood_out.end(), 0.0);
-  if (scans.empty() || n == 0) return;
+BeamSet BeamModel::SelectBeams(std::span<const LaserScan> scans) const {
   // The beams of all scans, concatenated, share one budget of max_beams: evenly spread over the concatenation,
   // every scan of a sweep contributes beams at its own tilt, and a neighbouring scan's picks fall between
   // this one's (the spacing is not a divisor of the beam count), so the update costs the same as one scan.
-  std::vector<int> first_beam_of_scan(scans.size() + 1, 0);
-  double scan_max_range_m = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s < scans.size(); ++s) {
-    const LaserScan& scan = scans[s];
-    first_beam_of_scan[s + 1] =
-        first_beam_of_scan[s] + static_cast<int>(std::min(scan.angles_rad.size(), scan.ranges_m.size()));
-    scan_max_range_m = std::min(scan_max_range_m, scan.max_range_m);
-  }
-  const double z_max = std::min(params_.max_range_m, scan_max_range_m);
-  struct UsedBeam {
-    int scan, beam;
-  };
-  std::vector<UsedBeam> beams;
+  const std::vector<int> first = FirstBeamOfScans(scans);
+  std::vector<int> used;
   std::size_t s = 0;
-  for (int g : SelectBeams(first_beam_of_scan.back(), params_.max_beams)) {
-    while (g >= first_beam_of_scan[s + 1]) ++s;
+  for (int g : simloc::SelectBeams(first.back(), params_.max_beams)) {
+    while (g >= first[s + 1]) ++s;
     const LaserScan& scan = scans[s];
-    const int b = g - first_beam_of_scan[s];
+    const int b = g - first[s];
     // Beams shorter than min_range (self-hits) carry no information about the pose.
     const bool is_max = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
-    if (is_max || scan.ranges_m[b] >= params_.min_range_m) beams.push_back({static_cast<int>(s), b});
+    if (is_max || scan.ranges_m[b] >= params_.min_range_m) used.push_back(g);
   }
+  return BeamSetFromScans(scans, used);
+}
+
+void BeamModel::CastChunk(const BeamSet& beams, const Prepared& prep, const ParticleSet& particles, int first,
+                          int count, std::vector<Ray>& rays, std::vector<float>& ranges) const {
   const int k = static_cast<int>(beams.size());
-  if (k == 0) return;
-
-  std::vector<Eigen::Vector3d> dir_laser(k);
-  std::vector<double> measured(k);
-  std::vector<uint8_t> measured_max(k);
-  // Each beam's cast limit: max range for max-range readings, else the truncation point beyond the reading.
-  std::vector<float> limit_m(k);
-  for (int j = 0; j < k; ++j) {
-    const LaserScan& scan = scans[beams[j].scan];
-    const int b = beams[j].beam;
-    dir_laser[j] = Eigen::Vector3d(std::cos(scan.angles_rad[b]), std::sin(scan.angles_rad[b]), 0.0);
-    const bool flagged = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
-    measured_max[j] = flagged || scan.ranges_m[b] >= z_max;
-    measured[j] = measured_max[j] ? z_max : std::min(static_cast<double>(scan.ranges_m[b]), z_max);
-    const double limit = measured_max[j] || params_.truncate_sigmas <= 0.0
-                             ? z_max
-                             : std::min(z_max, measured[j] + params_.truncate_sigmas * params_.sigma_m);
-    limit_m[j] = static_cast<float>(limit);
-  }
-
-  const BeamTerms terms(params_, z_max);
-  std::vector<double> short_part(k);
-  for (int j = 0; j < k; ++j) short_part[j] = terms.ShortPart(measured[j], measured_max[j]);
+  const std::size_t num_rays = static_cast<std::size_t>(count) * k;
   const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int p = 0; p < count; ++p) {
+    const Eigen::Isometry3d T_world_base = particles.T_world_base(first + p);
+    // Beams of one scan share their laser pose: compose it once per particle and scan.
+    Eigen::Isometry3d T_world_laser = T_world_base * beams.T_base_laser[beams.scan[0]];
+    Eigen::Vector3f origin_m = T_world_laser.translation().cast<float>();
+    for (int j = 0; j < k; ++j) {
+      if (j > 0 && beams.scan[j] != beams.scan[j - 1]) {
+        T_world_laser = T_world_base * beams.T_base_laser[beams.scan[j]];
+        origin_m = T_world_laser.translation().cast<float>();
+      }
+      Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
+      ray.origin_m = origin_m;
+      // A rotation keeps the unit length of the direction.
+      ray.direction = (T_world_laser.linear() * beams.direction_laser[j]).cast<float>();
+      ray.max_range_m = prep.limit_m[j];
+    }
+  }
+  map_->CastBatch(std::span<const Ray>(rays.data(), num_rays), prep.z_max, std::span<float>(ranges.data(), num_rays),
+                  params_.threads);
+  // No hit within the limit: the prediction is beyond it (or at max range when the limit is z_max).
+  const float z_max = static_cast<float>(prep.z_max);
+  for (std::size_t i = 0; i < num_rays; ++i) {
+    const float r = ranges[i];
+    ranges[i] = r >= 0.0f ? std::min(r, z_max) : prep.limit_m[i / count];
+  }
+}
+
+void BeamModel::ForEachChunk(const BeamSet& beams, const Prepared& prep, const ParticleSet& particles,
+                             const std::function<void(int first, int count, const std::vector<float>& z_star)>& use) const {
+  const int n = static_cast<int>(particles.size());
+  const int k = static_cast<int>(beams.size());
   const int chunk = params_.particles_per_chunk;
   // Beam-major: the rays of one beam from all particles of a chunk are neighbours, so consecutive walks cross the
   // same map blocks in the same direction (about 25 % faster than particle-major on the campus map).
@@ -197,36 +291,93 @@ void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleS
   std::vector<float> ranges(rays.size());
   for (int first = 0; first < n; first += chunk) {
     const int count = std::min(chunk, n - first);
-    const std::size_t num_rays = static_cast<std::size_t>(count) * k;
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int p = 0; p < count; ++p) {
-      const Eigen::Isometry3d T_world_base = particles.T_world_base(first + p);
-      Eigen::Isometry3d T_world_laser = T_world_base * scans[beams[0].scan].T_base_laser;
-      Eigen::Vector3f origin_m = T_world_laser.translation().cast<float>();
-      for (int j = 0; j < k; ++j) {
-        if (j > 0 && beams[j].scan != beams[j - 1].scan) {
-          T_world_laser = T_world_base * scans[beams[j].scan].T_base_laser;
-          origin_m = T_world_laser.translation().cast<float>();
-        }
-        Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
-        ray.origin_m = origin_m;
-        // A rotation keeps the unit length of dir_laser.
-        ray.direction = (T_world_laser.linear() * dir_laser[j]).cast<float>();
-        ray.max_range_m = limit_m[j];
-      }
-    }
-    map_->CastBatch(std::span<const Ray>(rays.data(), num_rays), z_max, std::span<float>(ranges.data(), num_rays),
-                    params_.threads);
+    CastChunk(beams, prep, particles, first, count, rays, ranges);
+    use(first, count, ranges);
+  }
+}
+
+void BeamModel::PredictRanges(const BeamSet& beams, const ParticleSet& particles,
+                              std::span<float> predicted_m_out) const {
+  const int n = static_cast<int>(particles.size());
+  const int k = static_cast<int>(beams.size());
+  if (predicted_m_out.size() != static_cast<std::size_t>(n) * k)
+    throw std::invalid_argument("BeamModel::PredictRanges: one output per particle and beam");
+  if (n == 0 || k == 0) return;
+  ForEachChunk(beams, Prepare(beams), particles, [&](int first, int count, const std::vector<float>& z_star) {
+    for (int p = 0; p < count; ++p)
+      for (int j = 0; j < k; ++j)
+        predicted_m_out[static_cast<std::size_t>(first + p) * k + j] = z_star[static_cast<std::size_t>(j) * count + p];
+  });
+}
+
+void BeamModel::ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
+                           std::span<double> beam_log_likelihood_out) const {
+  const std::size_t k = beams.size();
+  if (predicted_m.size() != beam_log_likelihood_out.size() || (k > 0 && predicted_m.size() % k != 0) ||
+      (k == 0 && !predicted_m.empty()))
+    throw std::invalid_argument("BeamModel::ScoreBeams: one block of beams.size() predictions per pose, one output each");
+  if (k == 0) return;
+  const Prepared prep = Prepare(beams);
+  const BeamTerms terms(params_, prep.z_max);
+  for (std::size_t i = 0; i < predicted_m.size(); ++i) {
+    const std::size_t j = i % k;
+    beam_log_likelihood_out[i] =
+        prep.unmeasured[j]
+            ? 0.0
+            : params_.log_likelihood_scale *
+                  terms.Log(prep.measured[j], prep.measured_max[j], static_cast<double>(predicted_m[i]));
+  }
+}
+
+BeamFit BeamModel::Fit(const BeamSet& beams, std::span<const float> predicted_m) const {
+  BeamFit fit;
+  const std::size_t k = beams.size();
+  if (predicted_m.size() != k) throw std::invalid_argument("BeamModel::Fit: one prediction per beam");
+  const Prepared prep = Prepare(beams);
+  const BeamTerms terms(params_, prep.z_max);
+  double sum = 0.0, expected = 0.0;
+  int hits = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (prep.unmeasured[j]) continue;
+    const double z = prep.measured[j], z_star = predicted_m[j];
+    sum += terms.Log(z, prep.measured_max[j], z_star);
+    const bool predicted_max = z_star >= prep.z_max;
+    expected += ExpectedBeamLogLikelihood(params_, z_star, predicted_max, prep.z_max).mean_log_likelihood;
+    const double d = z - z_star;
+    const double hit_part = terms.c_hit * std::exp(-d * d * terms.inv_two_sigma2);
+    const double short_part = !prep.measured_max[j] && z < z_star ? prep.short_part[j] : 0.0;
+    const double floor_part = prep.measured_max[j] ? terms.c_max : terms.c_rand;
+    hits += hit_part > short_part && hit_part > floor_part;
+    ++fit.beams;
+  }
+  if (fit.beams == 0) return fit;
+  fit.mean_log_likelihood = sum / fit.beams;
+  fit.expected_mean_log_likelihood = expected / fit.beams;
+  fit.hit_share = static_cast<double>(hits) / fit.beams;
+  return fit;
+}
+
+void BeamModel::LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,
+                               std::span<double> log_likelihood_out) const {
+  const int n = static_cast<int>(particles.size());
+  if (log_likelihood_out.size() != particles.size())
+    throw std::invalid_argument("BeamModel::LogLikelihoods: one output per particle");
+  std::fill(log_likelihood_out.begin(), log_likelihood_out.end(), 0.0);
+  const int k = static_cast<int>(beams.size());
+  if (k == 0 || n == 0) return;
+  const Prepared prep = Prepare(beams);
+  const BeamTerms terms(params_, prep.z_max);
+  const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+  ForEachChunk(beams, prep, particles, [&](int first, int count, const std::vector<float>& ranges) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int p = 0; p < count; ++p) {
       // Products of a few beams' linear values, folded into the log sum before they leave [1e-150, 1e150]: one
       // log per ~30 beams instead of one per beam.
       double log_sum = 0.0, product = 1.0;
       for (int j = 0; j < k; ++j) {
-        const float r = ranges[static_cast<std::size_t>(j) * count + p];
-        // No hit within the limit: the prediction is beyond it (or at max range when the limit is z_max).
-        const double z_star = r >= 0.0f ? std::min(static_cast<double>(r), z_max) : static_cast<double>(limit_m[j]);
-        const double v = terms.Linear(measured[j], measured_max[j], z_star, short_part[j]);
+        if (prep.unmeasured[j]) continue;
+        const double z_star = ranges[static_cast<std::size_t>(j) * count + p];
+        const double v = terms.Linear(prep.measured[j], prep.measured_max[j], z_star, prep.short_part[j]);
         if (v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear) {
           product *= v;
           if (product < 1e-150 || product > 1e150) {
@@ -234,13 +385,13 @@ void BeamModel::LogLikelihoods(std::span<const LaserScan> scans, const ParticleS
             product = 1.0;
           }
         } else {
-          log_sum += terms.Log(measured[j], measured_max[j], z_star);
+          log_sum += terms.Log(prep.measured[j], prep.measured_max[j], z_star);
         }
       }
       log_sum += std::log(product);
       log_likelihood_out[first + p] = params_.log_likelihood_scale * log_sum;
     }
-  }
+  });
 }
 
 }  // namespace simloc

@@ -7,6 +7,7 @@
 // (unexpected obstacle) exponential is an optional fourth part (alpha_short, 0 in the COAG preset).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -56,17 +57,50 @@ double BeamLogLikelihood(const BeamModelParams& params, double measured_m, bool 
 // Indices of the beams used for a scan of `beam_count` beams.
 std::vector<int> SelectBeams(int beam_count, int max_beams);
 
+// E[log p(z | z*)] and the probability that the hit part explains z best, when z is drawn from the mixture
+// itself at the predicted range z* (numerical integration over [0, z_max] plus the max-range point mass).
+// For the health signal: what a correct pose scores per beam on average. Exposed for tests.
+struct BeamExpectation {
+  double mean_log_likelihood = 0.0;
+  double hit_share = 0.0;
+};
+BeamExpectation ExpectedBeamLogLikelihood(const BeamModelParams& params, double predicted_m, bool predicted_max,
+                                          double z_max_m);
+
 class BeamModel final : public MeasurementModel {
  public:
   BeamModel(std::shared_ptr<const Map> map, const BeamModelParams& params);
   using MeasurementModel::LogLikelihoods;
-  // The beams of all scans share the max_beams budget (see the .cc); z_max is the smallest scan max range.
-  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet& particles,
+  // The beams of all scans share the max_beams budget, evenly spread over their concatenation (see the .cc);
+  // readings under min_range_m are left out.
+  BeamSet SelectBeams(std::span<const LaserScan> scans) const override;
+  // Casts truncated at measured + truncate_sigmas * sigma_m report that limit when nothing is hit before it.
+  // z_max is min(max_range_m, beams.max_range_m).
+  void PredictRanges(const BeamSet& beams, const ParticleSet& particles,
+                     std::span<float> predicted_m_out) const override;
+  void ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
+                  std::span<double> beam_log_likelihood_out) const override;
+  // The fused hot path: casts in particle chunks, scores in linear space with one log per ~30 beams. Equal to
+  // the sums of ScoreBeams over PredictRanges to ~1e-12 (tests/localizer/models/beam_model_test.cc).
+  void LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,
                       std::span<double> log_likelihood_out) const override;
+  // Adds the model's expectation (ExpectedBeamLogLikelihood, unscaled like the mean) and the hit share:
+  // the share of measured beams whose hit part is the largest of the mixture's parts.
+  BeamFit Fit(const BeamSet& beams, std::span<const float> predicted_m) const override;
   std::string Name() const override { return "beam"; }
   const BeamModelParams& params() const { return params_; }
 
  private:
+  struct Prepared;
+  Prepared Prepare(const BeamSet& beams) const;
+  // Casts beams from particles [first, first + count) into ranges (beam-major: ranges[j * count + p]), each
+  // already turned into z* (the hit, or the beam's cast limit when nothing was hit before it).
+  void CastChunk(const BeamSet& beams, const Prepared& prep, const ParticleSet& particles, int first, int count,
+                 std::vector<Ray>& rays, std::vector<float>& ranges) const;
+  // CastChunk over all particles in chunks of particles_per_chunk, handing each chunk's z* to `use`.
+  void ForEachChunk(const BeamSet& beams, const Prepared& prep, const ParticleSet& particles,
+                    const std::function<void(int first, int count, const std::vector<float>& z_star)>& use) const;
+
   std::shared_ptr<const Map> map_;
   BeamModelParams params_;
 };

@@ -227,3 +227,99 @@ TEST(BeamModelTest, TruePoseScoresHighestAndThreadsDoNotMatter) {
 
 }  // namespace
 }  // namespace simloc
+
+namespace simloc {
+namespace {
+
+// The three steps of the seam agree with the fused hot path: the per-particle sums of ScoreBeams over
+// PredictRanges equal LogLikelihoods, with truncation, a beam budget over two scans and several thread counts.
+TEST(BeamModelTest, PredictAndScoreSumToTheFusedLogLikelihoods) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
+  const std::vector<LaserScan> scans = {SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0)),
+                                        SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0))};
+  const ParticleSet cloud = OffsetCloud(truth, 70);
+  for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams()}) {
+    for (int threads : {1, 2}) {
+      p.max_beams = 50;
+      p.threads = threads;
+      p.particles_per_chunk = 32;  // several chunks
+      p.log_likelihood_scale = 0.7;
+      const BeamModel model(map, p);
+      const BeamSet beams = model.SelectBeams(scans);
+      ASSERT_GT(beams.size(), 40u);
+      std::vector<float> predicted(cloud.size() * beams.size());
+      model.PredictRanges(beams, cloud, predicted);
+      std::vector<double> scores(predicted.size());
+      model.ScoreBeams(beams, predicted, scores);
+      std::vector<double> fused(cloud.size());
+      model.LogLikelihoods(beams, cloud, fused);
+      std::vector<double> from_scans(cloud.size());
+      model.LogLikelihoods(std::span<const LaserScan>(scans), cloud, from_scans);
+      for (std::size_t i = 0; i < cloud.size(); ++i) {
+        double sum = 0.0;
+        for (std::size_t j = 0; j < beams.size(); ++j) sum += scores[i * beams.size() + j];
+        ASSERT_NEAR(sum, fused[i], 1e-9) << "particle " << i;
+        ASSERT_EQ(fused[i], from_scans[i]);
+      }
+    }
+  }
+}
+
+TEST(BeamModelTest, BeamSetCarriesTheScansBeamsInTheBaseFrame) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0.2, 0.5, 0, DegToRad(10), DegToRad(30));
+  LaserScan scan = SimulateScan(*map, MakePose(9, 6, 0, 0, 0, 0.3), T_base_laser, nullptr, 4.5);
+  scan.max_range[7] = 1;
+  const std::vector<LaserScan> scans = {scan, scan};
+  const std::vector<int> numbers = {0, 7, 181 + 90};
+  const BeamSet beams = BeamSetFromScans(scans, numbers);
+  ASSERT_EQ(beams.size(), 3u);
+  EXPECT_EQ(beams.scan[2], 1);
+  EXPECT_EQ(beams.no_return[1], 1);
+  EXPECT_EQ(beams.no_return[0], 0);
+  EXPECT_EQ(beams.label[0], BeamSet::kNoLabel);
+  EXPECT_EQ(beams.stamp_s[2], 4.5);
+  EXPECT_EQ(beams.range_m[2], scan.ranges_m[90]);
+  EXPECT_EQ(beams.max_range_m, 80.0);
+  const Eigen::Vector3d expected = T_base_laser.linear() * Eigen::Vector3d(std::cos(scan.angles_rad[90]), std::sin(scan.angles_rad[90]), 0);
+  EXPECT_LT((beams.direction_base[2] - expected).norm(), 1e-12);
+  EXPECT_NEAR(beams.direction_base[1].norm(), 1.0, 1e-6);  // cos/sin of a float angle
+  EXPECT_LT((beams.origin_base_m[0] - T_base_laser.translation()).norm(), 1e-12);
+  const std::vector<int> descending = {7, 0};
+  EXPECT_THROW(BeamSetFromScans(scans, descending), std::out_of_range);
+}
+
+// The expectation of the per-beam log-likelihood under the model matches a Monte Carlo estimate drawn from the
+// mixture read as a generative model.
+TEST(BeamModelTest, ExpectedBeamLogLikelihoodMatchesSampling) {
+  const BeamModelParams p = FourPartParams();
+  const double z_max = 40.0, z_star = 6.0;
+  std::mt19937_64 rng(3);
+  const double total = p.alpha_hit + p.alpha_short + p.alpha_rand + p.alpha_max;
+  std::discrete_distribution<int> part({p.alpha_hit / total, p.alpha_short / total, p.alpha_rand / total,
+                                        p.alpha_max / total});
+  std::normal_distribution<double> hit(z_star, p.sigma_m);
+  std::exponential_distribution<double> short_part(p.lambda_short_per_m);
+  std::uniform_real_distribution<double> uniform(0.0, z_max);
+  double sum = 0.0;
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    double z = z_max;
+    switch (part(rng)) {
+      case 0: z = std::max(0.0, hit(rng)); break;
+      case 1: do z = short_part(rng); while (z > z_star); break;
+      case 2: z = uniform(rng); break;
+      default: break;
+    }
+    const bool is_max = z >= z_max;
+    sum += BeamLogLikelihood(p, z, is_max, z_star, false, z_max);
+  }
+  const BeamExpectation e = ExpectedBeamLogLikelihood(p, z_star, false, z_max);
+  EXPECT_NEAR(e.mean_log_likelihood, sum / n, 0.02);
+  EXPECT_GT(e.hit_share, 0.7);
+  EXPECT_LT(e.hit_share, p.alpha_hit / total + 0.05);
+}
+
+}  // namespace
+}  // namespace simloc
