@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -12,8 +14,11 @@
 
 namespace simloc {
 
-// One measurement update's diagnostics (Eq. 7 of the coarse-to-fine paper for the entropy).
+// One measurement update's diagnostics (Eq. 7 of the coarse-to-fine paper for the entropy). The fields after
+// `status` say why the status is what it is (docs/localizer.md, "Health signal"); the optional ones are filled
+// by the methods that produce them and stay empty otherwise, so a reader can tell "not run" from 0.
 struct UpdateDiagnostics {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   double stamp_s = 0.0;
   int update_index = 0;
   int num_particles = 0;
@@ -22,6 +27,21 @@ struct UpdateDiagnostics {
   bool resampled = false;
   bool converged_model = false;  // this update used the converged (tracking) model of MclParams::converged
   double wall_time_ms = 0.0;
+
+  // Health: the status after this update and what it was computed from.
+  EstimateStatus status = EstimateStatus::kUncertain;
+  int beams = 0;                                    // beams of the update that were scored
+  double mean_beam_log_likelihood = kNaN;           // per beam at the estimate [nats]
+  double expected_beam_log_likelihood = kNaN;       // its expectation under the model at the estimate [nats]
+  double hit_share = kNaN;                          // share of beams the model's hit part explains best
+  double spread_m = kNaN;                           // x-y spread of the particles after the update [m]
+  int hypotheses = 0;                               // significant clusters (separate hypotheses)
+
+  // Method fields (the next issues fill them).
+  std::optional<double> tilt_chosen_rad;            // active sensing: the tilt asked for next
+  std::optional<double> expected_information_gain;  // active sensing: of that tilt [nats]
+  std::optional<int> particles_injected;            // Mixture-MCL / place recognition proposals this update
+  std::map<int, int> beams_per_class;               // COAG: scored beams per BeamSet label (empty: unlabelled)
 };
 
 class Localizer {
@@ -34,6 +54,8 @@ class Localizer {
   virtual void OnImage(const Image& /*image*/) {}
 
   virtual PoseEstimate Estimate() const = 0;
+  // What to sense next: a cached decision (made once per update), cheap enough to poll every physics tick. The
+  // robot acts on each request id once (messages.h).
   virtual SensingRequest NextRequest() const = 0;
   // Diagnostics of the updates done since the last call, oldest first.
   virtual std::vector<UpdateDiagnostics> TakeDiagnostics() = 0;

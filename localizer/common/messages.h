@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace simloc {
@@ -22,6 +23,11 @@ struct LaserScan {
   double tilt_rad = 0.0;  // encoder reading; positive tilts the beam plane down (pitch about the laser's y axis)
   double pan_rad = 0.0;   // encoder reading; positive turns left (yaw)
   Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();
+  // The SensingRequest::id the pan/tilt unit was executing when the scan was taken (0: none).
+  uint64_t request_id = 0;
+  // Which half-sweep of the tilt the scan belongs to (one number per run from one end to the other, increasing);
+  // -1 when the tilt is not sweeping. A change of index means the previous half-sweep is complete.
+  int sweep_index = -1;
 };
 
 // IMU sample in the IMU (= base) frame.
@@ -60,6 +66,7 @@ struct Image {
   std::vector<uint8_t> rgb;
   std::vector<float> depth_m;
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+  uint64_t request_id = 0;  // the SensingRequest::id that asked for this image (0: a periodic capture)
 };
 
 // What the localizer itself believes of its estimate, from its own data (never from ground truth):
@@ -78,14 +85,30 @@ struct PoseEstimate {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 
-// What the localizer wants the robot to sense next.
+// Back and forth between two tilts, first towards to_rad.
+struct TiltSweep {
+  double from_rad = 0.0;
+  double to_rad = 0.0;
+  double rate_rps = 0.0;
+  int passes = -1;  // endpoint arrivals before the unit stops (2: to `to` and back); -1: until the next request
+  bool operator==(const TiltSweep&) const = default;
+};
+
+// What the localizer wants the robot to sense next. One request can ask for several things at once: a sweep of
+// the tilt, the tilt to hold (after the sweep when there is one, else at once) and one image. The robot acts
+// on a request once, when its id is new, and stamps the data it produced while executing it with that id
+// (LaserScan::request_id, Image::request_id), so the localizer knows which data answer which request.
 struct SensingRequest {
-  enum class Kind { kNone, kTiltAngle, kTiltSweep, kCaptureImage };
-  Kind kind = Kind::kNone;
-  double tilt_rad = 0.0;             // kTiltAngle
-  double sweep_from_rad = 0.0;       // kTiltSweep: back and forth between these two tilts
-  double sweep_to_rad = 0.0;
-  double sweep_rate_rps = 0.0;
+  // 0: no request (nothing is done). Otherwise unique and increasing per new decision of one localizer; a
+  // standing request keeps its id, so the actuator is not restarted.
+  uint64_t id = 0;
+  std::optional<double> tilt_rad;  // hold this tilt [rad]
+  std::optional<TiltSweep> sweep;
+  bool capture_image = false;      // take one image for this request
+  // Same content, whatever the id.
+  bool SameAsk(const SensingRequest& other) const {
+    return tilt_rad == other.tilt_rad && sweep == other.sweep && capture_image == other.capture_image;
+  }
 };
 
 }  // namespace simloc

@@ -54,14 +54,16 @@ void ParseAlgorithm(const YamlReader& r, MclParams& p) {
   if (has_tilt && has_sweep) r.FailHere("give either `tilt_deg` or `sweep`, not both");
   if (has_sweep) {
     const YamlReader s = r.Child("sweep");
-    p.sensing.kind = SensingRequest::Kind::kTiltSweep;
-    p.sensing.sweep_from_rad = DegToRad(s.GetInRange("from_deg", -90, 90, 0.0));
-    p.sensing.sweep_to_rad = DegToRad(s.GetInRange("to_deg", -90, 90, -45.0));
-    p.sensing.sweep_rate_rps = DegToRad(s.GetPositive("rate_deg_s", 30.0));
-    if (p.sensing.sweep_from_rad == p.sensing.sweep_to_rad) s.Fail("to_deg", "must differ from from_deg");
+    TiltSweep sweep;
+    sweep.from_rad = DegToRad(s.GetInRange("from_deg", -90, 90, 0.0));
+    sweep.to_rad = DegToRad(s.GetInRange("to_deg", -90, 90, -45.0));
+    sweep.rate_rps = DegToRad(s.GetPositive("rate_deg_s", 30.0));
+    if (sweep.from_rad == sweep.to_rad) s.Fail("to_deg", "must differ from from_deg");
     s.Finish();
+    p.sensing = SensingRequest{};
+    p.sensing.sweep = sweep;
   } else {
-    p.sensing.kind = SensingRequest::Kind::kTiltAngle;
+    p.sensing = SensingRequest{};
     p.sensing.tilt_rad = DegToRad(r.GetInRange("tilt_deg", -90, 90, 0.0));
   }
   r.Finish();
@@ -142,11 +144,16 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   p.filter.terrain.use_imu_attitude = section.Get<bool>("use_imu_attitude", true);
   p.filter.resample_ess_fraction = section.GetInRange("resample_ess_fraction", 0.0, 1.0, p.filter.resample_ess_fraction);
   if (auto u = section.OptionalChild("update")) {
+    const bool sweep = u->GetEnum("trigger", {"motion", "sweep"}, "motion") == "sweep";
+    p.update_trigger = sweep ? MclParams::UpdateTrigger::kSweep : MclParams::UpdateTrigger::kMotion;
     p.update_min_trans_m = u->GetNonNegative("min_trans_m", p.update_min_trans_m);
     p.update_min_rot_rad = DegToRad(u->GetNonNegative("min_rot_deg", RadToDeg(p.update_min_rot_rad)));
-    p.max_scans_per_update = u->Get<int>("max_scans", p.max_scans_per_update);
+    // A sweep's update takes all of its scans unless told otherwise (their beams share max_beams).
+    p.max_scans_per_update = u->Get<int>("max_scans", sweep ? 1000 : p.max_scans_per_update);
     if (p.max_scans_per_update < 1 || p.max_scans_per_update > 1000)
       u->Fail("max_scans", "must be an integer in [1, 1000], got " + std::to_string(p.max_scans_per_update));
+    if (sweep && p.max_scans_per_update < 2)
+      u->Fail("max_scans", "must be >= 2 with `trigger: sweep`, or the sweep is cut to one scan");
     u->Finish();
   }
   if (auto k = section.OptionalChild("kld")) {

@@ -52,11 +52,6 @@ double YawOf(const Eigen::Isometry3d& T) {
   return std::atan2(x.y(), x.x());
 }
 
-bool SameRequest(const SensingRequest& a, const SensingRequest& b) {
-  return a.kind == b.kind && a.tilt_rad == b.tilt_rad && a.sweep_from_rad == b.sweep_from_rad &&
-         a.sweep_to_rad == b.sweep_to_rad && a.sweep_rate_rps == b.sweep_rate_rps;
-}
-
 }  // namespace
 
 uint64_t DeriveSeed(uint64_t scenario_seed, std::string_view stream_name) {
@@ -123,7 +118,8 @@ struct ScenarioRunner::Impl {
   }
 
   // Renders the camera at the current tick from the true pose and hands the image to the localizer and sinks.
-  void CaptureImage(RunStats& stats) {
+  // request_id: the localizer request it answers (0: periodic).
+  void CaptureImage(RunStats& stats, uint64_t request_id = 0) {
     const Clock::time_point t0 = Clock::now();
     if (!camera) {
       camera = std::make_unique<WorldCamera>(scenario.world, scenario.robot.camera, DeriveSeed(scenario.seed, "camera"),
@@ -135,7 +131,7 @@ struct ScenarioRunner::Impl {
     const Eigen::Isometry3d T_base_camera =
         CameraMount(scenario.robot.camera, scenario.robot.pan_tilt, joints.tilt_rad, joints.pan_rad);
     const Eigen::Isometry3d T_world_base = physics.T_world_base();
-    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera);
+    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id);
     stats.camera_wall_s += Seconds(Clock::now() - t0);
     ++stats.images;
     last_image_tick = tick;
@@ -144,26 +140,44 @@ struct ScenarioRunner::Impl {
     if (localizer != nullptr) TimedLocalizer(stats, [&] { localizer->OnImage(image); });
   }
 
+  // Acts on the localizer's request once, when its id is new. NextRequest() is a cached answer (the localizer
+  // decides once per update), so polling it every tick is cheap.
   void ApplyLocalizerRequest(RunStats& stats) {
     if (localizer == nullptr) return;
     const bool follow_tilt = scenario.pan_tilt.mode == PanTiltSpec::Mode::kLocalizer;
     if (!follow_tilt && !scenario.robot.camera.enabled) return;
+    // A counted sweep that has ended hands over to the request's tilt.
+    if (follow_tilt && hold_after_sweep && !pan_tilt.sweeping()) {
+      pan_tilt.CommandTilt(*hold_after_sweep, acted_request_id);
+      hold_after_sweep.reset();
+    }
+    // At most one picture per tick: a request that meets a periodic capture gets the next tick.
+    if (image_request_id != 0 && last_image_tick != tick) {
+      ++stats.requested_images;
+      CaptureImage(stats, image_request_id);
+      image_request_id = 0;
+    }
     const SensingRequest req = localizer->NextRequest();
-    if (req.kind == SensingRequest::Kind::kCaptureImage) {
+    if (req.id == 0 || req.id == acted_request_id) return;
+    acted_request_id = req.id;
+    if (req.capture_image) {
       if (!scenario.robot.camera.enabled) {
         ++stats.ignored_image_requests;
-      } else if (last_image_tick != tick) {  // at most one picture per tick; a standing request gets the next
+      } else if (last_image_tick != tick) {
         ++stats.requested_images;
-        CaptureImage(stats);
+        CaptureImage(stats, req.id);
+      } else {
+        image_request_id = req.id;
       }
-      return;
     }
     if (!follow_tilt) return;
-    if (req.kind == SensingRequest::Kind::kNone || SameRequest(req, last_request)) return;
-    last_request = req;
-    if (req.kind == SensingRequest::Kind::kTiltAngle) pan_tilt.CommandTilt(req.tilt_rad);
-    if (req.kind == SensingRequest::Kind::kTiltSweep) {
-      pan_tilt.CommandTiltSweep(req.sweep_from_rad, req.sweep_to_rad, req.sweep_rate_rps);
+    hold_after_sweep.reset();
+    if (req.sweep) {
+      pan_tilt.CommandTiltSweep(req.sweep->from_rad, req.sweep->to_rad, req.sweep->rate_rps, req.sweep->passes,
+                                req.id);
+      hold_after_sweep = req.tilt_rad;
+    } else if (req.tilt_rad) {
+      pan_tilt.CommandTilt(*req.tilt_rad, req.id);
     }
   }
 
@@ -199,6 +213,8 @@ struct ScenarioRunner::Impl {
       pose.tilt_encoder_rad = pan_tilt.ReadTiltEncoder();
       pose.pan_encoder_rad = pan_tilt.ReadPanEncoder();
       pose.T_base_laser_measured = LaserPoseInBase(scenario.robot.pan_tilt, pose.tilt_encoder_rad, pose.pan_encoder_rad);
+      pose.request_id = pan_tilt.request_id();
+      pose.sweep_index = pan_tilt.sweep_index();
       const Clock::time_point t0 = Clock::now();
       const LaserScan scan = laser.Scan(raycaster, t, pose);
       stats.laser_wall_s += Seconds(Clock::now() - t0);
@@ -257,7 +273,9 @@ struct ScenarioRunner::Impl {
   bool started = false;
   bool scan_sweep_requested = false;
   std::optional<double> last_imu_s;
-  SensingRequest last_request;
+  uint64_t acted_request_id = 0;      // the last localizer request acted on
+  uint64_t image_request_id = 0;      // a requested image deferred to the next tick
+  std::optional<double> hold_after_sweep;  // the tilt a counted sweep of the current request ends on
   PoseEstimate last_estimate;
   std::optional<PoseEstimate> last_valid_estimate;
   Eigen::Isometry3d T_odom_base_latest = Eigen::Isometry3d::Identity();

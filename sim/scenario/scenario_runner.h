@@ -7,7 +7,7 @@
 // Ground truth goes to the sinks at a fixed rate and at every scan time.
 // The camera (when the robot's is enabled and it has a rate or a localizer that may ask for pictures) renders
 // through its own off-screen renderer, created on the first capture so laser-only runs never open one: at
-// camera.rate_hz on the same exact tick schedule, and once per kCaptureImage request. Images go to the
+// camera.rate_hz on the same exact tick schedule, and once per localizer request with capture_image. Images go to the
 // localizer (OnImage) and the sinks; they never change any other sensor's output or the robot's motion.
 #pragma once
 
@@ -75,8 +75,8 @@ struct RunStats {
   int64_t rays = 0;
   int64_t obstacle_contact_steps = 0;
   int64_t images = 0;                  // camera images delivered (periodic and requested)
-  int64_t requested_images = 0;        // of which taken for a localizer kCaptureImage request
-  int64_t ignored_image_requests = 0;  // kCaptureImage requests polled while the robot's camera is disabled
+  int64_t requested_images = 0;        // of which taken for a localizer request (capture_image)
+  int64_t ignored_image_requests = 0;  // image requests (one per request id) while the robot's camera is disabled
   double camera_wall_s = 0.0;          // rendering, lens and noise, and the renderer's creation
   double route_progress_m = 0.0;
   bool route_done = false;

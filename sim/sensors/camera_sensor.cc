@@ -158,13 +158,14 @@ bool CameraSensor::PeriodicDue(int64_t tick, double step_hz) const {
 }
 
 Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_base,
-                            const Eigen::Isometry3d& T_base_camera) {
+                           const Eigen::Isometry3d& T_base_camera, uint64_t request_id) {
   requested_ = false;
   const Eigen::Isometry3d T_world_camera = T_world_base * T_base_camera;
   Image image;
   image.stamp_s = stamp_s;
   image.intrinsics = intrinsics_;
   image.T_base_camera = T_base_camera;
+  image.request_id = request_id;
   const int w = intrinsics_.width_px, h = intrinsics_.height_px;
   if (!lens_) {
     render::RenderOutput out = renderer_.Render(CameraModelFromIntrinsics(intrinsics_), T_world_camera);

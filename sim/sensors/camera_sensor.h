@@ -53,8 +53,10 @@ class CameraSensor {
   void RequestCapture() { requested_ = true; }
   bool capture_requested() const { return requested_; }
 
-  // Renders one image (clears a pending request). T_base_camera: optical frame in the base frame.
-  Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera);
+  // Renders one image (clears a pending request). T_base_camera: optical frame in the base frame. request_id:
+  // the SensingRequest::id the image answers (0: a periodic capture), stamped into the image.
+  Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera,
+                uint64_t request_id = 0);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const CameraParams& params() const { return params_; }

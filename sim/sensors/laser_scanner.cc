@@ -55,6 +55,8 @@ LaserScan LaserScanner::Scan(const WorldRaycaster& world, double stamp_s, const 
   scan.tilt_rad = pose.tilt_encoder_rad;
   scan.pan_rad = pose.pan_encoder_rad;
   scan.T_base_laser = pose.T_base_laser_measured;
+  scan.request_id = pose.request_id;
+  scan.sweep_index = pose.sweep_index;
   const double max_range = params_.max_range_m;
   for (int i = 0; i < n; ++i) {
     const bool no_hit = true_ranges[i] >= max_range;

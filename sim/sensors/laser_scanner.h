@@ -24,6 +24,8 @@ struct LaserPoseAtScan {
   Eigen::Isometry3d T_base_laser_measured = Eigen::Isometry3d::Identity();  // at the encoder readings
   double tilt_encoder_rad = 0.0;
   double pan_encoder_rad = 0.0;
+  uint64_t request_id = 0;  // what the pan/tilt unit executes (PanTiltUnit::request_id), copied into the scan
+  int sweep_index = -1;     // PanTiltUnit::sweep_index, copied into the scan
 };
 
 class LaserScanner {

@@ -63,8 +63,9 @@ PanTiltUnit::PanTiltUnit(const PanTiltParams& params, uint64_t seed, double init
   tilt_rate_limit_rps_ = params_.max_rate_rps;
 }
 
-void PanTiltUnit::CommandTilt(double tilt_rad) {
+void PanTiltUnit::CommandTilt(double tilt_rad, uint64_t request_id) {
   sweeping_ = false;
+  request_id_ = request_id;
   tilt_target_rad_ = std::clamp(tilt_rad, params_.tilt_min_rad, params_.tilt_max_rad);
   tilt_rate_limit_rps_ = params_.max_rate_rps;
 }
@@ -73,8 +74,11 @@ void PanTiltUnit::CommandPan(double pan_rad) {
   pan_target_rad_ = std::clamp(pan_rad, params_.pan_min_rad, params_.pan_max_rad);
 }
 
-void PanTiltUnit::CommandTiltSweep(double from_rad, double to_rad, double rate_rps, int passes) {
+void PanTiltUnit::CommandTiltSweep(double from_rad, double to_rad, double rate_rps, int passes,
+                                   uint64_t request_id) {
   sweeping_ = true;
+  request_id_ = request_id;
+  ++half_sweep_;
   sweep_from_rad_ = std::clamp(from_rad, params_.tilt_min_rad, params_.tilt_max_rad);
   sweep_to_rad_ = std::clamp(to_rad, params_.tilt_min_rad, params_.tilt_max_rad);
   tilt_rate_limit_rps_ = std::clamp(std::abs(rate_rps), 1e-6, params_.max_rate_rps);
@@ -100,6 +104,7 @@ void PanTiltUnit::Step(double dt_s) {
     } else {
       // A degenerate sweep (from == to) would count a pass every step; that is harmless and bounded.
       tilt_target_rad_ = (tilt_target_rad_ == sweep_to_rad_) ? sweep_from_rad_ : sweep_to_rad_;
+      ++half_sweep_;
     }
   }
 }

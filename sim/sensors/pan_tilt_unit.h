@@ -29,12 +29,13 @@ class PanTiltUnit {
               double initial_pan_rad = 0.0);
 
   // Go to and hold a tilt (pan) angle, at the unit's maximum rate. Targets are clamped to the joint limits.
-  void CommandTilt(double tilt_rad);
+  // request_id: the SensingRequest::id this command executes (0: not a localizer request).
+  void CommandTilt(double tilt_rad, uint64_t request_id = 0);
   void CommandPan(double pan_rad);
   // Sweep the tilt between the two angles at rate_rps (clamped to the unit's maximum rate), first towards
   // to_rad. passes < 0 sweeps until another command; otherwise the unit stops and holds after that many
   // endpoint arrivals (2 = from the current angle to `to` and back to `from`).
-  void CommandTiltSweep(double from_rad, double to_rad, double rate_rps, int passes = -1);
+  void CommandTiltSweep(double from_rad, double to_rad, double rate_rps, int passes = -1, uint64_t request_id = 0);
 
   // Advances the joint motion by dt_s seconds.
   void Step(double dt_s);
@@ -43,6 +44,11 @@ class PanTiltUnit {
   bool sweeping() const { return sweeping_; }
   // Endpoint arrivals since the last CommandTiltSweep.
   int sweep_passes_done() const { return passes_done_; }
+  // The half-sweep under way: one number per run, from one endpoint to the other, increasing with every new
+  // sweep command and every endpoint arrival; -1 when the tilt is not sweeping.
+  int sweep_index() const { return sweeping_ ? half_sweep_ : -1; }
+  // The request id of the last tilt command.
+  uint64_t request_id() const { return request_id_; }
   // True when the tilt axis is at its target and at rest (and no sweep is running).
   bool tilt_settled() const;
 
@@ -69,6 +75,8 @@ class PanTiltUnit {
   double sweep_to_rad_ = 0.0;
   int passes_wanted_ = -1;
   int passes_done_ = 0;
+  int half_sweep_ = -1;
+  uint64_t request_id_ = 0;
 };
 
 }  // namespace simloc::sim

@@ -49,8 +49,10 @@ update: {min_trans_m: 0.3, min_rot_deg: 10, max_scans: 8}
   EXPECT_EQ(c.map.kind, "mls");
   EXPECT_DOUBLE_EQ(c.map.cell_m, 0.2);
   EXPECT_EQ(c.map.cache_dir, "/tmp/simloc_cache_test");
-  EXPECT_EQ(c.mcl.sensing.kind, SensingRequest::Kind::kTiltSweep);
-  EXPECT_NEAR(c.mcl.sensing.sweep_to_rad, DegToRad(-45), 1e-12);
+  ASSERT_TRUE(c.mcl.sensing.sweep.has_value());
+  EXPECT_FALSE(c.mcl.sensing.tilt_rad.has_value());
+  EXPECT_NEAR(c.mcl.sensing.sweep->to_rad, DegToRad(-45), 1e-12);
+  EXPECT_EQ(c.mcl.update_trigger, MclParams::UpdateTrigger::kMotion);
   EXPECT_EQ(c.mcl.filter.num_particles, 1234);
   EXPECT_EQ(c.mcl.init, MclParams::InitMode::kTracking);
   EXPECT_DOUBLE_EQ(c.mcl.init_sigma_xy_m, 0.4);
@@ -78,8 +80,9 @@ noise: {beam: {preset: coag}}
   EXPECT_EQ(c.map.kind, "elevation");
   EXPECT_EQ(c.map.source, "aerial");
   EXPECT_DOUBLE_EQ(c.map.cell_m, 0.25);
-  EXPECT_EQ(c.mcl.sensing.kind, SensingRequest::Kind::kTiltAngle);
-  EXPECT_NEAR(c.mcl.sensing.tilt_rad, DegToRad(-3), 1e-12);
+  ASSERT_TRUE(c.mcl.sensing.tilt_rad.has_value());
+  EXPECT_FALSE(c.mcl.sensing.sweep.has_value());
+  EXPECT_NEAR(*c.mcl.sensing.tilt_rad, DegToRad(-3), 1e-12);
   EXPECT_EQ(c.mcl.init, MclParams::InitMode::kGlobal);
   ASSERT_TRUE(c.mcl.global_region.has_value());
   EXPECT_DOUBLE_EQ(c.mcl.global_region->max_x_m, 50);
@@ -144,6 +147,8 @@ TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {beam: {sigma_m: -1}}\n", "sigma_m", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {spread: 1}\n", "spread", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 2.5}\n", "max_scans", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sometimes}\n", "trigger", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sweep, max_scans: 1}\n", "max_scans", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {truncate_sigmas: -1}}\n", "truncate_sigmas", 3},
   };
   for (const Case& c : cases) {

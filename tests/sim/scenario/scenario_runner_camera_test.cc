@@ -1,4 +1,4 @@
-// Tests for the camera in the closed loop: a localizer's kCaptureImage request gets exactly one image at the
+// Tests for the camera in the closed loop: a localizer's image request gets exactly one image at the
 // request's tick (stamp, intrinsics, mount, and depth that agrees with the ray caster), periodic capture on the
 // exact tick schedule, images never change the rest of the run, and the `controller: {follow: estimate}` key
 // makes the waypoint follower steer on the localizer's estimate.
@@ -55,7 +55,10 @@ class ImageRequestingLocalizer final : public Localizer {
   PoseEstimate Estimate() const override { return {}; }
   SensingRequest NextRequest() const override {
     SensingRequest r;
-    if (scans >= after_scans_ && images.empty()) r.kind = SensingRequest::Kind::kCaptureImage;
+    if (scans >= after_scans_ && images.empty()) {
+      r.id = 1;
+      r.capture_image = true;
+    }
     return r;
   }
   std::vector<UpdateDiagnostics> TakeDiagnostics() override { return {}; }

@@ -168,6 +168,8 @@ class FakeLocalizer final : public Localizer {
     ++scans;
     last_tilt_rad = s.tilt_rad;
     last_scan_s = s.stamp_s;
+    request_ids.push_back(s.request_id);
+    sweep_indices.push_back(s.sweep_index);
   }
   PoseEstimate Estimate() const override {
     PoseEstimate e;
@@ -179,7 +181,7 @@ class FakeLocalizer final : public Localizer {
   SensingRequest NextRequest() const override {
     SensingRequest r;
     if (scans >= 10) {
-      r.kind = SensingRequest::Kind::kTiltAngle;
+      r.id = 1;
       r.tilt_rad = 0.3;
     }
     return r;
@@ -192,6 +194,8 @@ class FakeLocalizer final : public Localizer {
   }
   int odometry = 0, imu = 0, scans = 0;
   double last_stamp_s = 0.0, last_scan_s = 0.0, last_tilt_rad = 0.0;
+  std::vector<uint64_t> request_ids;
+  std::vector<int> sweep_indices;
 };
 
 TEST(ScenarioRunnerTest, FeedsTheLocalizerAndFollowsItsSensingRequests) {
@@ -214,6 +218,13 @@ TEST(ScenarioRunnerTest, FeedsTheLocalizerAndFollowsItsSensingRequests) {
   // The request came after scan 10 (t = 0.13 s); at 1 rad/s the unit is there well before t = 2 s.
   EXPECT_NEAR(fake.last_tilt_rad, 0.3, 0.005);
   EXPECT_NEAR(runner.pan_tilt().state().tilt_rad, 0.3, 1e-9);
+  // Scans carry the id of the request the unit executes: none up to the tenth scan, then the fake's id 1; a
+  // fixed tilt is no sweep.
+  ASSERT_EQ(fake.request_ids.size(), 151u);
+  for (int k = 0; k < 151; ++k) {
+    EXPECT_EQ(fake.request_ids[k], k < 10 ? 0u : 1u) << "scan " << k;
+    EXPECT_EQ(fake.sweep_indices[k], -1);
+  }
   // One estimate line per scan once the estimate is valid (from the third scan on).
   std::ifstream est(dir / "estimate.tum");
   std::string line;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace simloc::sim {
 namespace {
@@ -119,6 +120,37 @@ TEST(PanTiltUnitTest, CountedSweepEndsBackAtTheStart) {
   EXPECT_EQ(ptu.sweep_passes_done(), 2);
   EXPECT_TRUE(ptu.tilt_settled());
   EXPECT_DOUBLE_EQ(ptu.state().tilt_rad, 0.0);
+}
+
+// Every half-sweep gets its own, increasing index, which changes exactly when the tilt reaches an end; -1
+// while not sweeping. The request id follows the last command.
+TEST(PanTiltUnitTest, HalfSweepsAreNumberedAndCarryTheRequestId) {
+  PanTiltUnit ptu(Params(), 1);
+  EXPECT_EQ(ptu.sweep_index(), -1);
+  ptu.CommandTiltSweep(0.0, -0.6, 1.0, 3, 42);
+  EXPECT_EQ(ptu.request_id(), 42u);
+  EXPECT_EQ(ptu.sweep_index(), 0);
+  std::vector<int> indices = {0};
+  std::vector<double> tilt_at_change;
+  while (ptu.sweeping()) {
+    ptu.Step(kDt);
+    if (ptu.sweep_index() != indices.back()) {
+      indices.push_back(ptu.sweep_index());
+      tilt_at_change.push_back(ptu.state().tilt_rad);
+    }
+  }
+  // 0 -> -0.6 (index 0), back to 0 (1), to -0.6 again (2), then it stops (-1).
+  EXPECT_EQ(indices, (std::vector<int>{0, 1, 2, -1}));
+  ASSERT_EQ(tilt_at_change.size(), 3u);
+  EXPECT_NEAR(tilt_at_change[0], -0.6, kTolerance);
+  EXPECT_NEAR(tilt_at_change[1], 0.0, kTolerance);
+  EXPECT_NEAR(tilt_at_change[2], -0.6, kTolerance);
+  // A new sweep continues the numbering; a tilt command ends it and takes its own id.
+  ptu.CommandTiltSweep(0.0, -0.6, 1.0, -1, 43);
+  EXPECT_EQ(ptu.sweep_index(), 3);
+  ptu.CommandTilt(0.1, 44);
+  EXPECT_EQ(ptu.sweep_index(), -1);
+  EXPECT_EQ(ptu.request_id(), 44u);
 }
 
 TEST(PanTiltUnitTest, EncoderIsQuantisedToItsResolution) {
