@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "localizer/common/input_error.h"
@@ -128,6 +129,7 @@ void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu
 }
 
 int ParticleFilter::FollowTerrainOnly(const ImuAttitude& imu) {
+  last_imu_ = imu;
   const int off = FollowTerrain(*map_, params_.terrain, imu, particles_, rng_);
   pending_off_surface_ += off;
   return off;
@@ -138,10 +140,10 @@ void ParticleFilter::Predict(const OdometryIncrement& increment, const ImuAttitu
   FollowTerrainOnly(imu);
 }
 
-CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, std::span<const LaserScan> scans) {
+CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const BeamSet& beams) {
   CorrectionResult result;
   std::vector<double> log_likelihood(particles_.size());
-  model.LogLikelihoods(scans, particles_, log_likelihood);
+  model.LogLikelihoods(beams, particles_, log_likelihood);
   result.likelihood_gain = AnnealingGain(params_.anneal, particles_.log_weight, log_likelihood);
   for (std::size_t i = 0; i < particles_.size(); ++i)
     particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i];
@@ -151,7 +153,7 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, std::spa
   result.weight_entropy = WeightEntropy(w);
   result.off_surface = pending_off_surface_;
   pending_off_surface_ = 0;
-  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, scans.empty() ? 0.0 : scans.back().stamp_s);
+  result.estimate = EstimateFromBestCluster(particles_, w, params_.clustering, beams.update_stamp_s);
   if (ShouldResample(result.effective_sample_size, particles_.size(), params_.resample_ess_fraction)) {
     std::vector<std::size_t> indices = LowVarianceResampleIndices(w, particles_.size(), rng_);
     if (params_.kld.enabled) {
@@ -175,22 +177,25 @@ void ParticleFilter::SetAnneal(const AnnealParams& anneal) {
   params_.anneal = anneal;
 }
 
-void ParticleFilter::Inject(std::span<const Particle> injected) {
+int ParticleFilter::Inject(std::span<const Particle> proposals) {
   const std::size_t n = particles_.size();
-  const std::size_t count = std::min(injected.size(), n);
-  if (count == 0) return;
+  const std::size_t count = std::min(proposals.size(), n);
+  if (count == 0) return 0;
+  for (std::size_t k = 0; k < count; ++k)
+    if (std::isnan(proposals[k].log_weight) || proposals[k].log_weight == std::numeric_limits<double>::infinity())
+      throw std::invalid_argument("ParticleFilter::Inject: a proposal's log_weight must be a number or -inf");
   NormalizeLogWeights(particles_.log_weight);
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return particles_.log_weight[a] < particles_.log_weight[b]; });
-  const double log_w = -std::log(static_cast<double>(n));
-  for (std::size_t k = 0; k < count; ++k) {
-    Particle p = injected[k];
-    p.log_weight = log_w;
-    particles_.Set(order[k], p);
-  }
+  ParticleSet snapped;
+  snapped.Resize(count);
+  for (std::size_t k = 0; k < count; ++k) snapped.Set(k, proposals[k]);
+  pending_off_surface_ += FollowTerrain(*map_, params_.terrain, last_imu_, snapped, rng_);
+  for (std::size_t k = 0; k < count; ++k) particles_.Set(order[k], snapped.Get(k));
   NormalizeLogWeights(particles_.log_weight);
+  return static_cast<int>(count);
 }
 
 std::vector<double> ParticleFilter::Weights() const { return NormalizedWeights(particles_.log_weight); }

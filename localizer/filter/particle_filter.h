@@ -2,8 +2,8 @@
 // and the one random generator (every draw is sequential, so a seed fixes the result whatever the thread
 // count; only the measurement model's ray casting runs in parallel). Steps: Predict (odometry motion +
 // terrain following), Correct (a MeasurementModel's log-likelihoods, log-space normalisation, ESS / entropy,
-// low-variance resampling when ESS < fraction * N), Inject (the hook for place recognition or COAG to drop
-// hypotheses in), and the estimate from the best cluster.
+// low-variance resampling when ESS < fraction * N), Inject (proposals with importance weights, the hook for
+// Mixture-MCL and place recognition), and the estimate from the best cluster.
 #pragma once
 
 #include <cstdint>
@@ -75,16 +75,24 @@ class ParticleFilter {
   void Predict(const OdometryIncrement& increment, const ImuAttitude& imu);
   // Re-snaps z and attitude without moving (first scan, attitude changes).
   int FollowTerrainOnly(const ImuAttitude& imu);
-  // scans: those of one update in the update's base frame (see MeasurementModel); the estimate is stamped with
-  // the last one's time.
-  CorrectionResult Correct(const MeasurementModel& model, std::span<const LaserScan> scans);
+  // beams: those of one update in the update's base frame (see MeasurementModel); the estimate is stamped with
+  // beams.update_stamp_s.
+  CorrectionResult Correct(const MeasurementModel& model, const BeamSet& beams);
+  CorrectionResult Correct(const MeasurementModel& model, std::span<const LaserScan> scans) {
+    return Correct(model, model.SelectBeams(scans));
+  }
   CorrectionResult Correct(const MeasurementModel& model, const LaserScan& scan) {
     return Correct(model, std::span<const LaserScan>(&scan, 1));
   }
 
-  // Replaces the lowest-weight particles by `injected` (at most N of them); each gets the mean weight 1/N, then
-  // the set is renormalised. z and attitude of injected particles are taken as given.
-  void Inject(std::span<const Particle> injected);
+  // Proposals (Mixture-MCL's dual samples, the camera's pointed particles) replace the lowest-weight particles,
+  // at most N of them. Each proposal's log_weight is its importance log-weight on the scale of the set's
+  // normalised log-weights: log(1/N) makes it as likely as an average particle; a proposal drawn from q with
+  // target p carries log(p/q) plus that. x, y and yaw are taken as given; z (the drivable surface nearest the
+  // proposal's z) and roll/pitch are set by FollowTerrain, the code prediction uses, with the last IMU
+  // attitude the filter saw, so an off-surface proposal gets the same penalty as a particle that drove off.
+  // Then the set is renormalised. Returns the number of particles replaced.
+  int Inject(std::span<const Particle> proposals);
 
   // Replaces the annealing schedule from the next correction on (the localizer turns it off once converged).
   void SetAnneal(const AnnealParams& anneal);
@@ -99,6 +107,7 @@ class ParticleFilter {
   ParticleFilterParams params_;
   ParticleSet particles_;
   std::mt19937_64 rng_;
+  ImuAttitude last_imu_;  // of the last terrain following, for Inject
   int pending_off_surface_ = 0;
 };
 

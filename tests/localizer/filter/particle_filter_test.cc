@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <optional>
 
 #include "localizer/models/beam_model.h"
 #include "localizer/common/input_error.h"
@@ -52,27 +55,15 @@ TEST(ParticleFilterTest, GlobalInitOutsideTheMapIsBadInput) {
   EXPECT_THROW(filter.InitUniform(MapBounds{100, 100, 110, 110}, ImuAttitude{}), InputError);
 }
 
-TEST(ParticleFilterTest, InjectReplacesTheLowestWeights) {
-  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
-  ParticleFilterParams params;
-  params.num_particles = 10;
-  ParticleFilter filter(map, params);
-  filter.InitGaussian(MakePose(5, 5, 0, 0, 0, 0), 0.1, 0.01, ImuAttitude{});
-  const std::vector<Particle> injected = {Particle{15, 12, 0, 0, 0, 1.0, 0}, Particle{16, 12, 0, 0, 0, 1.0, 0}};
-  filter.Inject(injected);
-  int found = 0;
-  for (std::size_t i = 0; i < filter.particles().size(); ++i) found += filter.particles().y_m[i] == 12.0;
-  EXPECT_EQ(found, 2);
-  double sum = 0;
-  for (double w : filter.Weights()) sum += w;
-  EXPECT_NEAR(sum, 1.0, 1e-12);
-}
-
 // Log-likelihood -k * (x - 5)^2: sharp enough that gain 1 leaves a few particles, so the gain has to adapt.
 class QuadraticModel : public MeasurementModel {
  public:
   explicit QuadraticModel(double k) : k_(k) {}
-  void LogLikelihoods(std::span<const LaserScan>, const ParticleSet& particles, std::span<double> out) const override {
+  using MeasurementModel::LogLikelihoods;
+  // No beams: the likelihood depends on the particle alone.
+  void PredictRanges(const BeamSet&, const ParticleSet&, std::span<float>) const override {}
+  void ScoreBeams(const BeamSet&, std::span<const float>, std::span<double>) const override {}
+  void LogLikelihoods(const BeamSet&, const ParticleSet& particles, std::span<double> out) const override {
     for (std::size_t i = 0; i < particles.size(); ++i) out[i] = -k_ * (particles.x_m[i] - 5.0) * (particles.x_m[i] - 5.0);
   }
   std::string Name() const override { return "quadratic"; }
@@ -80,6 +71,83 @@ class QuadraticModel : public MeasurementModel {
  private:
   double k_;
 };
+
+// Proposals replace exactly the lowest-weight particles of an unequally weighted set, keep their importance
+// weights relative to the particles that stay, and are snapped to the terrain like predicted particles.
+TEST(ParticleFilterTest, InjectReplacesTheLowestWeights) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  ParticleFilterParams params;
+  params.num_particles = 10;
+  params.resample_ess_fraction = 0.0;  // keep the unequal weights
+  params.terrain.use_imu_attitude = false;  // roll/pitch from the (flat) floor
+  ParticleFilter filter(map, params);
+  filter.InitGaussian(MakePose(5, 5, 0, 0, 0, 0), 1.0, 0.1, ImuAttitude{});
+  filter.Correct(QuadraticModel(1.0), LaserScan{});
+  const ParticleSet before = filter.particles();
+  const std::vector<double> w_before = filter.Weights();
+  std::vector<std::size_t> order(before.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w_before[a] < w_before[b]; });
+  ASSERT_LT(w_before[order[0]], 0.5 * w_before[order[9]]);  // the weights really differ
+  // z off the floor by 0.3 m, a tilted attitude: both must be replaced by the terrain's.
+  const double log_w0 = std::log(0.3), log_w1 = std::log(0.02);
+  const std::vector<Particle> proposals = {Particle{15, 12, 0.3, 0.2, -0.1, 1.0, log_w0},
+                                           Particle{16, 12, 0.3, 0.2, -0.1, 1.0, log_w1}};
+  EXPECT_EQ(filter.Inject(proposals), 2);
+  const ParticleSet& after = filter.particles();
+  const std::vector<double> w = filter.Weights();
+  // The two lowest were replaced, in order: the lowest by the first proposal.
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t i = order[k];
+    EXPECT_EQ(after.x_m[i], proposals[k].x_m) << "slot " << i;
+    EXPECT_EQ(after.y_m[i], 12.0);
+    EXPECT_EQ(after.yaw_rad[i], 1.0);
+    EXPECT_EQ(after.z_m[i], 0.0);
+    EXPECT_NEAR(after.roll_rad[i], 0.0, 1e-12);
+    EXPECT_NEAR(after.pitch_rad[i], 0.0, 1e-12);
+  }
+  // Everything else is untouched, and each proposal weighs exp(log_weight) against the kept weights.
+  for (int k = 2; k < 10; ++k) {
+    const std::size_t i = order[k];
+    EXPECT_EQ(after.x_m[i], before.x_m[i]);
+    EXPECT_NEAR(w[order[0]] / w[i], 0.3 / w_before[i], 1e-9);
+    EXPECT_NEAR(w[order[1]] / w[i], 0.02 / w_before[i], 1e-9);
+  }
+  double sum = 0;
+  for (double v : w) sum += v;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+}
+
+TEST(ParticleFilterTest, InjectedOffSurfaceProposalsArePenalisedLikePredictedOnes) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  ParticleFilterParams params;
+  params.num_particles = 4;
+  ParticleFilter filter(map, params);
+  filter.InitGaussian(MakePose(5, 5, 0, 0, 0, 0), 0.1, 0.01, ImuAttitude{});
+  const double log_w = -std::log(4.0);
+  // Inside a solid block (no ground) and 2 m above the floor (beyond max_step_m): both keep their z and get the
+  // off-surface penalty; the third is fine.
+  const std::vector<Particle> proposals = {Particle{4.5, 4.5, 0, 0, 0, 0, log_w}, Particle{10, 7, 2.0, 0, 0, 0, log_w},
+                                           Particle{10, 8, 0.1, 0, 0, 0, log_w}};
+  filter.Inject(proposals);
+  const ParticleSet& s = filter.particles();
+  const std::vector<double> w = filter.Weights();
+  std::optional<double> w_ok, w_block, w_high;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.x_m[i] == 4.5) w_block = w[i];
+    if (s.x_m[i] == 10 && s.y_m[i] == 7) {
+      w_high = w[i];
+      EXPECT_EQ(s.z_m[i], 2.0);
+    }
+    if (s.x_m[i] == 10 && s.y_m[i] == 8) {
+      w_ok = w[i];
+      EXPECT_EQ(s.z_m[i], 0.0);
+    }
+  }
+  ASSERT_TRUE(w_ok && w_block && w_high);
+  EXPECT_NEAR(std::log(*w_block / *w_ok), params.terrain.off_surface_log_penalty, 1e-9);
+  EXPECT_NEAR(std::log(*w_high / *w_ok), params.terrain.off_surface_log_penalty, 1e-9);
+}
 
 double EssAfterCorrect(double k, const AnnealParams& anneal, double* gain) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
