@@ -1,6 +1,8 @@
 // Grid-approximated QT clustering and cluster moments.
 #include "localizer/filter/clustering.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -140,6 +142,17 @@ PoseMoments ComputePoseMoments(const ParticleSet& particles, std::span<const dou
   }
   m.weight = uniform ? 0.0 : w_sum;
   return m;
+}
+
+double PlanarSpread(const ParticleSet& particles, std::span<const double> weights) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i) mx += weights[i] * particles.x_m[i], my += weights[i] * particles.y_m[i];
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Eigen::Vector2d d(particles.x_m[i] - mx, particles.y_m[i] - my);
+    cov += weights[i] * d * d.transpose();
+  }
+  return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()(1)));
 }
 
 PoseEstimate EstimateFromBestCluster(const ParticleSet& particles, std::span<const double> weights,

@@ -43,6 +43,10 @@ struct PoseMoments {
 PoseMoments ComputePoseMoments(const ParticleSet& particles, std::span<const double> weights,
                                std::span<const uint32_t> indices);
 
+// sqrt of the largest eigenvalue of the weighted x-y covariance of all particles [m]: how far the set is spread
+// in its widest direction. Only x and y, so no circular means (cheap for 500,000 particles).
+double PlanarSpread(const ParticleSet& particles, std::span<const double> weights);
+
 // The estimate: moments of the best cluster, as a PoseEstimate.
 PoseEstimate EstimateFromBestCluster(const ParticleSet& particles, std::span<const double> weights,
                                      const ClusteringParams& params, double stamp_s);

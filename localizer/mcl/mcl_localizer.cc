@@ -22,6 +22,7 @@ void MclParams::ValidateOrThrow() const {
   filter.ValidateOrThrow();
   beam.ValidateOrThrow();
   if (converged) converged->ValidateOrThrow();
+  health.ValidateOrThrow();
   if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
   if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
   if (global_region && !(global_region->max_x_m > global_region->min_x_m && global_region->max_y_m > global_region->min_y_m))
@@ -29,11 +30,19 @@ void MclParams::ValidateOrThrow() const {
   if (!(update_min_trans_m >= 0.0) || !(update_min_rot_rad >= 0.0))
     throw InputError("", 0, "update_min_trans_m", "update thresholds must be >= 0");
   if (max_scans_per_update < 1) throw InputError("", 0, "max_scans_per_update", "must be >= 1");
+  if (update_trigger == UpdateTrigger::kSweep && max_scans_per_update < 2)
+    throw InputError("", 0, "max_scans_per_update", "must be >= 2 with the sweep trigger, or the sweep is cut");
+  if (sensing.sweep && !(sensing.sweep->rate_rps > 0.0))
+    throw InputError("", 0, "sweep.rate_deg_s", "must be > 0");
 }
 
 MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& params,
                            std::unique_ptr<MeasurementModel> model)
-    : map_(std::move(map)), params_(params), model_(std::move(model)), filter_(map_, params.filter) {
+    : map_(std::move(map)),
+      params_(params),
+      model_(std::move(model)),
+      filter_(map_, params.filter),
+      health_(params.health) {
   params_.ValidateOrThrow();
   if (!model_) {
     model_ = std::make_unique<BeamModel>(map_, params_.beam);
@@ -45,6 +54,43 @@ MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& para
     filter_.InitUniform(params_.global_region.value_or(map_->Bounds()), imu_);
   }
   estimate_at_update_ = filter_.Estimate(0.0);
+  SetSensingPolicy(MakePassivePolicy(params_.sensing));
+}
+
+void MclLocalizer::SetSensingPolicy(std::unique_ptr<SensingPolicy> policy) {
+  if (!policy) return;
+  policy_ = std::move(policy);
+  const std::vector<double> w = filter_.Weights();
+  DecideSensing(w, ClusterParticles(filter_.particles(), w, params_.filter.clustering));
+}
+
+void MclLocalizer::DecideSensing(std::span<const double> weights, std::span<const ParticleCluster> clusters) {
+  const SensingContext context{filter_.particles(), weights, clusters, *map_, estimate_at_update_, update_index_ - 1};
+  policy_->Decide(context);
+}
+
+BeamFit MclLocalizer::FitAtEstimate(const BeamSet& beams) const {
+  if (beams.empty() || !estimate_at_update_.valid) return {};
+  const Eigen::Isometry3d& T = estimate_at_update_.T_world_base;
+  const Rpy rpy = RpyFromRotation(T.linear());
+  ParticleSet at;
+  at.Resize(1);
+  at.Set(0, Particle{T.translation().x(), T.translation().y(), T.translation().z(), rpy.roll_rad, rpy.pitch_rad,
+                     rpy.yaw_rad, 0.0});
+  std::vector<float> predicted(beams.size());
+  model_->PredictRanges(beams, at, predicted);
+  return model_->Fit(beams, predicted);
+}
+
+int MclLocalizer::CountHypotheses(std::span<const ParticleCluster> clusters) const {
+  if (clusters.empty()) return 0;
+  int count = 1;
+  for (std::size_t c = 1; c < clusters.size(); ++c) {
+    if (clusters[c].weight < params_.health.significant_cluster_weight) break;  // sorted by descending weight
+    const Eigen::Vector2d d = (clusters[c].centroid_m - clusters.front().centroid_m).head<2>();
+    count += d.norm() > params_.health.hypothesis_separation_m;
+  }
+  return count;
 }
 
 void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) {
@@ -53,20 +99,8 @@ void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) 
   own_model_ = false;
 }
 
-void MclLocalizer::MaybeSwitchToConvergedModel() {
+void MclLocalizer::MaybeSwitchToConvergedModel(double spread_m) {
   if (!params_.converged || converged_model_ || !own_model_) return;
-  // Only the x-y spread matters here; ComputePoseMoments (clustering.h) would also take three circular means
-  // (six sin/cos per particle), every update, over up to 500,000 particles.
-  const ParticleSet& s = filter_.particles();
-  const std::vector<double> w = filter_.Weights();
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) mx += w[i] * s.x_m[i], my += w[i] * s.y_m[i];
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const Eigen::Vector2d d(s.x_m[i] - mx, s.y_m[i] - my);
-    cov += w[i] * d * d.transpose();
-  }
-  const double spread_m = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()(1)));
   if (!(spread_m < params_.converged->max_spread_m)) return;
   model_ = std::make_unique<BeamModel>(map_, params_.converged->beam);
   filter_.SetAnneal(AnnealParams{});
@@ -85,9 +119,19 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
   // Motion is only known relative to an odometry reading, so the first update waits for one.
   if (!latest_odometry_) return;
   const Eigen::Isometry3d T_odom_now = latest_odometry_->T_odom_base;
-  OdometryIncrement increment;
+  if (params_.update_trigger == MclParams::UpdateTrigger::kSweep) {
+    // A scan of another half-sweep (or of none) completes the half-sweep of the kept scans.
+    const bool sweep_done = pending_sweep_ >= 0 && scan.sweep_index != pending_sweep_ && !pending_.empty();
+    if (sweep_done) Update(T_odom_now, nullptr);
+    pending_sweep_ = scan.sweep_index;
+    if (scan.sweep_index >= 0) {
+      KeepPending(scan, T_odom_now);
+      return;
+    }
+  }
   if (updated_once_) {
-    increment = DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m);
+    const OdometryIncrement increment =
+        DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m);
     const double rot = std::abs(WrapAngle(increment.rot1_rad + increment.rot2_rad));
     const double turned = std::max(rot, std::abs(increment.rot1_rad));
     if (std::abs(increment.trans_m) < params_.update_min_trans_m && turned < params_.update_min_rot_rad) {
@@ -95,14 +139,20 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
       return;
     }
   }
+  Update(T_odom_now, &scan);
+}
+
+void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* trigger) {
   const auto start = std::chrono::steady_clock::now();
   if (updated_once_) {
-    filter_.Predict(increment, imu_);
+    filter_.Predict(
+        DecomposeOdometry(*T_odom_base_at_update_, T_odom_now, params_.filter.motion.min_trans_for_heading_m), imu_);
   } else {
     filter_.FollowTerrainOnly(imu_);
   }
-  // The kept scans, then this one, each with its laser pose in the base frame now: T_base_now_laser =
-  // T_odom_now^-1 * T_odom_then * T_base_laser.
+  // The kept scans, then the trigger (or the last skipped arrival), each with its laser pose in the base frame
+  // now: T_base_now_laser = T_odom_now^-1 * T_odom_then * T_base_laser.
+  if (!trigger && skipped_) pending_.push_back(std::move(*skipped_));
   std::vector<LaserScan> scans;
   scans.reserve(pending_.size() + 1);
   const Eigen::Isometry3d T_base_now_odom = T_odom_now.inverse();
@@ -110,18 +160,29 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
     scans.push_back(std::move(kept.scan));
     scans.back().T_base_laser = T_base_now_odom * kept.T_odom_base * scans.back().T_base_laser;
   }
-  scans.push_back(scan);
+  if (trigger) scans.push_back(*trigger);
   pending_.clear();
+  skipped_.reset();
   pending_stride_ = 1;
   pending_arrivals_ = 0;
-  const CorrectionResult result = filter_.Correct(*model_, scans);
+  const BeamSet beams = model_->SelectBeams(scans);
+  const CorrectionResult result = filter_.Correct(*model_, beams);
   const auto end = std::chrono::steady_clock::now();
 
   T_odom_base_at_update_ = T_odom_now;
   updated_once_ = true;
   estimate_at_update_ = result.estimate;
+  // The health signal, from the particles after resampling and the beams at the estimate; the estimate itself
+  // is left as the filter made it.
+  const std::vector<double> w = filter_.Weights();
+  const std::vector<ParticleCluster> clusters = ClusterParticles(filter_.particles(), w, params_.filter.clustering);
+  HealthInput health;
+  health.fit = FitAtEstimate(beams);
+  health.spread_m = PlanarSpread(filter_.particles(), w);
+  health.hypotheses = CountHypotheses(clusters);
+  estimate_at_update_.status = health_.Update(health);
   UpdateDiagnostics d;
-  d.stamp_s = scan.stamp_s;
+  d.stamp_s = scans.empty() ? 0.0 : scans.back().stamp_s;
   d.update_index = update_index_++;
   d.num_particles = static_cast<int>(filter_.particles().size());
   d.effective_sample_size = result.effective_sample_size;
@@ -129,16 +190,35 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
   d.resampled = result.resampled;
   d.converged_model = converged_model_;
   d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  d.status = estimate_at_update_.status;
+  d.beams = health.fit.beams;
+  d.mean_beam_log_likelihood = health.fit.mean_log_likelihood;
+  d.expected_beam_log_likelihood = health.fit.expected_mean_log_likelihood;
+  d.hit_share = health.fit.hit_share;
+  d.spread_m = health.spread_m;
+  d.hypotheses = health.hypotheses;
+  for (std::size_t j = 0; j < beams.size(); ++j)
+    if (beams.label[j] != BeamSet::kNoLabel) ++d.beams_per_class[beams.label[j]];
   diagnostics_.push_back(d);
   if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
   // Decided after the update, so the next one uses the new model.
-  MaybeSwitchToConvergedModel();
+  MaybeSwitchToConvergedModel(health.spread_m);
+  DecideSensing(w, clusters);
 }
 
 void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base) {
   const std::size_t capacity = static_cast<std::size_t>(params_.max_scans_per_update - 1);
   if (capacity == 0) return;
-  if (pending_arrivals_++ % pending_stride_ != 0) return;
+  if (pending_arrivals_++ % pending_stride_ != 0) {
+    skipped_ = PendingScan{scan, T_odom_base};
+    return;
+  }
+  if (pending_.size() == capacity && capacity == 1) {
+    // Room for one: it keeps the oldest, the newest waits as the skipped one.
+    skipped_ = PendingScan{scan, T_odom_base};
+    return;
+  }
+  skipped_.reset();
   if (pending_.size() == capacity) {
     // Full: keep every other one and take only every other arrival from now on.
     std::size_t kept = 0;

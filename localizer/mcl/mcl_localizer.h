@@ -1,9 +1,11 @@
-// MclLocalizer: the Localizer (localizer/localizer.h) of passive 6-DOF Monte Carlo localization. Odometry
-// messages are accumulated; a laser scan triggers a filter update (motion from the odometry increment since
-// the last update, then the measurement model on this scan and those kept since the last update) when the
-// robot moved far enough, and always for the first scan. Between updates the estimate is carried forward by odometry. The sensing request is the fixed tilt or
-// the sweep of its params (the seam the active tilt choice will replace). Hooks for later work: a pluggable
-// MeasurementModel, InjectParticles, and an observer that sees the particle set after every update.
+// MclLocalizer: the Localizer (localizer/common/localizer.h) of 6-DOF Monte Carlo localization. Odometry
+// messages are accumulated; scans trigger a filter update (motion from the odometry increment since the last
+// update, then the measurement model on the beams of the scans kept since the last update) by the update
+// trigger: when the robot moved far enough (and always for the first scan), or when a half-sweep of the tilt is
+// complete. Between updates the estimate is carried forward by odometry. Seams for the method families: a
+// MeasurementModel (what weighs the particles), a SensingPolicy (what to sense next, decided once per update;
+// passive: the fixed tilt or the sweep of the params), InjectParticles (proposals with importance weights), and
+// an observer that sees the particle set after every update.
 #pragma once
 
 #include <functional>
@@ -15,6 +17,8 @@
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
 #include "localizer/filter/particle_filter.h"
+#include "localizer/mcl/estimate_health.h"
+#include "localizer/mcl/sensing_policy.h"
 
 namespace simloc {
 
@@ -39,10 +43,17 @@ struct MclParams {
   double init_sigma_yaw_rad = 0.087;  // 5 deg
   std::optional<MapBounds> global_region;  // global; nullopt: the whole map
 
-  SensingRequest sensing;  // what NextRequest() answers (passive MCL: fixed tilt or sweep)
+  // The passive sensing policy (MakePassivePolicy): its sweep when it has one, else its tilt. The id is unused.
+  SensingRequest sensing;
 
   std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
+  HealthParams health;  // PoseEstimate::status (estimate_health.h); an output only, never changes the estimate
 
+  // kMotion: update when the odometry moved far enough (update_min_*), and on the first scan. kSweep: update
+  // when a half-sweep of the tilt is complete (the first scan of the next one, or of no sweep, arrives), with
+  // the scans of that half-sweep; scans taken while the tilt does not sweep (sweep_index -1) update by motion.
+  enum class UpdateTrigger { kMotion, kSweep };
+  UpdateTrigger update_trigger = UpdateTrigger::kMotion;
   // Update when the odometry moved this far since the last update (either) [m], [rad].
   double update_min_trans_m = 0.15;
   double update_min_rot_rad = 0.1;
@@ -51,7 +62,8 @@ struct MclParams {
   // update's base frame by odometry, so every tilt of a sweep counts and the scans share the beam budget.
   // 1 (default): only the scan that triggers the update, like amcl. On the fast campus and office scenarios 16
   // gave the same global results and a slightly worse tracking yaw (0.21 vs 0.16 deg): the odometry that moves
-  // the older scans carries its 3 % turn error into them (docs/localizer.md).
+  // the older scans carries its 3 % turn error into them (docs/localizer.md). With the sweep trigger it must be
+  // >= 2: the thinning then keeps the first and the last scan of the half-sweep and spreads the rest evenly.
   int max_scans_per_update = 1;
   void ValidateOrThrow() const;
 };
@@ -66,24 +78,36 @@ class MclLocalizer final : public Localizer {
   void OnLaserScan(const LaserScan& scan) override;
 
   PoseEstimate Estimate() const override;
-  SensingRequest NextRequest() const override { return params_.sensing; }
+  SensingRequest NextRequest() const override { return policy_->NextRequest(); }
   std::vector<UpdateDiagnostics> TakeDiagnostics() override;
 
   void SetMeasurementModel(std::unique_ptr<MeasurementModel> model);
+  // Replaces the sensing policy; it decides at once from the current particles. nullptr is ignored.
+  void SetSensingPolicy(std::unique_ptr<SensingPolicy> policy);
   void SetUpdateObserver(UpdateObserver observer) override { observer_ = std::move(observer); }
-  void InjectParticles(std::span<const Particle> particles) { filter_.Inject(particles); }
+  // Proposals with importance log-weights (ParticleFilter::Inject); returns how many replaced particles.
+  int InjectParticles(std::span<const Particle> proposals) { return filter_.Inject(proposals); }
   const ParticleSet& particles() const { return filter_.particles(); }
   int update_count() const { return update_index_; }
 
  private:
   std::shared_ptr<const Map> map_;
   void KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base);
-  void MaybeSwitchToConvergedModel();
+  // The filter update on the kept scans plus `trigger` (when given; else the last arrival that the thinning
+  // skipped, so a sweep keeps its last scan), all moved into the base frame at T_odom_now.
+  void Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* trigger);
+  void DecideSensing(std::span<const double> weights, std::span<const ParticleCluster> clusters);
+  // The fit of the update's beams at the estimate, with the model that weighed them.
+  BeamFit FitAtEstimate(const BeamSet& beams) const;
+  int CountHypotheses(std::span<const ParticleCluster> clusters) const;
+  void MaybeSwitchToConvergedModel(double spread_m);
 
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
+  std::unique_ptr<SensingPolicy> policy_;
   ParticleFilter filter_;
   UpdateObserver observer_;
+  EstimateHealth health_;
 
   ImuAttitude imu_;
   std::optional<Odometry> latest_odometry_;
@@ -95,7 +119,9 @@ class MclLocalizer final : public Localizer {
     Eigen::Isometry3d T_odom_base;
   };
   std::vector<PendingScan> pending_;
+  std::optional<PendingScan> skipped_;  // the latest arrival the thinning did not keep
   int pending_stride_ = 1, pending_arrivals_ = 0;
+  int pending_sweep_ = -1;  // sweep_index of the kept scans (sweep trigger)
   PoseEstimate estimate_at_update_;
   bool updated_once_ = false;
   bool own_model_ = false;        // model_ is the BeamModel built from params (only that one is switched)

@@ -12,6 +12,7 @@
 #include <vector>
 #include <numbers>
 
+#include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "tests/localizer/test_support/mcl_test_map.h"
 
@@ -27,8 +28,15 @@ struct DriveResult {
   ParticleSet particles;
 };
 
+struct DriveOptions {
+  const Map* scan_map = nullptr;  // the world the scans come from; nullptr: the localizer's map
+  int kidnap_at = -1;             // before this scan the true robot jumps to kidnap_to (odometry sees nothing)
+  Eigen::Isometry3d kidnap_to = Eigen::Isometry3d::Identity();
+};
+
 // Drives a rectangle-ish loop in the room: 0.05 m per scan, turning at the corners.
-DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3d truth) {
+DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3d truth, const DriveOptions& options = {}) {
+  const Map& world = options.scan_map ? *options.scan_map : map;
   std::mt19937_64 sim_rng(99);
   Eigen::Isometry3d odom = Eigen::Isometry3d::Identity();
   DriveResult out;
@@ -36,6 +44,7 @@ DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3
     const double t = 0.1 * k;
     const double turn = (k % 60 == 59) ? std::numbers::pi / 2 : 0.0;
     const Eigen::Isometry3d step = MakePose(0.05, 0, 0, 0, 0, turn);
+    if (k == options.kidnap_at) truth = options.kidnap_to;
     truth = truth * step;
     // Odometry: 2 % long and slightly curved.
     odom = odom * MakePose(0.051, 0.0005, 0, 0, 0, turn * 1.02);
@@ -43,7 +52,7 @@ DriveResult Drive(MclLocalizer& mcl, const Map& map, int scans, Eigen::Isometry3
     o.stamp_s = t;
     o.T_odom_base = odom;
     mcl.OnOdometry(o);
-    mcl.OnLaserScan(testing::SimulateScan(map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0), &sim_rng, t));
+    mcl.OnLaserScan(testing::SimulateScan(world, truth, MakePose(0.1, 0, 0.5, 0, 0, 0), &sim_rng, t));
     auto d = mcl.TakeDiagnostics();
     out.diagnostics.insert(out.diagnostics.end(), d.begin(), d.end());
   }
@@ -62,7 +71,6 @@ MclParams TrackingParams(const Eigen::Isometry3d& start) {
   p.T_world_base_init = start;
   p.init_sigma_xy_m = 0.2;
   p.init_sigma_yaw_rad = DegToRad(5);
-  p.sensing.kind = SensingRequest::Kind::kTiltAngle;
   p.sensing.tilt_rad = DegToRad(-3);
   return p;
 }
@@ -71,7 +79,8 @@ TEST(MclLocalizerTest, TracksARoomLoopAndSchedulesUpdatesByDistance) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
   MclLocalizer mcl(map, TrackingParams(start));
-  EXPECT_EQ(mcl.NextRequest().kind, SensingRequest::Kind::kTiltAngle);
+  ASSERT_TRUE(mcl.NextRequest().tilt_rad.has_value());
+  EXPECT_EQ(*mcl.NextRequest().tilt_rad, DegToRad(-3));
   const DriveResult r = Drive(mcl, *map, 200, start);
   // 0.05 m per scan and update_min_trans 0.15 m: an update every third scan, plus the first scan.
   EXPECT_NEAR(static_cast<double>(r.diagnostics.size()), 200 / 3.0, 3.0);
@@ -142,8 +151,14 @@ TEST(MclLocalizerTest, ObserverSeesEveryUpdate) {
 class RecordingModel final : public MeasurementModel {
  public:
   explicit RecordingModel(std::vector<std::vector<LaserScan>>* calls) : calls_(calls) {}
-  void LogLikelihoods(std::span<const LaserScan> scans, const ParticleSet&, std::span<double> out) const override {
+  BeamSet SelectBeams(std::span<const LaserScan> scans) const override {
     calls_->emplace_back(scans.begin(), scans.end());
+    return BeamSetFromScans(scans);
+  }
+  void PredictRanges(const BeamSet&, const ParticleSet&, std::span<float> out) const override {
+    std::fill(out.begin(), out.end(), 0.0f);
+  }
+  void ScoreBeams(const BeamSet&, std::span<const float>, std::span<double> out) const override {
     std::fill(out.begin(), out.end(), 0.0);
   }
   std::string Name() const override { return "recording"; }
@@ -254,9 +269,202 @@ TEST(MclLocalizerTest, AModelSetFromOutsideIsNeverSwitched) {
   p.converged->max_spread_m = 100.0;  // would switch after the first update
   std::vector<std::vector<LaserScan>> calls;
   MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
-  Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  const DriveResult r = Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
   EXPECT_GT(calls.size(), 5u);  // the recording model saw every update
-  for (const auto& d : mcl.TakeDiagnostics()) EXPECT_FALSE(d.converged_model);
+  // Drive() drained the diagnostics: look at the ones it collected, one per update.
+  ASSERT_EQ(r.diagnostics.size(), calls.size());
+  for (const auto& d : r.diagnostics) EXPECT_FALSE(d.converged_model);
+}
+
+}  // namespace
+}  // namespace simloc
+
+namespace simloc {
+namespace {
+
+// Scans as the pan/tilt unit stamps them: sweep_index k / per_sweep (or -1), request id 7, odometry 0.01 m each.
+void DriveSweeping(MclLocalizer& mcl, int scans, int per_sweep) {
+  for (int k = 0; k < scans; ++k) {
+    Odometry o;
+    o.stamp_s = 0.1 * k;
+    o.T_odom_base = MakePose(0.01 * k, 0, 0, 0, 0, 0);
+    mcl.OnOdometry(o);
+    LaserScan scan;
+    scan.stamp_s = o.stamp_s;
+    scan.request_id = 7;
+    scan.sweep_index = per_sweep > 0 ? k / per_sweep : -1;
+    mcl.OnLaserScan(scan);
+  }
+}
+
+TEST(MclLocalizerTest, SweepTriggerUpdatesOncePerHalfSweepWithAllItsScans) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.update_trigger = MclParams::UpdateTrigger::kSweep;
+  p.max_scans_per_update = 100;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  // 4 half-sweeps of 6 scans, then the first scan of a fifth: four updates, none by distance (0.24 m driven).
+  DriveSweeping(mcl, 25, 6);
+  ASSERT_EQ(calls.size(), 4u);
+  for (int u = 0; u < 4; ++u) {
+    ASSERT_EQ(calls[u].size(), 6u) << "update " << u;
+    for (int s = 0; s < 6; ++s) {
+      EXPECT_EQ(calls[u][s].sweep_index, u);
+      EXPECT_NEAR(calls[u][s].stamp_s, 0.1 * (6 * u + s), 1e-12);
+    }
+  }
+}
+
+TEST(MclLocalizerTest, SweepThinningKeepsBothEndsOfTheSweep) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.update_trigger = MclParams::UpdateTrigger::kSweep;
+  for (int cap : {2, 3, 5, 8}) {
+    p.max_scans_per_update = cap;
+    std::vector<std::vector<LaserScan>> calls;
+    MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+    DriveSweeping(mcl, 41, 20);  // half-sweeps 0 and 1 complete
+    ASSERT_EQ(calls.size(), 2u) << "cap " << cap;
+    for (int u = 0; u < 2; ++u) {
+      const auto& c = calls[u];
+      ASSERT_LE(c.size(), static_cast<std::size_t>(cap)) << "cap " << cap;
+      ASSERT_GE(c.size(), 2u);
+      EXPECT_NEAR(c.front().stamp_s, 0.1 * (20 * u), 1e-12) << "cap " << cap;       // first scan of the sweep
+      EXPECT_NEAR(c.back().stamp_s, 0.1 * (20 * u + 19), 1e-12) << "cap " << cap;   // and its last
+      for (std::size_t s = 0; s < c.size(); ++s) EXPECT_EQ(c[s].sweep_index, u);
+      for (std::size_t s = 1; s < c.size(); ++s) EXPECT_LT(c[s - 1].stamp_s, c[s].stamp_s);
+    }
+  }
+}
+
+TEST(MclLocalizerTest, SweepTriggerFallsBackToMotionWhenTheTiltDoesNotSweep) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.update_trigger = MclParams::UpdateTrigger::kSweep;
+  p.max_scans_per_update = 2;
+  std::vector<std::vector<LaserScan>> calls;
+  MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
+  DriveSweeping(mcl, 46, 0);  // 0.45 m, never sweeping: the first scan, then every 0.15 m
+  EXPECT_EQ(calls.size(), 4u);
+  p.max_scans_per_update = 1;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+}
+
+// The passive policies decide once and keep their request (and its id) while nothing changes.
+TEST(MclLocalizerTest, PassiveRequestKeepsItsIdAcrossUpdates) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.sensing = SensingRequest{};
+  p.sensing.sweep = TiltSweep{0.0, DegToRad(-45), DegToRad(30), -1};
+  MclLocalizer mcl(map, p);
+  const SensingRequest first = mcl.NextRequest();
+  EXPECT_NE(first.id, 0u);
+  ASSERT_TRUE(first.sweep.has_value());
+  EXPECT_EQ(first.sweep->to_rad, DegToRad(-45));
+  EXPECT_FALSE(first.tilt_rad.has_value());
+  const DriveResult r = Drive(mcl, *map, 30, MakePose(3, 2, 0, 0, 0, 0));
+  ASSERT_GT(r.diagnostics.size(), 5u);
+  EXPECT_EQ(mcl.NextRequest().id, first.id);
+}
+
+// Health: the status from the data alone. The loop from (6, 1) stays clear of the room's blocks.
+int FirstUpdateWith(const std::vector<UpdateDiagnostics>& d, EstimateStatus status, int from = 0) {
+  for (std::size_t i = static_cast<std::size_t>(from); i < d.size(); ++i)
+    if (d[i].status == status) return static_cast<int>(i);
+  return -1;
+}
+
+TEST(MclLocalizerHealthTest, ACorrectRunStaysTrackingAfterTheFirstUpdates) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(6, 1, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  const DriveResult r = Drive(mcl, *map, 200, start);
+  ASSERT_GT(r.diagnostics.size(), 60u);
+  for (std::size_t i = 2; i < r.diagnostics.size(); ++i) {
+    const UpdateDiagnostics& d = r.diagnostics[i];
+    EXPECT_EQ(d.status, EstimateStatus::kTracking)
+        << "update " << i << ": mean " << d.mean_beam_log_likelihood << " expected " << d.expected_beam_log_likelihood
+        << " hit share " << d.hit_share << " spread " << d.spread_m << " hypotheses " << d.hypotheses;
+    EXPECT_GT(d.hit_share, 0.8) << "update " << i << " beams " << d.beams << " mean " << d.mean_beam_log_likelihood;
+    EXPECT_EQ(d.hypotheses, 1);
+  }
+  EXPECT_EQ(r.estimate.status, EstimateStatus::kTracking);
+}
+
+TEST(MclLocalizerHealthTest, ScansFromAnotherMapAreLostWithinAFewUpdates) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const BoxWorldMap other = BoxWorldMap::PillarHall();
+  const Eigen::Isometry3d start = MakePose(6, 1, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  DriveOptions o;
+  o.scan_map = &other;
+  const DriveResult r = Drive(mcl, *map, 60, start, o);
+  ASSERT_GT(r.diagnostics.size(), 15u);
+  const int lost = FirstUpdateWith(r.diagnostics, EstimateStatus::kLost);
+  ASSERT_GE(lost, 0);
+  EXPECT_LE(lost, 4);
+  for (std::size_t i = static_cast<std::size_t>(lost); i < r.diagnostics.size(); ++i)
+    EXPECT_EQ(r.diagnostics[i].status, EstimateStatus::kLost)
+        << "update " << i << " mean " << r.diagnostics[i].mean_beam_log_likelihood << " expected "
+        << r.diagnostics[i].expected_beam_log_likelihood << " hit share " << r.diagnostics[i].hit_share << " spread "
+        << r.diagnostics[i].spread_m;
+  EXPECT_EQ(r.estimate.status, EstimateStatus::kLost);
+  // The estimate itself is still there: status is an output, not a change of the filter.
+  EXPECT_TRUE(r.estimate.valid);
+}
+
+TEST(MclLocalizerHealthTest, AKidnappedRobotIsLost) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(6, 1, 0, 0, 0, 0);
+  MclLocalizer mcl(map, TrackingParams(start));
+  DriveOptions o;
+  o.kidnap_at = 45;  // 15 updates in
+  o.kidnap_to = MakePose(15, 6, 0, 0, 0, 2.0);
+  const DriveResult r = Drive(mcl, *map, 90, start, o);
+  // Updates every third scan: scan 45 is update 15.
+  ASSERT_GT(r.diagnostics.size(), 25u);
+  for (int i = 2; i < 15; ++i) EXPECT_EQ(r.diagnostics[i].status, EstimateStatus::kTracking) << "update " << i;
+  const int lost = FirstUpdateWith(r.diagnostics, EstimateStatus::kLost);
+  ASSERT_GE(lost, 15);
+  EXPECT_LE(lost, 15 + 4);
+  EXPECT_EQ(r.diagnostics.back().status, EstimateStatus::kLost);
+}
+
+// While the particles hold the pose and its twin under the half turn (two hypotheses, or a spread over 0.5 m),
+// the status is uncertain, never tracking.
+// (The filter itself keeps both twins for about ten updates here, then resampling noise lets one of them die
+// out: that is particle deprivation, which the status cannot see; docs/localizer.md, Known limits.)
+TEST(MclLocalizerHealthTest, ASymmetricRoomAfterAGlobalStartIsUncertainWhileBothTwinsLive) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::SymmetricRoom());
+  // The tempered global model with annealing, as the global scenarios use, so both twins survive a while.
+  MclParams p = GlobalParams();
+  p.beam.sigma_m = 0.4;
+  p.beam.log_likelihood_scale = 0.2;
+  p.filter.anneal = AnnealParams{true, 0.05, 1.0, 0.5};
+  MclLocalizer mcl(map, p);
+  const DriveResult r = Drive(mcl, *map, 150, MakePose(2, 5, 0, 0, 0, 0));
+  ASSERT_GT(r.diagnostics.size(), 40u);
+  int with_twins = 0;
+  for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+    const UpdateDiagnostics& d = r.diagnostics[i];
+    if (i < 8) {
+      EXPECT_EQ(d.status, EstimateStatus::kUncertain) << "update " << i;
+    }
+    if (d.hypotheses >= 2 || d.spread_m > 0.5) {
+      ++with_twins;
+      EXPECT_EQ(d.status, EstimateStatus::kUncertain) << "update " << i << " spread " << d.spread_m;
+    }
+  }
+  EXPECT_GE(with_twins, 5);
+}
+
+TEST(MclLocalizerHealthTest, AGlobalStartInAnAsymmetricRoomEndsTracking) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  MclLocalizer mcl(map, GlobalParams());
+  const DriveResult r = Drive(mcl, *map, 150, MakePose(3, 2, 0, 0, 0, 0));  // as GlobalLocalizationInTheRoom
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics.back().status, EstimateStatus::kTracking);
 }
 
 }  // namespace

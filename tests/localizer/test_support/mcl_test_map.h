@@ -24,6 +24,11 @@ class BoxWorldMap final : public Map {
     bool drivable_top = false;  // its top counts as ground (a bridge deck)
   };
 
+  // A solid block from the floor (z = -1) up to z1 over [x0, x1] x [y0, y1].
+  static Box Solid(double x0, double y0, double x1, double y1, double z1) {
+    return {Eigen::AlignedBox3d(Eigen::Vector3d(x0, y0, -1), Eigen::Vector3d(x1, y1, z1)), false};
+  }
+
   BoxWorldMap(MapBounds bounds, std::vector<Box> boxes, double floor_slope_x = 0.0)
       : bounds_(bounds), boxes_(std::move(boxes)), slope_x_(floor_slope_x) {}
 
@@ -31,9 +36,7 @@ class BoxWorldMap final : public Map {
   static BoxWorldMap Room() {
     MapBounds b{0, 0, 20, 14};
     std::vector<Box> boxes;
-    auto add = [&](double x0, double y0, double x1, double y1, double z1) {
-      boxes.push_back({Eigen::AlignedBox3d(Eigen::Vector3d(x0, y0, -1), Eigen::Vector3d(x1, y1, z1)), false});
-    };
+    auto add = [&](double x0, double y0, double x1, double y1, double z1) { boxes.push_back(Solid(x0, y0, x1, y1, z1)); };
     add(-0.5, -0.5, 20.5, 0, 3);  // walls
     add(-0.5, 14, 20.5, 14.5, 3);
     add(-0.5, 0, 0, 14, 3);
@@ -42,6 +45,37 @@ class BoxWorldMap final : public Map {
     add(12, 9, 15, 10, 1.5);
     add(15, 2, 16, 3, 2.5);
     add(7, 10, 8.5, 11.5, 2);
+    return BoxWorldMap(b, boxes);
+  }
+
+  // Not Room(): the same floor, but walls at 12 x 9 m and a grid of pillars, so no pose in Room() explains its
+  // scans (the wrong-map tests).
+  static BoxWorldMap PillarHall() {
+    MapBounds b{0, 0, 20, 14};
+    std::vector<Box> boxes;
+    auto add = [&](double x0, double y0, double x1, double y1, double z1) { boxes.push_back(Solid(x0, y0, x1, y1, z1)); };
+    add(-0.5, -0.5, 12.5, 0, 3);
+    add(-0.5, 9, 12.5, 9.5, 3);
+    add(-0.5, 0, 0, 9, 3);
+    add(12, 0, 12.5, 9, 3);
+    for (double x : {1.5, 4.5, 7.5, 10.5})
+      for (double y : {1.0, 3.5, 6.5}) add(x - 0.2, y - 0.2, x + 0.2, y + 0.2, 3);
+    return BoxWorldMap(b, boxes);
+  }
+
+  // A 20 x 10 m room whose walls and blocks are symmetric under a half turn about its centre (10, 5): the pose
+  // (x, y, yaw) and (20 - x, 10 - y, yaw + pi) see the same scans.
+  static BoxWorldMap SymmetricRoom() {
+    MapBounds b{0, 0, 20, 10};
+    std::vector<Box> boxes;
+    auto add = [&](double x0, double y0, double x1, double y1, double z1) {
+      boxes.push_back(Solid(x0, y0, x1, y1, z1));
+      boxes.push_back(Solid(20 - x1, 10 - y1, 20 - x0, 10 - y0, z1));
+    };
+    add(-0.5, -0.5, 20.5, 0, 3);  // walls (each with its twin)
+    add(-0.5, 0, 0, 10, 3);
+    add(4, 1, 5, 3, 2);  // blocks
+    add(8, 7, 9, 8.5, 2);
     return BoxWorldMap(b, boxes);
   }
 
