@@ -297,11 +297,16 @@ void DriveSweeping(MclLocalizer& mcl, int scans, int per_sweep) {
   }
 }
 
-TEST(MclLocalizerTest, SweepTriggerUpdatesOncePerHalfSweepWithAllItsScans) {
-  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+MclParams SweepTriggerParams(int max_scans) {
   MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
   p.update_trigger = MclParams::UpdateTrigger::kSweep;
-  p.max_scans_per_update = 100;
+  p.max_scans_per_update = max_scans;
+  return p;
+}
+
+TEST(MclLocalizerTest, SweepTriggerUpdatesOncePerHalfSweepWithAllItsScans) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const MclParams p = SweepTriggerParams(100);
   std::vector<std::vector<LaserScan>> calls;
   MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
   // 4 half-sweeps of 6 scans, then the first scan of a fifth: four updates, none by distance (0.24 m driven).
@@ -318,8 +323,7 @@ TEST(MclLocalizerTest, SweepTriggerUpdatesOncePerHalfSweepWithAllItsScans) {
 
 TEST(MclLocalizerTest, SweepThinningKeepsBothEndsOfTheSweep) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
-  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
-  p.update_trigger = MclParams::UpdateTrigger::kSweep;
+  MclParams p = SweepTriggerParams(2);
   for (int cap : {2, 3, 5, 8}) {
     p.max_scans_per_update = cap;
     std::vector<std::vector<LaserScan>> calls;
@@ -340,9 +344,7 @@ TEST(MclLocalizerTest, SweepThinningKeepsBothEndsOfTheSweep) {
 
 TEST(MclLocalizerTest, SweepTriggerFallsBackToMotionWhenTheTiltDoesNotSweep) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
-  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
-  p.update_trigger = MclParams::UpdateTrigger::kSweep;
-  p.max_scans_per_update = 2;
+  MclParams p = SweepTriggerParams(2);
   std::vector<std::vector<LaserScan>> calls;
   MclLocalizer mcl(map, p, std::make_unique<RecordingModel>(&calls));
   DriveSweeping(mcl, 46, 0);  // 0.45 m, never sweeping: the first scan, then every 0.15 m

@@ -90,6 +90,19 @@ noise: {beam: {preset: coag}}
   EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 1.0);
 }
 
+// `update.trigger: sweep` updates once per half-sweep and then takes all of its scans unless max_scans says less.
+TEST(LocalizerConfigTest, SweepTriggerTakesTheWholeSweepByDefault) {
+  const LocalizerConfig sweep = Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sweep}\n");
+  EXPECT_EQ(sweep.mcl.update_trigger, MclParams::UpdateTrigger::kSweep);
+  EXPECT_EQ(sweep.mcl.max_scans_per_update, 1000);
+  const LocalizerConfig capped =
+      Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sweep, max_scans: 12}\n");
+  EXPECT_EQ(capped.mcl.max_scans_per_update, 12);
+  const LocalizerConfig motion = Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: motion}\n");
+  EXPECT_EQ(motion.mcl.update_trigger, MclParams::UpdateTrigger::kMotion);
+  EXPECT_EQ(motion.mcl.max_scans_per_update, 1);
+}
+
 TEST(LocalizerConfigTest, ConvergedSection) {
   const LocalizerConfig c = Parse(R"(
 map: {build: {kind: mls}}
