@@ -48,9 +48,11 @@ class CameraSensor {
   CameraSensor(const CameraSensor&) = delete;
   CameraSensor& operator=(const CameraSensor&) = delete;
 
-  // Renders one image. T_base_camera: optical frame in the base frame. When to capture (at rate_hz, on a
-  // localizer request) is the scenario runner's decision, on its one tick schedule (sim/scenario/tick_schedule.h).
-  Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera);
+  // Renders one image. T_base_camera: optical frame in the base frame. request_id: the SensingRequest::id the
+  // image answers (0: a periodic capture), stamped into the image. When to capture (at rate_hz, on a localizer
+  // request) is the scenario runner's decision, on its one tick schedule (sim/scenario/tick_schedule.h).
+  Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera,
+                uint64_t request_id = 0);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const CameraParams& params() const { return params_; }
