@@ -123,6 +123,9 @@ struct PhysicsWorld::Impl {
 
   void BuildWorld(const WorldDescription& world_desc);
   void BuildRobot(const Eigen::Isometry3d& T_world_base_start);
+  // The chassis pose that puts the robot down at the target's x, y and yaw on whatever lies below it (z picks
+  // the level: a z below the terrain means the ground), tilted to its four wheel contacts and a little above.
+  Eigen::Isometry3d ChassisPoseOnGround(const Eigen::Isometry3d& T_world_base_target) const;
   void AddStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, double friction, int group);
   void ApplyWheelForces();
   void StepOnce();
@@ -220,9 +223,22 @@ void PhysicsWorld::Impl::BuildRobot(const Eigen::Isometry3d& T_world_base_start)
   auto box = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(0.5 * d)));
   box->setMargin(0.01);
 
-  // Place the robot on whatever lies below the start position: its four wheel contacts give height and tilt.
-  const Eigen::Vector3d start = T_world_base_start.translation();
-  const double yaw = std::atan2(T_world_base_start.linear()(1, 0), T_world_base_start.linear()(0, 0));
+  auto motion = std::make_unique<btDefaultMotionState>(ToBt(ChassisPoseOnGround(T_world_base_start)));
+  btRigidBody::btRigidBodyConstructionInfo info(mass_kg, motion.get(), box.get(), ToBt(inertia));
+  info.m_friction = kChassisFriction;
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  chassis = std::make_unique<btRigidBody>(info);
+  chassis->setActivationState(DISABLE_DEACTIVATION);
+  world->addRigidBody(chassis.get(), kGroupRobot, kGroupTerrain | kGroupObstacle);
+  shapes.push_back(std::move(box));
+  motion_states.push_back(std::move(motion));
+}
+
+Eigen::Isometry3d PhysicsWorld::Impl::ChassisPoseOnGround(const Eigen::Isometry3d& T_world_base_target) const {
+  // Place the robot on whatever lies below the target position: its four wheel contacts give height and tilt.
+  const Eigen::Vector3d start = T_world_base_target.translation();
+  const double yaw = std::atan2(T_world_base_target.linear()(1, 0), T_world_base_target.linear()(0, 0));
   const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   double top_z = start.z() + 1.0;
   if (terrain) {
@@ -257,17 +273,7 @@ void PhysicsWorld::Impl::BuildRobot(const Eigen::Isometry3d& T_world_base_start)
   T_world_base.translation() = Eigen::Vector3d(start.x(), start.y(), plane.z()) + normal * (0.01 + kTyreStaticDeflectionM);
   Eigen::Isometry3d T_world_chassis = T_world_base;
   T_world_chassis.translation() = T_world_base * (-base_in_chassis_m);
-
-  auto motion = std::make_unique<btDefaultMotionState>(ToBt(T_world_chassis));
-  btRigidBody::btRigidBodyConstructionInfo info(mass_kg, motion.get(), box.get(), ToBt(inertia));
-  info.m_friction = kChassisFriction;
-  info.m_linearDamping = 0.0;
-  info.m_angularDamping = 0.0;
-  chassis = std::make_unique<btRigidBody>(info);
-  chassis->setActivationState(DISABLE_DEACTIVATION);
-  world->addRigidBody(chassis.get(), kGroupRobot, kGroupTerrain | kGroupObstacle);
-  shapes.push_back(std::move(box));
-  motion_states.push_back(std::move(motion));
+  return T_world_chassis;
 }
 
 void PhysicsWorld::Impl::ApplyWheelForces() {
@@ -505,6 +511,34 @@ void PhysicsWorld::SetVelocityCommand(double v_mps, double omega_rps) {
     right_mps *= lim.max_speed_mps / peak;
   }
   SetWheelSpeedCommand(left_mps / wp.radius_m, right_mps / wp.radius_m);
+}
+
+void PhysicsWorld::Teleport(const Eigen::Isometry3d& T_world_base_target) {
+  if (!T_world_base_target.matrix().allFinite()) throw std::invalid_argument("PhysicsWorld::Teleport: pose not finite");
+  Impl& m = *impl_;
+  const btTransform T_world_chassis = ToBt(m.ChassisPoseOnGround(T_world_base_target));
+  m.chassis->setWorldTransform(T_world_chassis);
+  m.chassis->setInterpolationWorldTransform(T_world_chassis);
+  m.chassis->getMotionState()->setWorldTransform(T_world_chassis);
+  const btVector3 zero(0, 0, 0);
+  m.chassis->setLinearVelocity(zero);
+  m.chassis->setAngularVelocity(zero);
+  m.chassis->setInterpolationLinearVelocity(zero);
+  m.chassis->setInterpolationAngularVelocity(zero);
+  m.chassis->clearForces();
+  // Contacts cached at the old place would push the chassis in the first step at the new one.
+  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(m.chassis->getBroadphaseHandle(),
+                                                                          m.dispatcher.get());
+  m.world->updateSingleAabb(m.chassis.get());
+  // The wheels stop with the chassis, but keep their angles: the encoders count on and never see the jump.
+  for (WheelState& ws : m.wheels) {
+    ws.spin_rps = 0.0;
+    ws.target_rps = 0.0;
+    ws.saturation = 0;
+  }
+  m.last_velocity_mps.setZero();
+  m.acceleration_mps2.setZero();
+  m.obstacle_contact = false;
 }
 
 void PhysicsWorld::Step() {

@@ -39,6 +39,14 @@ class PhysicsWorld {
   // One fixed physics step of step_s().
   void Step();
 
+  // Kidnaps the robot: puts it down at the target's x, y and yaw as the constructor does (z from what lies
+  // below, a z below the terrain meaning the ground; roll and pitch from the wheel contacts), at rest (chassis
+  // and wheel speeds zeroed, motor set-points too, so it starts again from a stand). Time and the wheel angles
+  // go on unchanged, so wheel odometry never sees the jump. No settling: the robot drops the last centimetre in
+  // the following steps. Throws std::invalid_argument for a non-finite pose (a programmer error; scenario
+  // events are checked when they are parsed).
+  void Teleport(const Eigen::Isometry3d& T_world_base_target);
+
   double time_s() const;  // simulated time since construction (after settling)
   double step_s() const;  // 1 / step_hz
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -336,6 +337,50 @@ TEST(PhysicsWorldTest, IdenticalRunsAreBitIdentical) {
   const std::vector<double> a = run(), b = run();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << i;  // exact, not near
+}
+
+TEST(PhysicsWorldTest, TeleportPutsTheRobotDownAtRestAndTheEncodersNeverSeeIt) {
+  WorldDescription w = FlatWorld();
+  const double deck_top_m = 1.0;
+  w.shapes.push_back(Box(Eigen::Vector3d(8.0, 5.0, deck_top_m - 0.1), Eigen::Vector3d(2.0, 2.0, 0.1)));
+  PhysicsWorld physics(w, Pioneer(), MakePose(0.0, 0.0, 0.0, 0, 0, 0));
+  Drive(physics, 0.6, 0.0, 2.0);
+  ASSERT_GT(physics.linear_velocity_world_mps().norm(), 0.5);  // it was really moving
+  std::array<double, PhysicsWorld::kNumWheels> angles_before{};
+  for (int k = 0; k < PhysicsWorld::kNumWheels; ++k) angles_before[k] = physics.wheel_angle_rad(k);
+  const double time_before_s = physics.time_s();
+
+  // On flat ground away from the deck; the roll and pitch of the target are ignored.
+  physics.Teleport(MakePose(-6.0, 4.0, 0.0, 0.4, 0.2, 2.0));
+  Eigen::Isometry3d T = physics.T_world_base();
+  EXPECT_NEAR(T.translation().x(), -6.0, 1e-9);
+  EXPECT_NEAR(T.translation().y(), 4.0, 1e-9);
+  EXPECT_NEAR(T.translation().z(), 0.013, 0.002);  // put down 1 cm above the unloaded tyres, as at the start
+  EXPECT_NEAR(Yaw(T), 2.0, 1e-9);
+  EXPECT_NEAR(RpyFromRotation(T.linear()).roll_rad, 0.0, 1e-9);  // attitude from the ground, not the target
+  EXPECT_EQ(physics.linear_velocity_world_mps().norm(), 0.0);
+  EXPECT_EQ(physics.angular_velocity_world_rps().norm(), 0.0);
+  EXPECT_EQ(physics.time_s(), time_before_s);
+  for (int k = 0; k < PhysicsWorld::kNumWheels; ++k) EXPECT_EQ(physics.wheel_angle_rad(k), angles_before[k]) << k;
+
+  // With no command it stays where it was put; the wheels barely turn while it drops the last centimetre.
+  Drive(physics, 0.0, 0.0, 1.0);
+  T = physics.T_world_base();
+  EXPECT_NEAR(T.translation().x(), -6.0, 0.01);
+  EXPECT_NEAR(T.translation().y(), 4.0, 0.01);
+  EXPECT_NEAR(T.translation().z(), 0.0, 0.003);
+  EXPECT_LT(physics.linear_velocity_world_mps().norm(), 0.01);
+  for (int k = 0; k < PhysicsWorld::kNumWheels; ++k)
+    EXPECT_NEAR(physics.wheel_angle_rad(k), angles_before[k], 0.05) << k;
+
+  // A z at the deck's top picks the deck; and the robot drives on from there.
+  physics.Teleport(MakePose(8.0, 5.0, deck_top_m, 0, 0, 0.0));
+  EXPECT_NEAR(physics.T_world_base().translation().z(), deck_top_m + 0.013, 0.002);
+  Drive(physics, 0.4, 0.0, 2.0);
+  T = physics.T_world_base();
+  EXPECT_NEAR(T.translation().z(), deck_top_m, 0.003);
+  EXPECT_GT(T.translation().x(), 8.4);
+  EXPECT_THROW(physics.Teleport(MakePose(std::nan(""), 0, 0, 0, 0, 0)), std::invalid_argument);
 }
 
 TEST(PhysicsWorldTest, RejectsTooLowStepRate) {
