@@ -108,6 +108,41 @@ PanTiltSpec ParsePanTilt(const YamlReader& r) {
   return spec;
 }
 
+// `events: [{at_s, teleport: {x, y, yaw_deg, z}}, ...]`: each strictly after the one before and before the end,
+// each teleport target on the world's terrain grid.
+std::vector<ScenarioEvent> ParseEvents(const YamlReader& list, const Scenario& s) {
+  if (!list.IsSequence()) list.FailHere("expected a list of events ({at_s: S, teleport: {x: X, y: Y, yaw_deg: D}})");
+  std::vector<ScenarioEvent> events;
+  for (const YamlReader& item : list.Items()) {
+    if (!item.IsMap()) item.FailHere("expected an event {at_s: S, teleport: {...}}");
+    ScenarioEvent e;
+    e.at_s = item.Get<double>("at_s");
+    if (!(e.at_s >= 0.0)) item.Fail("at_s", "must not be negative");
+    if (!(e.at_s < s.duration_s))
+      item.Fail("at_s", "the event at " + std::to_string(e.at_s) + " s is not before the end of the run (duration_s " +
+                            std::to_string(s.duration_s) + " s)");
+    if (!events.empty() && !(e.at_s > events.back().at_s))
+      item.Fail("at_s", "events must be in increasing time order (the one before is at " +
+                            std::to_string(events.back().at_s) + " s)");
+    const YamlReader t = item.Child("teleport");
+    const double x = t.Get<double>("x"), y = t.Get<double>("y");
+    const Heightfield& hf = s.world.terrain;
+    if (!(x >= hf.origin_x_m && x <= hf.max_x_m()))
+      t.Fail("x", "off the map: world '" + s.world.name + "' spans x in [" + std::to_string(hf.origin_x_m) + ", " +
+                      std::to_string(hf.max_x_m()) + "] m");
+    if (!(y >= hf.origin_y_m && y <= hf.max_y_m()))
+      t.Fail("y", "off the map: world '" + s.world.name + "' spans y in [" + std::to_string(hf.origin_y_m) + ", " +
+                      std::to_string(hf.max_y_m()) + "] m");
+    const double yaw = DegToRad(t.Get<double>("yaw_deg", 0.0));
+    const std::optional<double> z = t.Optional<double>("z");
+    e.T_world_base_teleport = MakePose(x, y, z ? *z : hf.HeightAt(x, y), 0.0, 0.0, yaw);
+    t.Finish();
+    item.Finish();
+    events.push_back(e);
+  }
+  return events;
+}
+
 std::filesystem::path ResolveExisting(const YamlReader& r, const std::string& key, const std::string& value,
                                       const std::string& kind) {
   const std::filesystem::path file = ResolveDataFile(value, kind, r.Directory());
@@ -197,6 +232,7 @@ Scenario ParseScenario(const YamlReader& r) {
     s.outputs.scans_csv = out->Get<bool>("scans_csv", s.outputs.scans_csv);
     out->Finish();
   }
+  if (std::optional<YamlReader> events = r.OptionalChild("events")) s.events = ParseEvents(*events, s);
   s.localizer_section = r.OptionalChild("localizer");
   if (s.controller.follow_estimate && !s.localizer_section) {
     r.Child("controller").Fail("follow", "follow: estimate needs a `localizer:` section (there is no estimate)");

@@ -1,5 +1,5 @@
 // Scenario: one closed-loop experiment as typed, validated data: which world and robot, the seed, how long,
-// where the robot starts, how it is driven, how the pan/tilt unit moves, sensor overrides and what to write.
+// where the robot starts, how it is driven, how the pan/tilt unit moves, sensor overrides, events (a kidnap) and what to write.
 // LoadScenario parses scenarios/*.yaml strictly (format: docs/formats.md, "Scenario files") and also loads the
 // world and the robot it names, so a Scenario is complete and self-consistent. The `localizer:` and `expect:`
 // sections are kept raw for their own parsers (sim/localizer_config.h), which check them strictly.
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/control/controller.h"
 #include "sim/robot/robot_description.h"
@@ -35,6 +36,16 @@ struct OutputSpec {
   bool scans_csv = false;
 };
 
+// Something the simulator does to the run at a given time, behind the localizer's back.
+// kTeleport (the kidnapped robot): the true robot is put down at T_world_base_teleport (x, y and yaw as given,
+// z from `z` or the terrain; PhysicsWorld::Teleport), at rest; neither the localizer nor the odometry is told.
+struct ScenarioEvent {
+  enum class Kind { kTeleport };
+  Kind kind = Kind::kTeleport;
+  double at_s = 0.0;  // in [0, duration_s); events are in increasing time order
+  Eigen::Isometry3d T_world_base_teleport = Eigen::Isometry3d::Identity();
+};
+
 // Longest accepted duration_s: keeps the tick count far from integer overflow and a typo from running for years.
 inline constexpr double kMaxScenarioDurationS = 1e6;
 
@@ -55,6 +66,7 @@ struct Scenario {
   ControllerSpec controller;
   PanTiltSpec pan_tilt;
   OutputSpec outputs;
+  std::vector<ScenarioEvent> events;  // `events:`, in time order
 
   // Reserved sections, recorded raw (their keys are checked by their own parsers).
   std::optional<YamlReader> localizer_section;

@@ -254,6 +254,7 @@ struct ScenarioRunner::Impl {
   int64_t end_tick;
   int64_t tick = 0;
   int64_t last_groundtruth_tick = -1;
+  std::size_t next_event = 0;  // into scenario.events
   bool started = false;
   bool scan_sweep_requested = false;
   std::optional<double> last_imu_s;
@@ -290,6 +291,12 @@ bool ScenarioRunner::Step() {
     m.Sense(stats_);
   }
   const double dt = 1.0 / m.scenario.physics_hz;
+  // Events due by this tick (a kidnap), after its samples and before the step; nobody is told.
+  for (; m.next_event < m.scenario.events.size() &&
+         std::llround(m.scenario.events[m.next_event].at_s * m.scenario.physics_hz) <= m.tick;
+       ++m.next_event) {
+    m.physics.Teleport(m.scenario.events[m.next_event].T_world_base_teleport);
+  }
 
   ControllerInput in;
   in.t_s = m.TickTime(m.tick);

@@ -310,6 +310,59 @@ TEST(ScenarioRunnerTest, OdometryDriftsButStaysNearTheTruthOnAShortScript) {
   std::filesystem::remove_all(dir);
 }
 
+// Ground truth and odometry (in the world, as plotted) of a run, in memory.
+struct TrajectorySink : RunSink {
+  std::vector<std::pair<double, Eigen::Vector3d>> truth, odometry;
+  void OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) override {
+    truth.emplace_back(stamp_s, T_world_base.translation());
+  }
+  void OnOdometry(const Odometry& odo, const Eigen::Isometry3d& T_world_odom) override {
+    odometry.emplace_back(odo.stamp_s, (T_world_odom * odo.T_odom_base).translation());
+  }
+};
+
+// Largest step between consecutive samples, and the time it ended at.
+std::pair<double, double> LargestJump(const std::vector<std::pair<double, Eigen::Vector3d>>& samples) {
+  std::pair<double, double> worst{0.0, -1.0};
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double d = (samples[i].second - samples[i - 1].second).head<2>().norm();
+    if (d > worst.first) worst = {d, samples[i].first};
+  }
+  return worst;
+}
+
+TEST(ScenarioRunnerTest, AKidnapMovesTheTruthButNotTheOdometry) {
+  const std::string yaml =
+      "world: tiny_world.yaml\nduration_s: 6\nstart: {x: -5, y: 0, yaw_deg: 0}\n"
+      "controller:\n  velocity_script:\n    - {duration_s: 6, v_mps: 0.5}\n"
+      "events:\n  - {at_s: 3, teleport: {x: -8, y: 10, yaw_deg: 90}}\n";
+  const Scenario s = LoadScenarioFromString(yaml, (kScenarios / "inline.yaml").string());
+  TrajectorySink sink;
+  ScenarioRunner runner(s);
+  runner.AddSink(&sink);
+  runner.Run();
+  ASSERT_GT(sink.truth.size(), 100u);
+  ASSERT_GT(sink.odometry.size(), 100u);
+  // The truth jumps once, at the event (between the samples at 3 s and the next tick), by the kidnap distance.
+  const auto [truth_jump_m, truth_jump_at_s] = LargestJump(sink.truth);
+  const Eigen::Vector3d before = sink.truth.front().second + Eigen::Vector3d(1.5, 0, 0);  // ~3 s at 0.5 m/s
+  EXPECT_NEAR(truth_jump_m, (Eigen::Vector2d(-8, 10) - before.head<2>()).norm(), 0.3);
+  EXPECT_GT(truth_jump_at_s, 3.0);  // ground truth at 3 s is still the old place; the next sample is the new one
+  EXPECT_LE(truth_jump_at_s, 3.0 + 1.0 / 50.0);
+  // After it the robot starts again from a stand at the new place, heading +y (the script goes on).
+  const Eigen::Vector3d end = sink.truth.back().second;
+  EXPECT_NEAR(end.x(), -8.0, 0.05);
+  EXPECT_GT(end.y(), 10.8);
+  EXPECT_LT(end.y(), 11.6);
+  // The odometry never jumps: the largest step between its 50 Hz samples is what 0.5 m/s covers in 20 ms (plus
+  // the encoders' scale error and tyre slip).
+  EXPECT_LT(LargestJump(sink.odometry).first, 0.5 * 0.02 * 1.3);
+  // It goes on straight along +x from where it was: it does not know of the kidnap.
+  const Eigen::Vector3d odo_end = sink.odometry.back().second;
+  EXPECT_GT(odo_end.x(), -5.0 + 2.3);
+  EXPECT_NEAR(odo_end.y(), 0.0, 0.1);
+}
+
 TEST(RecorderTest, AbandonedRecorderLeavesNoFinalFiles) {
   const std::filesystem::path dir = TempDir("abandoned");
   {

@@ -136,6 +136,55 @@ TEST(ScenarioTest, ReservedSectionsAreKeptRaw) {
   EXPECT_TRUE(s.expect_section->Has("position_error_mean_m"));
 }
 
+TEST(ScenarioTest, EventsTeleportTheRobotOnTheTerrain) {
+  const Scenario s = Parse(kHeader +
+                           "controller:\n  waypoints: {path: square}\n"
+                           "events:\n"
+                           "  - {at_s: 2.5, teleport: {x: 4, y: -3, yaw_deg: 180}}\n"
+                           "  - {at_s: 7, teleport: {x: -1, y: 2, z: 0.5}}\n");
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].kind, ScenarioEvent::Kind::kTeleport);
+  EXPECT_EQ(s.events[0].at_s, 2.5);
+  // z from the terrain (flat at 0) unless given; yaw in degrees; no roll or pitch.
+  EXPECT_TRUE(s.events[0].T_world_base_teleport.translation().isApprox(Eigen::Vector3d(4, -3, 0)));
+  EXPECT_NEAR(std::abs(RpyFromRotation(s.events[0].T_world_base_teleport.linear()).yaw_rad), std::numbers::pi, 1e-12);
+  EXPECT_EQ(s.events[1].at_s, 7.0);
+  EXPECT_TRUE(s.events[1].T_world_base_teleport.translation().isApprox(Eigen::Vector3d(-1, 2, 0.5)));
+  EXPECT_TRUE(s.events[1].T_world_base_teleport.linear().isIdentity(1e-12));
+  EXPECT_TRUE(Parse(kHeader + "controller:\n  waypoints: {path: square}\n").events.empty());
+}
+
+TEST(ScenarioTest, BadEventsNameLineAndKey) {
+  const std::string head = kHeader + "controller:\n  waypoints: {path: square}\nevents:\n";  // events on line 5
+  struct Case {
+    std::string events;
+    std::string key;
+    int line;
+    std::string reason;
+  };
+  const std::vector<Case> cases = {
+      {"  - {at_s: 10, teleport: {x: 1, y: 1}}\n", "events[0].at_s", 6, "before the end of the run"},
+      {"  - {at_s: 12.5, teleport: {x: 1, y: 1}}\n", "events[0].at_s", 6, "duration_s"},
+      {"  - {at_s: -1, teleport: {x: 1, y: 1}}\n", "events[0].at_s", 6, "negative"},
+      {"  - {at_s: 3, teleport: {x: 1, y: 1}}\n  - {at_s: 2, teleport: {x: 1, y: 1}}\n", "events[1].at_s", 7,
+       "increasing time order"},
+      {"  - {at_s: 3, teleport: {x: 25, y: 1}}\n", "events[0].teleport.x", 6, "off the map"},
+      {"  - {at_s: 3, teleport: {x: 1, y: -30}}\n", "events[0].teleport.y", 6, "off the map"},
+      {"  - {at_s: 3, teleport: {x: 1, y: 1, roll_deg: 5}}\n", "events[0].teleport.roll_deg", 6, ""},
+      {"  - {at_s: 3, teleport: {x: 1}}\n", "events[0].teleport.y", 6, ""},
+      {"  - {at_s: 3}\n", "events[0].teleport", 6, ""},
+      {"  - {at_s: 3, teleport: {x: 1, y: 1}, warp: 2}\n", "events[0].warp", 6, ""},
+      {"  {at_s: 3}\n", "events", 6, "list of events"},
+  };
+  for (const Case& c : cases) {
+    const InputError e = ParseError(head + c.events);
+    EXPECT_EQ(e.key(), c.key) << e.what() << "\n" << c.events;
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.file(), kName) << e.what();
+    EXPECT_NE(std::string(e.reason()).find(c.reason), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioTest, StrictErrorsNameLineAndKey) {
   struct Case {
     std::string yaml;
