@@ -116,4 +116,43 @@ LocalizationMetrics ComputeMetrics(const std::vector<StampedPose>& ground_truth,
   return m;
 }
 
+StatusMetrics ComputeStatusMetrics(const std::vector<StatusSample>& samples, const std::vector<double>& event_stamps_s) {
+  StatusMetrics m;
+  m.num_updates = static_cast<int>(samples.size());
+  if (samples.empty()) return m;
+  int counts[3] = {0, 0, 0};
+  int run = 0;
+  const std::optional<double> event_s =
+      event_stamps_s.empty() ? std::nullopt : std::optional<double>(event_stamps_s.front());
+  int updates_since_event = 0;
+  for (const StatusSample& s : samples) {
+    m.per_update.push_back(s.status);
+    ++counts[static_cast<int>(s.status)];
+    const bool tracking = s.status == EstimateStatus::kTracking;
+    const bool lost = s.status == EstimateStatus::kLost;
+    if (lost && m.first_lost_update < 0) m.first_lost_update = s.update_index;
+    if (tracking && m.first_tracking_update < 0) {
+      m.first_tracking_update = s.update_index;
+      m.first_tracking_s = s.stamp_s;
+    }
+    run = tracking ? run + 1 : 0;
+    m.longest_tracking_updates = std::max(m.longest_tracking_updates, run);
+    if (tracking && run == 1) m.tracking_from_update = s.update_index;
+    if (event_s && s.stamp_s >= *event_s && m.lost_after_event_updates < 0) {
+      ++updates_since_event;
+      if (lost) {
+        m.lost_after_event_updates = updates_since_event;
+        m.lost_after_event_s = s.stamp_s - *event_s;
+      }
+    }
+  }
+  const double n = static_cast<double>(samples.size());
+  m.share_tracking = counts[static_cast<int>(EstimateStatus::kTracking)] / n;
+  m.share_uncertain = counts[static_cast<int>(EstimateStatus::kUncertain)] / n;
+  m.share_lost = counts[static_cast<int>(EstimateStatus::kLost)] / n;
+  m.final_status = samples.back().status;
+  if (samples.back().status != EstimateStatus::kTracking) m.tracking_from_update = -1;
+  return m;
+}
+
 }  // namespace simloc

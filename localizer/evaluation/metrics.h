@@ -1,8 +1,10 @@
 // Localization metrics against ground truth: position and yaw errors of time-aligned estimates, the
 // convergence rate R per update (share of particles within 1 m of the true position, COAG Eq. 3), global
 // success by the COAG test (R = 1.0 within 15 resampling steps), the first update after which the estimate
-// stayed within 1 m, and wall time per update. Pure functions over plain data, so the simulator, a dataset
-// replay or a robot log can all feed them.
+// stayed within 1 m, and wall time per update; and the health metrics of the localizer's own status
+// (EstimateStatus after each update): how often it said what, what it said at the end, how soon it said `lost`
+// after an event (a kidnap) and how long it kept saying `tracking`. Pure functions over plain data, so the
+// simulator, a dataset replay or a robot log can all feed them.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -33,6 +35,35 @@ struct MetricsParams {
   int success_within_resampling_steps = 15;
 };
 
+// The localizer's status in the estimate after one update (PoseEstimate::status), never from ground truth.
+struct StatusSample {
+  double stamp_s = 0.0;
+  int update_index = 0;
+  EstimateStatus status = EstimateStatus::kUncertain;
+};
+
+// Health metrics over the status samples of a run, in update order. "Never" is -1 in the int and seconds
+// fields (expectations read it as infinitely late).
+struct StatusMetrics {
+  int num_updates = 0;
+  std::vector<EstimateStatus> per_update;  // the samples' statuses, in order
+  // Share of the updates' estimates per status (0 for all three without samples).
+  double share_tracking = 0.0, share_uncertain = 0.0, share_lost = 0.0;
+  std::optional<EstimateStatus> final_status;
+  int first_lost_update = -1;      // update_index of the first `lost`
+  int first_tracking_update = -1;  // update_index of the first `tracking`
+  double first_tracking_s = -1.0;  // its stamp
+  // The first `lost` at or after the first event (stamp >= event_s): how many updates that took, counting
+  // the lost one (1 = the first update after the event said lost), and the seconds from the event to it.
+  int lost_after_event_updates = -1;
+  double lost_after_event_s = -1.0;
+  int longest_tracking_updates = 0;  // most consecutive `tracking` updates
+  int tracking_from_update = -1;     // first update_index from which every later update said `tracking`
+};
+
+// `event_stamps_s`: when the run's events (kidnaps) happened, in time order; may be empty.
+StatusMetrics ComputeStatusMetrics(const std::vector<StatusSample>& samples, const std::vector<double>& event_stamps_s);
+
 struct LocalizationMetrics {
   int num_estimates = 0;
   std::vector<double> estimate_stamps_s;
@@ -51,6 +82,7 @@ struct LocalizationMetrics {
   int converged_after_update = -1;  // first update from which every later estimate is within the radius
   double wall_time_mean_ms = 0, wall_time_max_ms = 0;
   int num_updates = 0;
+  StatusMetrics status;  // ComputeStatusMetrics; ComputeMetrics leaves it empty
 };
 
 // Ground truth at t by linear interpolation of position and slerp of rotation; nullopt outside its span.

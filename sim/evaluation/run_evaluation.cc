@@ -27,6 +27,25 @@ std::string ReadAll(const std::filesystem::path& path) {
   return ss.str();
 }
 
+// Colours of the localizer's status in the pictures: the estimate's red when tracking, orange when uncertain,
+// magenta when lost (BGR for OpenCV; the same hues as RGB hex for gnuplot).
+cv::Scalar StatusBgr(EstimateStatus status) {
+  switch (status) {
+    case EstimateStatus::kTracking: return cv::Scalar(0, 0, 230);
+    case EstimateStatus::kUncertain: return cv::Scalar(0, 150, 255);
+    case EstimateStatus::kLost: return cv::Scalar(220, 0, 220);
+  }
+  return cv::Scalar(0, 0, 0);
+}
+const char* StatusRgbHex(EstimateStatus status) {
+  switch (status) {
+    case EstimateStatus::kTracking: return "#e60000";
+    case EstimateStatus::kUncertain: return "#ff9600";
+    case EstimateStatus::kLost: return "#dc00dc";
+  }
+  return "#000000";
+}
+
 std::string Fixed(double v, int digits) {
   std::ostringstream ss;
   ss << std::fixed << std::setprecision(digits) << v;
@@ -61,8 +80,21 @@ nlohmann::json MetricsJson(const LocalizationMetrics& m, const std::vector<Updat
                         {"resampled", d.resampled},
                         {"converged_model", d.converged_model}};
     if (i < m.convergence_rate.size()) u["convergence_rate"] = round(m.convergence_rate[i]);
+    if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
     per_update.push_back(u);
   }
+  const StatusMetrics& st = m.status;
+  const nlohmann::json status = {
+      {"share", {{"tracking", round(st.share_tracking)}, {"uncertain", round(st.share_uncertain)},
+                 {"lost", round(st.share_lost)}}},
+      {"final", st.final_status ? nlohmann::json(EstimateStatusName(*st.final_status)) : nlohmann::json(nullptr)},
+      {"first_lost_update", st.first_lost_update},
+      {"first_tracking_update", st.first_tracking_update},
+      {"first_tracking_s", round(st.first_tracking_s)},
+      {"lost_after_event_updates", st.lost_after_event_updates},
+      {"lost_after_event_s", round(st.lost_after_event_s)},
+      {"longest_tracking_updates", st.longest_tracking_updates},
+      {"tracking_from_update", st.tracking_from_update}};
   return {{"estimates", m.num_estimates},
           {"updates", m.num_updates},
           {"position_error_m",
@@ -77,6 +109,7 @@ nlohmann::json MetricsJson(const LocalizationMetrics& m, const std::vector<Updat
           {"global_success", m.global_success},
           {"success_update", m.success_update},
           {"convergence_rate_final", m.convergence_rate.empty() ? 0.0 : round(m.convergence_rate.back())},
+          {"status", status},
           {"per_update", per_update}};
 }
 
@@ -98,6 +131,22 @@ double ExpectationMetricValue(const std::string& metric, const LocalizationMetri
   if (metric == "global_success") return m.global_success ? 1.0 : 0.0;
   if (metric == "updates") return m.num_updates;
   if (metric == "update_wall_time_mean_ms") return m.wall_time_mean_ms;
+  // Health (the localizer's own status). "Never" counts as infinitely many updates or seconds.
+  const StatusMetrics& st = m.status;
+  auto never_is_inf = [](double v) { return v < 0 ? std::numeric_limits<double>::infinity() : v; };
+  if (metric == "status_share_tracking") return st.share_tracking;
+  if (metric == "status_share_uncertain") return st.share_uncertain;
+  if (metric == "status_share_lost") return st.share_lost;
+  if (metric == "final_status_tracking") return st.final_status == EstimateStatus::kTracking ? 1.0 : 0.0;
+  if (metric == "final_status_uncertain") return st.final_status == EstimateStatus::kUncertain ? 1.0 : 0.0;
+  if (metric == "final_status_lost") return st.final_status == EstimateStatus::kLost ? 1.0 : 0.0;
+  if (metric == "lost_within_updates") return never_is_inf(st.first_lost_update);
+  if (metric == "first_tracking_update") return never_is_inf(st.first_tracking_update);
+  if (metric == "first_tracking_s") return never_is_inf(st.first_tracking_s);
+  if (metric == "lost_after_event_updates") return never_is_inf(st.lost_after_event_updates);
+  if (metric == "lost_after_event_s") return never_is_inf(st.lost_after_event_s);
+  if (metric == "tracking_longest_updates") return st.longest_tracking_updates;
+  if (metric == "tracking_from_update") return never_is_inf(st.tracking_from_update);
   throw InputError("", 0, metric, "unknown metric");
 }
 
@@ -170,8 +219,10 @@ ClosedLoopEvaluation::ClosedLoopEvaluation(const Scenario& scenario, LocalizerCo
     // The localizer's own checks (e.g. a region with no drivable ground) point at the scenario section.
     scenario_.localizer_section->Fail(e.key(), e.reason());
   }
-  localizer_->SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& particles, const PoseEstimate&) {
+  localizer_->SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& particles,
+                                       const PoseEstimate& estimate) {
     diagnostics_.push_back(d);
+    statuses_.push_back({d.stamp_s, d.update_index, estimate.status});
     ParticleSnapshot s;
     s.stamp_s = d.stamp_s;
     s.update_index = d.update_index;
@@ -216,6 +267,9 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   // Diagnostics also arrive through the observer; drain the localizer's queue so it does not grow.
   localizer_->TakeDiagnostics();
   metrics_ = ComputeMetrics(ground_truth_, estimates_, snapshots_, diagnostics_);
+  std::vector<double> event_stamps_s;
+  for (const ScenarioEvent& e : scenario_.events) event_stamps_s.push_back(e.at_s);
+  metrics_.status = ComputeStatusMetrics(statuses_, event_stamps_s);
   std::filesystem::create_directories(out_dir);
   nlohmann::json metrics = MetricsJson(metrics_, diagnostics_);
   bool subsampled = false;
@@ -296,11 +350,21 @@ void ClosedLoopEvaluation::WriteTrajectoryPng(const std::filesystem::path& file)
   };
   draw(odometry_world_, cv::Scalar(255, 120, 0), 1);     // blue
   draw(ground_truth_, cv::Scalar(0, 170, 0), 2);         // green
-  draw(estimates_, cv::Scalar(0, 0, 230), 1);            // red
+  // The estimate in the colour of the localizer's own status at the time (before the first update: uncertain).
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < estimates_.size(); ++i) {
+    while (k < statuses_.size() && statuses_[k].stamp_s <= estimates_[i].stamp_s) ++k;
+    const EstimateStatus status = k == 0 ? EstimateStatus::kUncertain : statuses_[k - 1].status;
+    cv::line(img, to_px(estimates_[i - 1].T_world_base.translation()), to_px(estimates_[i].T_world_base.translation()),
+             StatusBgr(status), 1, cv::LINE_AA);
+  }
   if (!ground_truth_.empty()) cv::circle(img, to_px(ground_truth_.front().T_world_base.translation()), 5, cv::Scalar(0, 170, 0), 2);
   const int font = cv::FONT_HERSHEY_SIMPLEX;
   cv::putText(img, "ground truth", cv::Point(10, 20), font, 0.5, cv::Scalar(0, 170, 0), 1, cv::LINE_AA);
-  cv::putText(img, "estimate", cv::Point(10, 40), font, 0.5, cv::Scalar(0, 0, 230), 1, cv::LINE_AA);
+  cv::putText(img, "estimate:", cv::Point(10, 40), font, 0.5, StatusBgr(EstimateStatus::kTracking), 1, cv::LINE_AA);
+  cv::putText(img, "tracking", cv::Point(95, 40), font, 0.5, StatusBgr(EstimateStatus::kTracking), 1, cv::LINE_AA);
+  cv::putText(img, "uncertain", cv::Point(175, 40), font, 0.5, StatusBgr(EstimateStatus::kUncertain), 1, cv::LINE_AA);
+  cv::putText(img, "lost", cv::Point(265, 40), font, 0.5, StatusBgr(EstimateStatus::kLost), 1, cv::LINE_AA);
   cv::putText(img, "odometry", cv::Point(10, 60), font, 0.5, cv::Scalar(255, 120, 0), 1, cv::LINE_AA);
   const std::string tmp = file.string() + ".tmp.png";
   if (!cv::imwrite(tmp, img)) throw std::runtime_error("cannot write " + tmp);
@@ -332,10 +396,27 @@ void ClosedLoopEvaluation::WritePlots(const std::filesystem::path& out_dir, std:
       << "set output '" << (out_dir / "error.png").string() << "'\n"
       << "set title '" << scenario_.name << ": localization error'\n"
       << "set xlabel 'time [s]'\nset ylabel 'position error [m]'\nset y2label 'yaw error [deg]'\n"
-      << "set ytics nomirror\nset y2tics\n"
-      << "plot '" << (out_dir / "errors.dat").string() << "' using 1:2 with lines title 'position [m]', '' using 1:3 "
+      << "set ytics nomirror\nset y2tics\n";
+    // Background bands: the localizer's own status from each update to the next (legend in the title).
+    int band = 0;
+    for (std::size_t i = 0; i < statuses_.size();) {
+      std::size_t j = i + 1;
+      while (j < statuses_.size() && statuses_[j].status == statuses_[i].status) ++j;
+      const double to_s = j < statuses_.size()                      ? statuses_[j].stamp_s
+                          : metrics_.estimate_stamps_s.empty() ? statuses_.back().stamp_s
+                                                               : std::max(statuses_.back().stamp_s,
+                                                                          metrics_.estimate_stamps_s.back());
+      g << "set object " << ++band << " rect from " << Fixed(statuses_[i].stamp_s, 4) << ", graph 0 to "
+        << Fixed(to_s, 4) << ", graph 1 behind fillcolor rgb '" << StatusRgbHex(statuses_[i].status)
+        << "' fillstyle transparent solid 0.15 noborder\n";
+      i = j;
+    }
+    if (band > 0)
+      g << "set title '" << scenario_.name << ": localization error (background: status, red tracking, orange "
+        << "uncertain, magenta lost)'\n";
+    g << "plot '" << (out_dir / "errors.dat").string() << "' using 1:2 with lines title 'position [m]', '' using 1:3 "
       << "axes x1y2 with lines title 'yaw [deg]'\n"
-      << "unset y2label\nunset y2tics\nset ytics mirror\n"
+      << "unset object\nunset y2label\nunset y2tics\nset ytics mirror\n"
       << "set output '" << (out_dir / "convergence.png").string() << "'\n"
       << "set title '" << scenario_.name << ": convergence'\n"
       << "set xlabel 'update'\nset ylabel 'share'\nset yrange [0:1.05]\n"

@@ -2,8 +2,9 @@
 // section asks for (loading or building and caching its map), records ground truth, odometry, estimates and
 // per-update particle snapshots while the runner runs (as a RunSink and an update observer), and at the end
 // computes the metrics (localizer/metrics.h), writes metrics.json (deterministic: no wall times),
-// timing.json, trajectory.png (OpenCV top view over the map), error.png and convergence.png (gnuplot; a
-// warning instead when gnuplot is missing) and checks the scenario's `expect:` entries.
+// timing.json, trajectory.png (OpenCV top view over the map; the estimate coloured by its status), error.png
+// (banded by status) and convergence.png (gnuplot; a warning instead when gnuplot is missing) and checks the
+// scenario's `expect:` entries.
 #pragma once
 
 #include <filesystem>
@@ -81,6 +82,7 @@ class ClosedLoopEvaluation final : public RunSink {
   std::vector<StampedPose> ground_truth_, estimates_, odometry_world_;
   std::vector<ParticleSnapshot> snapshots_;
   std::vector<UpdateDiagnostics> diagnostics_;
+  std::vector<StatusSample> statuses_;  // the estimate's status after each update, for the health metrics
   std::size_t snapshot_points_ = 0;
   LocalizationMetrics metrics_;
 };

@@ -197,7 +197,15 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
       {"yaw_error_final_deg", false},          {"yaw_error_mean_converged_deg", false},
       {"converged_within_updates", false},     {"convergence_rate_final", false},
       {"global_success", true},                {"updates", false},
-      {"update_wall_time_mean_ms", false}};
+      {"update_wall_time_mean_ms", false},
+      // Health: the localizer's own status (localizer/evaluation/metrics.h, StatusMetrics).
+      {"status_share_tracking", false},        {"status_share_uncertain", false},
+      {"status_share_lost", false},            {"final_status_tracking", true},
+      {"final_status_uncertain", true},        {"final_status_lost", true},
+      {"lost_within_updates", false},          {"first_tracking_update", false},
+      {"first_tracking_s", false},             {"lost_after_event_updates", false},
+      {"lost_after_event_s", false},           {"tracking_longest_updates", false},
+      {"tracking_from_update", false}};
   return metrics;
 }
 

@@ -1,5 +1,5 @@
 // Metrics: error statistics of time-aligned estimates, convergence rate R, the COAG success test and the
-// converged-after update on hand-made trajectories.
+// converged-after update on hand-made trajectories; the status (health) metrics on hand-made status sequences.
 #include "localizer/evaluation/metrics.h"
 
 #include <gtest/gtest.h>
@@ -80,6 +80,70 @@ TEST(MetricsTest, NeverConvergedWhenTheFinalEstimateIsOff) {
   const auto truth = StraightTruth();
   const std::vector<StampedPose> estimates = {{1.0, MakePose(1, 0, 0, 0, 0, 0)}, {2.0, MakePose(5, 0, 0, 0, 0, 0)}};
   EXPECT_EQ(ComputeMetrics(truth, estimates, {}, {}).converged_after_update, -1);
+}
+
+// One sample per update at 0.5 s spacing from update 0; statuses by letter: t tracking, u uncertain, l lost.
+std::vector<StatusSample> Statuses(const std::string& letters) {
+  std::vector<StatusSample> out;
+  for (std::size_t i = 0; i < letters.size(); ++i) {
+    const EstimateStatus s = letters[i] == 't'   ? EstimateStatus::kTracking
+                             : letters[i] == 'u' ? EstimateStatus::kUncertain
+                                                 : EstimateStatus::kLost;
+    out.push_back({0.5 * static_cast<double>(i), static_cast<int>(i), s});
+  }
+  return out;
+}
+
+TEST(StatusMetricsTest, SharesFinalStatusAndStretches) {
+  //                                          0123456789
+  const StatusMetrics m = ComputeStatusMetrics(Statuses("uuttttultt"), {});
+  EXPECT_EQ(m.num_updates, 10);
+  EXPECT_DOUBLE_EQ(m.share_tracking, 0.6);
+  EXPECT_DOUBLE_EQ(m.share_uncertain, 0.3);
+  EXPECT_DOUBLE_EQ(m.share_lost, 0.1);
+  ASSERT_TRUE(m.final_status.has_value());
+  EXPECT_EQ(*m.final_status, EstimateStatus::kTracking);
+  EXPECT_EQ(m.first_tracking_update, 2);
+  EXPECT_DOUBLE_EQ(m.first_tracking_s, 1.0);
+  EXPECT_EQ(m.first_lost_update, 7);
+  EXPECT_EQ(m.longest_tracking_updates, 4);  // updates 2-5, not the last two
+  EXPECT_EQ(m.tracking_from_update, 8);      // the last stretch, which lasts to the end
+  EXPECT_EQ(m.lost_after_event_updates, -1);  // no event
+  EXPECT_EQ(m.per_update.size(), 10u);
+  EXPECT_EQ(m.per_update[6], EstimateStatus::kUncertain);
+}
+
+TEST(StatusMetricsTest, TrackingFromIsNeverWhenTheRunEndsOtherwise) {
+  const StatusMetrics m = ComputeStatusMetrics(Statuses("ttttu"), {});
+  EXPECT_EQ(m.tracking_from_update, -1);
+  EXPECT_EQ(m.longest_tracking_updates, 4);
+  EXPECT_EQ(*m.final_status, EstimateStatus::kUncertain);
+  const StatusMetrics all = ComputeStatusMetrics(Statuses("tttt"), {});
+  EXPECT_EQ(all.tracking_from_update, 0);
+  EXPECT_EQ(all.first_lost_update, -1);
+  EXPECT_DOUBLE_EQ(all.share_tracking, 1.0);
+}
+
+TEST(StatusMetricsTest, LostAfterTheFirstEventCountsFromTheEvent) {
+  // A `lost` before the event does not count; the event is at 2.2 s, between updates 4 (2.0 s) and 5 (2.5 s).
+  //                                          012345678
+  const StatusMetrics m = ComputeStatusMetrics(Statuses("tltttutll"), {2.2, 3.9});
+  EXPECT_EQ(m.first_lost_update, 1);
+  EXPECT_EQ(m.lost_after_event_updates, 3);  // updates 5, 6, 7: the third after the event said lost
+  EXPECT_DOUBLE_EQ(m.lost_after_event_s, 3.5 - 2.2);
+  const StatusMetrics never = ComputeStatusMetrics(Statuses("tlttt"), {1.0});
+  EXPECT_EQ(never.lost_after_event_updates, -1);
+  EXPECT_DOUBLE_EQ(never.lost_after_event_s, -1.0);
+  // An update exactly at the event's stamp is after it.
+  EXPECT_EQ(ComputeStatusMetrics(Statuses("ttl"), {1.0}).lost_after_event_updates, 1);
+}
+
+TEST(StatusMetricsTest, EmptyRunHasNoStatus) {
+  const StatusMetrics m = ComputeStatusMetrics({}, {1.0});
+  EXPECT_EQ(m.num_updates, 0);
+  EXPECT_FALSE(m.final_status.has_value());
+  EXPECT_EQ(m.share_tracking + m.share_uncertain + m.share_lost, 0.0);
+  EXPECT_EQ(m.tracking_from_update, -1);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include "sim/evaluation/run_evaluation.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,6 +48,27 @@ TEST(RunEvaluationTest, ExpectationsPassAndFailWithTheMiss) {
   EXPECT_FALSE(r[2].ok);  // never converged
   EXPECT_FALSE(r[3].ok);
   EXPECT_EQ(r[0].name, "position_error_mean_m <= 0.3000");
+}
+
+TEST(RunEvaluationTest, EveryKnownMetricHasAValueAndStatusNeverIsInfinitelyLate) {
+  LocalizationMetrics m;
+  m.status = ComputeStatusMetrics({{0.0, 0, EstimateStatus::kTracking},
+                                   {0.5, 1, EstimateStatus::kTracking},
+                                   {1.0, 2, EstimateStatus::kLost}},
+                                  {0.8});
+  for (const auto& [name, is_bool] : KnownExpectationMetrics()) EXPECT_NO_THROW(ExpectationMetricValue(name, m)) << name;
+  EXPECT_EQ(ExpectationMetricValue("lost_after_event_updates", m), 1.0);
+  EXPECT_DOUBLE_EQ(ExpectationMetricValue("lost_after_event_s", m), 0.2);
+  EXPECT_EQ(ExpectationMetricValue("lost_within_updates", m), 2.0);
+  EXPECT_EQ(ExpectationMetricValue("final_status_lost", m), 1.0);
+  EXPECT_EQ(ExpectationMetricValue("final_status_tracking", m), 0.0);
+  EXPECT_EQ(ExpectationMetricValue("tracking_longest_updates", m), 2.0);
+  EXPECT_DOUBLE_EQ(ExpectationMetricValue("status_share_tracking", m), 2.0 / 3.0);
+  EXPECT_EQ(ExpectationMetricValue("tracking_from_update", m), std::numeric_limits<double>::infinity());
+  // No status at all (a run without updates) is not a final status of any kind.
+  const LocalizationMetrics none;
+  EXPECT_EQ(ExpectationMetricValue("final_status_uncertain", none), 0.0);
+  EXPECT_EQ(ExpectationMetricValue("first_tracking_s", none), std::numeric_limits<double>::infinity());
 }
 
 struct BinaryRun {
