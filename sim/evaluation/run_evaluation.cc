@@ -16,6 +16,7 @@
 #include "localizer/common/pose.h"
 #include "sim/mapping/map_cache.h"
 #include "sim/recording/recorder.h"
+#include "sim/world/world_loader.h"
 
 namespace simloc::sim {
 namespace {
@@ -63,8 +64,11 @@ std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario&
   if (spec.kind == "mls" && spec.source != "geometry")
     throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
   // Only the aerial survey draws errors; every other map of a world is the same whatever the seed.
-  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? scenario.world.seed : 0;
-  return LoadOrBuildMap(scenario.world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
+  // `build: {world: ...}` builds the map of another world than the one the robot drives in (the wrong map).
+  const WorldDescription world = spec.world_file.empty() ? WorldDescription{} : LoadWorld(spec.world_file);
+  const WorldDescription& map_world = spec.world_file.empty() ? scenario.world : world;
+  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? map_world.seed : 0;
+  return LoadOrBuildMap(map_world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
 }
 
 nlohmann::json MetricsJson(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics) {
@@ -280,6 +284,7 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
                     {"build_kind", config_.map.kind},
                     {"build_source", config_.map.source},
                     {"cell_m", config_.map.cell_m}};
+  if (!config_.map.world_file.empty()) metrics["map"]["build_world"] = config_.map.world_file.stem().string();
   metrics["particles"] = config_.mcl.filter.num_particles;
   metrics["init"] = config_.mcl.init == MclParams::InitMode::kTracking ? "tracking" : "global";
   std::vector<ExpectationResult> results = EvaluateExpectations(expectations_, metrics_);

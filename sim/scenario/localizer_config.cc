@@ -35,6 +35,11 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
     spec.source = b.GetEnum("source", {"geometry", "aerial", "scans"}, spec.kind == "mls" ? "geometry" : "aerial");
     spec.cell_m = b.GetPositive("cell_m", spec.kind == "mls" ? 0.1 : 0.25);
     if (spec.cell_m < 0.02 || spec.cell_m > 5.0) b.Fail("cell_m", "must be in [0.02, 5] m");
+    if (const std::optional<std::string> world = b.Optional<std::string>("world")) {
+      spec.world_file = ResolveDataFile(*world, "worlds", b.Directory());
+      if (!std::filesystem::is_regular_file(spec.world_file))
+        b.Fail("world", "unknown world '" + *world + "' (no " + spec.world_file.string() + ")");
+    }
     b.Finish();
   }
   if (auto dir = r.Optional<std::string>("cache_dir")) {

@@ -22,6 +22,9 @@ struct MapSpec {
   std::string kind = "mls";    // build: mls | elevation
   std::string source = "geometry";  // build: geometry | aerial | scans
   double cell_m = 0.1;
+  // build: the world file the map is built from; empty: the scenario's own world. Another world's map is the
+  // wrong-map health test (the localizer should say it is lost).
+  std::filesystem::path world_file;
   std::filesystem::path cache_dir;  // build: where built maps are cached
 };
 

@@ -121,6 +121,17 @@ anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.25}
   EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {gain: 2}\n"), InputError);
 }
 
+TEST(LocalizerConfigTest, MapOfAnotherWorld) {
+  // A world name resolves in <data>/worlds/; without `world:` the map is the scenario's own world's.
+  const LocalizerConfig c = Parse("map: {build: {kind: mls, world: sym_hall}}\ninit: {tracking: {}}\n");
+  EXPECT_EQ(c.map.world_file, std::filesystem::path(SIMLOC_DATA_DIR) / "worlds" / "sym_hall.yaml");
+  EXPECT_TRUE(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").map.world_file.empty());
+  const InputError e = ParseError("map:\n  build: {kind: mls, world: atlantis}\ninit: {tracking: {}}\n");
+  EXPECT_EQ(e.key(), "map.build.world");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(e.reason().find("atlantis"), std::string::npos) << e.what();
+}
+
 TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
   struct Case {
     std::string yaml, key_part;
