@@ -3,7 +3,9 @@
 # pan/tilt unit (mode: localizer) with a fixed tilt of 0 deg: level beams see the vertical structure
 # (facades, trunks, walls) that the active-MCL paper found to matter, and the rolling terrain where it rises.
 # The filter starts around the true start pose (0.3 m, 5 deg). Thresholds: the paper-level targets
-# (<= 0.3 m, <= 2 deg mean) with the measured values and their margin noted in docs/localizer.md.
+# (<= 0.3 m, <= 2 deg mean) with the measured values and their margin noted in docs/localizer.md. Health: a
+# correct run must say `tracking` from the first few updates to the end and never `lost` (the whole loop in the
+# long label; its first 90 s in the default run, tests/scenarios/health.cmake).
 name: campus_tracking
 world: campus
 robot: pioneer2at
@@ -24,3 +26,6 @@ expect:
   yaw_error_mean_deg: {max: 2}
   position_error_max_m: {max: 1.5}
   converged_within_updates: {max: 20}
+  tracking_from_update: {max: 10}
+  final_status_tracking: {equals: true}
+  status_share_lost: {max: 0.0}

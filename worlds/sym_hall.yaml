@@ -2,8 +2,8 @@
 # x = 13), each with a 1.4 m doorway at y = 3, laid out 180-degree symmetric about the centre (9, 3): every
 # object at (x, y) has a twin at (18 - x, 6 - y), so a pose and its half-turn about the centre see the same
 # scans. One crate in the north-east corner of the east room has no twin: it breaks the symmetry, but only the
-# laser of a robot near the east doorway (x > ~10 on the centre line) can see it through the door. The path
-# hall_east drives the centre line eastwards through that doorway. For the health test of a global start
+# laser of a robot near the east doorway (x > ~11 on the centre line) can see it through the door. The path
+# hall_east drives the centre line eastwards through that doorway and turns north towards the crate. For the health test of a global start
 # (scenarios/health_sym_hall_global.yaml): `uncertain` until the crate comes into view.
 name: sym_hall
 seed: 7
@@ -16,7 +16,7 @@ terrain:
   material: floor
   flat: {size: [20, 8], origin: [-1.0, -1.0], cell_m: 0.5}
 paths:
-  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[6.0, 3.0], [15.2, 3.0]]}
+  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[6.0, 3.0], [15.0, 3.0], [15.0, 4.2]]}
 objects:
   # Outer walls: centre lines 0.1 m outside the interior.
   - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [18.2, -0.1], height_m: 2.5, thickness_m: 0.2}
@@ -41,5 +41,5 @@ objects:
   - {kind: box, name: crate_d_twin, material: crate, xy: [15.5, 1.0], size: [1.2, 0.6, 1.2], on_ground: true}
   - {kind: cylinder, name: pillar_e, material: steel, xy: [1.0, 2.0], radius_m: 0.3, height_m: 2.0, on_ground: true}
   - {kind: cylinder, name: pillar_e_twin, material: steel, xy: [17.0, 4.0], radius_m: 0.3, height_m: 2.0, on_ground: true}
-  # The one object without a twin (its twin's place, (1.2, 0.7) in the west room, is empty).
-  - {kind: box, name: odd_crate, material: crate, xy: [16.8, 5.3], size: [0.8, 0.8, 1.2], on_ground: true}
+  # The one object without a twin (its twin's place, (1.1, 0.7) in the west room, is empty).
+  - {kind: box, name: odd_crate, material: crate, xy: [16.9, 5.3], size: [1.4, 1.0, 1.2], on_ground: true}

@@ -14,3 +14,5 @@ function(simloc_add_scenario_test name scenario)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios.cmake OPTIONAL)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/health.cmake)
