@@ -29,22 +29,19 @@ std::string ReadAll(const std::filesystem::path& path) {
 }
 
 // Colours of the localizer's status in the pictures: the estimate's red when tracking, orange when uncertain,
-// magenta when lost (BGR for OpenCV; the same hues as RGB hex for gnuplot).
-cv::Scalar StatusBgr(EstimateStatus status) {
-  switch (status) {
-    case EstimateStatus::kTracking: return cv::Scalar(0, 0, 230);
-    case EstimateStatus::kUncertain: return cv::Scalar(0, 150, 255);
-    case EstimateStatus::kLost: return cv::Scalar(220, 0, 220);
-  }
-  return cv::Scalar(0, 0, 0);
+// magenta when lost. One RGB table for OpenCV (as BGR) and gnuplot (as hex).
+uint32_t StatusRgb(EstimateStatus status) {
+  constexpr uint32_t kRgb[] = {0xe60000, 0xff9600, 0xdc00dc};  // in EstimateStatus order
+  return kRgb[static_cast<int>(status)];
 }
-const char* StatusRgbHex(EstimateStatus status) {
-  switch (status) {
-    case EstimateStatus::kTracking: return "#e60000";
-    case EstimateStatus::kUncertain: return "#ff9600";
-    case EstimateStatus::kLost: return "#dc00dc";
-  }
-  return "#000000";
+cv::Scalar StatusBgr(EstimateStatus status) {
+  const uint32_t rgb = StatusRgb(status);
+  return cv::Scalar(rgb & 0xff, (rgb >> 8) & 0xff, (rgb >> 16) & 0xff);
+}
+std::string StatusRgbHex(EstimateStatus status) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%06x", static_cast<unsigned>(StatusRgb(status)));
+  return hex;
 }
 
 std::string Fixed(double v, int digits) {
