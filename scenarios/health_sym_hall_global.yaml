@@ -7,7 +7,8 @@
 # particles, no KLD, resampling at ESS < 30 %) so that both twins survive the symmetric stretch: with the
 # office_global_fast settings the filter dropped one twin by chance within 2-3 s (seeds 1-5: the wrong one for
 # seed 1), and then no status could know of it. Measured (share of particles within 1 m of the truth, seeds
-# 1-3): 0.4-0.9 until 15 s, 1.0 from 23-24 s; final error 0.03-0.06 m.
+# 1-3, before the last leg was lengthened to y = 5): 0.4-0.9 until 15 s, >= 0.99 from 23-24 s; seed 1 now:
+# 0.38-0.73 until 22 s, 0.99 from 23 s to the end of the route at 26.6 s, final error 0.13 m.
 name: health_sym_hall_global
 world: sym_hall
 robot: pioneer2at

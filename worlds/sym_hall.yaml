@@ -16,7 +16,7 @@ terrain:
   material: floor
   flat: {size: [20, 8], origin: [-1.0, -1.0], cell_m: 0.5}
 paths:
-  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[6.0, 3.0], [15.0, 3.0], [15.0, 4.2]]}
+  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[6.0, 3.0], [15.0, 3.0], [15.0, 5.0]]}
 objects:
   # Outer walls: centre lines 0.1 m outside the interior.
   - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [18.2, -0.1], height_m: 2.5, thickness_m: 0.2}
