@@ -20,4 +20,4 @@ localizer:
 expect:
   lost_within_updates: {max: 5}
   final_status_lost: {equals: true}
-  status_share_tracking: {max: 0.0}
+  status_share_tracking: {max: 0.1}   # the first update or two, before the misfit is established (measured 2 of 39)

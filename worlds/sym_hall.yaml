@@ -3,7 +3,8 @@
 # object at (x, y) has a twin at (18 - x, 6 - y), so a pose and its half-turn about the centre see the same
 # scans. One crate in the north-east corner of the east room has no twin: it breaks the symmetry, but only the
 # laser of a robot near the east doorway (x > ~11 on the centre line) can see it through the door. The path
-# hall_east drives the centre line eastwards through that doorway and turns north towards the crate. For the health test of a global start
+# hall_east drives the centre line eastwards from x = 10 (east of the centre, so a pose and its twin never
+# coincide in x-y on the route) through that doorway and turns north towards the crate. For the health test of a global start
 # (scenarios/health_sym_hall_global.yaml): `uncertain` until the crate comes into view.
 name: sym_hall
 seed: 7
@@ -16,7 +17,7 @@ terrain:
   material: floor
   flat: {size: [20, 8], origin: [-1.0, -1.0], cell_m: 0.5}
 paths:
-  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[6.0, 3.0], [15.0, 3.0], [15.0, 5.0]]}
+  - {name: hall_east, material: floor, width_m: 0.8, closed: false, points: [[10.0, 3.0], [15.0, 3.0], [15.0, 5.0]]}
 objects:
   # Outer walls: centre lines 0.1 m outside the interior.
   - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [18.2, -0.1], height_m: 2.5, thickness_m: 0.2}

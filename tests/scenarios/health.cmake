@@ -6,10 +6,8 @@
 #   health_campus_tracking  the first 90 s of campus_tracking.yaml: `tracking` from update 10 on, never `lost`
 # (the whole loop with the same expectations is scenario.campus_tracking, label long, in scenarios.cmake).
 #
-# Until the localizer's status (PoseEstimate::status from the estimate's own data, branch wt-b "Health:") is
-# merged, status is its default `uncertain` and these fail by design, so they carry the `long` label to keep the
-# default run green. Once it is merged, drop `long` from SIMLOC_HEALTH_LABELS so they run by default.
-set(SIMLOC_HEALTH_LABELS "long;scenario;health")
+# They need the localizer's status (PoseEstimate::status, branch wt-b "Health:", merged here).
+set(SIMLOC_HEALTH_LABELS "scenario;health")
 simloc_add_scenario_test(health_wrong_map health_wrong_map.yaml)
 simloc_add_scenario_test(health_kidnap health_kidnap.yaml)
 simloc_add_scenario_test(health_sym_hall_global health_sym_hall_global.yaml)
