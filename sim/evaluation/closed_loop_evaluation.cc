@@ -32,8 +32,10 @@ ClosedLoopEvaluation::ClosedLoopEvaluation(const Scenario& scenario, EvaluationS
     if (!scenario_.localizer_section) throw;
     scenario_.localizer_section->Fail(e.key(), e.reason());
   }
-  localizer_->SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& particles, const PoseEstimate&) {
+  localizer_->SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& particles,
+                                       const PoseEstimate& estimate) {
     diagnostics_.push_back(d);
+    trajectories_.statuses.push_back({d.stamp_s, d.update_index, estimate.status});
     snapshots_.Add(d, particles);
   });
 }
@@ -65,6 +67,9 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   // Diagnostics also arrive through the observer; drain the localizer's queue so it does not grow.
   localizer_->TakeDiagnostics();
   metrics_ = ComputeMetrics(trajectories_.ground_truth, trajectories_.estimates, snapshots_.snapshots(), diagnostics_);
+  std::vector<double> event_stamps_s;
+  for (const ScenarioEvent& e : scenario_.events) event_stamps_s.push_back(e.at_s);
+  metrics_.status = ComputeStatusMetrics(trajectories_.statuses, event_stamps_s);
   std::filesystem::create_directories(out_dir);
   const LocalizerConfig& config = sections_.localizer;
   std::vector<ExpectationResult> results = EvaluateExpectations(sections_.expectations, metrics_);

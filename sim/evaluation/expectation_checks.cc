@@ -32,6 +32,22 @@ double ExpectationMetricValue(const std::string& metric, const LocalizationMetri
   if (metric == "global_success") return m.global_success ? 1.0 : 0.0;
   if (metric == "updates") return m.num_updates;
   if (metric == "update_wall_time_mean_ms") return m.wall_time_mean_ms;
+  // Health (the localizer's own status). "Never" counts as infinitely many updates or seconds.
+  const StatusMetrics& st = m.status;
+  auto never_is_inf = [](double v) { return v < 0 ? std::numeric_limits<double>::infinity() : v; };
+  if (metric == "status_share_tracking") return st.share_tracking;
+  if (metric == "status_share_uncertain") return st.share_uncertain;
+  if (metric == "status_share_lost") return st.share_lost;
+  if (metric == "final_status_tracking") return st.final_status == EstimateStatus::kTracking ? 1.0 : 0.0;
+  if (metric == "final_status_uncertain") return st.final_status == EstimateStatus::kUncertain ? 1.0 : 0.0;
+  if (metric == "final_status_lost") return st.final_status == EstimateStatus::kLost ? 1.0 : 0.0;
+  if (metric == "lost_within_updates") return never_is_inf(st.first_lost_update);
+  if (metric == "first_tracking_update") return never_is_inf(st.first_tracking_update);
+  if (metric == "first_tracking_s") return never_is_inf(st.first_tracking_s);
+  if (metric == "lost_after_event_updates") return never_is_inf(st.lost_after_event_updates);
+  if (metric == "lost_after_event_s") return never_is_inf(st.lost_after_event_s);
+  if (metric == "tracking_longest_updates") return st.longest_tracking_updates;
+  if (metric == "tracking_from_update") return never_is_inf(st.tracking_from_update);
   throw InputError("", 0, metric, "unknown metric");
 }
 

@@ -4,6 +4,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/map/map_io.h"
 #include "sim/mapping/map_cache.h"
+#include "sim/world/world_loader.h"
 
 namespace simloc::sim {
 
@@ -15,9 +16,12 @@ std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario&
                      "--source scans` and give `file:`");
   if (spec.kind == "mls" && spec.source != "geometry")
     throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
+  // `build: {world: ...}` builds the map of another world than the one the robot drives in (the wrong map).
+  const WorldDescription world = spec.world_file.empty() ? WorldDescription{} : LoadWorld(spec.world_file);
+  const WorldDescription& map_world = spec.world_file.empty() ? scenario.world : world;
   // Only the aerial survey draws errors; every other map of a world is the same whatever the seed.
-  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? scenario.world.seed : 0;
-  return LoadOrBuildMap(scenario.world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
+  const uint64_t seed = spec.kind == "elevation" && spec.source == "aerial" ? map_world.seed : 0;
+  return LoadOrBuildMap(map_world, spec.kind, spec.source, spec.cell_m, spec.cache_dir, seed, log);
 }
 
 }  // namespace simloc::sim

@@ -12,6 +12,20 @@ namespace {
 // Rounded to 1e-6 so that the last bits of a floating-point sum never make two equal runs differ in text.
 double Round(double v) { return std::round(v * 1e6) / 1e6; }
 
+// The localizer's own status over the run (docs/localizer.md, "Health signal"); -1 means never.
+nlohmann::json StatusJson(const StatusMetrics& st) {
+  return {{"share", {{"tracking", Round(st.share_tracking)}, {"uncertain", Round(st.share_uncertain)},
+                     {"lost", Round(st.share_lost)}}},
+          {"final", st.final_status ? nlohmann::json(EstimateStatusName(*st.final_status)) : nlohmann::json(nullptr)},
+          {"first_lost_update", st.first_lost_update},
+          {"first_tracking_update", st.first_tracking_update},
+          {"first_tracking_s", Round(st.first_tracking_s)},
+          {"lost_after_event_updates", st.lost_after_event_updates},
+          {"lost_after_event_s", Round(st.lost_after_event_s)},
+          {"longest_tracking_updates", st.longest_tracking_updates},
+          {"tracking_from_update", st.tracking_from_update}};
+}
+
 nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics) {
   nlohmann::json per_update = nlohmann::json::array();
   for (std::size_t i = 0; i < diagnostics.size(); ++i) {
@@ -24,6 +38,7 @@ nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<Upd
                         {"resampled", d.resampled},
                         {"converged_model", d.converged_model}};
     if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
+    if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
     per_update.push_back(u);
   }
   return per_update;
@@ -48,6 +63,7 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
       {"global_success", m.global_success},
       {"success_update", m.success_update},
       {"convergence_rate_final", m.convergence_rate.empty() ? 0.0 : Round(m.convergence_rate.back())},
+      {"status", StatusJson(m.status)},
       {"per_update", PerUpdateJson(m, diagnostics)}};
   j["convergence_rate_from_subsampled_snapshots"] = info.convergence_rate_from_subsampled_snapshots;
   j["map"] = {{"kind", info.map_kind},
@@ -55,6 +71,7 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
               {"build_kind", info.map.kind},
               {"build_source", info.map.source},
               {"cell_m", info.map.cell_m}};
+  if (!info.map.world_file.empty()) j["map"]["build_world"] = info.map.world_file.stem().string();
   j["particles"] = info.particles;
   j["init"] = info.global_init ? "global" : "tracking";
   nlohmann::json expect = nlohmann::json::array();

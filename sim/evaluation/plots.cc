@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -27,6 +29,22 @@ std::string ReadAll(const std::filesystem::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Colours of the localizer's status in the pictures: the estimate's red when tracking, orange when uncertain,
+// magenta when lost. One RGB table for OpenCV (as BGR) and gnuplot (as hex).
+uint32_t StatusRgb(EstimateStatus status) {
+  constexpr uint32_t kRgb[] = {0xe60000, 0xff9600, 0xdc00dc};  // in EstimateStatus order
+  return kRgb[static_cast<int>(status)];
+}
+cv::Scalar StatusBgr(EstimateStatus status) {
+  const uint32_t rgb = StatusRgb(status);
+  return cv::Scalar(rgb & 0xff, (rgb >> 8) & 0xff, (rgb >> 16) & 0xff);
+}
+std::string StatusRgbHex(EstimateStatus status) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%06x", static_cast<unsigned>(StatusRgb(status)));
+  return hex;
 }
 
 }  // namespace
@@ -77,11 +95,21 @@ void WriteTrajectoryPng(const std::filesystem::path& file, const Map& map, const
   };
   draw(t.odometry, cv::Scalar(255, 120, 0), 1);     // blue
   draw(t.ground_truth, cv::Scalar(0, 170, 0), 2);         // green
-  draw(t.estimates, cv::Scalar(0, 0, 230), 1);            // red
+  // The estimate in the colour of the localizer's own status at the time (before the first update: uncertain).
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < t.estimates.size(); ++i) {
+    while (k < t.statuses.size() && t.statuses[k].stamp_s <= t.estimates[i].stamp_s) ++k;
+    const EstimateStatus status = k == 0 ? EstimateStatus::kUncertain : t.statuses[k - 1].status;
+    cv::line(img, to_px(t.estimates[i - 1].T_world_base.translation()),
+             to_px(t.estimates[i].T_world_base.translation()), StatusBgr(status), 1, cv::LINE_AA);
+  }
   if (!t.ground_truth.empty()) cv::circle(img, to_px(t.ground_truth.front().T_world_base.translation()), 5, cv::Scalar(0, 170, 0), 2);
   const int font = cv::FONT_HERSHEY_SIMPLEX;
   cv::putText(img, "ground truth", cv::Point(10, 20), font, 0.5, cv::Scalar(0, 170, 0), 1, cv::LINE_AA);
-  cv::putText(img, "estimate", cv::Point(10, 40), font, 0.5, cv::Scalar(0, 0, 230), 1, cv::LINE_AA);
+  cv::putText(img, "estimate:", cv::Point(10, 40), font, 0.5, StatusBgr(EstimateStatus::kTracking), 1, cv::LINE_AA);
+  cv::putText(img, "tracking", cv::Point(95, 40), font, 0.5, StatusBgr(EstimateStatus::kTracking), 1, cv::LINE_AA);
+  cv::putText(img, "uncertain", cv::Point(175, 40), font, 0.5, StatusBgr(EstimateStatus::kUncertain), 1, cv::LINE_AA);
+  cv::putText(img, "lost", cv::Point(265, 40), font, 0.5, StatusBgr(EstimateStatus::kLost), 1, cv::LINE_AA);
   cv::putText(img, "odometry", cv::Point(10, 60), font, 0.5, cv::Scalar(255, 120, 0), 1, cv::LINE_AA);
   // The temporary keeps the .png extension: OpenCV picks the encoder from it.
   const std::filesystem::path tmp = UniqueTempPath(file, /*keep_extension=*/true);
@@ -115,10 +143,27 @@ void WritePlots(const std::filesystem::path& out_dir, const std::string& title, 
       << "set output '" << (out_dir / "error.png").string() << "'\n"
       << "set title '" << title << ": localization error'\n"
       << "set xlabel 'time [s]'\nset ylabel 'position error [m]'\nset y2label 'yaw error [deg]'\n"
-      << "set ytics nomirror\nset y2tics\n"
-      << "plot '" << (out_dir / "errors.dat").string() << "' using 1:2 with lines title 'position [m]', '' using 1:3 "
+      << "set ytics nomirror\nset y2tics\n";
+    // Background bands: the localizer's own status from each update to the next (legend in the title).
+    int band = 0;
+    for (std::size_t i = 0; i < diagnostics.size();) {
+      std::size_t j = i + 1;
+      while (j < diagnostics.size() && diagnostics[j].status == diagnostics[i].status) ++j;
+      const double to_s = j < diagnostics.size()                   ? diagnostics[j].stamp_s
+                          : metrics.estimate_stamps_s.empty() ? diagnostics.back().stamp_s
+                                                              : std::max(diagnostics.back().stamp_s,
+                                                                         metrics.estimate_stamps_s.back());
+      g << "set object " << ++band << " rect from " << Fixed(diagnostics[i].stamp_s, 4) << ", graph 0 to "
+        << Fixed(to_s, 4) << ", graph 1 behind fillcolor rgb '" << StatusRgbHex(diagnostics[i].status)
+        << "' fillstyle transparent solid 0.15 noborder\n";
+      i = j;
+    }
+    if (band > 0)
+      g << "set title '" << title << ": localization error (background: status, red tracking, orange "
+        << "uncertain, magenta lost)'\n";
+    g << "plot '" << (out_dir / "errors.dat").string() << "' using 1:2 with lines title 'position [m]', '' using 1:3 "
       << "axes x1y2 with lines title 'yaw [deg]'\n"
-      << "unset y2label\nunset y2tics\nset ytics mirror\n"
+      << "unset object\nunset y2label\nunset y2tics\nset ytics mirror\n"
       << "set output '" << (out_dir / "convergence.png").string() << "'\n"
       << "set title '" << title << ": convergence'\n"
       << "set xlabel 'update'\nset ylabel 'share'\nset yrange [0:1.05]\n"

@@ -1,5 +1,5 @@
 // Pictures of a closed-loop run: trajectory.png (OpenCV top view of ground truth, estimate and odometry over
-// the map's drivable surfaces) and error.png / convergence.png (gnuplot, from errors.dat and convergence.dat
+// the map's drivable surfaces; the estimate coloured by the localizer's status) and error.png / convergence.png (gnuplot, from errors.dat and convergence.dat
 // written beside them with the script plots.gp; a warning instead when gnuplot is missing).
 #pragma once
 
@@ -14,9 +14,10 @@
 
 namespace simloc::sim {
 
-// The three world-frame trajectories of a run.
+// The three world-frame trajectories of a run, and the localizer's status after each update.
 struct RunTrajectories {
   std::vector<StampedPose> ground_truth, estimates, odometry;
+  std::vector<StatusSample> statuses;
 };
 
 // Writes `file` (tmp + rename). Writes nothing for a map with empty bounds; throws std::runtime_error when

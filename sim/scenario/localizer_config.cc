@@ -35,6 +35,11 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
     spec.source = b.GetEnum("source", {"geometry", "aerial", "scans"}, spec.kind == "mls" ? "geometry" : "aerial");
     spec.cell_m = b.GetPositive("cell_m", spec.kind == "mls" ? 0.1 : 0.25);
     if (spec.cell_m < 0.02 || spec.cell_m > 5.0) b.Fail("cell_m", "must be in [0.02, 5] m");
+    if (const std::optional<std::string> world = b.Optional<std::string>("world")) {
+      spec.world_file = ResolveDataFile(*world, "worlds", b.Directory());
+      if (!std::filesystem::is_regular_file(spec.world_file))
+        b.Fail("world", "unknown world '" + *world + "' (no " + spec.world_file.string() + ")");
+    }
     b.Finish();
   }
   if (auto dir = r.Optional<std::string>("cache_dir")) {
@@ -204,7 +209,15 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
       {"yaw_error_final_deg", false},          {"yaw_error_mean_converged_deg", false},
       {"converged_within_updates", false},     {"convergence_rate_final", false},
       {"global_success", true},                {"updates", false},
-      {"update_wall_time_mean_ms", false}};
+      {"update_wall_time_mean_ms", false},
+      // Health: the localizer's own status (localizer/evaluation/metrics.h, StatusMetrics).
+      {"status_share_tracking", false},        {"status_share_uncertain", false},
+      {"status_share_lost", false},            {"final_status_tracking", true},
+      {"final_status_uncertain", true},        {"final_status_lost", true},
+      {"lost_within_updates", false},          {"first_tracking_update", false},
+      {"first_tracking_s", false},             {"lost_after_event_updates", false},
+      {"lost_after_event_s", false},           {"tracking_longest_updates", false},
+      {"tracking_from_update", false}};
   return metrics;
 }
 

@@ -35,3 +35,5 @@ endfunction()
 add_test(NAME scenario_rate.logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/success_rate_test.sh)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios.cmake OPTIONAL)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/health.cmake)

@@ -4,6 +4,8 @@
 #include "sim/evaluation/closed_loop_evaluation.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <sys/wait.h>
 #include <unistd.h>
 
