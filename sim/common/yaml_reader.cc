@@ -1,8 +1,13 @@
 #include "sim/common/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace simloc::sim {
 namespace {
@@ -14,6 +19,45 @@ const char* TypeName() {
   if constexpr (std::is_integral_v<T>) return "an integer";
   if constexpr (std::is_floating_point_v<T>) return "a number";
   return "a value";
+}
+
+// yaml-cpp keeps both entries of a repeated key and a lookup returns the first, so `duration_s: 2` followed
+// by `duration_s: 7` would silently run for 2 s. Every mapping of the document is checked once, iteratively
+// (no recursion on hostile nesting), within a node budget: aliases share nodes, so a "billion laughs" document
+// would expand exponentially in a walk and in the readers after it.
+void CheckNoDuplicateKeys(const YAML::Node& root, const std::string& file) {
+  constexpr long kMaxNodes = 2'000'000;
+  std::vector<std::pair<YAML::Node, std::string>> stack{{root, ""}};
+  long visited = 0;
+  while (!stack.empty()) {
+    auto [node, path] = std::move(stack.back());
+    stack.pop_back();
+    if (++visited > kMaxNodes) {
+      throw InputError(file, 0, "",
+                       "the document expands to more than " + std::to_string(kMaxNodes) +
+                           " nodes (aliases of aliases?); refusing to read it");
+    }
+    if (node.IsMap()) {
+      std::map<std::string, int> first_line;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const YAML::Node& key = it->first;
+        const std::string key_text = key.IsScalar() ? key.Scalar() : std::string();
+        const int line = key.Mark().is_null() ? 0 : key.Mark().line + 1;
+        const std::string key_path = path.empty() ? key_text : path + "." + key_text;
+        if (key.IsScalar()) {
+          const auto [where, inserted] = first_line.emplace(key_text, line);
+          if (!inserted) {
+            throw InputError(file, line, key_path,
+                             "duplicate key (first given on line " + std::to_string(where->second) +
+                                 "); each key may appear once");
+          }
+        }
+        stack.emplace_back(it->second, key_path);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) stack.emplace_back(node[i], path + "[" + std::to_string(i) + "]");
+    }
+  }
 }
 
 }  // namespace
@@ -30,9 +74,15 @@ YamlReader YamlReader::LoadString(const std::string& text, const std::string& na
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message here is a meaningless "bad file"; say which limit was hit.
+    throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                     "malformed YAML: nested deeper than the parser's limit (" + std::to_string(e.depth()) +
+                         " levels of brackets or indentation)");
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
+  CheckNoDuplicateKeys(root, name);
   auto file = std::make_shared<const std::string>(name);
   YamlReader reader(root, file, "");
   if (!root.IsMap()) reader.FailHere("the top level must be a mapping of keys to values");

@@ -61,6 +61,8 @@ const BadCase kCases[] = {
     // Caught by `simloc validate` too, before any map is built.
     {"bad_localizer_value.yaml", "bad_localizer_value.yaml", 9, "localizer.converged.max_spread_m"},
     {"bad_expectation.yaml", "bad_expectation.yaml", 10, "expect.position_error_mean_m"},
+    {"duplicate_key.yaml", "duplicate_key.yaml", 6, "duration_s"},
+    {"deep_nesting.yaml", "deep_nesting.yaml", 3, ""},
 };
 
 class BadScenarioTest : public testing::TestWithParam<BadCase> {};

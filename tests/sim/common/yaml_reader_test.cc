@@ -57,5 +57,65 @@ TEST(YamlReaderTest, MissingFileIsInputError) {
   EXPECT_THROW(YamlReader::LoadFile("/nonexistent/file.yaml"), InputError);
 }
 
+TEST(YamlReaderTest, DuplicateKeyNamesTheSecondLineAndTheFirst) {
+  try {
+    YamlReader::LoadString("name: x\nduration_s: 2\nother: 1\nduration_s: 7\n", "s.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "s.yaml");
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.key(), "duration_s");
+    EXPECT_NE(e.reason().find("line 2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(YamlReaderTest, DuplicateKeysAreFoundInNestedMapsAndSequences) {
+  try {
+    YamlReader::LoadString("a:\n  b: {x: 1, x: 3}\n", "s.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "a.b.x");
+  }
+  try {
+    YamlReader::LoadString("objects:\n  - {size: 1}\n  - size: 1\n    kind: box\n    size: 2\n", "w.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.key(), "objects[1].size");
+  }
+  // The same key in two different mappings is fine.
+  EXPECT_NO_THROW(YamlReader::LoadString("a: {x: 1}\nb: {x: 1}\nc: [{x: 1}, {x: 2}]\n", "s.yaml"));
+}
+
+TEST(YamlReaderTest, DeepNestingNamesTheLimit) {
+  const std::string deep = "duration_s: " + std::string(100'000, '[') + std::string(100'000, ']') + "\n";
+  try {
+    YamlReader::LoadString(deep, "deep.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "deep.yaml");
+    EXPECT_NE(e.reason().find("nested deeper than"), std::string::npos) << e.what();
+    EXPECT_EQ(e.reason().find("bad file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(YamlReaderTest, AliasExpansionIsBounded) {
+  // Ten levels of ten aliases each: 10^10 nodes if walked naively.
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 10; ++i) {
+    const std::string prev = "*l" + std::to_string(i - 1);
+    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) text += prev + (j < 9 ? ", " : "");
+    text += "]\n";
+  }
+  try {
+    YamlReader::LoadString(text, "laughs.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("expands to more than"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace simloc::sim
