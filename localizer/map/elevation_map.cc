@@ -10,8 +10,7 @@ namespace simloc {
 
 ElevationMap::ElevationMap(const MapGrid& grid, std::vector<float> heights_m, const ElevationMapParams& params)
     : grid_(grid), params_(params), heights_m_(std::move(heights_m)) {
-  if (!(grid_.cell_m > 0) || !std::isfinite(grid_.cell_m))
-    throw InputError("", 0, "cell_m", "elevation map cell size must be > 0");
+  if (const auto error = GridRangeError(grid_)) throw InputError("", 0, error->first, error->second);
   if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "elevation map has no cells");
   if (heights_m_.size() != grid_.NumCells())
     throw InputError("", 0, "heights", "elevation map holds " + std::to_string(heights_m_.size()) +
@@ -19,7 +18,10 @@ ElevationMap::ElevationMap(const MapGrid& grid, std::vector<float> heights_m, co
   std::vector<float> bottom(heights_m_.size()), top(heights_m_.size());
   for (std::size_t c = 0; c < heights_m_.size(); ++c) {
     const float h = heights_m_[c];
-    if (std::isinf(h)) throw InputError("", 0, "heights", "elevation map height is infinite");
+    if (!std::isnan(h) && !(std::abs(h) <= kMaxMapAbsHeightM))
+      throw InputError("", 0, "heights",
+                       "elevation map height " + std::to_string(h) + " m of cell " + std::to_string(c) +
+                           " is infinite or beyond +-" + std::to_string(static_cast<int>(kMaxMapAbsHeightM)) + " m");
     const bool known = !std::isnan(h);
     bottom[c] = known ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
     top[c] = known ? h : -std::numeric_limits<float>::infinity();

@@ -150,11 +150,21 @@ LoadedMap LoadMapWithInfo(const std::filesystem::path& path) {
   info.num_patches = Get<uint64_t>(data, 56);
   info.payload_bytes = Get<uint64_t>(data, 80);
   info.crc32 = Get<uint32_t>(data, kCrcOffset);
-  if (!std::isfinite(info.cell_m) || !(info.cell_m > 0))
-    Fail(path, "cell_m", "cell size " + std::to_string(info.cell_m) + " must be > 0");
-  if (!std::isfinite(info.origin_x_m) || !std::isfinite(info.origin_y_m)) Fail(path, "origin", "origin is not finite");
+  if (Get<uint32_t>(data, 76) != 0 || Get<uint32_t>(data, 88) != 0)
+    Fail(path, "reserved", "reserved header bytes 76..79 or 88..91 are not 0 (a newer or damaged file)");
   if (info.cols <= 0 || info.rows <= 0 || static_cast<uint64_t>(info.cols) * info.rows > (1ull << 31))
     Fail(path, "dims", "bad grid size " + std::to_string(info.cols) + " x " + std::to_string(info.rows));
+  if (const auto error = GridRangeError(
+          MapGrid{info.cell_m, info.origin_x_m, info.origin_y_m, info.cols, info.rows}))
+    Fail(path, error->first, error->second);
+  const float params_m[3] = {Get<float>(data, 64), Get<float>(data, 68), Get<float>(data, 72)};
+  for (int k = 0; k < 3; ++k) {
+    const char* names[3] = {"gap_threshold_m", "clearance_m", "max_ground_depth_m"};
+    if (kind == kKindElevation && params_m[k] != 0.0f)
+      Fail(path, names[k], "an elevation map's MLS parameter bytes must be 0");
+    if (!(params_m[k] >= 0.0f && params_m[k] <= 1000.0f))
+      Fail(path, names[k], "MLS parameter " + std::to_string(params_m[k]) + " m is not in [0, 1000] m");
+  }
   if (info.num_cells != static_cast<uint64_t>(info.cols) * info.rows)
     Fail(path, "num_cells", "cell count disagrees with the grid size");
   if (kind == kKindElevation && info.num_patches != 0) Fail(path, "num_patches", "elevation maps hold no patches");
@@ -187,8 +197,6 @@ LoadedMap LoadMapWithInfo(const std::filesystem::path& path) {
       params.gap_threshold_m = Get<float>(data, 64);
       params.clearance_m = Get<float>(data, 68);
       params.max_ground_depth_m = Get<float>(data, 72);
-      if (!(params.clearance_m >= 0) || !(params.max_ground_depth_m >= 0) || !(params.gap_threshold_m >= 0))
-        Fail(path, "params", "negative or non-finite MLS parameters");
       loaded.map = std::make_unique<MlsMap>(grid, params, std::move(offsets), std::move(patches));
     } else {
       std::vector<float> heights(info.num_cells);

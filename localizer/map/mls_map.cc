@@ -43,8 +43,7 @@ std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, dou
 MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
                std::vector<MlsPatch> patches)
     : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(std::move(patches)) {
-  if (!(grid_.cell_m > 0) || !std::isfinite(grid_.cell_m))
-    throw InputError("", 0, "cell_m", "MLS map cell size must be > 0");
+  if (const auto error = GridRangeError(grid_)) throw InputError("", 0, error->first, error->second);
   if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "MLS map has no cells");
   const std::size_t n = grid_.NumCells();
   if (offsets_.size() != n + 1 || offsets_.front() != 0 || offsets_.back() != patches_.size())
@@ -65,9 +64,13 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     }
     for (uint32_t p = offsets_[c]; p < offsets_[c + 1]; ++p) {
       const MlsPatch& patch = patches_[p];
-      if (!std::isfinite(patch.z_m) || !std::isfinite(patch.depth_m) || !(patch.depth_m >= 0) ||
-          !(patch.variance_m2 >= 0))
-        throw InputError("", 0, "patches", "MLS patch " + std::to_string(p) + " has a non-finite or negative value");
+      // Finite is not enough: a height of 1e30 m poisons every pyramid level above it.
+      if (!(std::abs(patch.z_m) <= kMaxMapAbsHeightM) || !(patch.depth_m >= 0 && patch.depth_m <= kMaxMapAbsHeightM) ||
+          !(patch.variance_m2 >= 0 && patch.variance_m2 <= kMaxMapVarianceM2))
+        throw InputError("", 0, "patches",
+                         "MLS patch " + std::to_string(p) + " has a non-finite, negative or out-of-range value (z " +
+                             std::to_string(patch.z_m) + " m, depth " + std::to_string(patch.depth_m) + " m, variance " +
+                             std::to_string(patch.variance_m2) + " m^2)");
       if (p > offsets_[c] && patch.bottom_m() < patches_[p - 1].z_m)
         throw InputError("", 0, "patches", "MLS patches of cell " + std::to_string(c) + " overlap or are unsorted");
       bottom[c] = std::min(bottom[c], patch.bottom_m());

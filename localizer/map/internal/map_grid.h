@@ -13,12 +13,22 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "localizer/map/map.h"
 
 namespace simloc {
+
+// The documented ranges of map values (docs/formats.md, "Map files"). Map files and map constructors reject
+// anything outside them: a cell of 5e-324 m or an origin at 1e300 m is finite and passes a checksum, but every
+// cell lookup after it overflows.
+inline constexpr double kMinMapCellM = 1e-3;
+inline constexpr double kMaxMapCellM = 100.0;
+inline constexpr double kMaxMapAbsCoordinateM = 1e7;  // |x|, |y| of the origin and of the far corner
+inline constexpr double kMaxMapAbsHeightM = 1e5;      // |z| of a surface, and a patch's depth
+inline constexpr double kMaxMapVarianceM2 = 1e4;      // an MLS patch's height variance
 
 // A regular grid of square cells. Cell (i, j) covers x in [origin_x_m + i * cell_m, origin_x_m + (i+1) * cell_m)
 // and likewise in y; cells are stored row-major, index j * cols + i.
@@ -40,6 +50,22 @@ struct MapGrid {
   }
   std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * cols + i; }
 };
+
+// Why `grid` is outside the documented ranges (as {key, reason}), or nullopt when it is fine.
+inline std::optional<std::pair<std::string, std::string>> GridRangeError(const MapGrid& grid) {
+  if (!(grid.cell_m >= kMinMapCellM && grid.cell_m <= kMaxMapCellM))
+    return std::pair<std::string, std::string>{"cell_m", "cell size " + std::to_string(grid.cell_m) + " m must be > 0 and in [" +
+                                                             std::to_string(kMinMapCellM) + ", " +
+                                                             std::to_string(kMaxMapCellM) + "] m"};
+  const auto inside = [](double v) { return std::abs(v) <= kMaxMapAbsCoordinateM; };
+  if (!inside(grid.origin_x_m) || !inside(grid.origin_y_m) || !inside(grid.max_x_m()) || !inside(grid.max_y_m()))
+    return std::pair<std::string, std::string>{"origin", "the grid [" + std::to_string(grid.origin_x_m) + ", " +
+                                                             std::to_string(grid.max_x_m()) + "] x [" +
+                                                             std::to_string(grid.origin_y_m) + ", " +
+                                                             std::to_string(grid.max_y_m()) +
+                                                             "] m is not finite or reaches beyond +-1e7 m"};
+  return std::nullopt;
+}
 
 namespace internal {
 

@@ -1,5 +1,6 @@
 // Map files: both kinds round-trip exactly, and every class of bad file (missing, truncated, corrupted,
-// wrong magic, wrong version, bad cell size, trailing bytes) throws InputError naming the file and the defect.
+// wrong magic, wrong version, bad cell size, trailing bytes, reserved bytes, and values outside the documented
+// ranges under a valid checksum) throws InputError naming the file and the defect.
 #include "localizer/map/map_io.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <unistd.h>
+#include <zlib.h>
 
 #include "localizer/map/elevation_map.h"
 #include "localizer/common/input_error.h"
@@ -171,6 +173,97 @@ TEST(MapIoTest, WrongMagicKindVersionAndCellAreRejected) {
   ExpectBadFile(bad, "trailing");
 
   ExpectBadFile(TempPath("does_not_exist.slmap"), "no such map file");
+}
+
+// Rewrites the CRC (bytes 92..95) so a tampered value is caught by the value checks, not the checksum.
+void FixCrc(std::vector<char>& b) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc32_z(crc, reinterpret_cast<const Bytef*>(b.data()), 92);
+  crc = crc32_z(crc, reinterpret_cast<const Bytef*>(b.data()) + kMapFileHeaderBytes, b.size() - kMapFileHeaderBytes);
+  const uint32_t crc32_value = static_cast<uint32_t>(crc);
+  std::memcpy(b.data() + 92, &crc32_value, sizeof(crc32_value));
+}
+
+TEST(MapIoTest, ValuesOutsideTheDocumentedRangesAreRejectedDespiteAValidChecksum) {
+  const fs::path good_mls = TempPath("good_ranges.slmap");
+  SaveMap(SmallMls(), good_mls);
+  const std::vector<char> mls = ReadBytes(good_mls);
+  const fs::path bad = TempPath("bad_ranges.slmap");
+  {
+    std::vector<char> b = mls;
+    FixCrc(b);  // the helper itself leaves a good file good
+    WriteBytes(bad, b);
+    EXPECT_NO_THROW(LoadMap(bad));
+  }
+  for (int offset : {76, 88}) {
+    std::vector<char> b = mls;
+    b[offset] = 1;
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "reserved");
+  }
+  for (double cell : {5e-324, 1e-6, 1e6, std::numeric_limits<double>::infinity()}) {
+    std::vector<char> b = mls;
+    std::memcpy(b.data() + 16, &cell, sizeof(cell));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "cell size");
+  }
+  for (double origin : {1e300, -1e300, 2e7}) {
+    for (int offset : {24, 32}) {
+      std::vector<char> b = mls;
+      std::memcpy(b.data() + offset, &origin, sizeof(origin));
+      FixCrc(b);
+      WriteBytes(bad, b);
+      ExpectBadFile(bad, "key 'origin'");
+    }
+  }
+  {
+    std::vector<char> b = mls;
+    const float clearance = std::numeric_limits<float>::infinity();
+    std::memcpy(b.data() + 68, &clearance, sizeof(clearance));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "clearance_m");
+  }
+  // The first patch's variance (payload: cells + 1 offsets, then 12-byte patches z, depth, variance).
+  const MlsMap small = SmallMls();
+  const std::size_t first_patch = kMapFileHeaderBytes + (small.grid().NumCells() + 1) * sizeof(uint32_t);
+  for (float variance : {std::numeric_limits<float>::infinity(), -1.0f, 1e9f}) {
+    std::vector<char> b = mls;
+    std::memcpy(b.data() + first_patch + 8, &variance, sizeof(variance));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "out-of-range");
+  }
+  {
+    std::vector<char> b = mls;
+    const float z = 1e30f;
+    std::memcpy(b.data() + first_patch, &z, sizeof(z));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "out-of-range");
+  }
+
+  const fs::path good_elevation = TempPath("good_ranges_e.slmap");
+  SaveMap(SmallElevation(), good_elevation);
+  const std::vector<char> elevation = ReadBytes(good_elevation);
+  {
+    std::vector<char> b = elevation;
+    const float h = 1e30f;
+    std::memcpy(b.data() + kMapFileHeaderBytes + 4 * sizeof(float), &h, sizeof(h));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "beyond");
+  }
+  {
+    std::vector<char> b = elevation;
+    const float gap = 0.5f;
+    std::memcpy(b.data() + 64, &gap, sizeof(gap));
+    FixCrc(b);
+    WriteBytes(bad, b);
+    ExpectBadFile(bad, "must be 0");
+  }
 }
 
 TEST(MapIoTest, PreviewMarksMultiLevelCells) {
