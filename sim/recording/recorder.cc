@@ -34,6 +34,10 @@ struct Recorder::Impl {
   int64_t points_committed = 0;  // points.ply's count, kept after Close() drops the stream
   int64_t scan_index = 0;
   int beams = -1;
+  // The estimate is stamped with the latest odometry, and scans come faster than odometry, so several scans
+  // can give the same stamp. One row per stamp (the latest estimate for it) keeps estimate.tum a time series:
+  // the row waits here until a later stamp arrives or the file closes.
+  std::optional<PoseEstimate> pending_estimate;
   double last_flush_s = 0.0;
 
   Impl(const std::filesystem::path& dir, const RecorderOptions& o)
@@ -88,7 +92,12 @@ void Recorder::OnOdometry(const Odometry& odometry, const Eigen::Isometry3d& T_w
 }
 
 void Recorder::OnEstimate(const PoseEstimate& estimate) {
-  if (impl_->estimate && estimate.valid) impl_->estimate->out() << TumLine(estimate.stamp_s, estimate.T_world_base);
+  Impl& m = *impl_;
+  if (!m.estimate || !estimate.valid) return;
+  if (m.pending_estimate && estimate.stamp_s != m.pending_estimate->stamp_s) {
+    m.estimate->out() << TumLine(m.pending_estimate->stamp_s, m.pending_estimate->T_world_base);
+  }
+  m.pending_estimate = estimate;
 }
 
 void Recorder::OnImu(const Imu& imu) {
@@ -148,7 +157,11 @@ void Recorder::Close() {
   m.groundtruth.Commit();
   m.odometry.Commit();
   m.imu.Commit();
-  if (m.estimate) m.estimate->Commit();
+  if (m.estimate) {
+    if (m.pending_estimate) m.estimate->out() << TumLine(m.pending_estimate->stamp_s, m.pending_estimate->T_world_base);
+    m.pending_estimate.reset();
+    m.estimate->Commit();
+  }
   if (m.scans) {
     if (m.beams < 0) {
       // No scan at all: still a valid file with zero beams and no records.

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include <stdexcept>
 
@@ -48,6 +51,39 @@ TEST_F(RecorderTest, PointsPlyHoldsEveryReturnInTheWorldFrameWithItsScanIndex) {
   for (const auto& e : fs::directory_iterator(dir_)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   }
+}
+
+// Estimates are stamped with the latest odometry, which comes slower than the scans: a stamp seen twice
+// keeps only its latest estimate, so estimate.tum has strictly increasing stamps and no duplicate rows.
+TEST_F(RecorderTest, EstimateFileHasOneRowPerStampTheLatest) {
+  RecorderOptions options;
+  options.estimate = true;
+  Recorder recorder(dir_, options);
+  const auto estimate = [](double stamp_s, double x_m, bool valid = true) {
+    PoseEstimate e;
+    e.stamp_s = stamp_s;
+    e.valid = valid;
+    e.T_world_base.translation() = Eigen::Vector3d(x_m, 0.0, 0.0);
+    return e;
+  };
+  recorder.OnEstimate(estimate(0.0, 9.0, false));  // invalid: never written
+  recorder.OnEstimate(estimate(0.1, 1.0));
+  recorder.OnEstimate(estimate(0.1, 1.0));          // an exact duplicate
+  recorder.OnEstimate(estimate(0.2, 2.0));
+  recorder.OnEstimate(estimate(0.2, 2.5));          // same stamp, a later update: this one is kept
+  recorder.OnEstimate(estimate(0.3, 3.0));          // the last one is written at Close()
+  recorder.Close();
+  std::ifstream in(dir_ / "estimate.tum");
+  std::vector<std::pair<double, double>> rows;  // t, x
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    double t = 0, x = 0;
+    std::istringstream(line) >> t >> x;
+    rows.emplace_back(t, x);
+  }
+  const std::vector<std::pair<double, double>> expected = {{0.1, 1.0}, {0.2, 2.5}, {0.3, 3.0}};
+  EXPECT_EQ(rows, expected);
 }
 
 TEST_F(RecorderTest, WithoutCloseNoFileAppearsAndNoTemporaryStays) {

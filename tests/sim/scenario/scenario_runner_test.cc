@@ -221,7 +221,8 @@ TEST(ScenarioRunnerTest, FeedsTheLocalizerAndFollowsItsSensingRequests) {
     EXPECT_EQ(fake.request_ids[k], k < 10 ? 0u : 1u) << "scan " << k;
     EXPECT_EQ(fake.sweep_indices[k], -1);
   }
-  // One estimate line per scan once the estimate is valid (from the third scan on).
+  // One estimate line per scan once the estimate is valid (from the third scan on): the fake stamps each
+  // estimate with its scan, so no two share a stamp.
   std::ifstream est(dir / "estimate.tum");
   std::string line;
   int lines = 0;
