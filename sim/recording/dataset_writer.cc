@@ -147,20 +147,12 @@ SweepPlySink::SweepPlySink(const std::filesystem::path& dir) : dir_(dir / "laser
 }
 
 void SweepPlySink::OnLaserScan(const LaserScan& scan, const ScanTruth& truth) {
-  // Encoder readings dither by their noise; only a change beyond it counts as motion.
-  constexpr double kTiltMotionRad = 1e-3;
-  if (have_tilt_) {
-    const double d = scan.tilt_rad - last_tilt_rad_;
-    const int s = d > kTiltMotionRad ? 1 : (d < -kTiltMotionRad ? -1 : 0);
-    if (s != 0) {
-      if (direction_ != 0 && s != direction_) Flush();
-      direction_ = s;
-      last_tilt_rad_ = scan.tilt_rad;
-    }
-  } else {
-    have_tilt_ = true;
-    last_tilt_rad_ = scan.tilt_rad;
-  }
+  // The pan/tilt unit numbers its half-sweeps (LaserScan::sweep_index), so a sweep ends where that number
+  // changes. Splitting on the encoder's direction instead cut a fixed tilt into a "sweep" at every reversal
+  // of the encoder's noise (27 files in 3 s).
+  if (have_index_ && scan.sweep_index != last_sweep_index_) Flush();
+  have_index_ = true;
+  last_sweep_index_ = scan.sweep_index;
   const Eigen::Isometry3d T_world_laser = truth.T_world_base * truth.T_base_laser;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     if (scan.max_range[i]) continue;

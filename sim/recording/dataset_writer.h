@@ -44,7 +44,8 @@ struct DatasetInfo {
   double laser_rate_hz = 0.0, imu_rate_hz = 0.0, odometry_rate_hz = 0.0;
 };
 
-// Splits the scans into tilt sweeps (a sweep ends where the tilt reverses direction) and writes each sweep's
+// Splits the scans into tilt sweeps (a sweep ends where the scan's half-sweep index changes, so each end-to-end
+// pass of the tilt is one sweep, and the scans while the tilt holds still form one) and writes each sweep's
 // returns, in the world frame from ground truth, as DIR/laser/sweeps/NNNNNN.ply (binary little-endian, float
 // x y z), each through a temporary name. A laser that never tilts gives one sweep for the whole run.
 class SweepPlySink final : public RunSink {
@@ -58,9 +59,8 @@ class SweepPlySink final : public RunSink {
   void Flush();
   std::filesystem::path dir_;
   std::vector<Eigen::Vector3f> points_world_m_;
-  double last_tilt_rad_ = 0.0;
-  bool have_tilt_ = false;
-  int direction_ = 0;
+  int last_sweep_index_ = -1;
+  bool have_index_ = false;
   int count_ = 0;
 };
 

@@ -103,6 +103,36 @@ std::string ReadFile(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// One PLY per half-sweep of the pan/tilt unit: a held tilt whose encoder dithers by its noise is one sweep,
+// and each change of LaserScan::sweep_index starts the next.
+TEST_F(DatasetTest, SweepFilesFollowTheHalfSweepIndexNotTheEncoderNoise) {
+  const auto scan = [](double tilt_rad, int sweep_index) {
+    LaserScan s;
+    s.tilt_rad = tilt_rad;
+    s.sweep_index = sweep_index;
+    s.angles_rad = {0.0f};
+    s.ranges_m = {2.0f};
+    s.max_range = {0};
+    return s;
+  };
+  const ScanTruth truth;
+  {
+    SweepPlySink held(dir_ / "held");
+    for (int k = 0; k < 200; ++k) held.OnLaserScan(scan(0.1 + ((k * 7919) % 5 - 2) * 2e-3, -1), truth);
+    held.Finish();
+    EXPECT_EQ(held.sweeps(), 1);
+  }
+  SweepPlySink swept(dir_ / "swept");
+  for (int k = 0; k < 10; ++k) swept.OnLaserScan(scan(0.0, -1), truth);   // held before the sweep starts
+  for (int index : {0, 1, 2}) {
+    for (int k = 0; k < 10; ++k) swept.OnLaserScan(scan(0.01 * k, index), truth);
+  }
+  swept.Finish();
+  EXPECT_EQ(swept.sweeps(), 4);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "swept" / "laser" / "sweeps" / "000003.ply"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "swept" / "laser" / "sweeps" / "000004.ply"));
+}
+
 // End to end through the real binary and the scenario runner: a short drive, twice with the same seed.
 TEST_F(DatasetTest, SimlocDatasetIsDeterministicAndLoadsBack) {
   // tests/CMakeLists.txt builds the binary before this test: missing means broken, not skipped.
