@@ -18,7 +18,13 @@ struct LaserScan {
   double stamp_s = 0.0;
   std::vector<float> angles_rad;
   std::vector<float> ranges_m;     // max_range_m where max_range[i] is set
-  std::vector<uint8_t> max_range;  // 1: no return within max_range_m (or a dropout)
+  // Per beam: kBeamHit, kBeamNoReturn (nothing within max_range_m: evidence of free space) or kBeamInvalid (a
+  // dropout or a sensor error: no evidence at all). Code that only asks "is there a range?" may test it as a
+  // bool; a measurement model must tell the two non-zero values apart.
+  std::vector<uint8_t> max_range;
+  static constexpr uint8_t kBeamHit = 0;
+  static constexpr uint8_t kBeamNoReturn = 1;
+  static constexpr uint8_t kBeamInvalid = 2;
   double max_range_m = 80.0;
   double tilt_rad = 0.0;  // encoder reading; positive tilts the beam plane down (pitch about the laser's y axis)
   double pan_rad = 0.0;   // encoder reading; positive turns left (yaw)

@@ -30,6 +30,7 @@ void MclParams::ValidateOrThrow() const {
   if (!(update_min_trans_m >= 0.0) || !(update_min_rot_rad >= 0.0))
     throw InputError("", 0, "update_min_trans_m", "update thresholds must be >= 0");
   if (max_scans_per_update < 1) throw InputError("", 0, "max_scans_per_update", "must be >= 1");
+  if (min_beams_per_update < 0) throw InputError("", 0, "min_beams_per_update", "must be >= 0");
   if (update_trigger == UpdateTrigger::kSweep && max_scans_per_update < 2)
     throw InputError("", 0, "max_scans_per_update", "must be >= 2 with the sweep trigger, or the sweep is cut");
   if (sensing.sweep && !(sensing.sweep->rate_rps > 0.0))
@@ -165,7 +166,16 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   skipped_.reset();
   pending_stride_ = 1;
   pending_arrivals_ = 0;
-  const BeamSet beams = model_->SelectBeams(scans);
+  BeamSet beams = model_->SelectBeams(scans);
+  // Too few valid beams (a dead or blinded laser) are weak evidence that a few stray returns would dominate:
+  // the update then scores no beams, so the particles move by odometry alone (the weights change only by what
+  // prediction did to them, and resampling still follows the ESS), and the health signal sees no evidence
+  // either way. d.beams == 0 marks such an update.
+  if (static_cast<int>(beams.size()) < params_.min_beams_per_update) {
+    const double stamp_s = beams.update_stamp_s;
+    beams = BeamSet{};
+    beams.update_stamp_s = stamp_s;
+  }
   const CorrectionResult result = filter_.Correct(*model_, beams);
   const auto end = std::chrono::steady_clock::now();
 

@@ -65,6 +65,10 @@ struct MclParams {
   // the older scans carries its 3 % turn error into them (docs/localizer.md). With the sweep trigger it must be
   // >= 2: the thinning then keeps the first and the last scan of the half-sweep and spreads the rest evenly.
   int max_scans_per_update = 1;
+  // An update with fewer valid beams than this (after the model's selection: dropouts and self-hits removed)
+  // does no correction; the particles keep their weights and move by odometry only. The default, 10 of the
+  // usual 60-beam budget, lets a half-blocked laser still correct but not a dead one.
+  int min_beams_per_update = 10;
   void ValidateOrThrow() const;
 };
 

@@ -240,9 +240,11 @@ BeamSet BeamModel::SelectBeams(std::span<const LaserScan> scans) const {
     while (g >= first[s + 1]) ++s;
     const LaserScan& scan = scans[s];
     const int b = g - first[s];
-    // Beams shorter than min_range (self-hits) carry no information about the pose.
-    const bool is_max = b < static_cast<int>(scan.max_range.size()) && scan.max_range[b];
-    if (is_max || scan.ranges_m[b] >= params_.min_range_m) used.push_back(g);
+    // Beams shorter than min_range (self-hits) carry no information about the pose, and neither do beams the
+    // sensor flagged invalid (dropouts): scored as max readings they would pull the cloud into open space.
+    const uint8_t flag = b < static_cast<int>(scan.max_range.size()) ? scan.max_range[b] : LaserScan::kBeamHit;
+    if (flag == LaserScan::kBeamInvalid) continue;
+    if (flag == LaserScan::kBeamNoReturn || scan.ranges_m[b] >= params_.min_range_m) used.push_back(g);
   }
   return BeamSetFromScans(scans, used);
 }

@@ -159,6 +159,11 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
       u->Fail("max_scans", "must be an integer in [1, 1000], got " + std::to_string(p.max_scans_per_update));
     if (sweep && p.max_scans_per_update < 2)
       u->Fail("max_scans", "must be >= 2 with `trigger: sweep`, or the sweep is cut to one scan");
+    p.min_beams_per_update = u->Get<int>("min_beams", p.min_beams_per_update);
+    const int budget = p.beam.max_beams > 0 ? p.beam.max_beams : 100000;
+    if (p.min_beams_per_update < 0 || p.min_beams_per_update > budget)
+      u->Fail("min_beams", "must be an integer in [0, noise.beam.max_beams = " + std::to_string(budget) + "], got " +
+                               std::to_string(p.min_beams_per_update));
     u->Finish();
   }
   if (auto k = section.OptionalChild("kld")) {

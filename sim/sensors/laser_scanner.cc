@@ -61,9 +61,13 @@ LaserScan LaserScanner::Scan(const WorldRaycaster& world, double stamp_s, const 
   for (int i = 0; i < n; ++i) {
     const bool no_hit = true_ranges[i] >= max_range;
     const double measured = true_ranges[i] + noise_m_[i];
-    if (no_hit || dropout_[i] || measured >= max_range) {
+    if (dropout_[i]) {
+      // The sensor knows it has no reading (a real LMS reports an error value), so it says so.
       scan.ranges_m[i] = static_cast<float>(max_range);
-      scan.max_range[i] = 1;
+      scan.max_range[i] = LaserScan::kBeamInvalid;
+    } else if (no_hit || measured >= max_range) {
+      scan.ranges_m[i] = static_cast<float>(max_range);
+      scan.max_range[i] = LaserScan::kBeamNoReturn;
     } else {
       scan.ranges_m[i] = static_cast<float>(std::max(0.0, measured));
       scan.max_range[i] = 0;

@@ -11,9 +11,12 @@
 #include <memory>
 #include <vector>
 #include <numbers>
+#include <random>
+#include <utility>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/models/beam_model.h"
 #include "tests/localizer/test_support/mcl_test_map.h"
 
 namespace simloc {
@@ -220,6 +223,49 @@ TEST(MclLocalizerTest, KeptScansAreThinnedEvenlyToTheCap) {
   for (std::size_t s = 1; s < calls[1].size(); ++s) EXPECT_LT(calls[1][s - 1].stamp_s, calls[1][s].stamp_s);
   EXPECT_NEAR(calls[1].back().stamp_s, 1.0, 1e-12);
   EXPECT_LT(calls[1].front().stamp_s, 0.1);
+}
+
+// A dead laser (every beam flagged invalid) is no evidence: no update scores a beam, and the estimate follows
+// the odometry instead of being pulled towards open space by "max readings". With one beam fewer than
+// min_beams_per_update valid the update does not correct either; with enough it does.
+TEST(MclLocalizerTest, InvalidBeamsAreNoEvidenceAndTooFewValidBeamsDoNoCorrection) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  const auto drive = [&](int valid_beams) {
+    MclLocalizer mcl(map, TrackingParams(start));
+    std::mt19937_64 sim_rng(99);
+    Eigen::Isometry3d truth = start, odom = Eigen::Isometry3d::Identity();
+    std::vector<UpdateDiagnostics> diagnostics;
+    for (int k = 0; k < 40; ++k) {
+      truth = truth * MakePose(0.05, 0, 0, 0, 0, 0);
+      odom = odom * MakePose(0.051, 0.0005, 0, 0, 0, 0);
+      Odometry o;
+      o.stamp_s = 0.1 * k;
+      o.T_odom_base = odom;
+      mcl.OnOdometry(o);
+      LaserScan scan = testing::SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0), &sim_rng, 0.1 * k);
+      // Keep `valid_beams` evenly spread beams, flag the rest invalid.
+      std::vector<int> keep = SelectBeams(static_cast<int>(scan.ranges_m.size()), valid_beams);
+      if (valid_beams == 0) keep.clear();
+      std::vector<uint8_t> flags(scan.max_range.size(), LaserScan::kBeamInvalid);
+      for (int b : keep) flags[b] = scan.max_range[b];
+      scan.max_range = flags;
+      mcl.OnLaserScan(scan);
+      for (const UpdateDiagnostics& d : mcl.TakeDiagnostics()) diagnostics.push_back(d);
+    }
+    return std::make_pair(diagnostics, (mcl.Estimate().T_world_base.translation() - truth.translation()).norm());
+  };
+  const int threshold = MclParams{}.min_beams_per_update;
+  for (int valid : {0, threshold - 1}) {
+    const auto [diagnostics, error_m] = drive(valid);
+    ASSERT_GT(diagnostics.size(), 5u);
+    for (const UpdateDiagnostics& d : diagnostics) EXPECT_EQ(d.beams, 0) << "valid beams " << valid;
+    // Odometry alone is 2 % long over 2 m (4 cm) plus its sideways drift; the start spread adds a little.
+    EXPECT_LT(error_m, 0.2) << "valid beams " << valid;
+  }
+  const auto [diagnostics, error_m] = drive(30);
+  for (std::size_t i = 0; i < diagnostics.size(); ++i) EXPECT_GT(diagnostics[i].beams, 0) << "update " << i;
+  EXPECT_LT(error_m, 0.1);
 }
 
 TEST(MclLocalizerTest, OneScanPerUpdateByDefault) {

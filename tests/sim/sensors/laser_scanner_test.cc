@@ -176,7 +176,7 @@ TEST(LaserScannerTest, DropoutRateMatchesProbability) {
   int dropped = 0, total = 0;
   for (int s = 0; s < 200; ++s) {
     const LaserScan scan = laser.Scan(caster, s, PoseAtTilt(0.0));
-    for (uint8_t f : scan.max_range) dropped += f;
+    for (uint8_t f : scan.max_range) dropped += f == LaserScan::kBeamInvalid;
     total += static_cast<int>(scan.max_range.size());
   }
   const double rate = static_cast<double>(dropped) / total;
