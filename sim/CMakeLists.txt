@@ -32,12 +32,18 @@ simloc_module(simloc_sim_evaluation evaluation PUBLIC simloc_sim_scenario simloc
 simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics simloc_sim_world simloc_sim_scenario
               simloc_localizer_map simloc_localizer_filter simloc_localizer_models
               PRIVATE simloc_sim_scene simloc_sim_sensors OpenMP::OpenMP_CXX)
+# coag: COAG Table I (feature errors against a reference map at random poses), its Fig. 9 picture and the
+# COAG benchmark engine.
+simloc_module(simloc_sim_coag coag PUBLIC simloc_sim_world simloc_sim_robot simloc_localizer_coag
+              simloc_localizer_map PRIVATE simloc_sim_sensors simloc_sim_bench simloc_localizer_mcl
+              ${OpenCV_LIBS} OpenMP::OpenMP_CXX)
+target_include_directories(simloc_sim_coag SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_library(simloc_sim INTERFACE)
 target_link_libraries(simloc_sim INTERFACE simloc_sim_common simloc_sim_world simloc_sim_robot
                       simloc_sim_physics simloc_sim_scene simloc_sim_sensors simloc_sim_control
                       simloc_sim_mapping simloc_sim_scenario simloc_sim_recording simloc_sim_evaluation
-                      simloc_sim_bench)
+                      simloc_sim_bench simloc_sim_coag)
 
 file(GLOB SIMLOC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(simloc ${SIMLOC_CLI_SOURCES})

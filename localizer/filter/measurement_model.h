@@ -11,6 +11,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "localizer/common/beam_set.h"
 #include "localizer/common/messages.h"
@@ -30,6 +31,21 @@ struct BeamFit {
   double hit_share = std::numeric_limits<double>::quiet_NaN();
 };
 
+// What the localizer knows of an update's scans beside the scans themselves (for models that need gravity or
+// the motion during a sweep, such as COAG's level sweep frame): per scan, the planar odometry pose of the base
+// at the scan in the base at the update (the motion already applied to its T_base_laser) and the IMU's
+// roll and pitch then; and the IMU's roll and pitch at the update.
+struct ScanMotion {
+  Eigen::Isometry3d T_update_scan = Eigen::Isometry3d::Identity();
+  bool attitude_valid = false;
+  double roll_rad = 0.0, pitch_rad = 0.0;
+};
+struct UpdateContext {
+  std::vector<ScanMotion> scans;  // empty, or one per scan
+  bool attitude_valid = false;
+  double roll_rad = 0.0, pitch_rad = 0.0;
+};
+
 class MeasurementModel {
  public:
   virtual ~MeasurementModel() = default;
@@ -38,6 +54,11 @@ class MeasurementModel {
   // each expressed in the base frame at the update: scan.T_base_laser already carries the odometry motion
   // between the scan and the update.
   virtual BeamSet SelectBeams(std::span<const LaserScan> scans) const { return BeamSetFromScans(scans); }
+  // The same with the update's context; default: the context is not needed.
+  virtual BeamSet SelectBeams(std::span<const LaserScan> scans, const UpdateContext& context) const {
+    (void)context;
+    return SelectBeams(scans);
+  }
 
   // predicted_m_out[p * beams.size() + j]: the range beam j is predicted to measure from particle p, in
   // [0, model max range]; the max range means no return. predicted_m_out.size() == particles.size() *

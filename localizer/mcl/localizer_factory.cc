@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "localizer/coag/coag_model.h"
 #include "localizer/common/input_error.h"
 
 namespace simloc {
@@ -23,6 +24,11 @@ const std::vector<Algorithm>& Algorithms() {
       {"mcl",
        [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
          return std::make_unique<MclLocalizer>(std::move(map), spec.mcl);
+       }},
+      {"coag",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         auto model = std::make_unique<CoagModel>(map, spec.mcl.beam, spec.coag);
+         return std::make_unique<MclLocalizer>(std::move(map), spec.mcl, std::move(model));
        }},
   };
   return table;

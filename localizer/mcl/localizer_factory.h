@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "localizer/coag/coag_features.h"
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
 #include "localizer/mcl/mcl_localizer.h"
@@ -18,6 +19,7 @@ namespace simloc {
 struct LocalizerSpec {
   std::string algorithm = "mcl";  // one of KnownLocalizerAlgorithms()
   MclParams mcl;                  // algorithm "mcl": passive Monte Carlo localization
+  CoagParams coag;                // algorithm "coag": the same MCL with the COAG model (mcl.beam scores its beams)
 };
 
 // The algorithm names MakeLocalizer accepts, in table order.

@@ -155,17 +155,26 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   if (!trigger && skipped_) pending_.push_back(std::move(*skipped_));
   std::vector<LaserScan> scans;
   scans.reserve(pending_.size() + 1);
+  UpdateContext context;
+  context.attitude_valid = imu_.valid;
+  context.roll_rad = imu_.roll_rad;
+  context.pitch_rad = imu_.pitch_rad;
   const Eigen::Isometry3d T_base_now_odom = T_odom_now.inverse();
   for (PendingScan& kept : pending_) {
     scans.push_back(std::move(kept.scan));
-    scans.back().T_base_laser = T_base_now_odom * kept.T_odom_base * scans.back().T_base_laser;
+    const Eigen::Isometry3d T_update_scan = T_base_now_odom * kept.T_odom_base;
+    scans.back().T_base_laser = T_update_scan * scans.back().T_base_laser;
+    context.scans.push_back({T_update_scan, kept.imu.valid, kept.imu.roll_rad, kept.imu.pitch_rad});
   }
-  if (trigger) scans.push_back(*trigger);
+  if (trigger) {
+    scans.push_back(*trigger);
+    context.scans.push_back({Eigen::Isometry3d::Identity(), imu_.valid, imu_.roll_rad, imu_.pitch_rad});
+  }
   pending_.clear();
   skipped_.reset();
   pending_stride_ = 1;
   pending_arrivals_ = 0;
-  const BeamSet beams = model_->SelectBeams(scans);
+  const BeamSet beams = model_->SelectBeams(scans, context);
   const CorrectionResult result = filter_.Correct(*model_, beams);
   const auto end = std::chrono::steady_clock::now();
 
@@ -210,12 +219,12 @@ void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T
   const std::size_t capacity = static_cast<std::size_t>(params_.max_scans_per_update - 1);
   if (capacity == 0) return;
   if (pending_arrivals_++ % pending_stride_ != 0) {
-    skipped_ = PendingScan{scan, T_odom_base};
+    skipped_ = PendingScan{scan, T_odom_base, imu_};
     return;
   }
   if (pending_.size() == capacity && capacity == 1) {
     // Room for one: it keeps the oldest, the newest waits as the skipped one.
-    skipped_ = PendingScan{scan, T_odom_base};
+    skipped_ = PendingScan{scan, T_odom_base, imu_};
     return;
   }
   skipped_.reset();
@@ -227,7 +236,7 @@ void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T
     pending_stride_ *= 2;
     pending_arrivals_ = 1;
   }
-  pending_.push_back({scan, T_odom_base});
+  pending_.push_back({scan, T_odom_base, imu_});
 }
 
 PoseEstimate MclLocalizer::Estimate() const {

@@ -117,6 +117,7 @@ class MclLocalizer final : public Localizer {
   struct PendingScan {
     LaserScan scan;
     Eigen::Isometry3d T_odom_base;
+    ImuAttitude imu;  // the IMU attitude at its arrival (UpdateContext)
   };
   std::vector<PendingScan> pending_;
   std::optional<PendingScan> skipped_;  // the latest arrival the thinning did not keep

@@ -179,6 +179,7 @@ void BuildCommand(const BuildOptions& o) {
     params.seed = o.seed;
     if (o.samples) params.samples_per_axis = o.samples;
     extra["aerial"] = {{"height_noise_sigma_m", params.height_noise_sigma_m},
+                       {"edge_smoothing_sigma_m", params.edge_smoothing_sigma_m},
                        {"offset_m", {params.offset_x_m, params.offset_y_m}},
                        {"miss_thin_probability", params.miss_thin_probability},
                        {"seed", params.seed}};

@@ -76,6 +76,34 @@ std::optional<double> TerrainHeight(const Heightfield& terrain, double x_m, doub
   return terrain.HeightAt(x_m, y_m);
 }
 
+// Separable Gaussian blur of the known cells (sigma in cells, kernel to 3 sigma); unknown cells stay unknown
+// and do not contribute.
+std::vector<float> SmoothHeights(const MapGrid& grid, const std::vector<float>& heights, double sigma_cells) {
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_cells)));
+  std::vector<double> kernel(2 * radius + 1);
+  for (int k = -radius; k <= radius; ++k) kernel[k + radius] = std::exp(-0.5 * k * k / (sigma_cells * sigma_cells));
+  auto pass = [&](const std::vector<float>& in, bool along_x) {
+    std::vector<float> out(in.size(), std::numeric_limits<float>::quiet_NaN());
+    for (int j = 0; j < grid.rows; ++j)
+      for (int i = 0; i < grid.cols; ++i) {
+        const std::size_t c = static_cast<std::size_t>(j) * grid.cols + i;
+        if (std::isnan(in[c])) continue;
+        double sum = 0, weight = 0;
+        for (int k = -radius; k <= radius; ++k) {
+          const int ii = along_x ? i + k : i, jj = along_x ? j : j + k;
+          if (ii < 0 || jj < 0 || ii >= grid.cols || jj >= grid.rows) continue;
+          const float h = in[static_cast<std::size_t>(jj) * grid.cols + ii];
+          if (std::isnan(h)) continue;
+          sum += kernel[k + radius] * h;
+          weight += kernel[k + radius];
+        }
+        out[c] = static_cast<float>(sum / weight);
+      }
+    return out;
+  };
+  return pass(pass(heights, true), false);
+}
+
 [[noreturn]] void Bad(const std::string& key, const std::string& reason) {
   throw InputError("<map builder>", 0, key, reason);
 }
@@ -103,6 +131,7 @@ AerialSurveyParams AerialSurveyParams::Exact(double cell_m) {
   AerialSurveyParams p;
   p.cell_m = cell_m;
   p.height_noise_sigma_m = 0.0;
+  p.edge_smoothing_sigma_m = 0.0;
   p.offset_x_m = p.offset_y_m = 0.0;
   p.miss_thin_probability = 0.0;
   return p;
@@ -112,6 +141,8 @@ void AerialSurveyParams::Validate() const {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
   if (samples_per_axis < 1 || samples_per_axis > 16) Bad("samples_per_axis", "must be in 1..16");
   if (!(height_noise_sigma_m >= 0)) Bad("height_noise_sigma_m", "must be >= 0");
+  if (!(edge_smoothing_sigma_m >= 0) || !std::isfinite(edge_smoothing_sigma_m))
+    Bad("edge_smoothing_sigma_m", "must be a finite number >= 0");
   if (!std::isfinite(offset_x_m) || !std::isfinite(offset_y_m)) Bad("offset", "must be finite");
   if (!(miss_thin_probability >= 0 && miss_thin_probability <= 1)) Bad("miss_thin_probability", "must be in [0, 1]");
   if (!(thin_max_width_m >= 0)) Bad("thin_max_width_m", "must be >= 0");
@@ -171,12 +202,13 @@ ElevationMap BuildAerialElevationMap(const WorldRaycaster& caster, const AerialS
           break;
         }
       }
-    if (best > -kInf) {
-      const double noise =
-          params.height_noise_sigma_m > 0 ? params.height_noise_sigma_m * HashGaussian(params.seed, kStreamHeightNoise, c) : 0.0;
-      heights[c] = static_cast<float>(best + noise);
-    }
+    if (best > -kInf) heights[c] = static_cast<float>(best);
   }
+  if (params.edge_smoothing_sigma_m > 0) heights = SmoothHeights(grid, heights, params.edge_smoothing_sigma_m / grid.cell_m);
+  if (params.height_noise_sigma_m > 0)
+    for (long c = 0; c < num_cells; ++c)
+      if (!std::isnan(heights[c]))
+        heights[c] += static_cast<float>(params.height_noise_sigma_m * HashGaussian(params.seed, kStreamHeightNoise, c));
   return ElevationMap(grid, std::move(heights));
 }
 

@@ -21,12 +21,18 @@ namespace simloc::sim {
 // A grid of cell_m cells covering the world's horizontal bounds. Throws InputError when cell_m is not > 0.
 MapGrid GridCoveringWorld(const WorldDescription& world, double cell_m);
 
-// Aerial LIDAR survey. Defaults resemble the inaccurate aerial map of the COAG paper: 0.25 m cells, 0.1 m height
-// noise, a 0.3 m / -0.2 m misregistration and half the thin objects (poles, thin trunks) missed.
+// Aerial LIDAR survey: the top surface per cell only (canopies closed over their trunks, nothing under
+// bridges and eaves), then the survey's errors. Defaults: an airborne-LiDAR DSM of about USGS 3DEP quality
+// level 2 (docs/maps.md, "Aerial survey error model", for the sources): 0.25 m cells, edges smoothed by the
+// gridding of ~0.7 m-spaced pulses (Gaussian, sigma 0.35 m), 0.15 m vertical noise, a 0.3 m / -0.2 m
+// misregistration and half the thin objects (poles, thin trunks) missed.
 struct AerialSurveyParams {
   double cell_m = 0.25;
   int samples_per_axis = 3;               // samples x samples probes per cell, at the sub-cell centres
-  double height_noise_sigma_m = 0.1;      // Gaussian, independent per cell
+  // Gaussian blur of the top surface before the noise [m] (0: none): a DSM interpolated from pulses spaced
+  // ~0.7 m apart turns every wall and canopy edge into a ramp about one pulse spacing wide.
+  double edge_smoothing_sigma_m = 0.35;
+  double height_noise_sigma_m = 0.15;     // Gaussian, independent per cell
   double offset_x_m = 0.3;                // misregistration: the map shows at x what the world has at x - offset
   double offset_y_m = -0.2;
   double miss_thin_probability = 0.5;     // per thin shape

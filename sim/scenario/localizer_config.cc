@@ -52,9 +52,38 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-void ParseAlgorithm(const YamlReader& r, MclParams& p) {
-  const std::string kind = r.GetEnum("kind", {"passive"}, "passive");
-  (void)kind;
+// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN]}.
+void ParseCoag(const YamlReader& r, CoagParams& c) {
+  c.partition_rad = DegToRad(r.GetInRange("partition_deg", 0.1, 180.0, RadToDeg(c.partition_rad)));
+  c.epsilon_m = r.GetPositive("epsilon_m", c.epsilon_m);
+  c.min_range_m = r.GetNonNegative("min_range_m", c.min_range_m);
+  if (r.Has("classes")) {
+    const YamlReader list = r.Child("classes");
+    if (!list.IsSequence()) r.Fail("classes", "expected a list such as [CO, PCO]");
+    c.use_class = {false, false, false, false};
+    for (const YamlReader& item : list.Items()) {
+      const std::string name = item.As<std::string>();
+      bool known = false;
+      for (int k = 0; k < kNumCoagClasses; ++k)
+        if (name == CoagClassName(static_cast<CoagClass>(k))) c.use_class[k] = known = true;
+      if (!known) r.Fail("classes", "unknown COAG class '" + name + "' (known: CO, PCO, NCO, UN)");
+    }
+  }
+  ValidateAt(r, [&] { c.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseAlgorithm(const YamlReader& r, LocalizerConfig& config) {
+  MclParams& p = config.mcl;
+  const std::string kind = r.GetEnum("kind", {"passive", "coag"}, "passive");
+  if (kind == "coag") {
+    // COAG classifies whole sweeps: a sweep is required, and the update waits for each half-sweep.
+    if (!r.Has("sweep")) r.FailHere("kind coag needs a `sweep` (its features come from a tilt sweep)");
+    config.algorithm = "coag";
+    p.update_trigger = MclParams::UpdateTrigger::kSweep;
+    p.max_scans_per_update = 1000;
+    if (auto c = r.OptionalChild("coag")) ParseCoag(*c, config.coag);
+  }
   const bool has_tilt = r.Has("tilt_deg"), has_sweep = r.Has("sweep");
   if (has_tilt && has_sweep) r.FailHere("give either `tilt_deg` or `sweep`, not both");
   if (has_sweep) {
@@ -136,7 +165,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   LocalizerConfig c;
   MclParams& p = c.mcl;
   ParseMap(section.Child("map"), scenario, c.map);
-  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, p);
+  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, c);
   p.filter.num_particles = section.Get<int>("particles", 1000);
   if (p.filter.num_particles < 1 || p.filter.num_particles > 5'000'000)
     section.Fail("particles", "must be in [1, 5000000]");
@@ -149,7 +178,9 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   p.filter.terrain.use_imu_attitude = section.Get<bool>("use_imu_attitude", true);
   p.filter.resample_ess_fraction = section.GetInRange("resample_ess_fraction", 0.0, 1.0, p.filter.resample_ess_fraction);
   if (auto u = section.OptionalChild("update")) {
-    const bool sweep = u->GetEnum("trigger", {"motion", "sweep"}, "motion") == "sweep";
+    const bool sweep =
+        u->GetEnum("trigger", {"motion", "sweep"}, c.algorithm == "coag" ? "sweep" : "motion") == "sweep";
+    if (!sweep && c.algorithm == "coag") u->Fail("trigger", "kind coag updates once per half-sweep: use `sweep`");
     p.update_trigger = sweep ? MclParams::UpdateTrigger::kSweep : MclParams::UpdateTrigger::kMotion;
     p.update_min_trans_m = u->GetNonNegative("min_trans_m", p.update_min_trans_m);
     p.update_min_rot_rad = DegToRad(u->GetNonNegative("min_rot_deg", RadToDeg(p.update_min_rot_rad)));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "localizer/coag/coag_features.h"
 #include "localizer/mcl/mcl_localizer.h"
 #include "sim/scenario/scenario.h"
 #include "sim/common/yaml_reader.h"
@@ -32,6 +33,8 @@ struct LocalizerConfig {
   MapSpec map;
   MclParams mcl;  // T_world_base_init is the scenario's start pose; seeds derive from the scenario seed
   std::string beam_preset = "mls";  // mls | coag (which defaults the noise.beam keys start from)
+  std::string algorithm = "mcl";    // the LocalizerSpec algorithm: mcl (kind passive) | coag (kind coag)
+  CoagParams coag;                  // kind coag: algorithm.coag
 };
 
 // One `expect:` entry: metric name, comparison and threshold.

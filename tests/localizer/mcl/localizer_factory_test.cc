@@ -26,7 +26,7 @@ LocalizerSpec TrackingSpec(int particles) {
 }
 
 TEST(LocalizerFactoryTest, MclIsKnownAndBuildsAnMclLocalizerWithTheSpecsParams) {
-  EXPECT_EQ(KnownLocalizerAlgorithms(), std::vector<std::string>{"mcl"});
+  EXPECT_EQ(KnownLocalizerAlgorithms(), (std::vector<std::string>{"mcl", "coag"}));
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   std::unique_ptr<Localizer> localizer = MakeLocalizer(TrackingSpec(123), map);
   ASSERT_NE(localizer, nullptr);
@@ -52,14 +52,14 @@ TEST(LocalizerFactoryTest, MclIsKnownAndBuildsAnMclLocalizerWithTheSpecsParams) 
 TEST(LocalizerFactoryTest, UnknownAlgorithmIsBadInputNamingTheKnownOnes) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   LocalizerSpec spec = TrackingSpec(50);
-  spec.algorithm = "coag";
+  spec.algorithm = "active";
   try {
     MakeLocalizer(spec, map);
     FAIL() << "an unknown algorithm must throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "algorithm");
-    EXPECT_NE(e.reason().find("'coag'"), std::string::npos) << e.reason();
-    EXPECT_NE(e.reason().find("known: mcl"), std::string::npos) << e.reason();
+    EXPECT_NE(e.reason().find("'active'"), std::string::npos) << e.reason();
+    EXPECT_NE(e.reason().find("known: mcl, coag"), std::string::npos) << e.reason();
   }
 }
 

@@ -114,6 +114,24 @@ TEST_F(MapBuilderTest, AerialErrorsAreSeededAndThreadIndependent) {
   EXPECT_NEAR(std::sqrt(sum_sq / n), params.height_noise_sigma_m, 0.02);
 }
 
+TEST_F(MapBuilderTest, AerialEdgeSmoothingTurnsTheRoofEdgeIntoARamp) {
+  AerialSurveyParams params = AerialSurveyParams::Exact();
+  params.edge_smoothing_sigma_m = 0.35;
+  const ElevationMap smooth = BuildAerialElevationMap(caster_, params);
+  // The roof slab spans x in [4.5, 7.5] at 2.7 m: well inside it keeps its height, at its edge it is about
+  // halfway, 0.5 m outside it is raised but below the roof, and far out the ground is untouched.
+  EXPECT_NEAR(smooth.GroundHeights(6.05, 5.05).at(0), 2.7, kHeightTolerance);
+  const double at_edge = smooth.GroundHeights(7.5 + 0.125, 5.05).at(0);
+  EXPECT_GT(at_edge, 0.6);
+  EXPECT_LT(at_edge, 2.1);
+  const double outside = smooth.GroundHeights(8.0 + 0.125, 5.05).at(0);
+  EXPECT_GT(outside, 0.02);
+  EXPECT_LT(outside, at_edge);
+  EXPECT_NEAR(smooth.GroundHeights(-5.0, 5.0).at(0), 0.0, kHeightTolerance);
+  params.edge_smoothing_sigma_m = -1;
+  EXPECT_THROW(BuildAerialElevationMap(caster_, params), InputError);
+}
+
 TEST_F(MapBuilderTest, AerialSurveyMissesThinObjectsWithTheGivenProbability) {
   AerialSurveyParams params = AerialSurveyParams::Exact();
   params.miss_thin_probability = 1.0;

@@ -1,0 +1,154 @@
+// COAG sweep assembly and Algorithm 1 (see coag_features.h).
+#include "localizer/coag/coag_features.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "localizer/common/input_error.h"
+
+namespace simloc {
+namespace {
+
+// Roll then pitch about fixed axes (REP-103, yaw left out): the base's attitude against the level frame.
+Eigen::Matrix3d RollPitch(bool valid, double roll_rad, double pitch_rad) {
+  if (!valid) return Eigen::Matrix3d::Identity();
+  return (Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+}  // namespace
+
+const char* CoagClassName(CoagClass c) {
+  switch (c) {
+    case CoagClass::kCO: return "CO";
+    case CoagClass::kPCO: return "PCO";
+    case CoagClass::kNCO: return "NCO";
+    case CoagClass::kUN: return "UN";
+  }
+  return "?";
+}
+
+void CoagParams::ValidateOrThrow() const {
+  if (!(partition_rad > 0.0) || partition_rad > M_PI)
+    throw InputError("", 0, "coag.partition_deg", "must be in (0, 180] deg");
+  if (!(epsilon_m > 0.0) || !std::isfinite(epsilon_m)) throw InputError("", 0, "coag.epsilon_m", "must be a finite number > 0");
+  if (!(min_range_m >= 0.0)) throw InputError("", 0, "coag.min_range_m", "must be >= 0");
+  bool any = false;
+  for (bool u : use_class) any = any || u;
+  if (!any) throw InputError("", 0, "coag.classes", "must name at least one of CO, PCO, NCO, UN");
+}
+
+LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateContext& context, double min_range_m) {
+  if (!context.scans.empty() && context.scans.size() != scans.size())
+    throw std::invalid_argument("AssembleLevelSweep: context.scans must be empty or one per scan");
+  LevelSweep sweep;
+  const Eigen::Matrix3d R_level_base_now = RollPitch(context.attitude_valid, context.roll_rad, context.pitch_rad);
+  sweep.T_level_base.linear() = R_level_base_now;
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    const LaserScan& scan = scans[s];
+    // The scan's level frame is the update's moved by the planar odometry; its base is tilted in it by the
+    // IMU attitude at the scan. Without a context the scan was taken at the update.
+    Eigen::Isometry3d T_level_laser;
+    if (context.scans.empty()) {
+      T_level_laser = sweep.T_level_base * scan.T_base_laser;
+    } else {
+      const ScanMotion& m = context.scans[s];
+      Eigen::Isometry3d T_levelthen_basethen = Eigen::Isometry3d::Identity();
+      T_levelthen_basethen.linear() = RollPitch(m.attitude_valid, m.roll_rad, m.pitch_rad);
+      // scan.T_base_laser = T_update_scan * T_basethen_laser (the localizer moved it).
+      T_level_laser = m.T_update_scan * T_levelthen_basethen * m.T_update_scan.inverse() * scan.T_base_laser;
+    }
+    const Eigen::Vector3d origin = T_level_laser.translation();
+    const std::size_t n = std::min(scan.angles_rad.size(), scan.ranges_m.size());
+    for (std::size_t b = 0; b < n; ++b) {
+      if (b < scan.max_range.size() && scan.max_range[b]) continue;
+      const double r = scan.ranges_m[b];
+      if (!(r >= min_range_m) || !std::isfinite(r) || r >= scan.max_range_m) continue;
+      const double a = scan.angles_rad[b];
+      SweepPoint p;
+      p.p_level_m = T_level_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      p.origin_level_m = origin;
+      p.stamp_s = scan.stamp_s;
+      p.scan = static_cast<int>(s);
+      p.beam = static_cast<int>(b);
+      sweep.points.push_back(p);
+    }
+    sweep.polar_origin_level_m = origin;
+  }
+  return sweep;
+}
+
+std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const CoagParams& params) {
+  params.ValidateOrThrow();
+  const int num_partitions = static_cast<int>(std::ceil(2.0 * M_PI / params.partition_rad - 1e-9));
+  struct State {
+    int n = 0;       // points seen (Algorithm 1, lines 5-8)
+    int np = -1;     // nearest point
+    double r_np = 0;
+    CoagClass c = CoagClass::kUN;
+  };
+  std::vector<State> state(num_partitions);
+  // Algorithm 1 takes one sensing point per tilt and partition (lines 3-9); a scan with several beams in a
+  // partition gives it its nearest one (smallest r), so the comparisons follow the tilt order.
+  struct Candidate {
+    int scan = -1, point = -1;
+    double r = 0;
+  };
+  std::vector<Candidate> candidate(num_partitions);
+  const double eps = params.epsilon_m;
+  auto classify = [&](int k) {  // feeds partition k's candidate to its state (lines 10-22)
+    const Candidate& cand = candidate[k];
+    if (cand.point < 0) return;
+    State& st = state[k];
+    const double r = cand.r;
+    if (st.n++ == 0) {  // lines 10-11
+      st.np = cand.point;
+      st.r_np = r;
+      st.c = CoagClass::kUN;
+    } else if (r > st.r_np + eps) {  // lines 13-14
+      st.c = CoagClass::kCO;
+    } else if (std::abs(r - st.r_np) < eps) {  // lines 15-17
+      st.c = CoagClass::kPCO;
+      st.np = cand.point;
+      st.r_np = r;
+    } else if (r < st.r_np - eps) {  // lines 18-20
+      st.c = CoagClass::kNCO;
+      st.np = cand.point;
+      st.r_np = r;
+    }
+  };
+  const Eigen::Vector3d& o = sweep.polar_origin_level_m;
+  for (std::size_t i = 0; i < sweep.points.size(); ++i) {
+    const Eigen::Vector3d d = sweep.points[i].p_level_m - o;
+    const double r = std::hypot(d.x(), d.y());
+    const double phi = std::atan2(d.y(), d.x());  // [-pi, pi]
+    const int k = std::clamp(static_cast<int>(std::floor((phi + M_PI) / params.partition_rad)), 0, num_partitions - 1);
+    Candidate& cand = candidate[k];
+    const int scan = sweep.points[i].scan;
+    if (cand.scan == scan) {
+      if (r < cand.r) cand = Candidate{scan, static_cast<int>(i), r};
+      continue;
+    }
+    classify(k);
+    cand = Candidate{scan, static_cast<int>(i), r};
+  }
+  for (int k = 0; k < num_partitions; ++k) classify(k);
+  std::vector<CoagFeature> features;
+  for (int k = 0; k < num_partitions; ++k) {
+    const State& st = state[k];
+    if (st.n == 0) continue;
+    CoagFeature f;
+    f.point = st.np;
+    f.cls = st.c;
+    f.partition = k;
+    f.points_in_partition = st.n;
+    const Eigen::Vector3d d = sweep.points[st.np].p_level_m - o;
+    f.r_m = std::hypot(d.x(), d.y());
+    f.phi_rad = std::atan2(d.y(), d.x());
+    f.z_m = d.z();
+    features.push_back(f);
+  }
+  return features;
+}
+
+}  // namespace simloc

@@ -1,0 +1,83 @@
+// COAG features (Kwon & Song, "COAG feature for outdoor localization with an elevation map", Sections 3.2-3.3):
+// the points of one tilt sweep put into one level local frame (IMU roll and pitch, odometry motion during the
+// sweep), then Algorithm 1 per partition of alpha in the polar angle phi: the nearest point of the partition and
+// its class, CO (commonly observed from air and ground), PCO (potentially so), NCO (not) or UN (unknown).
+//
+// Tie rules where the paper leaves a choice (docs/coag.md):
+// - The comparison loop of Algorithm 1 starts at the second point (the paper writes i = 1, which would compare
+//   the first point with itself and make every single-point partition PCO, against its own text: "that sensing
+//   point will remain as a UN point").
+// - |r_i - r_np| == epsilon exactly matches none of lines 13, 15, 18: the class and the nearest point stay.
+// - The class is the one the last matching comparison set (the paper's loop overwrites C_np each time).
+// - Algorithm 1 takes one point per tilt and partition (its lines 3-9); where one scan puts several beams into
+//   a partition (1 deg beams, 2 deg partitions, and the beams' azimuth drifts with tilt under roll), the
+//   scan's nearest of them (smallest r) is that point. Scans are taken in sweep order. No-return beams and
+//   readings under min_range_m are not sensing points.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/StdVector>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "localizer/common/messages.h"
+#include "localizer/filter/measurement_model.h"
+
+namespace simloc {
+
+enum class CoagClass : int16_t { kCO = 0, kPCO = 1, kNCO = 2, kUN = 3 };
+inline constexpr int kNumCoagClasses = 4;
+const char* CoagClassName(CoagClass c);  // "CO", "PCO", "NCO", "UN"
+
+struct CoagParams {
+  double partition_rad = 2.0 * M_PI / 180.0;  // alpha: width of one partition in phi [rad]
+  // epsilon: two horizontal ranges closer than this count as the same vertical surface [m]. Default 0.1 m:
+  // 7 sigma of the difference of two 1 cm-noise readings, plus room for the few cm a wall's r moves within
+  // one 2 deg partition; small enough that the underside of an overhang 3.5 m or more above the laser, whose r
+  // shrinks by >= 0.12 m per 1 deg tilt step up to 45 deg, stays NCO (docs/coag.md).
+  double epsilon_m = 0.1;
+  double min_range_m = 0.1;  // shorter readings are not sensing points (robot self-hits)
+  // Which classes the measurement model uses (index = CoagClass); default CO and PCO, as the paper.
+  std::array<bool, kNumCoagClasses> use_class = {true, true, false, false};
+  void ValidateOrThrow() const;  // InputError
+};
+
+// One sensing point of a sweep in the level local frame L: origin at the base at the update, x along the
+// base's heading projected on the level plane, z up (gravity from the IMU).
+struct SweepPoint {
+  Eigen::Vector3d p_level_m;       // the point
+  Eigen::Vector3d origin_level_m;  // the laser origin at its scan
+  double stamp_s = 0.0;
+  int scan = 0;  // index in the update's scans
+  int beam = 0;  // index in that scan
+};
+
+struct LevelSweep {
+  std::vector<SweepPoint> points;  // sweep order
+  // Base frame at the update in L: pure roll/pitch rotation (identity when the attitude is not known).
+  Eigen::Isometry3d T_level_base = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d polar_origin_level_m = Eigen::Vector3d::Zero();  // origin of (r, phi, z): the last laser origin
+};
+
+// The sensing points of `scans` (one update's, T_base_laser already moved into the update's base frame) in L.
+// context.scans[i] gives scan i's planar motion and IMU attitude; an empty context means every scan was taken
+// at the update, level. Throws std::invalid_argument when context.scans is neither empty nor one per scan.
+LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateContext& context, double min_range_m);
+
+struct CoagFeature {
+  int point = 0;  // index into LevelSweep::points of the nearest point
+  CoagClass cls = CoagClass::kUN;
+  int partition = 0;
+  int points_in_partition = 0;  // n of Algorithm 1: scans that put a point into the partition
+  double r_m = 0.0, phi_rad = 0.0, z_m = 0.0;  // the nearest point, polar about polar_origin_level_m
+};
+
+// Algorithm 1 over all partitions in one pass over the points (O(n) time, O(2 pi / alpha) memory); one
+// feature per non-empty partition, in partition order.
+std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const CoagParams& params);
+
+}  // namespace simloc

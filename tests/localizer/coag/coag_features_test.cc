@@ -1,0 +1,189 @@
+// Algorithm 1 and the level sweep frame on hand-built sweeps: the four cases of the paper's Fig. 8 (CO: a low
+// wall before a far building; PCO: a wall taller than the sweep reaches; NCO: the underside of a bridge deck;
+// UN: one return only), level and with roll, pitch and driving during the sweep.
+#include "localizer/coag/coag_features.h"
+
+#include <gtest/gtest.h>
+
+#include "localizer/common/input_error.h"
+#include "tests/localizer/test_support/coag_sweep_scene.h"
+
+namespace simloc {
+namespace {
+
+using coag_test::Box;
+using coag_test::MakeSweep;
+using coag_test::SweepSpec;
+
+constexpr double kTolerance = 1e-6;
+
+SweepSpec CoScene() {  // a 1.2 m wall at 5 m, a tall building behind it at 15 m
+  SweepSpec s;
+  s.boxes = {{{5, -10, -1}, {5.5, 10, 1.2}}, {{15, -20, -1}, {20, 20, 30}}};
+  return s;
+}
+SweepSpec PcoScene() {  // a wall at 5 m, 20 m high: the 45 deg sweep reaches ~5.5 m
+  SweepSpec s;
+  s.boxes = {{{5, -10, -1}, {6, 10, 20}}};
+  return s;
+}
+SweepSpec NcoScene() {  // under a bridge deck (5-6 m high, to 10 m ahead), a low building at 15 m beyond it
+  SweepSpec s;
+  s.boxes = {{{-5, -10, 5.0}, {10, 10, 6.0}}, {{15, -20, -1}, {20, 20, 1.0}}};
+  return s;
+}
+SweepSpec UnScene() {  // a bar at the laser's height, nothing else; 10 deg tilt steps: one return
+  SweepSpec s;
+  s.boxes = {{{5, -10, 0.2}, {5.2, 10, 1.1}}};
+  s.tilt_step_deg = 10.0;
+  s.tilt_to_deg = -40.0;
+  return s;
+}
+
+CoagFeature OnlyFeature(const SweepSpec& spec, const CoagParams& params = {}) {
+  const coag_test::Sweep sweep = MakeSweep(spec);
+  const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, params.min_range_m);
+  const std::vector<CoagFeature> f = ExtractCoagFeatures(level, params);
+  EXPECT_EQ(f.size(), 1u);
+  return f.empty() ? CoagFeature{} : f.front();
+}
+
+// A fan of beams over +-20 deg (under roll a beam's azimuth drifts with the tilt, so one beam would cross
+// partitions); the feature of the partition [0, 2) deg straight ahead.
+CoagFeature AheadFeature(SweepSpec spec, const CoagParams& params = {}) {
+  spec.beam_angles_deg.clear();
+  for (int a = -20; a <= 20; ++a) spec.beam_angles_deg.push_back(a);
+  const coag_test::Sweep sweep = MakeSweep(spec);
+  const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, params.min_range_m);
+  for (const CoagFeature& f : ExtractCoagFeatures(level, params))
+    if (f.phi_rad >= 0.0 && f.phi_rad < params.partition_rad) return f;
+  ADD_FAILURE() << "no feature straight ahead";
+  return {};
+}
+
+struct Attitude {
+  double roll_deg, pitch_deg, drive_m;
+};
+class Fig8Cases : public ::testing::TestWithParam<Attitude> {
+ protected:
+  SweepSpec With(SweepSpec s) const {
+    s.roll_rad = GetParam().roll_deg * M_PI / 180.0;
+    s.pitch_rad = GetParam().pitch_deg * M_PI / 180.0;
+    s.drive_m = GetParam().drive_m;
+    return s;
+  }
+};
+
+TEST_P(Fig8Cases, LowWallBeforeFarBuildingIsCO) {
+  const CoagFeature f = AheadFeature(With(CoScene()));
+  EXPECT_EQ(f.cls, CoagClass::kCO);
+  EXPECT_NEAR(f.r_m, 5.0, 0.05);  // the nearest point stays on the low wall
+  EXPECT_LT(f.z_m, 1.2 - 0.5 + 0.05);
+}
+
+TEST_P(Fig8Cases, TallWallIsPCO) {
+  const CoagFeature f = AheadFeature(With(PcoScene()));
+  EXPECT_EQ(f.cls, CoagClass::kPCO);
+  EXPECT_NEAR(f.r_m, 5.0, 0.05);
+  EXPECT_GT(f.z_m, 4.0);  // the nearest point moved up the wall with the tilt (line 17)
+}
+
+TEST_P(Fig8Cases, UndersideOfBridgeIsNCO) {
+  const CoagFeature f = AheadFeature(With(NcoScene()));
+  EXPECT_EQ(f.cls, CoagClass::kNCO);
+  EXPECT_NEAR(f.z_m, 4.5, 0.1);  // on the deck's underside, 4.5 m above the laser
+  EXPECT_LT(f.r_m, 5.5);
+}
+
+TEST_P(Fig8Cases, SingleReturnIsUN) {
+  const CoagFeature f = OnlyFeature(With(UnScene()));
+  EXPECT_EQ(f.cls, CoagClass::kUN);
+  EXPECT_EQ(f.points_in_partition, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(LevelAndTilted, Fig8Cases,
+                         ::testing::Values(Attitude{0, 0, 0}, Attitude{6, 0, 0}, Attitude{0, -5, 0},
+                                           Attitude{4, 5, 0.6}));
+
+TEST(LevelSweep, RollPitchAndDrivingPutAWallWhereItIs) {
+  SweepSpec s = PcoScene();
+  s.roll_rad = 0.08;
+  s.pitch_rad = -0.1;
+  s.drive_m = 0.8;
+  const coag_test::Sweep sweep = MakeSweep(s);
+  const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, 0.1);
+  ASSERT_FALSE(level.points.empty());
+  for (const SweepPoint& p : level.points) EXPECT_NEAR(p.p_level_m.x(), 5.0, kTolerance);
+  // Without the attitude the wall leans and moves: the frame is no longer level.
+  s.give_attitude = false;
+  const coag_test::Sweep blind = MakeSweep(s);
+  const LevelSweep wrong = AssembleLevelSweep(blind.scans, blind.context, 0.1);
+  double worst = 0.0;
+  for (const SweepPoint& p : wrong.points) worst = std::max(worst, std::abs(p.p_level_m.x() - 5.0));
+  EXPECT_GT(worst, 0.3);
+}
+
+TEST(LevelSweep, DownwardStartSeesTheGroundAsCO) {
+  // Section 3.3: the sweep may start below the horizon. Flat ground under a wall at 5 m: the ground point
+  // hit first is the nearest and everything above it is farther.
+  SweepSpec s;
+  s.boxes = {{{-50, -50, -1}, {50, 50, -0.5}}, {{8, -10, -1}, {9, 10, 20}}};
+  s.tilt_from_deg = 20.0;
+  s.tilt_to_deg = -45.0;
+  const CoagFeature f = AheadFeature(s);
+  EXPECT_EQ(f.cls, CoagClass::kCO);
+  EXPECT_NEAR(f.z_m, -1.0, 0.05);  // ground, 1 m below the laser
+}
+
+TEST(CoagFeatures, OnePointPerPartitionAcrossTheFan) {
+  SweepSpec s = PcoScene();
+  s.beam_angles_deg.clear();
+  for (int a = -30; a <= 30; ++a) s.beam_angles_deg.push_back(a);
+  const coag_test::Sweep sweep = MakeSweep(s);
+  CoagParams params;
+  const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, params.min_range_m);
+  const std::vector<CoagFeature> f = ExtractCoagFeatures(level, params);
+  // +-30 deg of beams: 30 partitions when level; tilted up to 45 deg the outer beams' azimuth opens to
+  // atan(tan 30 / cos 45) = 39 deg, so up to 40.
+  EXPECT_GE(f.size(), 30u);
+  EXPECT_LE(f.size(), 41u);
+  for (std::size_t i = 1; i < f.size(); ++i) EXPECT_LT(f[i - 1].partition, f[i].partition);
+  // Wider partitions: fewer features.
+  params.partition_rad = 10.0 * M_PI / 180.0;
+  EXPECT_LE(ExtractCoagFeatures(level, params).size(), 8u);
+}
+
+TEST(CoagFeatures, EpsilonDecidesBetweenPcoAndCo) {
+  // A wall that leans back 0.1 m per tilt step: within a 0.25 m margin it is one surface (PCO)...
+  SweepSpec s;
+  for (int k = 0; k < 12; ++k) s.boxes.push_back({{5.0 + 0.1 * k, -10, -1 + 0.4 * k}, {30, 10, -0.6 + 0.4 * k}});
+  s.tilt_step_deg = 4.0;
+  CoagParams params;
+  params.epsilon_m = 0.25;
+  EXPECT_EQ(OnlyFeature(s, params).cls, CoagClass::kPCO);
+  // ...with a 1 cm margin the later points are farther: CO.
+  params.epsilon_m = 0.01;
+  EXPECT_EQ(OnlyFeature(s, params).cls, CoagClass::kCO);
+}
+
+TEST(CoagParams, BadValuesThrow) {
+  CoagParams p;
+  p.epsilon_m = 0.0;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.partition_rad = -1.0;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.use_class = {false, false, false, false};
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+}
+
+TEST(LevelSweep, ContextMustMatchTheScans) {
+  const coag_test::Sweep sweep = MakeSweep(PcoScene());
+  UpdateContext bad = sweep.context;
+  bad.scans.pop_back();
+  EXPECT_THROW(AssembleLevelSweep(sweep.scans, bad, 0.1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace simloc
