@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <string>
 
 #include "localizer/common/pose.h"
@@ -103,6 +105,20 @@ TEST(LocalizerConfigTest, SweepTriggerTakesTheWholeSweepByDefault) {
   EXPECT_EQ(motion.mcl.max_scans_per_update, 1);
 }
 
+TEST(LocalizerConfigTest, CoagAlgorithmUpdatesPerHalfSweepWithItsClasses) {
+  const LocalizerConfig c = Parse(
+      "map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+      "algorithm: {kind: coag, sweep: {from_deg: 10, to_deg: -45}, coag: {partition_deg: 3, epsilon_m: 0.2, "
+      "classes: [CO, NCO]}}\n");
+  EXPECT_EQ(c.algorithm, "coag");
+  EXPECT_EQ(c.mcl.update_trigger, MclParams::UpdateTrigger::kSweep);
+  EXPECT_EQ(c.mcl.max_scans_per_update, 1000);
+  EXPECT_NEAR(c.coag.partition_rad, DegToRad(3.0), 1e-12);
+  EXPECT_DOUBLE_EQ(c.coag.epsilon_m, 0.2);
+  EXPECT_EQ(c.coag.use_class, (std::array<bool, 4>{true, false, true, false}));
+  EXPECT_EQ(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").algorithm, "mcl");
+}
+
 TEST(LocalizerConfigTest, ConvergedSection) {
   const LocalizerConfig c = Parse(R"(
 map: {build: {kind: mls}}
@@ -174,6 +190,17 @@ TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sometimes}\n", "trigger", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sweep, max_scans: 1}\n", "max_scans", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {truncate_sigmas: -1}}\n", "truncate_sigmas", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, tilt_deg: 0}\n", "algorithm", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, sweep: {}, coag: {classes: [XX]}}\n",
+       "classes", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, sweep: {}, coag: {classes: []}}\n",
+       "classes", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, sweep: {}, coag: {epsilon_m: 0}}\n",
+       "epsilon_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, sweep: {}, coag: {alpha: 2}}\n",
+       "alpha", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: coag, sweep: {}}\nupdate: {trigger: motion}\n",
+       "trigger", 4},
   };
   for (const Case& c : cases) {
     const InputError e = ParseError(c.yaml);
