@@ -11,5 +11,5 @@ for map in aerial exact-aerial mls; do
   nice -n 10 "$SIMLOC" coag table --world campus --poses "$POSES" --seed "$SEED" --map "$map" --json > "$OUT/table_$map.json"
   echo "$map: $(python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['table']; print(' '.join('%s %.2f m' % (k, v['mean_abs_error_m']) for k, v in t.items()))" "$OUT/table_$map.json")"
 done
-nice -n 10 "$SIMLOC" coag table --world campus --poses 1 --seed "$SEED" --picture "$OUT/coag_sweep.png" > /dev/null
+nice -n 10 "$SIMLOC" coag table --world campus --poses 1 --seed "${PICTURE_SEED:-3}" --picture "$OUT/coag_sweep.png" > /dev/null
 echo "picture: $OUT/coag_sweep.png"
