@@ -36,6 +36,8 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# Boost.Math (header-only): the t and normal distributions of the sweep statistics (sim/sweep/statistics.h).
+find_package(Boost 1.74 REQUIRED)
 # Double-precision Bullet: exact ray hits; the define and the libraries come together from pkg-config.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # OSMesa only, never libGL (see ../shared/DESIGN.md: libGL first in the link line draws nothing).

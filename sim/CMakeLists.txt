@@ -33,11 +33,14 @@ simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics simloc_sim_world 
               simloc_localizer_map simloc_localizer_filter simloc_localizer_models
               PRIVATE simloc_sim_scene simloc_sim_sensors OpenMP::OpenMP_CXX)
 
+# sweep: many seeds and configurations as `simloc run` processes, statistics (Boost.Math), reports, Slurm scripts.
+simloc_module(simloc_sim_sweep sweep PUBLIC simloc_sim_common PRIVATE nlohmann_json::nlohmann_json Boost::headers)
+
 add_library(simloc_sim INTERFACE)
 target_link_libraries(simloc_sim INTERFACE simloc_sim_common simloc_sim_world simloc_sim_robot
                       simloc_sim_physics simloc_sim_scene simloc_sim_sensors simloc_sim_control
                       simloc_sim_mapping simloc_sim_scenario simloc_sim_recording simloc_sim_evaluation
-                      simloc_sim_bench)
+                      simloc_sim_bench simloc_sim_sweep)
 
 file(GLOB SIMLOC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(simloc ${SIMLOC_CLI_SOURCES})

@@ -31,3 +31,4 @@ add_subdirectory(layering)
 # against Bullet, so these two (alone beside sim/physics/) see Bullet.
 target_link_libraries(sim_physics_physics_world_test PRIVATE PkgConfig::BULLET)
 target_link_libraries(sim_world_world_raycaster_test PRIVATE PkgConfig::BULLET)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep/sweep.cmake)

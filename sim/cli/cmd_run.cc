@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -15,6 +16,7 @@
 #include "sim/cli/bench_report.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
+#include "sim/common/yaml_overrides.h"
 #include "sim/evaluation/closed_loop_evaluation.h"
 #include "sim/evaluation/expectations.h"
 #include "sim/physics/physics_world.h"
@@ -33,7 +35,27 @@ struct RunOptions {
   std::string junit;
   bool quiet = false;
   int threads = 1;
+  std::vector<std::string> set;  // --set key.path=value, in order
 };
+
+// Loads the scenario with the --set changes; an input error about an overridden key says where its value
+// came from (the file's line is the key's, or 0 for a key the file does not have).
+sim::Scenario LoadWithSets(const std::string& file, const std::vector<std::string>& sets) {
+  std::vector<sim::YamlOverride> overrides;
+  for (const std::string& text : sets) overrides.push_back(sim::ParseYamlOverride(text));
+  try {
+    return sim::LoadScenario(file, overrides);
+  } catch (const InputError& e) {
+    for (const sim::YamlOverride& o : overrides) {
+      if (!e.key().empty() && (e.key() == o.key_path || e.key().rfind(o.key_path + ".", 0) == 0 ||
+                               o.key_path.rfind(e.key() + ".", 0) == 0)) {
+        throw InputError(e.file(), e.line(), e.key(),
+                         e.reason() + " (with --set " + o.key_path + "=" + o.value_yaml + ")");
+      }
+    }
+    throw;
+  }
+}
 
 void ApplyOverrides(sim::Scenario& s, std::optional<uint64_t> seed, std::optional<double> duration_s) {
   if (seed) s.seed = *seed;
@@ -164,7 +186,7 @@ void PrintProgress(const sim::RunStats& st, double duration_s) {
 }
 
 void RunCommand(const RunOptions& o, CliContext& ctx) {
-  sim::Scenario scenario = sim::LoadScenario(o.scenario);
+  sim::Scenario scenario = LoadWithSets(o.scenario, o.set);
   ApplyOverrides(scenario, o.seed, o.duration_s);
   // The localizer and its evaluation come from the scenario's localizer: and expect: sections
   // (sim/evaluation/closed_loop_evaluation.h); the expectations become more ExpectationResults.
@@ -278,6 +300,9 @@ void RegisterRunCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   cmd->add_option("--junit", run->junit, "Write a JUnit XML report of the expectations");
   cmd->add_option("--threads", run->threads, "OpenMP threads for the laser beams (results do not depend on it)")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--set", run->set,
+                  "Change a scenario key before parsing, KEY.PATH=YAML (e.g. localizer.particles=5000); repeatable; "
+                  "checked as strictly as the file (an unknown key is an error naming it)");
   cmd->add_flag("--quiet", run->quiet, "No progress or summary output");
   cmd->callback([run, &ctx] { RunCommand(*run, ctx); });
 

@@ -256,6 +256,10 @@ const char* PanTiltModeName(PanTiltSpec::Mode mode) {
 
 Scenario LoadScenario(const std::filesystem::path& path) { return ParseScenario(YamlReader::LoadFile(path)); }
 
+Scenario LoadScenario(const std::filesystem::path& path, const std::vector<YamlOverride>& overrides) {
+  return ParseScenario(LoadYamlFileWithOverrides(path, overrides));
+}
+
 Scenario LoadScenarioFromString(const std::string& yaml, const std::string& name) {
   return ParseScenario(YamlReader::LoadString(yaml, name));
 }

@@ -15,6 +15,7 @@
 #include "sim/control/controller.h"
 #include "sim/robot/robot_description.h"
 #include "sim/world/world_description.h"
+#include "sim/common/yaml_overrides.h"
 #include "sim/common/yaml_reader.h"
 
 namespace simloc::sim {
@@ -74,6 +75,8 @@ struct Scenario {
 };
 
 Scenario LoadScenario(const std::filesystem::path& path);
+// Same with `key.path=value` changes applied to the file's YAML before parsing (`simloc run --set`, sweeps).
+Scenario LoadScenario(const std::filesystem::path& path, const std::vector<YamlOverride>& overrides);
 // Same from text; `name` stands in for the file name in errors and relative world/robot paths are taken
 // relative to its directory.
 Scenario LoadScenarioFromString(const std::string& yaml, const std::string& name = "<string>");

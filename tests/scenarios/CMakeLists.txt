@@ -18,21 +18,22 @@ function(simloc_add_scenario_test name scenario)
   simloc_label_scenario_test(scenario.${name} "${ARG_LONG}" 7200)
 endfunction()
 
-# Success-rate check of one experiment: runs the scenario once per seed of SEEDS ("1-10", "1-3,7") and passes
-# when at least MIN of them succeed (exit 0: every expectation held), printing each seed's outcome and the
-# Wilson 95 % interval of the rate (success_rate.sh). So no seed is left out: a failing seed counts against the
-# bound instead of being dropped from the list.
-function(simloc_add_success_rate_test name scenario)
-  cmake_parse_arguments(ARG "LONG" "SEEDS;MIN" "" ${ARGN})
+# Success-rate check of one experiment as a sweep (scenarios/sweeps/NAME.yaml, docs/sweeps.md): every seed of
+# the file is run, each one's outcome, the rate and its Wilson 95 % interval are printed, and the sweep's
+# `expect: - {min_successes: MIN}` bound decides (exit 1 below it, or when a run crashed or timed out). So no
+# seed is left out: a failing seed counts against the bound instead of being dropped from the list. The output
+# folder is emptied first, so a test never resumes an earlier build's runs.
+function(simloc_add_sweep_test name)
+  cmake_parse_arguments(ARG "LONG" "JOBS" "" ${ARGN})
+  if(NOT ARG_JOBS)
+    set(ARG_JOBS 1)
+  endif()
+  set(out ${CMAKE_BINARY_DIR}/sweep_runs/${name})
   add_test(NAME scenario.${name}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/success_rate.sh ${name} ${ARG_SEEDS} ${ARG_MIN} --
-                   $<TARGET_FILE:simloc> run ${SIMLOC_SOURCE_DIR}/scenarios/${scenario}
-                   --seed @SEED@ --out ${CMAKE_BINARY_DIR}/scenario_runs/${name}/seed@SEED@ --quiet)
+           COMMAND bash -c "rm -rf \"$1\" && exec \"$2\" sweep \"$3\" --out \"$1\" --jobs $4" _ ${out}
+                   $<TARGET_FILE:simloc> ${SIMLOC_SOURCE_DIR}/scenarios/sweeps/${name}.yaml ${ARG_JOBS})
   simloc_label_scenario_test(scenario.${name} "${ARG_LONG}" 36000)
 endfunction()
-
-# The rate logic itself, against a fake runner that fails chosen seeds.
-add_test(NAME scenario_rate.logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/success_rate_test.sh)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios.cmake OPTIONAL)
 

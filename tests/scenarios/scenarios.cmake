@@ -6,14 +6,14 @@ simloc_add_scenario_test(campus_tracking_fast campus_tracking_fast.yaml)
 simloc_add_scenario_test(office_tracking_fast office_tracking_fast.yaml)
 simloc_add_scenario_test(campus_global_fast campus_global_fast.yaml)
 simloc_add_scenario_test(office_global_fast office_global_fast.yaml)
-# Fast: the success-rate mechanism itself, two seeds of a fast scenario (a few seconds).
-simloc_add_success_rate_test(office_global_fast_rate office_global_fast.yaml SEEDS 1-2 MIN 2)
+# Fast: the success-rate mechanism itself, a sweep of two seeds of a fast scenario (a few seconds per seed).
+simloc_add_sweep_test(office_global_fast_rate)
 
-# Long: every seed of the docs/localizer.md tables, one success-rate check per experiment, so no seed is left
-# out. MIN is the documented rate's Wilson 95 % lower bound times the seed count, rounded up: the check fails
-# when the rate falls significantly below what the docs claim (10 of 10 -> 72 % -> 8; 14 of 15 -> 70 % -> 11;
-# 2 of 2 -> 34 % -> 1).
-simloc_add_success_rate_test(campus_tracking_rate campus_tracking.yaml SEEDS 1-10 MIN 8 LONG)
-simloc_add_success_rate_test(office_tracking_rate office_tracking.yaml SEEDS 1-2 MIN 1 LONG)
-simloc_add_success_rate_test(office_global_rate office_global.yaml SEEDS 1-10 MIN 8 LONG)
-simloc_add_success_rate_test(campus_global_rate campus_global.yaml SEEDS 1-15 MIN 11 LONG)
+# Long: every seed of the docs/localizer.md tables, one success-rate sweep per experiment
+# (scenarios/sweeps/*_rate.yaml), so no seed is left out. MIN (the sweep's min_successes) is the documented
+# rate's Wilson 95 % lower bound times the seed count, rounded up: the check fails when the rate falls
+# significantly below what the docs claim (10 of 10 -> 72 % -> 8; 14 of 15 -> 70 % -> 11; 2 of 2 -> 34 % -> 1).
+simloc_add_sweep_test(campus_tracking_rate LONG JOBS 2)
+simloc_add_sweep_test(office_tracking_rate LONG JOBS 2)
+simloc_add_sweep_test(office_global_rate LONG JOBS 2)
+simloc_add_sweep_test(campus_global_rate LONG JOBS 2)

@@ -1,0 +1,12 @@
+# Long: every seed of docs/localizer.md's campus_global row (14 of 15 -> 70 % -> 11).
+# Success-rate check: passes (exit 0) when at least 11 of the seeds 1-15 succeed (every expectation held).
+name: campus_global_rate
+scenarios: [campus_global]
+seeds: 1-15
+timeout_s: 7200
+metrics:
+  position_error_mean_m: position_error_m.mean
+  yaw_error_mean_deg: yaw_error_deg.mean
+  converged_after_update: converged_after_update
+expect:
+  - {min_successes: 11}
