@@ -38,18 +38,23 @@ struct RunOptions {
   std::vector<std::string> set;  // --set key.path=value, in order
 };
 
-// Loads the scenario with the --set changes; an input error about an overridden key says where its value
-// came from (the file's line is the key's, or 0 for a key the file does not have).
-sim::Scenario LoadWithSets(const std::string& file, const std::vector<std::string>& sets) {
+std::vector<sim::YamlOverride> ParseSets(const std::vector<std::string>& sets) {
   std::vector<sim::YamlOverride> overrides;
   for (const std::string& text : sets) overrides.push_back(sim::ParseYamlOverride(text));
+  return overrides;
+}
+
+// Runs `f`; an input error about a key that --set changed says so. Its line is 0 when the key's value came from
+// --set (the file's line would point at a value that is not there); errors about other keys keep their line.
+template <typename F>
+auto WithSetContext(const std::vector<sim::YamlOverride>& overrides, F&& f) -> decltype(f()) {
   try {
-    return sim::LoadScenario(file, overrides);
+    return f();
   } catch (const InputError& e) {
     for (const sim::YamlOverride& o : overrides) {
-      if (!e.key().empty() && (e.key() == o.key_path || e.key().rfind(o.key_path + ".", 0) == 0 ||
-                               o.key_path.rfind(e.key() + ".", 0) == 0)) {
-        throw InputError(e.file(), e.line(), e.key(),
+      const bool same = e.key() == o.key_path || e.key().rfind(o.key_path + ".", 0) == 0;
+      if (!e.key().empty() && (same || o.key_path.rfind(e.key() + ".", 0) == 0)) {
+        throw InputError(e.file(), same ? 0 : e.line(), e.key(),
                          e.reason() + " (with --set " + o.key_path + "=" + o.value_yaml + ")");
       }
     }
@@ -186,11 +191,13 @@ void PrintProgress(const sim::RunStats& st, double duration_s) {
 }
 
 void RunCommand(const RunOptions& o, CliContext& ctx) {
-  sim::Scenario scenario = LoadWithSets(o.scenario, o.set);
+  const std::vector<sim::YamlOverride> sets = ParseSets(o.set);
+  sim::Scenario scenario = WithSetContext(sets, [&] { return sim::LoadScenario(o.scenario, sets); });
   ApplyOverrides(scenario, o.seed, o.duration_s);
   // The localizer and its evaluation come from the scenario's localizer: and expect: sections
   // (sim/evaluation/closed_loop_evaluation.h); the expectations become more ExpectationResults.
-  std::unique_ptr<sim::ClosedLoopEvaluation> evaluation = sim::ClosedLoopEvaluation::Create(scenario, &std::cerr);
+  std::unique_ptr<sim::ClosedLoopEvaluation> evaluation =
+      WithSetContext(sets, [&] { return sim::ClosedLoopEvaluation::Create(scenario, &std::cerr); });
   Localizer* localizer = evaluation ? evaluation->localizer() : nullptr;
 
   sim::RecorderOptions rec_options;

@@ -85,7 +85,6 @@ TEST(YamlOverridesTest, ScenarioOverridesAreCheckedStrictly) {
     FAIL() << "a wrong type must be an error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "duration_s");
-    EXPECT_GT(e.line(), 0);  // the key's own line in the file
   }
 }
 
