@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -15,6 +16,7 @@
 #include "sim/cli/bench_report.h"
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
+#include "sim/common/yaml_overrides.h"
 #include "sim/evaluation/closed_loop_evaluation.h"
 #include "sim/evaluation/expectations.h"
 #include "sim/physics/physics_world.h"
@@ -33,7 +35,32 @@ struct RunOptions {
   std::string junit;
   bool quiet = false;
   int threads = 1;
+  std::vector<std::string> set;  // --set key.path=value, in order
 };
+
+std::vector<sim::YamlOverride> ParseSets(const std::vector<std::string>& sets) {
+  std::vector<sim::YamlOverride> overrides;
+  for (const std::string& text : sets) overrides.push_back(sim::ParseYamlOverride(text));
+  return overrides;
+}
+
+// Runs `f`; an input error about a key that --set changed says so. Its line is 0 when the key's value came from
+// --set (the file's line would point at a value that is not there); errors about other keys keep their line.
+template <typename F>
+auto WithSetContext(const std::vector<sim::YamlOverride>& overrides, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    for (const sim::YamlOverride& o : overrides) {
+      const bool same = e.key() == o.key_path || e.key().rfind(o.key_path + ".", 0) == 0;
+      if (!e.key().empty() && (same || o.key_path.rfind(e.key() + ".", 0) == 0)) {
+        throw InputError(e.file(), same ? 0 : e.line(), e.key(),
+                         e.reason() + " (with --set " + o.key_path + "=" + o.value_yaml + ")");
+      }
+    }
+    throw;
+  }
+}
 
 void ApplyOverrides(sim::Scenario& s, std::optional<uint64_t> seed, std::optional<double> duration_s) {
   if (seed) s.seed = *seed;
@@ -164,11 +191,13 @@ void PrintProgress(const sim::RunStats& st, double duration_s) {
 }
 
 void RunCommand(const RunOptions& o, CliContext& ctx) {
-  sim::Scenario scenario = sim::LoadScenario(o.scenario);
+  const std::vector<sim::YamlOverride> sets = ParseSets(o.set);
+  sim::Scenario scenario = WithSetContext(sets, [&] { return sim::LoadScenario(o.scenario, sets); });
   ApplyOverrides(scenario, o.seed, o.duration_s);
   // The localizer and its evaluation come from the scenario's localizer: and expect: sections
   // (sim/evaluation/closed_loop_evaluation.h); the expectations become more ExpectationResults.
-  std::unique_ptr<sim::ClosedLoopEvaluation> evaluation = sim::ClosedLoopEvaluation::Create(scenario, &std::cerr);
+  std::unique_ptr<sim::ClosedLoopEvaluation> evaluation =
+      WithSetContext(sets, [&] { return sim::ClosedLoopEvaluation::Create(scenario, &std::cerr); });
   Localizer* localizer = evaluation ? evaluation->localizer() : nullptr;
 
   sim::RecorderOptions rec_options;
@@ -278,6 +307,9 @@ void RegisterRunCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   cmd->add_option("--junit", run->junit, "Write a JUnit XML report of the expectations");
   cmd->add_option("--threads", run->threads, "OpenMP threads for the laser beams (results do not depend on it)")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--set", run->set,
+                  "Change a scenario key before parsing, KEY.PATH=YAML (e.g. localizer.particles=5000); repeatable; "
+                  "checked as strictly as the file (an unknown key is an error naming it)");
   cmd->add_flag("--quiet", run->quiet, "No progress or summary output");
   cmd->callback([run, &ctx] { RunCommand(*run, ctx); });
 

@@ -18,5 +18,6 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   
 void RegisterMclCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // bench mcl
 void RegisterPhysicsCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench physics
 void RegisterCoagCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      // coag table, bench coag
+void RegisterSweepCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // sweep, sweep merge
 
 }  // namespace simloc::cli
