@@ -1,10 +1,12 @@
-// Grid-approximated QT clustering and cluster moments.
+// Ball-candidate QT clustering with a guaranteed diameter, and cluster moments.
 #include "localizer/filter/clustering.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "localizer/common/input_error.h"
@@ -24,86 +26,191 @@ CellKey KeyOf(int64_t ix, int64_t iy, int64_t iz) {
 
 struct Cell {
   int64_t ix = 0, iy = 0, iz = 0;
+  std::vector<uint32_t> members;  // ascending particle indices
+  uint32_t free = 0;              // members not yet clustered
+};
+
+// Weight and count of the free particles of a ball, compared weight first, then count.
+struct BallScore {
   double weight = 0.0;
-  double score = 0.0;
-  std::vector<uint32_t> members;
-  bool taken = false;
+  uint32_t count = 0;
+  bool operator<(const BallScore& o) const { return weight != o.weight ? weight < o.weight : count < o.count; }
+  bool operator==(const BallScore& o) const { return weight == o.weight && count == o.count; }
+};
+
+class BallIndex {
+ public:
+  BallIndex(const ParticleSet& particles, std::span<const double> weights, const ClusteringParams& params)
+      : p_(particles), w_(weights), cell_m_(params.cell_m), radius_m_(0.5 * params.max_diameter_m),
+        taken_(particles.size(), 0) {
+    index_of_.reserve(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const int64_t ix = Bin(particles.x_m[i]), iy = Bin(particles.y_m[i]), iz = Bin(particles.z_m[i]);
+      auto [it, inserted] = index_of_.try_emplace(KeyOf(ix, iy, iz), static_cast<uint32_t>(cells_.size()));
+      if (inserted) cells_.push_back(Cell{ix, iy, iz, {}, 0});
+      Cell& cell = cells_[it->second];
+      cell.members.push_back(static_cast<uint32_t>(i));
+      ++cell.free;
+    }
+  }
+  std::vector<Cell>& cells() { return cells_; }
+  Eigen::Vector3d CentreOf(const Cell& c) const {
+    return {(c.ix + 0.5) * cell_m_, (c.iy + 0.5) * cell_m_, (c.iz + 0.5) * cell_m_};
+  }
+  // Calls visit(i) for every free particle within the radius of `centre`, cells and members in a fixed order.
+  template <typename F>
+  void ForFreeInBall(const Eigen::Vector3d& centre, F&& visit) const {
+    const double r2 = radius_m_ * radius_m_;
+    const int64_t x0 = Bin(centre.x() - radius_m_), x1 = Bin(centre.x() + radius_m_);
+    const int64_t y0 = Bin(centre.y() - radius_m_), y1 = Bin(centre.y() + radius_m_);
+    const int64_t z0 = Bin(centre.z() - radius_m_), z1 = Bin(centre.z() + radius_m_);
+    for (int64_t ix = x0; ix <= x1; ++ix)
+      for (int64_t iy = y0; iy <= y1; ++iy)
+        for (int64_t iz = z0; iz <= z1; ++iz) {
+          auto it = index_of_.find(KeyOf(ix, iy, iz));
+          if (it == index_of_.end() || cells_[it->second].free == 0) continue;
+          for (uint32_t i : cells_[it->second].members) {
+            if (taken_[i]) continue;
+            const double dx = p_.x_m[i] - centre.x(), dy = p_.y_m[i] - centre.y(), dz = p_.z_m[i] - centre.z();
+            if (dx * dx + dy * dy + dz * dz <= r2) visit(i);
+          }
+        }
+  }
+  BallScore Score(const Eigen::Vector3d& centre) const {
+    BallScore s;
+    ForFreeInBall(centre, [&](uint32_t i) {
+      s.weight += w_[i];
+      ++s.count;
+    });
+    return s;
+  }
+  Eigen::Vector3d FreeMean(const Eigen::Vector3d& centre) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double w_sum = 0.0;
+    uint32_t n = 0;
+    Eigen::Vector3d plain = Eigen::Vector3d::Zero();
+    ForFreeInBall(centre, [&](uint32_t i) {
+      const Eigen::Vector3d x(p_.x_m[i], p_.y_m[i], p_.z_m[i]);
+      sum += w_[i] * x;
+      w_sum += w_[i];
+      plain += x;
+      ++n;
+    });
+    if (w_sum > 0.0) return sum / w_sum;
+    return n > 0 ? Eigen::Vector3d(plain / n) : centre;
+  }
+  std::vector<uint32_t> Take(const Eigen::Vector3d& centre) {
+    std::vector<uint32_t> out;
+    ForFreeInBall(centre, [&](uint32_t i) { out.push_back(i); });
+    for (uint32_t i : out) {
+      taken_[i] = 1;
+      --cells_[index_of_.at(KeyOf(Bin(p_.x_m[i]), Bin(p_.y_m[i]), Bin(p_.z_m[i])))].free;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  CellKey Key(const Cell& c) const { return KeyOf(c.ix, c.iy, c.iz); }
+  bool Taken(uint32_t i) const { return taken_[i] != 0; }
+
+ private:
+  int64_t Bin(double v) const { return static_cast<int64_t>(std::floor(v / cell_m_)); }
+  const ParticleSet& p_;
+  std::span<const double> w_;
+  double cell_m_, radius_m_;
+  std::vector<Cell> cells_;
+  std::unordered_map<CellKey, uint32_t> index_of_;
+  std::vector<uint8_t> taken_;
 };
 
 }  // namespace
 
 void ClusteringParams::ValidateOrThrow() const {
-  if (!(max_diameter_m > 0.0)) throw InputError("", 0, "max_diameter_m", "must be > 0");
-  if (!(cell_m > 0.0) || cell_m > max_diameter_m) throw InputError("", 0, "cell_m", "must be in (0, max_diameter_m]");
+  if (!(max_diameter_m > 0.0) || !std::isfinite(max_diameter_m))
+    throw InputError("", 0, "max_diameter_m", "must be a finite number > 0");
+  if (!(cell_m > 0.0) || cell_m > max_diameter_m / std::sqrt(3.0) * (1.0 + 1e-12))
+    throw InputError("", 0, "cell_m", "must be in (0, max_diameter_m / sqrt(3)]");
 }
 
 std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std::span<const double> weights,
                                               const ClusteringParams& params) {
-  std::vector<Cell> cells;
-  std::unordered_map<CellKey, uint32_t> index_of;
-  index_of.reserve(particles.size());
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const int64_t ix = static_cast<int64_t>(std::floor(particles.x_m[i] / params.cell_m));
-    const int64_t iy = static_cast<int64_t>(std::floor(particles.y_m[i] / params.cell_m));
-    const int64_t iz = static_cast<int64_t>(std::floor(particles.z_m[i] / params.cell_m));
-    auto [it, inserted] = index_of.try_emplace(KeyOf(ix, iy, iz), static_cast<uint32_t>(cells.size()));
-    if (inserted) {
-      Cell cell;
-      cell.ix = ix;
-      cell.iy = iy;
-      cell.iz = iz;
-      cells.push_back(std::move(cell));
-    }
-    Cell& cell = cells[it->second];
-    cell.weight += weights[i];
-    cell.members.push_back(static_cast<uint32_t>(i));
-  }
-  // Integer offsets of the cells whose centres lie within the radius.
-  const double radius_cells = 0.5 * params.max_diameter_m / params.cell_m;
-  const int reach = static_cast<int>(std::floor(radius_cells));
-  std::vector<Eigen::Vector3i> offsets;
-  for (int dx = -reach; dx <= reach; ++dx)
-    for (int dy = -reach; dy <= reach; ++dy)
-      for (int dz = -reach; dz <= reach; ++dz)
-        if (dx * dx + dy * dy + dz * dz <= radius_cells * radius_cells + 1e-9) offsets.emplace_back(dx, dy, dz);
-  auto neighbours = [&](const Cell& c, auto&& visit) {
-    for (const auto& o : offsets) {
-      auto it = index_of.find(KeyOf(c.ix + o.x(), c.iy + o.y(), c.iz + o.z()));
-      if (it != index_of.end()) visit(it->second);
-    }
+  if (weights.size() != particles.size())
+    throw std::invalid_argument("ClusterParticles: one weight per particle expected");
+  BallIndex index(particles, weights, params);
+  std::vector<Cell>& cells = index.cells();
+  // Max-heap of (score, -key) per cell; a popped entry is re-scored and accepted only when still the best.
+  struct Entry {
+    BallScore score;
+    CellKey key;
+    uint32_t cell;
   };
-  for (Cell& c : cells) neighbours(c, [&](uint32_t j) { c.score += cells[j].weight; });
-  std::vector<uint32_t> order(cells.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    if (cells[a].score != cells[b].score) return cells[a].score > cells[b].score;
-    return KeyOf(cells[a].ix, cells[a].iy, cells[a].iz) < KeyOf(cells[b].ix, cells[b].iy, cells[b].iz);
-  });
+  auto less = [](const Entry& a, const Entry& b) {
+    if (!(a.score == b.score)) return a.score < b.score;
+    return a.key > b.key;
+  };
+  std::vector<Entry> initial;
+  initial.reserve(cells.size());
+  for (uint32_t c = 0; c < cells.size(); ++c)
+    initial.push_back({index.Score(index.CentreOf(cells[c])), index.Key(cells[c]), c});
+  std::priority_queue<Entry, std::vector<Entry>, decltype(less)> heap(less, std::move(initial));
   std::vector<ParticleCluster> clusters;
-  for (uint32_t seed : order) {
-    if (cells[seed].taken) continue;
+  while (!heap.empty()) {
+    Entry top = heap.top();
+    heap.pop();
+    const Eigen::Vector3d cell_centre = index.CentreOf(cells[top.cell]);
+    const BallScore now = index.Score(cell_centre);
+    if (now.count == 0) continue;
+    if (!(now == top.score)) {
+      if (!heap.empty() && less(Entry{now, top.key, top.cell}, heap.top())) {
+        heap.push({now, top.key, top.cell});
+        continue;
+      }
+    }
+    // The best candidate: re-centre it on the mean of its free particles while that gathers more.
+    Eigen::Vector3d centre = cell_centre;
+    BallScore best = now;
+    for (int step = 0; step < 2; ++step) {
+      const Eigen::Vector3d shifted = index.FreeMean(centre);
+      const BallScore s = index.Score(shifted);
+      if (!(best < s)) break;
+      best = s;
+      centre = shifted;
+    }
     ParticleCluster cluster;
-    neighbours(cells[seed], [&](uint32_t j) {
-      Cell& c = cells[j];
-      if (c.taken) return;
-      c.taken = true;
-      cluster.weight += c.weight;
-      cluster.indices.insert(cluster.indices.end(), c.members.begin(), c.members.end());
-    });
-    std::sort(cluster.indices.begin(), cluster.indices.end());
+    cluster.indices = index.Take(centre);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double w_sum = 0.0;
+    double w_sum = 0.0, ys = 0.0, yc = 0.0;
     for (uint32_t i : cluster.indices) {
       sum += weights[i] * Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
       w_sum += weights[i];
+      ys += weights[i] * std::sin(particles.yaw_rad[i]);
+      yc += weights[i] * std::cos(particles.yaw_rad[i]);
     }
+    cluster.weight = w_sum;
     if (w_sum > 0.0) {
       cluster.centroid_m = sum / w_sum;
     } else {
-      for (uint32_t i : cluster.indices) cluster.centroid_m += Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
+      ys = yc = 0.0;
+      for (uint32_t i : cluster.indices) {
+        cluster.centroid_m += Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
+        ys += std::sin(particles.yaw_rad[i]);
+        yc += std::cos(particles.yaw_rad[i]);
+      }
       cluster.centroid_m /= static_cast<double>(cluster.indices.size());
     }
+    cluster.mean_yaw_rad = std::atan2(ys, yc);
     clusters.push_back(std::move(cluster));
+    // The cell's own ball may still hold free particles (the shifted ball missed them): score it again later.
+    if (cells[top.cell].free > 0) heap.push({index.Score(cell_centre), top.key, top.cell});
+  }
+  // Rounding at a cell corner could leave a particle outside its own cell's ball: it becomes a cluster of one.
+  for (uint32_t i = 0; i < particles.size(); ++i) {
+    if (index.Taken(i)) continue;
+    ParticleCluster single;
+    single.indices = {i};
+    single.weight = weights[i];
+    single.centroid_m = Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
+    single.mean_yaw_rad = particles.yaw_rad[i];
+    clusters.push_back(std::move(single));
   }
   std::stable_sort(clusters.begin(), clusters.end(),
                    [](const ParticleCluster& a, const ParticleCluster& b) { return a.weight > b.weight; });

@@ -1,10 +1,15 @@
-// Particle clustering in the spirit of QT clustering (active-MCL paper: clusters of at most 1 m diameter) and
-// the pose estimate taken from the best cluster. Exact QT clustering is O(N^2) per candidate, far too slow for
-// 500,000 particles, so this is a grid approximation: particles are binned into cubes of cell_m, every
-// occupied cell is a candidate centre whose score is the weight within max_diameter_m / 2 of its centre
-// (cell centre to cell centre), and clusters are formed greedily in descending score order from cells not yet
-// taken. Distances between cell centres of one cluster are <= max_diameter_m, so particle-to-particle
-// distances are <= max_diameter_m + sqrt(3) * cell_m. Deterministic (ties broken by cell key).
+// Particle clustering in the spirit of QT clustering (active-MCL paper, Sec. 4: clusters of at most 1 m
+// diameter, every particle in exactly one cluster) and the pose estimate taken from the best cluster.
+// Exact QT clustering is O(N^2) per candidate, far too slow for 500,000 particles, so candidates are balls:
+// particles are binned into cubes of cell_m, every occupied cell's centre is a candidate centre, and a
+// candidate's cluster is the not-yet-clustered particles within max_diameter_m / 2 of its centre, so no two
+// particles of a cluster are farther apart than max_diameter_m (the guarantee, tested). The candidate of the
+// largest weight is taken first (lazy greedy: scores only fall as particles are taken, so a stale score is an
+// upper bound), re-centred on its weighted mean for up to two mean-shift steps when that gathers more weight,
+// and its particles leave the pool. cell_m <= max_diameter_m / sqrt(3) puts every particle within the radius of
+// its own cell's centre, so every particle ends in a cluster. Cost: each candidate evaluation visits the cells
+// overlapping one ball (27 at cell_m = max_diameter_m / 2), so the time is O(N) times a constant set by the
+// particle density, with no N^2 term (bench: `simloc bench active`). Deterministic (ties broken by cell key).
 #pragma once
 
 #include <Eigen/Core>
@@ -19,7 +24,7 @@ namespace simloc {
 
 struct ClusteringParams {
   double max_diameter_m = 1.0;
-  double cell_m = 0.25;
+  double cell_m = 0.5;  // candidate spacing; must be in (0, max_diameter_m / sqrt(3)]
   void ValidateOrThrow() const;
 };
 
@@ -27,6 +32,7 @@ struct ParticleCluster {
   double weight = 0.0;                 // sum of the normalised weights of its particles
   std::vector<uint32_t> indices;       // into the particle set
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();  // weighted mean position
+  double mean_yaw_rad = 0.0;  // weighted circular mean heading
 };
 
 // Clusters sorted by descending weight. weights: normalised linear weights, one per particle.

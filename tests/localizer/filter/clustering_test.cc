@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 
 namespace simloc {
@@ -38,26 +39,77 @@ TEST(ClusteringTest, BestClusterIsTheHeaviestNotTheLargest) {
   EXPECT_NEAR(RpyFromRotation(e.T_world_base.linear()).yaw_rad, -0.2, 1e-6);
 }
 
+// Every particle in exactly one cluster and no two particles of a cluster farther apart than max_diameter_m
+// (3-D distance), for several diameters and candidate spacings, on uniform, clumped and multi-level sets with
+// uneven weights.
+void ExpectPartitionWithinDiameter(const ParticleSet& s, const std::vector<double>& w, const ClusteringParams& params) {
+  const auto clusters = ClusterParticles(s, w, params);
+  std::vector<int> seen(s.size(), 0);
+  double weight_sum = 0.0;
+  for (const auto& c : clusters) {
+    weight_sum += c.weight;
+    for (uint32_t a : c.indices) {
+      ++seen[a];
+      for (uint32_t b : c.indices) {
+        const double d = std::sqrt(std::pow(s.x_m[a] - s.x_m[b], 2) + std::pow(s.y_m[a] - s.y_m[b], 2) +
+                                   std::pow(s.z_m[a] - s.z_m[b], 2));
+        ASSERT_LE(d, params.max_diameter_m) << "cluster of " << c.indices.size() << " particles";
+      }
+    }
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) ASSERT_EQ(seen[i], 1) << "particle " << i;
+  EXPECT_NEAR(weight_sum, 1.0, 1e-9);
+  for (std::size_t c = 1; c < clusters.size(); ++c) EXPECT_GE(clusters[c - 1].weight, clusters[c].weight);
+}
+
 TEST(ClusteringTest, ClustersRespectTheDiameterBound) {
-  ParticleSet s;
-  std::vector<double> w;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0.0, 5.0);
-  for (int i = 0; i < 2000; ++i) {
-    s.Resize(s.size() + 1);
-    s.Set(s.size() - 1, Particle{u(rng), u(rng), 0, 0, 0, 0, 0});
-    w.push_back(1.0 / 2000);
+  std::normal_distribution<double> n(0.0, 0.4);
+  std::uniform_int_distribution<int> level(0, 2);
+  for (int set = 0; set < 3; ++set) {
+    ParticleSet s;
+    std::vector<double> w;
+    double w_sum = 0.0;
+    for (int i = 0; i < 2000; ++i) {
+      s.Resize(s.size() + 1);
+      if (set == 0) s.Set(s.size() - 1, Particle{u(rng), u(rng), 0, 0, 0, 0, 0});                       // uniform
+      if (set == 1) s.Set(s.size() - 1, Particle{2 + n(rng), 3 + n(rng), 0.2 * n(rng), 0, 0, 0, 0});  // a clump
+      if (set == 2) s.Set(s.size() - 1, Particle{u(rng), 0.3 * u(rng), 0.8 * level(rng) + 0.1 * n(rng), 0, 0, 0, 0});
+      w.push_back(0.5 + u(rng));
+      w_sum += w.back();
+    }
+    for (double& x : w) x /= w_sum;
+    for (const ClusteringParams& params :
+         {ClusteringParams{}, ClusteringParams{1.0, 0.25}, ClusteringParams{1.0, 1.0 / std::sqrt(3.0)},
+          ClusteringParams{0.3, 0.15}, ClusteringParams{2.0, 0.7}}) {
+      SCOPED_TRACE("set " + std::to_string(set) + " diameter " + std::to_string(params.max_diameter_m) + " cell " +
+                   std::to_string(params.cell_m));
+      ExpectPartitionWithinDiameter(s, w, params);
+    }
   }
-  const ClusteringParams params;
-  const auto clusters = ClusterParticles(s, w, params);
-  std::size_t total = 0;
-  const double bound = params.max_diameter_m + std::sqrt(3.0) * params.cell_m;
-  for (const auto& c : clusters) {
-    total += c.indices.size();
-    for (uint32_t a : c.indices)
-      for (uint32_t b : c.indices) ASSERT_LE(std::hypot(s.x_m[a] - s.x_m[b], s.y_m[a] - s.y_m[b]), bound);
+}
+
+TEST(ClusteringTest, ACompactCloudIsOneCluster) {
+  // A tracking cloud of sigma 0.1 m fits in one 1 m ball wherever it sits against the candidate grid.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 0.1);
+  for (double offset : {0.0, 0.13, 0.25, 0.37}) {
+    ParticleSet s;
+    std::vector<double> w(1000, 1.0 / 1000);
+    for (int i = 0; i < 1000; ++i) {
+      s.Resize(s.size() + 1);
+      s.Set(s.size() - 1, Particle{offset + n(rng), offset + n(rng), 0.01 * n(rng), 0, 0, 0, 0});
+    }
+    const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+    EXPECT_GT(clusters.front().weight, 0.98) << "offset " << offset;
   }
-  EXPECT_EQ(total, 2000u);  // every particle in exactly one cluster
+}
+
+TEST(ClusteringTest, RejectsACellTooCoarseForTheDiameter) {
+  EXPECT_THROW((ClusteringParams{1.0, 0.6}.ValidateOrThrow()), InputError);
+  EXPECT_THROW((ClusteringParams{0.0, 0.1}.ValidateOrThrow()), InputError);
+  EXPECT_NO_THROW((ClusteringParams{1.0, 0.5}.ValidateOrThrow()));
 }
 
 TEST(ClusteringTest, YawMeanWrapsAroundPi) {
