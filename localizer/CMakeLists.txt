@@ -13,13 +13,15 @@ simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common siml
 # models: measurement models (the beam model).
 simloc_module(simloc_localizer_models models PUBLIC simloc_localizer_filter simloc_localizer_map
               PRIVATE OpenMP::OpenMP_CXX)
+# active: expected information gain of sensing actions over particle clusters (active MCL).
+simloc_module(simloc_localizer_active active PUBLIC simloc_localizer_filter simloc_localizer_map)
 # mcl: the localizer that wires a filter, models and a sensing policy.
-simloc_module(simloc_localizer_mcl mcl PUBLIC simloc_localizer_filter simloc_localizer_models)
+simloc_module(simloc_localizer_mcl mcl PUBLIC simloc_localizer_filter simloc_localizer_models simloc_localizer_active)
 # evaluation: metrics and statistics against ground truth.
 simloc_module(simloc_localizer_evaluation evaluation PUBLIC simloc_localizer_common)
 
 # Everything of the localizer, for its tests and the simulator.
 add_library(simloc_localizer INTERFACE)
 target_link_libraries(simloc_localizer INTERFACE simloc_localizer_common simloc_localizer_map
-                      simloc_localizer_filter simloc_localizer_models simloc_localizer_mcl
+                      simloc_localizer_filter simloc_localizer_models simloc_localizer_active simloc_localizer_mcl
                       simloc_localizer_evaluation)

@@ -40,6 +40,13 @@ struct UpdateDiagnostics {
   // Method fields (the next issues fill them).
   std::optional<double> tilt_chosen_rad;            // active sensing: the tilt asked for next
   std::optional<double> expected_information_gain;  // active sensing: of that tilt [nats]
+  // Active sensing: the actions' tilts (positive: beam plane down) and their expected gains [nats], in the
+  // policy's action order; the prior entropy h(x) [nats]; the decision's wall time [ms] (casts and scores;
+  // the clustering it uses is shared with the health signal and timed apart by `simloc bench active`).
+  std::vector<double> action_tilts_rad;
+  std::vector<double> action_gains_nats;
+  std::optional<double> prior_entropy_nats;
+  std::optional<double> decision_ms;
   std::optional<int> particles_injected;            // Mixture-MCL / place recognition proposals this update
   std::map<int, int> beams_per_class;               // COAG: scored beams per BeamSet label (empty: unlabelled)
 };

@@ -24,6 +24,13 @@ const std::vector<Algorithm>& Algorithms() {
        [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
          return std::make_unique<MclLocalizer>(std::move(map), spec.mcl);
        }},
+      {"active_mcl",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         spec.active.ValidateOrThrow();
+         auto localizer = std::make_unique<MclLocalizer>(std::move(map), spec.mcl);
+         localizer->SetSensingPolicy(std::make_unique<ActiveTiltPolicy>(spec.active));
+         return localizer;
+       }},
   };
   return table;
 }

@@ -11,6 +11,7 @@
 
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
+#include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/mcl/mcl_localizer.h"
 
 namespace simloc {
@@ -18,6 +19,7 @@ namespace simloc {
 struct LocalizerSpec {
   std::string algorithm = "mcl";  // one of KnownLocalizerAlgorithms()
   MclParams mcl;                  // algorithm "mcl": passive Monte Carlo localization
+  ActiveTiltParams active;        // algorithm "active_mcl": the same MCL with the active tilt policy (mcl.sensing unused)
 };
 
 // The algorithm names MakeLocalizer accepts, in table order.

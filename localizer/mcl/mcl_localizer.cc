@@ -65,7 +65,8 @@ void MclLocalizer::SetSensingPolicy(std::unique_ptr<SensingPolicy> policy) {
 }
 
 void MclLocalizer::DecideSensing(std::span<const double> weights, std::span<const ParticleCluster> clusters) {
-  const SensingContext context{filter_.particles(), weights, clusters, *map_, estimate_at_update_, update_index_ - 1};
+  const SensingContext context{filter_.particles(), weights, clusters, *map_, estimate_at_update_, update_index_ - 1,
+                               model_.get()};
   policy_->Decide(context);
 }
 
@@ -199,11 +200,13 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   d.hypotheses = health.hypotheses;
   for (std::size_t j = 0; j < beams.size(); ++j)
     if (beams.label[j] != BeamSet::kNoLabel) ++d.beams_per_class[beams.label[j]];
-  diagnostics_.push_back(d);
-  if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
-  // Decided after the update, so the next one uses the new model.
+  // Decided after the update, with the model the next update uses; the decision (an active policy's gains)
+  // goes into this update's diagnostics.
   MaybeSwitchToConvergedModel(health.spread_m);
   DecideSensing(w, clusters);
+  policy_->AddDiagnostics(d);
+  diagnostics_.push_back(d);
+  if (observer_) observer_(d, filter_.particles(), estimate_at_update_);
 }
 
 void MclLocalizer::KeepPending(const LaserScan& scan, const Eigen::Isometry3d& T_odom_base) {

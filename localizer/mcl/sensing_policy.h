@@ -11,9 +11,11 @@
 #include <span>
 #include <string>
 
+#include "localizer/common/localizer.h"
 #include "localizer/common/messages.h"
 #include "localizer/common/particle.h"
 #include "localizer/filter/clustering.h"
+#include "localizer/filter/measurement_model.h"
 #include "localizer/map/map.h"
 
 namespace simloc {
@@ -26,6 +28,7 @@ struct SensingContext {
   const Map& map;
   const PoseEstimate& estimate;
   int update_index = -1;  // the update just done; -1 before the first one
+  const MeasurementModel* model = nullptr;  // the model the next update weighs with (null: unknown)
 };
 
 class SensingPolicy {
@@ -37,6 +40,9 @@ class SensingPolicy {
   // The cached decision (id 0 before the first Decide).
   const SensingRequest& NextRequest() const { return request_; }
   virtual std::string Name() const = 0;
+  // Adds what the last Decide computed (active sensing: every action's gain, the choice, the time) to the
+  // diagnostics of the update it followed; default: nothing.
+  virtual void AddDiagnostics(UpdateDiagnostics& /*diagnostics*/) const {}
 
  protected:
   // The policy's choice; its id is ignored (Decide assigns it).

@@ -1,0 +1,206 @@
+// Expected information gain (active-MCL Eqs. 6-7): the exact mode against a brute-force computation written
+// out with Map::Cast and BeamLogLikelihood on a tiny map, the fast mode equal to it when every particle is a
+// cluster of its own, zero gain when all particles coincide, finite gains in log space for a large set, and the
+// laser geometry's sign convention (positive tilt: beam plane down).
+#include "localizer/active/expected_information_gain.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "localizer/models/beam_model.h"
+#include "tests/localizer/test_support/mcl_test_map.h"
+
+namespace simloc {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+LaserGeometry PioneerLaser() {
+  LaserGeometry g;
+  g.T_base_pantilt.translation() = Eigen::Vector3d(0.17, 0.0, 0.43);
+  g.T_pantilt_laser.translation() = Eigen::Vector3d(0.0, 0.0, 0.06);
+  return g;
+}
+
+std::vector<double> Tilts() { return {-20 * kDeg, -8 * kDeg, 0.0, 4 * kDeg, 10 * kDeg}; }
+
+ParticleSet MakeSet(const std::vector<Particle>& ps) {
+  ParticleSet s;
+  s.Resize(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i) s.Set(i, ps[i]);
+  return s;
+}
+
+// -sum p log p of the normalised p.
+double Entropy(std::vector<double> p) {
+  double sum = 0.0;
+  for (double v : p) sum += v;
+  double h = 0.0;
+  for (double v : p)
+    if (v > 0) h -= v / sum * std::log(v / sum);
+  return h;
+}
+
+// Eq. 6-7 written out directly: ranges cast with Map::Cast, scored with BeamLogLikelihood, probabilities in linear
+// space (a handful of beams keeps them far from underflow).
+std::vector<double> BruteForceGains(const ParticleSet& s, const std::vector<double>& w,
+                                    const std::vector<ParticleCluster>& clusters, const Map& map,
+                                    const BeamModelParams& bp, const LaserGeometry& laser, int beams) {
+  const double z_max = std::min(bp.max_range_m, laser.max_range_m);
+  auto cast = [&](const Particle& p, const BeamSet& b, int j) {
+    const Eigen::Isometry3d T = MakePose(p.x_m, p.y_m, p.z_m, p.roll_rad, p.pitch_rad, p.yaw_rad) * b.T_base_laser[0];
+    const auto r = map.Cast(T.translation(), T.linear() * b.direction_laser[j], z_max);
+    return r ? *r : z_max;
+  };
+  double prior = 0.0;
+  for (double v : w) prior -= v * std::log(v);
+  double w_sources = 0.0;
+  for (const auto& c : clusters) w_sources += c.weight;
+  std::vector<double> gains;
+  for (double tilt : Tilts()) {
+    const BeamSet b = ActionBeams(laser, tilt, beams);
+    double expected_h = 0.0;
+    for (const auto& c : clusters) {
+      const Particle m = ClusterCentrePose(s, w, c, map);
+      std::vector<double> joint(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        double log_l = 0.0;
+        for (int j = 0; j < static_cast<int>(b.size()); ++j) {
+          const double z = cast(m, b, j), zs = cast(s.Get(i), b, j);
+          log_l += BeamLogLikelihood(bp, z, z >= z_max, zs, zs >= z_max, z_max);
+        }
+        joint[i] = std::exp(bp.log_likelihood_scale * log_l) * w[i];
+      }
+      expected_h += c.weight / w_sources * Entropy(joint);
+    }
+    gains.push_back(prior - expected_h);
+  }
+  return gains;
+}
+
+TEST(ExpectedInformationGainTest, ExactModeMatchesBruteForceOnATinyMap) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.sigma_m = 0.5;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  // Three groups: two close particles (one cluster), one near them, two far away with other headings.
+  const ParticleSet s = MakeSet({{6.0, 7.0, 0, 0, 0, 0.0, 0}, {6.2, 7.1, 0, 0, 0, 0.05, 0}, {7.5, 7.0, 0, 0, 0, 0.0, 0},
+                                 {11.0, 4.0, 0, 0, 0, 1.5, 0}, {11.1, 4.2, 0, 0, 0, 1.6, 0}, {2.0, 11.0, 0, 0, 0, -2.0, 0}});
+  const std::vector<double> w = {0.25, 0.15, 0.2, 0.1, 0.2, 0.1};
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+  ASSERT_EQ(clusters.size(), 4u);
+  InformationGainParams gp;
+  gp.mode = InformationGainParams::Mode::kExact;
+  gp.beams_per_action = 7;
+  const LaserGeometry laser = PioneerLaser();
+  const auto result = ExpectedInformationGains(s, w, clusters, *map, model, laser, Tilts(), gp);
+  const auto brute = BruteForceGains(s, w, clusters, *map, bp, laser, gp.beams_per_action);
+  ASSERT_EQ(result.actions.size(), brute.size());
+  double prior = 0.0;
+  for (double v : w) prior -= v * std::log(v);
+  EXPECT_NEAR(result.entropy_nats, prior, 1e-12);
+  constexpr double kTolerance = 1e-5;  // float ranges against double casts
+  for (std::size_t a = 0; a < brute.size(); ++a) {
+    EXPECT_NEAR(result.actions[a].expected_gain_nats, brute[a], kTolerance) << "tilt " << Tilts()[a] / kDeg;
+    EXPECT_NEAR(result.actions[a].expected_entropy_nats + result.actions[a].expected_gain_nats, prior, 1e-12);
+  }
+  // The actions differ (the test is not trivially passed by equal gains).
+  EXPECT_GT(std::abs(brute.front() - brute.back()), 1e-3);
+}
+
+TEST(ExpectedInformationGainTest, FastModeEqualsExactWhenEveryParticleIsItsOwnCluster) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> x(2, 18), y(2, 12), yaw(-3, 3);
+  std::vector<Particle> ps;
+  for (int i = 0; i < 40; ++i) ps.push_back({x(rng), y(rng), 0, 0, 0, yaw(rng), 0});
+  const ParticleSet s = MakeSet(ps);
+  std::vector<double> w(40);
+  double sum = 0;
+  for (int i = 0; i < 40; ++i) sum += (w[i] = 1.0 + i % 7);
+  for (double& v : w) v /= sum;
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{0.02, 0.01});
+  ASSERT_EQ(clusters.size(), 40u);
+  InformationGainParams fast, exact;
+  fast.max_source_clusters = exact.max_source_clusters = 40;
+  exact.mode = InformationGainParams::Mode::kExact;
+  const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), fast);
+  const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+  EXPECT_NEAR(a.entropy_nats, b.entropy_nats, 1e-12);
+  EXPECT_DOUBLE_EQ(a.covered_weight, 1.0);
+  for (std::size_t i = 0; i < a.actions.size(); ++i)
+    EXPECT_NEAR(a.actions[i].expected_gain_nats, b.actions[i].expected_gain_nats, 1e-9);
+}
+
+TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const BeamModel model(map, BeamModelParams{});
+  const ParticleSet s = MakeSet(std::vector<Particle>(200, Particle{6.0, 7.0, 0, 0, 0, 0.3, 0}));
+  const std::vector<double> w(200, 1.0 / 200);
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+  for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
+    InformationGainParams gp;
+    gp.mode = mode;
+    const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+    EXPECT_NEAR(r.entropy_nats, std::log(200.0), 1e-12);
+    for (const ActionGain& g : r.actions) EXPECT_NEAR(g.expected_gain_nats, 0.0, 1e-9);
+  }
+}
+
+TEST(ExpectedInformationGainTest, LogSpaceKeepsGainsFiniteForManyParticlesAndBeams) {
+  // 100,000 spread particles, 181 beams per action, the sharp tracking model: the likelihoods are e^-thousands.
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.sigma_m = 0.05;
+  const BeamModel model(map, bp);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> x(1, 19), y(1, 13), yaw(-3, 3);
+  const int n = 100000;
+  ParticleSet s;
+  s.Resize(n);
+  for (int i = 0; i < n; ++i) s.Set(i, Particle{x(rng), y(rng), 0, 0, 0, yaw(rng), 0});
+  const std::vector<double> w(n, 1.0 / n);
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+  InformationGainParams gp;
+  gp.beams_per_action = 181;
+  const std::vector<double> tilts = {0.0};
+  const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), tilts, gp);
+  ASSERT_EQ(r.actions.size(), 1u);
+  EXPECT_TRUE(std::isfinite(r.actions[0].expected_gain_nats));
+  EXPECT_GT(r.actions[0].expected_gain_nats, 1.0);  // a scan in a room says a lot
+  EXPECT_LE(r.actions[0].expected_gain_nats, r.entropy_nats + 1e-9);
+}
+
+TEST(ExpectedInformationGainTest, PositiveTiltTurnsTheBeamPlaneDown) {
+  const LaserGeometry g = PioneerLaser();
+  const BeamSet down = ActionBeams(g, 10 * kDeg, 3), up = ActionBeams(g, -10 * kDeg, 3);
+  EXPECT_LT(down.direction_base[1].z(), -0.1);  // the middle beam looks forward and down
+  EXPECT_GT(up.direction_base[1].z(), 0.1);
+  EXPECT_NEAR(down.direction_base[1].x(), std::cos(10 * kDeg), 1e-12);
+  EXPECT_NEAR(down.origin_base_m[1].z(), 0.43 + 0.06 * std::cos(10 * kDeg), 1e-12);
+}
+
+TEST(ExpectedInformationGainTest, RejectsBadParams) {
+  InformationGainParams gp;
+  gp.beams_per_action = 0;
+  EXPECT_THROW(gp.ValidateOrThrow(), InputError);
+  gp = InformationGainParams{};
+  gp.max_clusters = 2;
+  EXPECT_THROW(gp.ValidateOrThrow(), InputError);
+  LaserGeometry g;
+  g.fov_rad = 0;
+  EXPECT_THROW(g.ValidateOrThrow(), InputError);
+}
+
+}  // namespace
+}  // namespace simloc
