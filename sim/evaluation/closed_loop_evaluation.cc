@@ -82,7 +82,7 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   info.convergence_rate_from_subsampled_snapshots = snapshots_.any_subsampled();
   WriteFileAtomically(out_dir / "metrics.json", MetricsJsonText(metrics_, diagnostics_, info, results));
   WriteFileAtomically(out_dir / "timing.json",
-                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams));
+                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams, &diagnostics_));
   if (params_.plots) {
     try {
       WriteTrajectoryPng(out_dir / "trajectory.png", *map_, trajectories_);

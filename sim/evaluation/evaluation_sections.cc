@@ -19,8 +19,9 @@ std::optional<EvaluationSections> ParseEvaluationSections(const Scenario& scenar
 
 LocalizerSpec LocalizerSpecFromConfig(const LocalizerConfig& config) {
   LocalizerSpec spec;
-  spec.algorithm = "mcl";
+  spec.algorithm = config.algorithm;
   spec.mcl = config.mcl;
+  spec.active = config.active;
   return spec;
 }
 

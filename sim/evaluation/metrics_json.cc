@@ -1,6 +1,7 @@
 // metrics.json and timing.json through nlohmann-json.
 #include "sim/evaluation/metrics_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -39,6 +40,14 @@ nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<Upd
                         {"converged_model", d.converged_model}};
     if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
     if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
+    if (d.tilt_chosen_rad) {  // active sensing: the tilt asked for next and every action's gain
+      u["tilt_chosen_deg"] = Round(RadToDeg(*d.tilt_chosen_rad));
+      if (d.expected_information_gain) u["gain_nats"] = Round(*d.expected_information_gain);
+      if (d.prior_entropy_nats) u["prior_entropy_nats"] = Round(*d.prior_entropy_nats);
+      nlohmann::json gains = nlohmann::json::array();
+      for (double g : d.action_gains_nats) gains.push_back(Round(g));
+      u["gains_nats"] = gains;
+    }
     per_update.push_back(u);
   }
   return per_update;
@@ -65,6 +74,20 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
       {"convergence_rate_final", m.convergence_rate.empty() ? 0.0 : Round(m.convergence_rate.back())},
       {"status", StatusJson(m.status)},
       {"per_update", PerUpdateJson(m, diagnostics)}};
+  // Active sensing: the action set (once) and how often each tilt was chosen.
+  for (const UpdateDiagnostics& d : diagnostics) {
+    if (!d.tilt_chosen_rad) continue;
+    if (!j.contains("active")) {
+      nlohmann::json tilts = nlohmann::json::array();
+      for (double t : d.action_tilts_rad) tilts.push_back(Round(RadToDeg(t)));
+      j["active"] = {{"tilts_deg", tilts},
+                     {"tilt_sign", "positive tilts the beam plane down"},
+                     {"chosen_counts", std::vector<int>(d.action_tilts_rad.size(), 0)}};
+    }
+    for (std::size_t a = 0; a < d.action_tilts_rad.size(); ++a)
+      if (d.action_tilts_rad[a] == *d.tilt_chosen_rad)
+        j["active"]["chosen_counts"][a] = j["active"]["chosen_counts"][a].get<int>() + 1;
+  }
   j["convergence_rate_from_subsampled_snapshots"] = info.convergence_rate_from_subsampled_snapshots;
   j["map"] = {{"kind", info.map_kind},
               {"file", info.map.file.string()},
@@ -80,12 +103,25 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
   return j.dump(2) + "\n";
 }
 
-std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beams_per_update) {
-  const nlohmann::json timing = {{"update_wall_time_mean_ms", m.wall_time_mean_ms},
+std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beams_per_update,
+                           const std::vector<UpdateDiagnostics>* diagnostics) {
+  nlohmann::json timing = {{"update_wall_time_mean_ms", m.wall_time_mean_ms},
                                  {"update_wall_time_max_ms", m.wall_time_max_ms},
                                  {"updates", m.num_updates},
                                  {"particles", particles},
                                  {"beams_per_update", beams_per_update}};
+  // Active sensing: the wall time of each decision (not in metrics.json, which must be byte-identical).
+  std::vector<double> decision_ms;
+  if (diagnostics)
+    for (const UpdateDiagnostics& d : *diagnostics)
+      if (d.decision_ms) decision_ms.push_back(*d.decision_ms);
+  if (!decision_ms.empty()) {
+    std::vector<double> sorted = decision_ms;
+    std::sort(sorted.begin(), sorted.end());
+    timing["active_decisions"] = decision_ms.size();
+    timing["active_decision_ms_median"] = sorted[sorted.size() / 2];
+    timing["active_decision_ms_max"] = sorted.back();
+  }
   return timing.dump(2) + "\n";
 }
 

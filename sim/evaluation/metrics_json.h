@@ -27,6 +27,8 @@ std::string MetricsJsonText(const LocalizationMetrics& metrics, const std::vecto
                             const MetricsRunInfo& info, const std::vector<ExpectationResult>& expectations);
 
 // The text of timing.json: update wall times, updates, particles and beams per update.
-std::string TimingJsonText(const LocalizationMetrics& metrics, int particles, int beams_per_update);
+// diagnostics (optional): adds the active policy's decision times when there are any.
+std::string TimingJsonText(const LocalizationMetrics& metrics, int particles, int beams_per_update,
+                           const std::vector<UpdateDiagnostics>* diagnostics = nullptr);
 
 }  // namespace simloc::sim

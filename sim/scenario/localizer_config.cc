@@ -1,6 +1,7 @@
 // Strict parsing of the scenario's `localizer:` and `expect:` sections.
 #include "sim/scenario/localizer_config.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -52,9 +53,45 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-void ParseAlgorithm(const YamlReader& r, MclParams& p) {
-  const std::string kind = r.GetEnum("kind", {"passive"}, "passive");
-  (void)kind;
+// kind: active -> the active tilt policy (docs/active.md): the action set, the gain mode and its limits; the
+// laser geometry comes from the robot file (the calibration a real robot would give).
+void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig& c) {
+  ActiveTiltParams& a = c.active;
+  c.algorithm = "active_mcl";
+  if (r.Has("tilts_deg")) {
+    a.tilts_rad.clear();
+    for (const YamlReader& item : r.Child("tilts_deg").Items()) {
+      const double deg = item.As<double>();
+      if (!(std::abs(deg) <= 90.0)) r.Fail("tilts_deg", "every tilt must be in [-90, 90] deg");
+      a.tilts_rad.push_back(DegToRad(deg));
+    }
+    if (a.tilts_rad.empty()) r.Fail("tilts_deg", "needs at least one tilt");
+  }
+  a.initial_tilt_rad = DegToRad(r.GetInRange("initial_tilt_deg", -90, 90, 0.0));
+  a.gain.mode = r.GetEnum("gain", {"fast", "exact"}, "fast") == "exact" ? InformationGainParams::Mode::kExact
+                                                                       : InformationGainParams::Mode::kFast;
+  a.gain.beams_per_action = r.Get<int>("beams_per_action", a.gain.beams_per_action);
+  a.gain.max_source_clusters = r.Get<int>("max_source_clusters", a.gain.max_source_clusters);
+  a.gain.max_clusters = r.Get<int>("max_clusters", a.gain.max_clusters);
+  a.laser.T_base_pantilt = scenario.robot.pan_tilt.T_base_pantilt;
+  a.laser.T_pantilt_laser = scenario.robot.pan_tilt.T_pantilt_laser;
+  a.laser.beams = scenario.robot.laser.beams;
+  a.laser.fov_rad = scenario.robot.laser.fov_rad;
+  a.laser.max_range_m = scenario.robot.laser.max_range_m;
+  for (double t : a.tilts_rad)
+    if (t < scenario.robot.pan_tilt.tilt_min_rad - 1e-9 || t > scenario.robot.pan_tilt.tilt_max_rad + 1e-9)
+      r.Fail("tilts_deg", "tilt " + std::to_string(RadToDeg(t)) + " deg is outside the robot's tilt range");
+  ValidateAt(r, [&] { a.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseAlgorithm(const YamlReader& r, const Scenario& scenario, LocalizerConfig& c) {
+  MclParams& p = c.mcl;
+  const std::string kind = r.GetEnum("kind", {"passive", "active"}, "passive");
+  if (kind == "active") {
+    ParseActive(r, scenario, c);
+    return;
+  }
   const bool has_tilt = r.Has("tilt_deg"), has_sweep = r.Has("sweep");
   if (has_tilt && has_sweep) r.FailHere("give either `tilt_deg` or `sweep`, not both");
   if (has_sweep) {
@@ -136,7 +173,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   LocalizerConfig c;
   MclParams& p = c.mcl;
   ParseMap(section.Child("map"), scenario, c.map);
-  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, p);
+  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, scenario, c);
   p.filter.num_particles = section.Get<int>("particles", 1000);
   if (p.filter.num_particles < 1 || p.filter.num_particles > 5'000'000)
     section.Fail("particles", "must be in [1, 5000000]");

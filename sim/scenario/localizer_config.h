@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/mcl/mcl_localizer.h"
 #include "sim/scenario/scenario.h"
 #include "sim/common/yaml_reader.h"
@@ -32,6 +33,9 @@ struct LocalizerConfig {
   MapSpec map;
   MclParams mcl;  // T_world_base_init is the scenario's start pose; seeds derive from the scenario seed
   std::string beam_preset = "mls";  // mls | coag (which defaults the noise.beam keys start from)
+  // algorithm.kind: passive -> "mcl"; active -> "active_mcl" with `active` (laser geometry from the robot file).
+  std::string algorithm = "mcl";
+  ActiveTiltParams active;
 };
 
 // One `expect:` entry: metric name, comparison and threshold.

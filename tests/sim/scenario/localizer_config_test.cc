@@ -90,6 +90,26 @@ noise: {beam: {preset: coag}}
   EXPECT_DOUBLE_EQ(c.mcl.beam.sigma_m, 1.0);
 }
 
+TEST(LocalizerConfigTest, ActiveAlgorithmTakesItsActionsAndTheRobotsLaser) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+algorithm: {kind: active, tilts_deg: [-20, 0, 10], initial_tilt_deg: -5, gain: exact, beams_per_action: 12}
+init: {tracking: {}}
+)");
+  EXPECT_EQ(c.algorithm, "active_mcl");
+  ASSERT_EQ(c.active.tilts_rad.size(), 3u);
+  EXPECT_NEAR(c.active.tilts_rad[0], DegToRad(-20), 1e-12);
+  EXPECT_NEAR(c.active.tilts_rad[2], DegToRad(10), 1e-12);
+  EXPECT_NEAR(c.active.initial_tilt_rad, DegToRad(-5), 1e-12);
+  EXPECT_EQ(c.active.gain.mode, InformationGainParams::Mode::kExact);
+  EXPECT_EQ(c.active.gain.beams_per_action, 12);
+  EXPECT_EQ(c.active.laser.beams, TinyScenario().robot.laser.beams);
+  const LocalizerConfig passive = Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n");
+  EXPECT_EQ(passive.algorithm, "mcl");
+  EXPECT_EQ(Parse("map: {build: {kind: mls}}\nalgorithm: {kind: active}\ninit: {tracking: {}}\n").active.tilts_rad.size(),
+            11u);
+}
+
 // `update.trigger: sweep` updates once per half-sweep and then takes all of its scans unless max_scans says less.
 TEST(LocalizerConfigTest, SweepTriggerTakesTheWholeSweepByDefault) {
   const LocalizerConfig sweep = Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {trigger: sweep}\n");
@@ -164,7 +184,13 @@ TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nparticles: 0\n", "particles", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nparticles: many\n", "particles", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nnoise: {beam: {alpha_rand: 0, alpha_max: 0}}\n", "alpha_rand", 3},
-      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active}\n", "kind", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: activ}\n", "kind", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active, gain: slow}\n", "gain", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active, tilts_deg: []}\n", "tilts_deg", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active, tilts_deg: [0, -60]}\n", "tilts_deg", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active, beams_per_action: 0}\n",
+       "beams_per_action", 3},
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nalgorithm: {kind: active, tilt_deg: 3}\n", "tilt_deg", 3},
       {"map: {build: {kind: mls, cell_m: 0}}\ninit: {tracking: {}}\n", "cell_m", 1},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nupdate: {max_scans: 0}\n", "max_scans", 3},
       {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nconverged: {max_spread_m: 0}\n", "max_spread_m", 3},
