@@ -30,7 +30,7 @@ simloc_module(simloc_sim_evaluation evaluation PUBLIC simloc_sim_scenario simloc
 # bench: benchmark engines (physics, closed-loop simulation, MCL update, map ray casting, map agreement,
 # rendering); options, printing and JSON stay in cli/.
 simloc_module(simloc_sim_bench bench PUBLIC simloc_sim_physics simloc_sim_world simloc_sim_scenario
-              simloc_localizer_map simloc_localizer_filter simloc_localizer_models
+              simloc_localizer_map simloc_localizer_filter simloc_localizer_models simloc_localizer_active
               PRIVATE simloc_sim_scene simloc_sim_sensors OpenMP::OpenMP_CXX)
 
 add_library(simloc_sim INTERFACE)

@@ -1,0 +1,153 @@
+// The active-MCL decision benchmark (see active_bench.h).
+#include "sim/bench/active_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "localizer/common/input_error.h"
+#include "localizer/common/pose.h"
+#include "localizer/filter/clustering.h"
+
+namespace simloc::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t mid = v.size() / 2;
+  return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+}
+
+std::vector<double> DefaultTilts() {
+  std::vector<double> t;
+  for (int deg = -20; deg <= 10; deg += 3) t.push_back(deg * M_PI / 180.0);
+  return t;
+}
+
+}  // namespace
+
+void ActiveBenchParams::ValidateOrThrow() const {
+  if (particles.empty()) throw InputError("<command line>", 0, "--particles", "give at least one particle count");
+  for (int n : particles)
+    if (n <= 0) throw InputError("<command line>", 0, "--particles", "must be positive");
+  if (poses < 1) throw InputError("<command line>", 0, "--poses", "must be positive");
+  laser.ValidateOrThrow();
+  gain.ValidateOrThrow();
+  beam.ValidateOrThrow();
+}
+
+ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBenchParams& p,
+                                 const std::function<void(const ActiveBenchCase&)>& on_case) {
+  p.ValidateOrThrow();
+  const MachineLoadMeter meter;
+  const std::vector<double> tilts = p.tilts_rad.empty() ? DefaultTilts() : p.tilts_rad;
+  const BeamModel model(map, p.beam);
+  std::mt19937_64 rng(p.seed);
+  const MapBounds b = map->Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uyaw(-M_PI, M_PI);
+  auto drivable = [&](double& x, double& y, double& z) {
+    for (int tries = 0; tries < 100000; ++tries) {
+      x = ux(rng);
+      y = uy(rng);
+      const auto g = map->GroundHeights(x, y);
+      if (g.empty()) continue;
+      z = g.front();
+      return true;
+    }
+    throw InputError("", 0, "map", "the map has no drivable cell to benchmark on");
+  };
+  ActiveBenchResult result;
+  result.actions = static_cast<int>(tilts.size());
+  for (int n : p.particles) {
+    ActiveBenchCase c;
+    c.particles = n;
+    c.global = n > p.tracking_max_particles;
+    std::vector<double> clustering, casting, scoring, total, exact_total, covered, clusters_n, abs_err, loss;
+    int same = 0, compared = 0;
+    double abs_err_max = 0.0;
+    for (int pose = 0; pose < p.poses; ++pose) {
+      ParticleSet s;
+      s.Resize(n);
+      double x0, y0, z0;
+      drivable(x0, y0, z0);
+      const double yaw0 = uyaw(rng);
+      std::normal_distribution<double> nxy(0.0, 0.3), nyaw(0.0, 5.0 * M_PI / 180.0);
+      for (int i = 0; i < n; ++i) {
+        double x, y, z, yaw;
+        if (c.global) {
+          drivable(x, y, z);
+          yaw = uyaw(rng);
+        } else {
+          x = x0 + nxy(rng);
+          y = y0 + nxy(rng);
+          const auto g = map->GroundHeights(x, y);
+          z = g.empty() ? z0 : g.front();
+          yaw = yaw0 + nyaw(rng);
+        }
+        s.Set(i, Particle{x, y, z, 0, 0, yaw, 0});
+      }
+      const std::vector<double> w(n, 1.0 / n);
+      auto t0 = Clock::now();
+      const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+      clustering.push_back(MsSince(t0));
+      clusters_n.push_back(static_cast<double>(clusters.size()));
+      InformationGainParams fast = p.gain;
+      fast.mode = InformationGainParams::Mode::kFast;
+      t0 = Clock::now();
+      const auto rf = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, fast);
+      const double decision_ms = MsSince(t0);
+      casting.push_back(rf.casting_ms);
+      scoring.push_back(rf.scoring_ms);
+      total.push_back(clustering.back() + decision_ms);
+      covered.push_back(rf.covered_weight);
+      if (n <= p.exact_max_particles) {
+        InformationGainParams exact = p.gain;
+        exact.mode = InformationGainParams::Mode::kExact;
+        t0 = Clock::now();
+        const auto re = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, exact);
+        exact_total.push_back(clustering.back() + MsSince(t0));
+        const int af = ArgMaxGain(rf.actions), ae = ArgMaxGain(re.actions);
+        same += af == ae;
+        ++compared;
+        loss.push_back(re.actions[ae].expected_gain_nats - re.actions[af].expected_gain_nats);
+        for (std::size_t a = 0; a < tilts.size(); ++a) {
+          const double e = std::abs(rf.actions[a].expected_gain_nats - re.actions[a].expected_gain_nats);
+          abs_err.push_back(e);
+          abs_err_max = std::max(abs_err_max, e);
+        }
+      }
+    }
+    c.decisions = static_cast<int>(total.size());
+    c.clustering_ms = Median(clustering);
+    c.casting_ms = Median(casting);
+    c.scoring_ms = Median(scoring);
+    c.total_ms = Median(total);
+    double cm = 0.0, cw = 0.0;
+    for (std::size_t i = 0; i < clusters_n.size(); ++i) cm += clusters_n[i], cw += covered[i];
+    c.clusters_mean = cm / clusters_n.size();
+    c.covered_weight_mean = cw / covered.size();
+    if (compared > 0) {
+      c.exact_decisions = compared;
+      c.exact_total_ms = Median(exact_total);
+      c.same_action_share = static_cast<double>(same) / compared;
+      double s = 0.0;
+      for (double e : abs_err) s += e;
+      c.gain_abs_error_mean = s / abs_err.size();
+      c.gain_abs_error_max = abs_err_max;
+      s = 0.0;
+      for (double l : loss) s += l;
+      c.chosen_gain_loss_mean = s / loss.size();
+    }
+    if (on_case) on_case(c);
+    result.cases.push_back(c);
+  }
+  result.load = meter.Finish();
+  return result;
+}
+
+}  // namespace simloc::sim

@@ -1,0 +1,60 @@
+// Active-MCL decision speed and fast-vs-exact agreement (localizer/active/expected_information_gain.h): the time
+// of one tilt decision (clustering, casting, scoring) for a particle set at random drivable poses of a map, per
+// particle count, and, for the smaller sets, how often the fast (cluster-shared) mode picks the action the exact
+// mode picks and how far its gains are off. Sets up to `tracking_max_particles` are tracking clouds (Gaussian
+// 0.3 m, 5 deg around the pose); larger ones are global (uniform over the map's drivable ground), as in the
+// paper's 500,000-particle global localization. For `simloc bench active`; figures are measured, never asserted.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "localizer/active/expected_information_gain.h"
+#include "localizer/map/map.h"
+#include "localizer/models/beam_model.h"
+#include "sim/bench/machine_load.h"
+
+namespace simloc::sim {
+
+struct ActiveBenchParams {
+  std::vector<int> particles = {1000, 100000, 500000};  // each > 0
+  int tracking_max_particles = 10000;
+  std::vector<double> tilts_rad;  // the action set; empty: the default 11
+  LaserGeometry laser;
+  InformationGainParams gain;     // mode ignored: fast always, exact where `exact_max_particles` allows
+  BeamModelParams beam;
+  int exact_max_particles = 1000;  // exact mode (and the agreement) only up to this size
+  int poses = 8;                   // random drivable poses; each case repeats over them
+  uint64_t seed = 20240611;
+  void ValidateOrThrow() const;    // InputError naming the option
+};
+
+struct ActiveBenchCase {
+  int particles = 0;
+  bool global = false;
+  int decisions = 0;
+  double clusters_mean = 0.0;
+  // Medians over the decisions [ms], wall clock.
+  double clustering_ms = 0.0, casting_ms = 0.0, scoring_ms = 0.0, total_ms = 0.0;
+  double covered_weight_mean = 1.0;  // of the fast mode (max_clusters)
+  // Exact mode (when run): its median total, and the agreement of the fast mode with it.
+  int exact_decisions = 0;
+  double exact_total_ms = 0.0;
+  double same_action_share = -1.0;      // fast argmax == exact argmax; -1: not measured
+  double gain_abs_error_mean = -1.0;    // |fast - exact| over every action [nats]
+  double gain_abs_error_max = -1.0;
+  double chosen_gain_loss_mean = -1.0;  // exact gain of the exact choice minus exact gain of the fast choice
+};
+
+struct ActiveBenchResult {
+  int actions = 0;
+  std::vector<ActiveBenchCase> cases;
+  MachineLoad load;
+};
+
+ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBenchParams& params,
+                                 const std::function<void(const ActiveBenchCase&)>& on_case = {});
+
+}  // namespace simloc::sim
