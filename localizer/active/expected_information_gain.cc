@@ -24,21 +24,6 @@ BeamSet Measured(const BeamSet& action, std::span<const float> z) {
   return m;
 }
 
-// Sum per pose of the beam log-likelihoods of `measured` against `predicted` (one block per pose).
-void SumPerPose(const MeasurementModel& model, const BeamSet& measured, std::span<const float> predicted,
-                std::vector<double>& scratch, std::vector<double>& log_l_out) {
-  const std::size_t k = measured.size();
-  const std::size_t poses = k == 0 ? 0 : predicted.size() / k;
-  scratch.resize(predicted.size());
-  model.ScoreBeams(measured, predicted, scratch);
-  log_l_out.assign(poses, 0.0);
-  for (std::size_t p = 0; p < poses; ++p) {
-    double s = 0.0;
-    for (std::size_t b = 0; b < k; ++b) s += scratch[p * k + b];
-    log_l_out[p] = s;
-  }
-}
-
 }  // namespace
 
 Eigen::Isometry3d LaserGeometry::T_base_laser(double tilt_rad) const {
@@ -150,18 +135,25 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
         result.entropy_nats -= s;
         continue;
       }
-      // Contiguous runs of the cluster's particles, each about wk / groups of weight (by count when weightless).
+      // Runs of the cluster's particles in the order of their heading about the cluster's mean heading (at the
+      // ranges that matter, a few degrees of heading move a beam's end more than the cluster's width does), each
+      // about wk / groups of weight (by count when weightless).
+      std::vector<uint32_t> order(cl.indices.begin(), cl.indices.end());
+      std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        return std::remainder(particles.yaw_rad[a] - cl.mean_yaw_rad, 2.0 * std::numbers::pi) <
+               std::remainder(particles.yaw_rad[b] - cl.mean_yaw_rad, 2.0 * std::numbers::pi);
+      });
       const bool weightless = !(cl.weight > 0.0);
       const double total = weightless ? static_cast<double>(cl.indices.size()) : cl.weight;
       double cum = 0.0;
       std::size_t at = 0;
-      for (int g = 0; g < groups && at < cl.indices.size(); ++g) {
+      for (int g = 0; g < groups && at < order.size(); ++g) {
         const double end = total * (g + 1) / groups, mid = total * (g + 0.5) / groups;
         double wg = 0.0, s = 0.0;
-        std::size_t rep = cl.indices[at];
+        std::size_t rep = order[at];
         bool rep_set = false;
-        while (at < cl.indices.size() && (cum < end || g == groups - 1)) {
-          const uint32_t i = cl.indices[at++];
+        while (at < order.size() && (cum < end || g == groups - 1)) {
+          const uint32_t i = order[at++];
           const double wi = weightless ? 1.0 : weights[i];
           if (!rep_set && cum + wi >= mid) {
             rep = i;
@@ -190,26 +182,50 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
   }
 
   result.casting_poses = static_cast<int>(fast ? group_poses.size() : particles.size());
-  std::vector<float> z_sources, predicted;
-  std::vector<double> scratch, log_l;
-  for (double tilt : tilts_rad) {
-    const BeamSet beams = ActionBeams(laser, tilt, params.beams_per_action);
-    const std::size_t k = beams.size();
-    auto t0 = Clock::now();
-    // The hypothetical measurements z^a_j from the source centres, and the predictions they are scored against.
-    z_sources.assign(sources * k, 0.0f);
-    model.PredictRanges(beams, source_poses, z_sources);
-    const ParticleSet& targets = fast ? group_poses : particles;
-    predicted.assign(targets.size() * k, 0.0f);
-    model.PredictRanges(beams, targets, predicted);
-    result.rays += static_cast<long long>((sources + targets.size()) * k);
-    result.casting_ms += MsSince(t0);
+  // Every action's beams in one set (action a is scan a), so the casts of a decision are two batched calls (one
+  // parallel region each, which matters on a loaded machine) rather than two per action.
+  BeamSet all;
+  std::vector<std::size_t> first_beam = {0};
+  for (std::size_t a = 0; a < tilts_rad.size(); ++a) {
+    const BeamSet one = ActionBeams(laser, tilts_rad[a], params.beams_per_action);
+    all.T_base_laser.push_back(one.T_base_laser[0]);
+    all.max_range_m = one.max_range_m;
+    for (std::size_t b = 0; b < one.size(); ++b) {
+      all.origin_base_m.push_back(one.origin_base_m[b]);
+      all.direction_base.push_back(one.direction_base[b]);
+      all.direction_laser.push_back(one.direction_laser[b]);
+      all.range_m.push_back(one.range_m[b]);
+      all.no_return.push_back(0);
+      all.label.push_back(BeamSet::kNoLabel);
+      all.stamp_s.push_back(0.0);
+      all.scan.push_back(static_cast<int32_t>(a));
+    }
+    first_beam.push_back(all.size());
+  }
+  const std::size_t k = all.size();
+  auto t0 = Clock::now();
+  // The hypothetical measurements z^a_j from the source centres, and the predictions they are scored against.
+  std::vector<float> z_sources(sources * k, 0.0f);
+  model.PredictRanges(all, source_poses, z_sources);
+  const ParticleSet& targets = fast ? group_poses : particles;
+  std::vector<float> predicted(targets.size() * k, 0.0f);
+  model.PredictRanges(all, targets, predicted);
+  result.rays += static_cast<long long>((sources + targets.size()) * k);
+  result.casting_ms += MsSince(t0);
 
-    t0 = Clock::now();
-    double expected_entropy = 0.0;
-    for (std::size_t j = 0; j < sources; ++j) {
-      const BeamSet measured = Measured(beams, std::span<const float>(z_sources.data() + j * k, k));
-      SumPerPose(model, measured, predicted, scratch, log_l);
+  t0 = Clock::now();
+  const std::size_t poses = targets.size();
+  std::vector<double> expected_entropy(tilts_rad.size(), 0.0);
+  std::vector<double> scratch(predicted.size()), log_l(poses);
+  for (std::size_t j = 0; j < sources; ++j) {
+    const BeamSet measured = Measured(all, std::span<const float>(z_sources.data() + j * k, k));
+    model.ScoreBeams(measured, predicted, scratch);
+    for (std::size_t a = 0; a < tilts_rad.size(); ++a) {
+      for (std::size_t p = 0; p < poses; ++p) {
+        double sum_l = 0.0;
+        for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
+        log_l[p] = sum_l;
+      }
       double h = 0.0;
       if (fast) {
         // log p(z | a) = log sum_g W_g p(z | r_g); a_g = log p(z | r_g) - log p(z | a).
@@ -222,26 +238,27 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
         const double log_z = top + std::log(sum);
         for (std::size_t c = 0; c < W.size(); ++c) {
           if (!(W[c] > 0.0)) continue;
-          const double a = log_l[c] - log_z;
-          h -= std::exp(a) * (W[c] * a + S[c]);
+          const double e = log_l[c] - log_z;
+          h -= std::exp(e) * (W[c] * e + S[c]);
         }
       } else {
         double top = -std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < log_l.size(); ++i) top = std::max(top, log_l[i] + log_w[i]);
+        for (std::size_t i = 0; i < poses; ++i) top = std::max(top, log_l[i] + log_w[i]);
         double sum = 0.0;
-        for (std::size_t i = 0; i < log_l.size(); ++i) sum += std::exp(log_l[i] + log_w[i] - top);
+        for (std::size_t i = 0; i < poses; ++i) sum += std::exp(log_l[i] + log_w[i] - top);
         const double log_z = top + std::log(sum);
         // h = -sum pi log pi with log pi = l - log_z.
-        for (std::size_t i = 0; i < log_l.size(); ++i) {
+        for (std::size_t i = 0; i < poses; ++i) {
           const double l = log_l[i] + log_w[i] - log_z;
           if (std::isfinite(l)) h -= std::exp(l) * l;
         }
       }
-      expected_entropy += source_w[j] * h;
+      expected_entropy[a] += source_w[j] * h;
     }
-    result.scoring_ms += MsSince(t0);
-    result.actions.push_back({tilt, expected_entropy, result.entropy_nats - expected_entropy});
   }
+  result.scoring_ms += MsSince(t0);
+  for (std::size_t a = 0; a < tilts_rad.size(); ++a)
+    result.actions.push_back({tilts_rad[a], expected_entropy[a], result.entropy_nats - expected_entropy[a]});
   return result;
 }
 

@@ -73,6 +73,7 @@ void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig&
   a.gain.beams_per_action = r.Get<int>("beams_per_action", a.gain.beams_per_action);
   a.gain.max_source_clusters = r.Get<int>("max_source_clusters", a.gain.max_source_clusters);
   a.gain.max_clusters = r.Get<int>("max_clusters", a.gain.max_clusters);
+  a.gain.particle_casts = r.Get<int>("particle_casts", a.gain.particle_casts);
   a.laser.T_base_pantilt = scenario.robot.pan_tilt.T_base_pantilt;
   a.laser.T_pantilt_laser = scenario.robot.pan_tilt.T_pantilt_laser;
   a.laser.beams = scenario.robot.laser.beams;
