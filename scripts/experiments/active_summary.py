@@ -1,0 +1,269 @@
+#!/usr/bin/env python3
+"""Statistics and figures of the active-MCL experiments (scripts/experiments/active_*.sh).
+
+Reads OUT/<config>/seed_N/metrics.json of every run (no seed is left out; a run whose expectations failed is
+still a result), writes OUT/summary.md, OUT/summary.json and PNG figures (gnuplot). Tilts: positive tilts the
+beam plane down (the project's convention).
+  fig3 OUT    error against tilt (passive_tilt_T) with 95 % CI, the active mean as a line, chosen-tilt histogram
+  fig4 OUT    R per resampling step (mean and band), Welch t-tests on steps to R >= 0.9 and on the area under R
+  kidnap OUT  time from the teleport to `tracking` again and to R >= 0.9, Welch t-test
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+from scipy import stats
+
+
+def runs(out, config):
+    res = []
+    for d in sorted(glob.glob(os.path.join(out, config, "seed_*")), key=lambda p: int(p.rsplit("_", 1)[1])):
+        f = os.path.join(d, "metrics.json")
+        if not os.path.exists(f):
+            continue
+        with open(f) as h:
+            m = json.load(h)
+        rc = open(os.path.join(d, "exit_code")).read().strip() if os.path.exists(os.path.join(d, "exit_code")) else "?"
+        res.append((int(d.rsplit("_", 1)[1]), m, rc))
+    return res
+
+
+def mean_sd_ci(xs):
+    n = len(xs)
+    if n == 0:
+        return float("nan"), float("nan"), float("nan")
+    m = sum(xs) / n
+    if n < 2:
+        return m, float("nan"), float("nan")
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
+    return m, sd, stats.t.ppf(0.975, n - 1) * sd / math.sqrt(n)
+
+
+def welch(a, b):
+    if len(a) < 2 or len(b) < 2:
+        return float("nan"), float("nan")
+    t, p = stats.ttest_ind(a, b, equal_var=False)
+    return float(t), float(p)
+
+
+def gnuplot(script):
+    try:
+        subprocess.run(["gnuplot"], input=script.encode(), check=True, capture_output=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        print(f"warning: gnuplot failed: {e}", file=sys.stderr)
+
+
+def histogram(rs):
+    tilts, counts = None, None
+    for _, m, _ in rs:
+        a = m.get("active")
+        if not a:
+            continue
+        if tilts is None:
+            tilts, counts = a["tilts_deg"], [0] * len(a["tilts_deg"])
+        for i, c in enumerate(a["chosen_counts"]):
+            counts[i] += c
+    return tilts or [], counts or []
+
+
+def hist_md(tilts, counts):
+    total = sum(counts) or 1
+    lines = ["| tilt [deg] (+ = down) | chosen | share |", "|---|---|---|"]
+    for t, c in zip(tilts, counts):
+        lines.append(f"| {t:g} | {c} | {100.0 * c / total:.1f} % |")
+    return "\n".join(lines)
+
+
+def plot_hist(path, title, tilts, counts):
+    data = path + ".dat"
+    with open(data, "w") as f:
+        for t, c in zip(tilts, counts):
+            f.write(f"{t} {c}\n")
+    gnuplot(f"""set terminal pngcairo size 700,400
+set output '{path}'
+set title '{title}'
+set xlabel 'tilt [deg] (positive: beam plane down)'
+set ylabel 'decisions'
+set style fill solid 0.6
+set boxwidth 2
+plot '{data}' using 1:2 with boxes notitle
+""")
+
+
+def fig3(a):
+    out = a.out
+    configs = sorted((os.path.basename(p) for p in glob.glob(os.path.join(out, "passive_tilt_*"))),
+                     key=lambda c: float(c[len("passive_tilt_"):]))
+    rows, summary = [], {"map": a.map, "tilt_sign": "positive tilts the beam plane down", "passive": [], "active": None}
+    for c in configs:
+        rs = runs(out, c)
+        errs = [m["position_error_m"]["mean"] for _, m, _ in rs]
+        mu, sd, ci = mean_sd_ci(errs)
+        tilt = float(c[len("passive_tilt_"):])
+        summary["passive"].append({"tilt_deg": tilt, "seeds": [s for s, _, _ in rs], "errors_m": errs,
+                                   "exit_codes": [rc for _, _, rc in rs], "mean_m": mu, "sd_m": sd, "ci95_m": ci})
+        rows.append((tilt, mu, sd, ci, len(errs), errs, [rc for _, _, rc in rs]))
+    ars = runs(out, "active")
+    aerrs = [m["position_error_m"]["mean"] for _, m, _ in ars]
+    amu, asd, aci = mean_sd_ci(aerrs)
+    tilts, counts = histogram(ars)
+    summary["active"] = {"seeds": [s for s, _, _ in ars], "errors_m": aerrs, "exit_codes": [rc for _, _, rc in ars],
+                         "mean_m": amu, "sd_m": asd, "ci95_m": aci, "tilts_deg": tilts, "chosen_counts": counts}
+    best = min(rows, key=lambda r: r[1]) if rows else None
+    md = [f"# Fig. 3 (tracking): mean position error against tilt, map: {a.map}", "",
+          "Tilt sign: positive tilts the beam plane down.", "",
+          "| config | seeds | mean [m] | sd [m] | 95 % CI +- [m] | per seed [m] | exit codes |", "|---|---|---|---|---|---|---|"]
+    for tilt, mu, sd, ci, n, errs, rcs in rows:
+        md.append(f"| passive {tilt:g} deg | {n} | {mu:.3f} | {sd:.3f} | {ci:.3f} | {' '.join(f'{e:.3f}' for e in errs)} | {' '.join(rcs)} |")
+    md.append(f"| active | {len(aerrs)} | {amu:.3f} | {asd:.3f} | {aci:.3f} | {' '.join(f'{e:.3f}' for e in aerrs)} | "
+              f"{' '.join(rc for _, _, rc in ars)} |")
+    if best:
+        t, p = welch(aerrs, best[5])
+        md += ["", f"Best passive: {best[0]:g} deg ({best[1]:.3f} m). Welch t-test active vs best passive: t = {t:.2f}, p = {p:.3g}."]
+        summary["active_vs_best_passive"] = {"best_tilt_deg": best[0], "t": t, "p": p}
+    md += ["", "Chosen tilts (active, all decisions of all seeds):", "", hist_md(tilts, counts)]
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    data = os.path.join(out, "fig3.dat")
+    with open(data, "w") as f:
+        for tilt, mu, sd, ci, *_ in rows:
+            f.write(f"{tilt} {mu} {0 if math.isnan(ci) else ci}\n")
+    gnuplot(f"""set terminal pngcairo size 700,450
+set output '{os.path.join(out, "fig3.png")}'
+set title 'Tracking error against tilt ({a.map}); bars: 95 % CI'
+set xlabel 'tilt [deg] (positive: beam plane down)'
+set ylabel 'mean position error [m]'
+plot '{data}' using 1:2:3 with yerrorlines title 'passive', {amu} with lines title 'active'
+""")
+    plot_hist(os.path.join(out, "fig3_hist.png"), f"Tilts chosen by the active policy (tracking, {a.map})", tilts, counts)
+    print("\n".join(md))
+
+
+def steps_to(rates, level):
+    for i, r in enumerate(rates):
+        if r >= level:
+            return i
+    return len(rates)  # never: counted as the run's length (said in the summary)
+
+
+def fig4(a):
+    out = a.out
+    summary = {"map": a.map, "tilt_sign": "positive tilts the beam plane down"}
+    curves, md = {}, [f"# Fig. 4 (global localization): R = share of particles within 1 m, map: {a.map}", ""]
+    steps, areas = {}, {}
+    for c in ("passive", "active"):
+        rs = runs(out, c)
+        rates = [[u.get("convergence_rate", 0.0) for u in m["per_update"] if u.get("resampled", True)] for _, m, _ in rs]
+        curves[c] = rates
+        steps[c] = [steps_to(r, 0.9) for r in rates]
+        n_min = min((len(r) for r in rates), default=0)
+        areas[c] = [sum(r[:n_min]) / max(1, n_min) for r in rates]
+        summary[c] = {"seeds": [s for s, _, _ in rs], "exit_codes": [rc for _, _, rc in rs],
+                      "steps_to_R_0.9": steps[c], "mean_R_over_first_steps": areas[c], "first_steps": n_min,
+                      "global_success": [m["global_success"] for _, m, _ in rs]}
+        if c == "active":
+            summary[c]["tilts_deg"], summary[c]["chosen_counts"] = histogram(rs)
+    n_common = min([len(r) for c in curves for r in curves[c]] or [0])
+    for c in ("passive", "active"):  # areas over the steps every run of both has
+        areas[c] = [sum(r[:n_common]) / max(1, n_common) for r in curves[c]]
+        summary[c]["mean_R_over_first_steps"] = areas[c]
+        summary[c]["first_steps"] = n_common
+    t1, p1 = welch(steps["active"], steps["passive"])
+    t2, p2 = welch(areas["active"], areas["passive"])
+    summary["welch_steps"] = {"t": t1, "p": p1}
+    summary["welch_area"] = {"t": t2, "p": p2}
+    md += ["Resampling steps: the updates that resampled. A run that never reached R >= 0.9 counts its number of steps.", "",
+           "| policy | seeds | steps to R >= 0.9 (per seed) | mean | sd | mean R over the first %d steps (per seed) | mean | global_success | exit codes |" % n_common,
+           "|---|---|---|---|---|---|---|---|---|"]
+    for c in ("passive", "active"):
+        ms, ss, _ = mean_sd_ci(steps[c])
+        ma, _, _ = mean_sd_ci(areas[c])
+        md.append(f"| {c} | {len(steps[c])} | {' '.join(map(str, steps[c]))} | {ms:.2f} | {ss:.2f} | "
+                  f"{' '.join(f'{x:.3f}' for x in areas[c])} | {ma:.3f} | {' '.join(str(x).lower() for x in summary[c]['global_success'])} | {' '.join(summary[c]['exit_codes'])} |")
+    md += ["", f"Welch t-test, steps to R >= 0.9, active vs passive: t = {t1:.2f}, p = {p1:.3g}.",
+           f"Welch t-test, mean R over the first {n_common} steps (area under R), active vs passive: t = {t2:.2f}, p = {p2:.3g}.",
+           "", "Chosen tilts (active, all decisions of all seeds):", "",
+           hist_md(summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])]
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    plots = []
+    for c in ("passive", "active"):
+        data = os.path.join(out, f"fig4_{c}.dat")
+        n = max((len(r) for r in curves[c]), default=0)
+        with open(data, "w") as f:
+            for i in range(n):
+                xs = [r[i] if i < len(r) else r[-1] for r in curves[c] if r]
+                mu = sum(xs) / len(xs)
+                f.write(f"{i} {mu} {min(xs)} {max(xs)}\n")
+        plots.append(f"'{data}' using 1:3:4 with filledcurves fs transparent solid 0.2 notitle, '{data}' using 1:2 with lines lw 2 title '{c} (mean; band: min-max over seeds)'")
+    gnuplot(f"""set terminal pngcairo size 800,450
+set output '{os.path.join(out, "fig4.png")}'
+set title 'Global localization ({a.map}): particles within 1 m of the truth'
+set xlabel 'resampling step'
+set ylabel 'R'
+set yrange [0:1]
+plot {', '.join(plots)}
+""")
+    plot_hist(os.path.join(out, "fig4_hist.png"), f"Tilts chosen by the active policy (global, {a.map})",
+              summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])
+    print("\n".join(md))
+
+
+def kidnap(a):
+    out = a.out
+    summary, md = {"event_s": a.event_s}, ["# Kidnapped robot: time from the teleport to `tracking` again and to R >= 0.9", ""]
+    md += ["| policy | seed | lost after [s] | tracking again after [s] | R >= 0.9 after [s] | exit code |", "|---|---|---|---|---|---|"]
+    times = {}
+    for c in ("passive", "active"):
+        rs = runs(out, c)
+        times[c] = []
+        summary[c] = []
+        for seed, m, rc in rs:
+            ups = m["per_update"]
+            lost = next((u for u in ups if u["stamp_s"] >= a.event_s and u.get("status") == "lost"), None)
+            back = None
+            if lost is not None:
+                back = next((u for u in ups if u["stamp_s"] > lost["stamp_s"] and u.get("status") == "tracking"), None)
+            conv = next((u for u in ups if u["stamp_s"] >= a.event_s + 1.0 and u.get("convergence_rate", 0) >= 0.9), None)
+            t_lost = lost["stamp_s"] - a.event_s if lost else None
+            t_back = back["stamp_s"] - a.event_s if back else None
+            t_conv = conv["stamp_s"] - a.event_s if conv else None
+            summary[c].append({"seed": seed, "lost_after_s": t_lost, "tracking_again_after_s": t_back,
+                               "R_0.9_after_s": t_conv, "exit_code": rc})
+            if t_back is not None:
+                times[c].append(t_back)
+            fmt = lambda v: "never" if v is None else f"{v:.1f}"
+            md.append(f"| {c} | {seed} | {fmt(t_lost)} | {fmt(t_back)} | {fmt(t_conv)} | {rc} |")
+    t, p = welch(times["active"], times["passive"])
+    summary["welch_tracking_again"] = {"t": t, "p": p}
+    md += ["", f"Recovered (tracking again): passive {len(times['passive'])} of {len(summary['passive'])}, "
+               f"active {len(times['active'])} of {len(summary['active'])}. Welch t-test on the recovery times of the "
+               f"recovered seeds: t = {t:.2f}, p = {p:.3g}."]
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print("\n".join(md))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("figure", choices=["fig3", "fig4", "kidnap"])
+    p.add_argument("out")
+    p.add_argument("--map", default="exact geometry MLS")
+    p.add_argument("--event-s", type=float, default=0.0)
+    a = p.parse_args()
+    {"fig3": fig3, "fig4": fig4, "kidnap": kidnap}[a.figure](a)
+
+
+if __name__ == "__main__":
+    main()
