@@ -39,4 +39,4 @@ for t in $tilts; do
 done
 make_variant "$active_base" "$out/scenarios/active.yaml" "active" "{kind: active, gain: fast}" "$map_file"
 run_seeds "$out/scenarios/active.yaml" "$out/active" $seed_list || exit 2
-python3 scripts/experiments/active_summary.py fig3 "$out" --map "${map_file:-exact geometry MLS}"
+"$PYTHON" scripts/experiments/active_summary.py fig3 "$out" --map "${map_file:-exact geometry MLS}"

@@ -33,4 +33,4 @@ make_variant "scenarios/${base/campus_/campus_active_}.yaml" "$out/scenarios/act
   "$map_file" "$particles"
 run_seeds "$out/scenarios/passive.yaml" "$out/passive" $seed_list || exit 2
 run_seeds "$out/scenarios/active.yaml" "$out/active" $seed_list || exit 2
-python3 scripts/experiments/active_summary.py fig4 "$out" --map "${map_file:-exact geometry MLS}"
+"$PYTHON" scripts/experiments/active_summary.py fig4 "$out" --map "${map_file:-exact geometry MLS}"

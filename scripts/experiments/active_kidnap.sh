@@ -22,4 +22,4 @@ make_variant scenarios/campus_active_kidnap.yaml "$out/scenarios/passive.yaml" p
 make_variant scenarios/campus_active_kidnap.yaml "$out/scenarios/active.yaml" active "{kind: active, gain: fast}"
 run_seeds "$out/scenarios/passive.yaml" "$out/passive" $seed_list || exit 2
 run_seeds "$out/scenarios/active.yaml" "$out/active" $seed_list || exit 2
-python3 scripts/experiments/active_summary.py kidnap "$out" --event-s "$(sed -n 's/.*at_s: *\([0-9.]*\).*/\1/p' scenarios/campus_active_kidnap.yaml | head -1)"
+"$PYTHON" scripts/experiments/active_summary.py kidnap "$out" --event-s "$(sed -n 's/.*at_s: *\([0-9.]*\).*/\1/p' scenarios/campus_active_kidnap.yaml | head -1)"

@@ -3,6 +3,7 @@
 # Tilts follow the project's convention everywhere: positive tilts the beam plane down.
 
 SIMLOC="${SIMLOC:-build/release/simloc}"
+PYTHON="${PYTHON:-/usr/bin/python3}"  # the Debian python that python3-scipy installs into
 NICE="${NICE:-nice -n 10}"
 
 # Expands "1-3,7" into "1 2 3 7".

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Statistics and figures of the active-MCL experiments (scripts/experiments/active_*.sh).
 
 Reads OUT/<config>/seed_N/metrics.json of every run (no seed is left out; a run whose expectations failed is
