@@ -12,6 +12,7 @@
 #include "localizer/coag/coag_features.h"
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
+#include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/mcl/mcl_localizer.h"
 
 namespace simloc {
@@ -20,6 +21,7 @@ struct LocalizerSpec {
   std::string algorithm = "mcl";  // one of KnownLocalizerAlgorithms()
   MclParams mcl;                  // algorithm "mcl": passive Monte Carlo localization
   CoagParams coag;                // algorithm "coag": the same MCL with the COAG model (mcl.beam scores its beams)
+  ActiveTiltParams active;        // algorithm "active_mcl": the same MCL with the active tilt policy (mcl.sensing unused)
 };
 
 // The algorithm names MakeLocalizer accepts, in table order.

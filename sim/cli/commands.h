@@ -19,5 +19,6 @@ void RegisterMclCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      
 void RegisterPhysicsCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench physics
 void RegisterCoagCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      // coag table, bench coag
 void RegisterSweepCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // sweep, sweep merge
+void RegisterActiveCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // bench active
 
 }  // namespace simloc::cli

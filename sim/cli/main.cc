@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterPhysicsCommands(app, *bench, ctx);
   simloc::cli::RegisterCoagCommands(app, *bench, ctx);
   simloc::cli::RegisterSweepCommands(app, *bench, ctx);
+  simloc::cli::RegisterActiveCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);

@@ -22,6 +22,7 @@ LocalizerSpec LocalizerSpecFromConfig(const LocalizerConfig& config) {
   spec.algorithm = config.algorithm;
   spec.mcl = config.mcl;
   spec.coag = config.coag;
+  spec.active = config.active;
   return spec;
 }
 

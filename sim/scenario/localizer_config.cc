@@ -1,6 +1,7 @@
 // Strict parsing of the scenario's `localizer:` and `expect:` sections.
 #include "sim/scenario/localizer_config.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -73,9 +74,46 @@ void ParseCoag(const YamlReader& r, CoagParams& c) {
   r.Finish();
 }
 
-void ParseAlgorithm(const YamlReader& r, LocalizerConfig& config) {
+// kind: active -> the active tilt policy (docs/active.md): the action set, the gain mode and its limits; the
+// laser geometry comes from the robot file (the calibration a real robot would give).
+void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig& c) {
+  ActiveTiltParams& a = c.active;
+  c.algorithm = "active_mcl";
+  if (r.Has("tilts_deg")) {
+    a.tilts_rad.clear();
+    for (const YamlReader& item : r.Child("tilts_deg").Items()) {
+      const double deg = item.As<double>();
+      if (!(std::abs(deg) <= 90.0)) r.Fail("tilts_deg", "every tilt must be in [-90, 90] deg");
+      a.tilts_rad.push_back(DegToRad(deg));
+    }
+    if (a.tilts_rad.empty()) r.Fail("tilts_deg", "needs at least one tilt");
+  }
+  a.initial_tilt_rad = DegToRad(r.GetInRange("initial_tilt_deg", -90, 90, 0.0));
+  a.gain.mode = r.GetEnum("gain", {"fast", "exact"}, "fast") == "exact" ? InformationGainParams::Mode::kExact
+                                                                       : InformationGainParams::Mode::kFast;
+  a.gain.beams_per_action = r.Get<int>("beams_per_action", a.gain.beams_per_action);
+  a.gain.max_source_clusters = r.Get<int>("max_source_clusters", a.gain.max_source_clusters);
+  a.gain.max_clusters = r.Get<int>("max_clusters", a.gain.max_clusters);
+  a.gain.particle_casts = r.Get<int>("particle_casts", a.gain.particle_casts);
+  a.laser.T_base_pantilt = scenario.robot.pan_tilt.T_base_pantilt;
+  a.laser.T_pantilt_laser = scenario.robot.pan_tilt.T_pantilt_laser;
+  a.laser.beams = scenario.robot.laser.beams;
+  a.laser.fov_rad = scenario.robot.laser.fov_rad;
+  a.laser.max_range_m = scenario.robot.laser.max_range_m;
+  for (double t : a.tilts_rad)
+    if (t < scenario.robot.pan_tilt.tilt_min_rad - 1e-9 || t > scenario.robot.pan_tilt.tilt_max_rad + 1e-9)
+      r.Fail("tilts_deg", "tilt " + std::to_string(RadToDeg(t)) + " deg is outside the robot's tilt range");
+  ValidateAt(r, [&] { a.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseAlgorithm(const YamlReader& r, const Scenario& scenario, LocalizerConfig& config) {
   MclParams& p = config.mcl;
-  const std::string kind = r.GetEnum("kind", {"passive", "coag"}, "passive");
+  const std::string kind = r.GetEnum("kind", {"passive", "active", "coag"}, "passive");
+  if (kind == "active") {
+    ParseActive(r, scenario, config);
+    return;
+  }
   if (kind == "coag") {
     // COAG classifies whole sweeps: a sweep is required, and the update waits for each half-sweep.
     if (!r.Has("sweep")) r.FailHere("kind coag needs a `sweep` (its features come from a tilt sweep)");
@@ -165,7 +203,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   LocalizerConfig c;
   MclParams& p = c.mcl;
   ParseMap(section.Child("map"), scenario, c.map);
-  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, c);
+  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, scenario, c);
   p.filter.num_particles = section.Get<int>("particles", 1000);
   if (p.filter.num_particles < 1 || p.filter.num_particles > 5'000'000)
     section.Fail("particles", "must be in [1, 5000000]");

@@ -39,3 +39,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios.cmake OPTIONAL)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/health.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/coag.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/active.cmake)
