@@ -58,85 +58,113 @@ namespace {
 
 using internal::GlApi;
 
-// Lighting is evaluated per vertex (diffuse, specular, haze) and only texture, shadow and the final mix per
-// fragment: on llvmpipe the fragment shader dominates the frame time, and this keeps it to two texture
-// lookups and a few multiply-adds. Terrain vertices are 0.25-1 m apart and box faces are flat, so the
-// interpolated lighting is indistinguishable from per-pixel diffuse; highlights on large flat faces are lost.
+// Lighting is evaluated per pixel: the sun (diffuse, Blinn-Phong highlight, shadow-map lookup), a hemisphere
+// ambient, and up to kMaxPointLights local lamps, each with an inverse-square falloff windowed to its range, a
+// cosine lobe and a box it is confined to (its room). Only the haze is interpolated from the vertices. On
+// llvmpipe the fragment shader dominates the frame time; the loop runs over the frame's lamps only.
 constexpr const char* kSceneVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_clip_from_world;
 uniform mat4 u_camera_from_world;
-uniform mat4 u_shadow_from_world;
-uniform float u_shadow_normal_offset_m;
-uniform float u_roughness;
-uniform float u_specular;
-uniform vec3 u_to_sun;
-uniform vec3 u_sun_color;
-uniform vec3 u_ambient;
 uniform float u_haze_per_m;
 uniform vec3 u_camera_world;
 uniform int u_orthographic;
-uniform vec3 u_view_dir_world;
 out vec2 v_uv;
 out float v_depth;
-out vec3 v_ambient;
-out vec3 v_sun;
-out vec3 v_specular;
-out vec3 v_shadow;
+out vec3 v_world;
+out vec3 v_normal;
 out float v_haze;
 void main() {
   vec4 p = vec4(a_position, 1.0);
   gl_Position = u_clip_from_world * p;
   v_uv = a_uv;
   v_depth = (u_camera_from_world * p).z;
-  vec3 n = normalize(a_normal);
-  float ndl = dot(n, u_to_sun);
-  // Hemisphere ambient: faces turned to the sky see more of it than faces turned to the ground.
-  v_ambient = u_ambient * (0.7 + 0.3 * n.z);
-  v_sun = u_sun_color * max(ndl, 0.0);
-  vec3 to_eye = -u_view_dir_world;
-  float dist = 0.0;
-  if (u_orthographic == 0) {
-    to_eye = u_camera_world - a_position;
-    dist = length(to_eye);
-    to_eye /= max(dist, 1e-6);
-  }
-  v_specular = vec3(0.0);
-  if (ndl > 0.0 && u_specular > 0.0) {
-    vec3 h = normalize(u_to_sun + to_eye);
-    float shininess = mix(256.0, 6.0, u_roughness);
-    v_specular = u_sun_color * (u_specular * (1.0 - u_roughness) * pow(max(dot(n, h), 0.0), shininess));
-  }
-  // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
-  v_shadow = (u_shadow_from_world * vec4(a_position + n * u_shadow_normal_offset_m, 1.0)).xyz;
+  v_world = a_position;
+  v_normal = a_normal;
+  float dist = u_orthographic == 0 ? length(u_camera_world - a_position) : 0.0;
   v_haze = 1.0 - exp(-u_haze_per_m * dist);
 }
 )";
 
 constexpr const char* kSceneFragmentShader = R"(#version 330 core
+#define MAX_LIGHTS 16
 in vec2 v_uv;
 in float v_depth;
-in vec3 v_ambient;
-in vec3 v_sun;
-in vec3 v_specular;
-in vec3 v_shadow;
+in vec3 v_world;
+in vec3 v_normal;
 in float v_haze;
 uniform sampler2D u_texture;
 uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_shadow_from_world;
+uniform float u_shadow_normal_offset_m;
 uniform int u_has_texture;
 uniform int u_has_shadow;
 uniform vec3 u_base_color;
+uniform vec3 u_emissive;
+uniform float u_roughness;
+uniform float u_specular;
+uniform vec3 u_to_sun;
+uniform vec3 u_sun_color;
+uniform vec3 u_ambient;
 uniform vec3 u_haze_color;
+uniform vec3 u_camera_world;
+uniform int u_orthographic;
+uniform vec3 u_view_dir_world;
+uniform int u_num_lights;
+uniform vec3 u_light_pos[MAX_LIGHTS];
+uniform vec3 u_light_color[MAX_LIGHTS];
+uniform vec3 u_light_dir[MAX_LIGHTS];
+uniform float u_light_spread[MAX_LIGHTS];
+uniform float u_light_inv_range2[MAX_LIGHTS];
+uniform vec3 u_light_box_min[MAX_LIGHTS];
+uniform vec3 u_light_box_max[MAX_LIGHTS];
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
 void main() {
   vec3 albedo = u_base_color;
   if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
-  float lit = 1.0;
-  if (u_has_shadow != 0) lit = texture(u_shadow_map, v_shadow);
-  vec3 color = albedo * (v_ambient + v_sun * lit) + v_specular * lit;
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;  // double-sided meshes: light the side that is seen
+  vec3 to_eye = u_orthographic == 0 ? normalize(u_camera_world - v_world) : -u_view_dir_world;
+  float shininess = mix(256.0, 6.0, u_roughness);
+  float spec_k = u_specular * (1.0 - u_roughness);
+  // Sun.
+  float ndl = dot(n, u_to_sun);
+  vec3 diffuse = u_ambient * (0.7 + 0.3 * n.z);
+  vec3 highlight = vec3(0.0);
+  if (ndl > 0.0) {
+    float lit = 1.0;
+    if (u_has_shadow != 0) {
+      // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
+      vec3 s = (u_shadow_from_world * vec4(v_world + n * u_shadow_normal_offset_m, 1.0)).xyz;
+      lit = texture(u_shadow_map, s);
+    }
+    diffuse += u_sun_color * (ndl * lit);
+    if (spec_k > 0.0) {
+      highlight += u_sun_color * (lit * spec_k * pow(max(dot(n, normalize(u_to_sun + to_eye)), 0.0), shininess));
+    }
+  }
+  // Lamps.
+  for (int i = 0; i < u_num_lights; ++i) {
+    vec3 d = u_light_pos[i] - v_world;
+    float d2 = max(dot(d, d), 0.04);
+    vec3 l = d * inversesqrt(d2);
+    float nl = dot(n, l);
+    vec3 inside = step(u_light_box_min[i], v_world) * step(v_world, u_light_box_max[i]);
+    float x = d2 * u_light_inv_range2[i];
+    float window = clamp(1.0 - x * x, 0.0, 1.0);
+    float lobe = mix(1.0, max(-dot(l, u_light_dir[i]), 0.0), u_light_spread[i]);
+    float k = inside.x * inside.y * inside.z * window * window * lobe / d2;
+    if (nl > 0.0 && k > 0.0) {
+      diffuse += u_light_color[i] * (k * nl);
+      if (spec_k > 0.0) {
+        highlight += u_light_color[i] * (k * spec_k * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess));
+      }
+    }
+  }
+  vec3 color = albedo * (diffuse + u_emissive) + highlight;  // a glowing surface shows its texture
   color = mix(color, u_haze_color, v_haze);
   // Display encoding with gamma 2 (sqrt): close to sRGB and much cheaper than pow() on llvmpipe.
   o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0);
@@ -398,6 +426,8 @@ class OsmesaRenderer final : public Renderer {
     SetVec3(scene_program_, "u_camera_world", T_world_camera.translation().cast<float>());
     gl_.Uniform1i(Loc(scene_program_, "u_orthographic"), ortho ? 1 : 0);
     SetVec3(scene_program_, "u_view_dir_world", T_world_camera.linear().col(2).cast<float>());
+    UploadLights();
+    const GLint loc_emissive = Loc(scene_program_, "u_emissive");
     const GLint loc_has_texture = Loc(scene_program_, "u_has_texture");
     const GLint loc_base_color = Loc(scene_program_, "u_base_color");
     const GLint loc_roughness = Loc(scene_program_, "u_roughness");
@@ -431,6 +461,10 @@ class OsmesaRenderer final : public Renderer {
         gl_.Uniform3f(loc_base_color, m.base_color.x(), m.base_color.y(), m.base_color.z());
         gl_.Uniform1f(loc_roughness, std::clamp(m.roughness, 0.0f, 1.0f));
         gl_.Uniform1f(loc_specular, std::max(m.specular, 0.0f));
+        const Eigen::Vector3f emissive =
+            m.emissive_daylight ? Eigen::Vector3f(m.emissive.cwiseProduct(lighting_.sun_color))
+                                : Eigen::Vector3f(m.emissive * std::max(lighting_.lamp_emission, 0.0f));
+        gl_.Uniform3f(loc_emissive, emissive.x(), emissive.y(), emissive.z());
         bound_material = d.material;
       }
       const int want_cull = d.double_sided ? 0 : 1;
@@ -523,6 +557,39 @@ class OsmesaRenderer final : public Renderer {
   GLint Loc(GLuint program, const char* name) const { return gl_.GetUniformLocation(program, name); }
   void SetVec3(GLuint program, const char* name, const Eigen::Vector3f& v) const {
     gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
+  }
+
+  // The first kMaxPointLights lamps of the lighting, as the scene shader's uniform arrays.
+  void UploadLights() const {
+    constexpr float kBoxSlackM = 0.05f;
+    const int n = std::min<int>(static_cast<int>(lighting_.lights.size()), kMaxPointLights);
+    std::array<float, 3 * kMaxPointLights> pos{}, color{}, dir{}, box_min{}, box_max{};
+    std::array<float, kMaxPointLights> spread{}, inv_range2{};
+    for (int i = 0; i < n; ++i) {
+      const PointLight& l = lighting_.lights[i];
+      const Eigen::Vector3f d = l.direction_world.norm() > 1e-6f ? l.direction_world.normalized()
+                                                                 : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
+      const bool bounded = !l.bounds_world.isEmpty();
+      for (int c = 0; c < 3; ++c) {
+        pos[3 * i + c] = l.position_world_m[c];
+        color[3 * i + c] = std::max(l.color[c], 0.0f);
+        dir[3 * i + c] = d[c];
+        // 5 cm of slack: a wall face lying exactly on the box's side must not flicker in and out.
+        box_min[3 * i + c] = bounded ? l.bounds_world.min()[c] - kBoxSlackM : -1e30f;
+        box_max[3 * i + c] = bounded ? l.bounds_world.max()[c] + kBoxSlackM : 1e30f;
+      }
+      spread[i] = std::clamp(l.spread, 0.0f, 1.0f);
+      inv_range2[i] = 1.0f / std::max(l.range_m * l.range_m, 1e-6f);
+    }
+    gl_.Uniform1i(Loc(scene_program_, "u_num_lights"), n);
+    if (n == 0) return;
+    gl_.Uniform3fv(Loc(scene_program_, "u_light_pos"), n, pos.data());
+    gl_.Uniform3fv(Loc(scene_program_, "u_light_color"), n, color.data());
+    gl_.Uniform3fv(Loc(scene_program_, "u_light_dir"), n, dir.data());
+    gl_.Uniform3fv(Loc(scene_program_, "u_light_box_min"), n, box_min.data());
+    gl_.Uniform3fv(Loc(scene_program_, "u_light_box_max"), n, box_max.data());
+    gl_.Uniform1fv(Loc(scene_program_, "u_light_spread"), n, spread.data());
+    gl_.Uniform1fv(Loc(scene_program_, "u_light_inv_range2"), n, inv_range2.data());
   }
 
   void CheckGl(const char* what) const {
@@ -655,6 +722,7 @@ class OsmesaRenderer final : public Renderer {
     gl_.BindVertexArray(scene_vao_);
     for (const DrawRange& d : draws_) {
       if (d.decal) continue;  // decals lie on other surfaces and must not shadow them
+      if (!materials_[d.material].casts_shadow) continue;
       gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                        reinterpret_cast<const void*>(d.index_offset_bytes));
     }

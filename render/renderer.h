@@ -40,6 +40,11 @@ struct RenderMaterial {
   int texture = -1;                               // index into Scene::textures; -1: flat colour
   float roughness = 0.8f;                         // 0 sharp highlight .. 1 fully diffuse
   float specular = 0.2f;                          // highlight strength
+  // Light the surface gives off by itself (linear), added to the light falling on it, so it multiplies the
+  // albedo (a glowing screen or window view keeps its picture): lamp panels, the daylight seen through a window. A lamp's is scaled by Lighting::lamp_emission, a daylight one by the sun's colour.
+  Eigen::Vector3f emissive{0.0f, 0.0f, 0.0f};
+  bool emissive_daylight = false;
+  bool casts_shadow = true;  // false: left out of the sun's shadow map (window panes let the sun through)
 };
 
 // One indexed triangle list in the world frame. Triangles wind counter-clockwise seen from the side the
@@ -69,6 +74,22 @@ struct Scene {
   std::vector<RenderMesh> meshes;
 };
 
+// A local light (a ceiling lamp): radiance `color` at 1 m, falling off with the inverse square of the distance
+// and smoothly to zero at range_m. spread 0 emits equally in all directions, 1 with a cosine lobe about
+// direction_world (a downward panel). Only points inside bounds_world are lit (the lamp's room; an empty box:
+// everywhere), which stands in for the walls' shadows: local lights cast no shadow maps.
+struct PointLight {
+  Eigen::Vector3f position_world_m{0.0f, 0.0f, 2.5f};
+  Eigen::Vector3f color{1.0f, 1.0f, 1.0f};
+  float range_m = 8.0f;
+  Eigen::Vector3f direction_world{0.0f, 0.0f, -1.0f};
+  float spread = 1.0f;
+  Eigen::AlignedBox3f bounds_world;
+};
+
+// At most this many local lights are shaded per frame (the first ones of Lighting::lights).
+constexpr int kMaxPointLights = 16;
+
 struct Lighting {
   Eigen::Vector3f sun_direction_world{-0.4f, -0.3f, -0.85f};  // direction the light travels
   Eigen::Vector3f sun_color{1.0f, 0.97f, 0.9f};
@@ -77,6 +98,8 @@ struct Lighting {
   Eigen::Vector3f sky_horizon{0.8f, 0.87f, 0.95f};
   bool shadows = true;
   float haze_per_m = 0.002f;  // aerial perspective: fraction of the horizon colour mixed in per metre
+  std::vector<PointLight> lights;  // shaded per pixel, no shadows (see PointLight)
+  float lamp_emission = 1.0f;      // scales the lamp materials' emissive colour (0: the lamps are off)
 };
 
 // A camera producing images of width x height pixels. kPinhole: the pinhole model in the header comment.

@@ -354,6 +354,205 @@ void Poster(Canvas& cv, uint32_t seed) {
   }
 }
 
+
+// Glyph-like marks: lines of 5x7 dot glyphs from a hashed bitmap, `cell` pixels per dot, from (x0, y0).
+void Glyphs(Canvas& cv, int x0, int y0, int cols, int lines, int cell, const Rgb& ink, uint32_t seed) {
+  const int n = cv.size();
+  for (int line = 0; line < lines; ++line) {
+    for (int g = 0; g < cols; ++g) {
+      const uint32_t glyph = Hash(seed, static_cast<uint32_t>(line * 100 + g), 91u) % 40u;
+      if (glyph < 5) continue;  // spaces
+      for (int gy = 0; gy < 7; ++gy) {
+        for (int gx = 0; gx < 5; ++gx) {
+          if ((Hash(glyph, static_cast<uint32_t>(gy * 5 + gx), 3u) & 3u) != 0u) continue;
+          const int px = x0 + g * 6 * cell + gx * cell, py = y0 + line * 9 * cell + gy * cell;
+          for (int y = py; y < std::min(n, py + cell); ++y)
+            for (int x = px; x < std::min(n, px + cell); ++x)
+              if (x >= 0 && y >= 0) cv.at(x, y) = ink;
+        }
+      }
+    }
+  }
+}
+
+void FillRect(Canvas& cv, int x0, int y0, int x1, int y1, const Rgb& c) {
+  const int n = cv.size();
+  for (int y = std::max(0, y0); y <= std::min(n - 1, y1); ++y)
+    for (int x = std::max(0, x0); x <= std::min(n - 1, x1); ++x) cv.at(x, y) = c;
+}
+
+Rgb HsvColor(float h, float s, float v) {
+  h = (h - std::floor(h)) * 6.0f;
+  const int i = static_cast<int>(h) % 6;
+  const float f = h - std::floor(h);
+  const float p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  switch (i) {
+    case 0: return Rgb(v, t, p);
+    case 1: return Rgb(q, v, p);
+    case 2: return Rgb(p, v, t);
+    case 3: return Rgb(p, q, v);
+    case 4: return Rgb(t, p, v);
+    default: return Rgb(v, p, q);
+  }
+}
+
+// A row of book spines (binders: wider, with a label window and a finger hole), standing on the bottom edge,
+// in front of the dark back of the shelf; u runs along the row, v down.
+void Spines(Canvas& cv, uint32_t seed, bool binders) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  cv.Fill([&](float, float y, int, int) -> Rgb { return Rgb(0.06f, 0.05f, 0.04f) * (0.6f + 0.4f * y); });
+  int x = rnd.Int(0, n / 40);
+  while (x < n) {
+    const int w = binders ? rnd.Int(n / 14, n / 10) : rnd.Int(n / 60, n / 22);
+    const int h = binders ? n - rnd.Int(0, n / 30) : static_cast<int>(n * rnd.Uniform(0.6f, 0.98f));
+    const Rgb c = HsvColor(rnd.Uniform(), rnd.Uniform(0.3f, 0.9f), rnd.Uniform(0.25f, 0.9f));
+    const int x1 = std::min(n - 1, x + w - 1);
+    FillRect(cv, x, n - h, x1, n - 1, c);
+    FillRect(cv, x1, n - h, x1, n - 1, c * 0.5f);  // gap between spines
+    if (binders) {
+      const int lx0 = x + w / 5, lx1 = x + w - w / 5;
+      FillRect(cv, lx0, n - h + h / 8, lx1, n - h + h / 3, Rgb(0.93f, 0.92f, 0.86f));
+      Glyphs(cv, lx0 + 2, n - h + h / 8 + 3, std::max(1, (lx1 - lx0) / 8), 2, 1, Rgb(0.1f, 0.1f, 0.1f),
+             Hash(seed, static_cast<uint32_t>(x), 5u));
+      const int cx = x + w / 2, cy = n - h / 4, r = std::max(2, w / 7);
+      for (int yy = cy - r; yy <= cy + r; ++yy)
+        for (int xx = cx - r; xx <= cx + r; ++xx)
+          if (xx >= 0 && xx < n && yy >= 0 && yy < n && (xx - cx) * (xx - cx) + (yy - cy) * (yy - cy) <= r * r)
+            cv.at(xx, yy) = Rgb(0.05f, 0.05f, 0.05f);
+    } else {
+      // Title bands and a few letters along the spine.
+      const Rgb band = rnd.Uniform() < 0.5f ? Rgb(0.9f, 0.85f, 0.6f) : c * 0.35f;
+      const int by = n - h + static_cast<int>(h * rnd.Uniform(0.08f, 0.2f));
+      FillRect(cv, x + 1, by, x1 - 1, by + std::max(1, n / 120), band);
+      FillRect(cv, x + 1, n - n / 12, x1 - 1, n - n / 12 + std::max(1, n / 160), band);
+      if (w >= 10) Glyphs(cv, x + w / 2 - 3, by + n / 40, 1, std::max(1, h / 40), 1, band, Hash(seed, static_cast<uint32_t>(x), 9u));
+    }
+    x += w + (rnd.Uniform() < 0.08f ? rnd.Int(n / 30, n / 10) : 0);
+  }
+}
+
+// A whiteboard: off-white with faint smudges, handwritten-looking lines, boxes and arrows in marker colours.
+void Whiteboard(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  cv.Fill([&](float x, float y, int, int) -> Rgb {
+    const float smudge = Fbm(x, y, 4, 3, seed);
+    return Rgb(0.95f, 0.95f, 0.96f) * (0.96f + 0.05f * smudge);
+  });
+  const Rgb inks[3] = {Rgb(0.1f, 0.15f, 0.55f), Rgb(0.7f, 0.1f, 0.1f), Rgb(0.05f, 0.05f, 0.05f)};
+  const int items = rnd.Int(6, 10);
+  for (int i = 0; i < items; ++i) {
+    const Rgb ink = inks[rnd.Int(0, 2)];
+    const int x0 = rnd.Int(n / 20, n * 3 / 4), y0 = rnd.Int(n / 20, n * 3 / 4);
+    if (rnd.Uniform() < 0.6f) {
+      Glyphs(cv, x0, y0, rnd.Int(4, 12), rnd.Int(1, 4), std::max(1, n / 200), ink, Hash(seed, static_cast<uint32_t>(i), 1u));
+    } else {
+      const int w = rnd.Int(n / 10, n / 4), h = rnd.Int(n / 12, n / 5), t = std::max(1, n / 250);
+      FillRect(cv, x0, y0, x0 + w, y0 + t, ink);
+      FillRect(cv, x0, y0 + h, x0 + w, y0 + h + t, ink);
+      FillRect(cv, x0, y0, x0 + t, y0 + h, ink);
+      FillRect(cv, x0 + w, y0, x0 + w + t, y0 + h, ink);
+    }
+  }
+}
+
+// A computer screen: desktop colour, a task bar and overlapping windows with title bars and text.
+void Screen(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  const Rgb desk = HsvColor(rnd.Uniform(), rnd.Uniform(0.3f, 0.7f), rnd.Uniform(0.3f, 0.6f));
+  cv.Fill([&](float x, float y, int, int) -> Rgb { return desk * (0.8f + 0.3f * (x + y) * 0.5f); });
+  FillRect(cv, 0, n - n / 16, n - 1, n - 1, Rgb(0.15f, 0.15f, 0.18f));
+  for (int i = 0; i < 6; ++i) FillRect(cv, n / 40 + i * n / 14, n - n / 20, n / 40 + i * n / 14 + n / 24, n - n / 90, HsvColor(rnd.Uniform(), 0.6f, 0.8f));
+  const int windows = rnd.Int(1, 3);
+  for (int w = 0; w < windows; ++w) {
+    const int x0 = rnd.Int(0, n / 3), y0 = rnd.Int(0, n / 3);
+    const int x1 = x0 + rnd.Int(n / 2, n * 2 / 3), y1 = y0 + rnd.Int(n / 2, n * 2 / 3);
+    const bool dark = rnd.Uniform() < 0.4f;
+    FillRect(cv, x0, y0, x1, y1, dark ? Rgb(0.12f, 0.13f, 0.15f) : Rgb(0.96f, 0.96f, 0.96f));
+    FillRect(cv, x0, y0, x1, y0 + n / 24, HsvColor(rnd.Uniform(), 0.5f, 0.7f));
+    Glyphs(cv, x0 + n / 40, y0 + n / 14, (x1 - x0) / (6 * std::max(1, n / 160)) - 2, (y1 - y0) / (9 * std::max(1, n / 160)) - 2,
+           std::max(1, n / 160), dark ? Rgb(0.6f, 0.9f, 0.6f) : Rgb(0.15f, 0.15f, 0.2f), Hash(seed, static_cast<uint32_t>(w), 2u));
+  }
+}
+
+// A keyboard seen from above: dark case, rows of lighter keys with legends.
+void Keyboard(Canvas& cv, uint32_t seed) {
+  const int n = cv.size();
+  cv.Fill([&](float, float, int, int) -> Rgb { return Rgb(0.08f, 0.08f, 0.09f); });
+  const int rows = 5, cols = 15;
+  const int kw = n / (cols + 1), kh = n / (rows + 1);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int x0 = kw / 2 + c * kw + (r % 2) * kw / 4, y0 = kh / 2 + r * kh;
+      FillRect(cv, x0 + 2, y0 + 2, x0 + kw - 3, y0 + kh - 3, Rgb(0.32f, 0.32f, 0.34f));
+      Glyphs(cv, x0 + kw / 3, y0 + kh / 3, 1, 1, std::max(1, n / 300), Rgb(0.85f, 0.85f, 0.85f),
+             Hash(seed, static_cast<uint32_t>(r * cols + c), 4u));
+    }
+  }
+}
+
+// The view out of a window: sky with clouds, a row of buildings with window grids across the street, trees.
+void WindowView(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  const int horizon = n * 2 / 5 + rnd.Int(-n / 20, n / 20);
+  cv.Fill([&](float x, float y, int, int py) -> Rgb {
+    if (py < horizon) {
+      const float cloud = SmoothStep(0.5f, 0.75f, Fbm(x, y * 2.0f, 4, 4, seed));
+      return Mix(Mix(Rgb(0.45f, 0.62f, 0.9f), Rgb(0.78f, 0.86f, 0.95f), y * 2.0f), Rgb(0.97f, 0.97f, 0.97f), cloud);
+    }
+    const float g = Fbm(x, y, 16, 3, seed + 1);
+    return Rgb(0.3f, 0.42f, 0.2f) * (0.8f + 0.4f * g);  // lawn below the buildings
+  });
+  int x = 0;
+  while (x < n) {
+    const int w = rnd.Int(n / 6, n / 3), h = rnd.Int(n / 5, n / 2);
+    const Rgb wall = HsvColor(rnd.Uniform(0.0f, 0.15f), rnd.Uniform(0.1f, 0.5f), rnd.Uniform(0.45f, 0.9f));
+    const int top = horizon + n / 8 - h;
+    FillRect(cv, x, top, x + w - 1, horizon + n / 8, wall);
+    const int fw = std::max(2, w / rnd.Int(5, 9)), fh = std::max(2, n / 30);
+    for (int wy = top + fh; wy + fh < horizon + n / 8 - fh; wy += 2 * fh)
+      for (int wx = x + fw / 2; wx + fw < x + w; wx += 2 * fw)
+        FillRect(cv, wx, wy, wx + fw - 1, wy + fh - 1, rnd.Uniform() < 0.2f ? Rgb(0.9f, 0.85f, 0.6f) : Rgb(0.2f, 0.25f, 0.32f));
+    x += w + rnd.Int(0, n / 20);
+  }
+  const int trees = rnd.Int(2, 5);
+  for (int t = 0; t < trees; ++t) {
+    const int cx = rnd.Int(0, n - 1), cy = horizon + n / 6 + rnd.Int(0, n / 10), r = rnd.Int(n / 14, n / 7);
+    FillRect(cv, cx - r / 8, cy, cx + r / 8, n - 1, Rgb(0.25f, 0.17f, 0.1f));
+    for (int yy = cy - r; yy <= cy + r; ++yy)
+      for (int xx = cx - r; xx <= cx + r; ++xx)
+        if (xx >= 0 && xx < n && yy >= 0 && yy < n && (xx - cx) * (xx - cx) + (yy - cy) * (yy - cy) <= r * r)
+          cv.at(xx, yy) = Rgb(0.12f, 0.3f, 0.08f) * (0.7f + 0.6f * Fbm((xx + 0.5f) / n, (yy + 0.5f) / n, 32, 2, seed + 7));
+  }
+}
+
+// A sign: a coloured plate with a border, a pictogram-like block and a line of large glyphs; the seed picks
+// the colour scheme (green exit, blue room plate, red fire point, white notice).
+void Sign(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  const Rgb schemes[4][2] = {{Rgb(0.05f, 0.55f, 0.2f), Rgb(0.97f, 0.97f, 0.97f)},
+                             {Rgb(0.1f, 0.2f, 0.55f), Rgb(0.97f, 0.97f, 0.97f)},
+                             {Rgb(0.75f, 0.08f, 0.06f), Rgb(0.97f, 0.97f, 0.97f)},
+                             {Rgb(0.95f, 0.95f, 0.92f), Rgb(0.05f, 0.05f, 0.05f)}};
+  const Rgb bg = schemes[seed % 4][0], fg = schemes[seed % 4][1];
+  cv.Fill([&](float, float, int, int) -> Rgb { return bg; });
+  const int b = n / 24;
+  FillRect(cv, b, b, n - 1 - b, 2 * b, fg);
+  FillRect(cv, b, n - 1 - 2 * b, n - 1 - b, n - 1 - b, fg);
+  FillRect(cv, b, b, 2 * b, n - 1 - b, fg);
+  FillRect(cv, n - 1 - 2 * b, b, n - 1 - b, n - 1 - b, fg);
+  // Pictogram: a few blocks on the left half.
+  for (int k = 0; k < 4; ++k) {
+    const int x0 = rnd.Int(3 * b, n / 3), y0 = rnd.Int(3 * b, n - 6 * b);
+    FillRect(cv, x0, y0, x0 + rnd.Int(b, 4 * b), y0 + rnd.Int(b, 4 * b), fg);
+  }
+  Glyphs(cv, n / 2, n / 3, 4, 2, std::max(1, n / 48), fg, seed * 31u + 7u);
+}
+
 }  // namespace
 
 TextureImage GenerateTexture(TextureKind kind, uint32_t seed, int size_px) {
@@ -372,6 +571,13 @@ TextureImage GenerateTexture(TextureKind kind, uint32_t seed, int size_px) {
     case TextureKind::kMetal: Metal(cv, seed); break;
     case TextureKind::kTile: Tile(cv, seed); break;
     case TextureKind::kPoster: Poster(cv, seed); break;
+    case TextureKind::kBooks: Spines(cv, seed, false); break;
+    case TextureKind::kBinders: Spines(cv, seed, true); break;
+    case TextureKind::kWhiteboard: Whiteboard(cv, seed); break;
+    case TextureKind::kScreen: Screen(cv, seed); break;
+    case TextureKind::kKeyboard: Keyboard(cv, seed); break;
+    case TextureKind::kWindowView: WindowView(cv, seed); break;
+    case TextureKind::kSign: Sign(cv, seed); break;
   }
   return cv.ToImage();
 }

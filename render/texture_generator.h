@@ -11,8 +11,11 @@
 
 namespace simloc::render {
 
+// kPoster and the kinds after it are pictures, stretched once over a face: a row of book spines, of binders, a
+// written-on whiteboard, a computer screen, a keyboard seen from above, the view out of a window, a sign.
 enum class TextureKind { kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
-                         kMetal, kTile, kPoster };
+                         kMetal, kTile, kPoster, kBooks, kBinders, kWhiteboard, kScreen, kKeyboard, kWindowView,
+                         kSign };
 
 // Colours are sRGB display values in their natural hue (red brick, green grass); callers tint by multiplying.
 // size_px: edge length, 8..4096. Throws std::invalid_argument outside that range.

@@ -75,6 +75,8 @@ namespace simloc::render::internal {
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                                         \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                                         \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                                                         \
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                                       \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                                       \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                                           \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)
 

@@ -224,5 +224,155 @@ TEST(RendererValidationTest, RejectsImpossibleCamerasAndBadMeshes) {
   EXPECT_THROW(r->SetScene(scene), std::invalid_argument);
 }
 
+
+// Optical frame looking straight down from `position` (image right = world +x, image down = world -y).
+Eigen::Isometry3d CameraLookingDown(const Eigen::Vector3d& position) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  T.translation() = position;
+  return T;
+}
+
+// Mean grey value of a square of pixels around (c, r).
+double MeanAround(const RenderOutput& out, int c, int r, int half = 2) {
+  double sum = 0;
+  int n = 0;
+  for (int y = r - half; y <= r + half; ++y) {
+    for (int x = c - half; x <= c + half; ++x) {
+      const uint8_t* p = &out.rgb[(static_cast<std::size_t>(y) * out.width_px + x) * 3];
+      sum += (p[0] + p[1] + p[2]) / 3.0;
+      ++n;
+    }
+  }
+  return sum / n;
+}
+
+// A grey floor z = 0 seen from 4 m straight above x = 0, in the dark (no sun, no ambient).
+class LampTest : public RendererTest {
+ protected:
+  void SetUp() override {
+    Scene scene;
+    scene.materials.push_back({Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 1.0f, 0.0f});
+    scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {20.0f, 20.0f, 0.5f}, 0));
+    renderer_->SetScene(scene);
+    dark_.shadows = false;
+    dark_.haze_per_m = 0.0f;
+    dark_.sun_color.setZero();
+    dark_.ambient.setZero();
+  }
+  RenderOutput Shoot(const Lighting& l) {
+    renderer_->SetLighting(l);
+    return renderer_->Render(TestCamera(), CameraLookingDown({0, 0, 4}));
+  }
+  Lighting dark_;
+};
+
+TEST_F(LampTest, LampLightsTheFloorPerPixelAndFadesWithDistance) {
+  EXPECT_LT(MeanAround(Shoot(dark_), 80, 60), 1.0);  // nothing lights the floor
+  Lighting l = dark_;
+  PointLight lamp;
+  lamp.position_world_m = {-1.5f, 0.0f, 1.0f};  // 1 m over the floor, left of the image centre
+  lamp.color = {2.0f, 2.0f, 2.0f};
+  lamp.spread = 0.0f;
+  l.lights.push_back(lamp);
+  const RenderOutput out = Shoot(l);
+  // The floor under the lamp: irradiance 2 / 1^2 on albedo 0.5 clips to white; pixel of x = -1.5 m at 4 m:
+  // u = 80 - 100 * 1.5 / 4.
+  const int under = static_cast<int>(std::lround(79.5 - 100.0 * 1.5 / 4.0));
+  EXPECT_GT(MeanAround(out, under, 60), 200.0);
+  // 2.5 m to the side: distance^2 = 1 + 6.25, cosine 1 / 2.69 -> 0.5 * 2 * 0.37 / 7.25 = 0.051 linear (~58).
+  const int side = static_cast<int>(std::lround(79.5 + 100.0 * 1.0 / 4.0));
+  const double v_side = MeanAround(out, side, 60);
+  EXPECT_GT(v_side, 40.0);
+  EXPECT_LT(v_side, 80.0);
+  // Confined to a box that does not hold the floor's right half: that half stays dark.
+  l.lights[0].bounds_world = Eigen::AlignedBox3f(Eigen::Vector3f(-10, -10, -1), Eigen::Vector3f(-0.5f, 10, 5));
+  const RenderOutput boxed = Shoot(l);
+  EXPECT_GT(MeanAround(boxed, under, 60), 200.0);
+  EXPECT_LT(MeanAround(boxed, side, 60), 1.0);
+  // Out of range: nothing.
+  l.lights[0].bounds_world.setEmpty();
+  l.lights[0].range_m = 2.0f;
+  EXPECT_LT(MeanAround(Shoot(l), side, 60), 1.0);
+}
+
+TEST_F(LampTest, PanelLobeFavoursItsDirection) {
+  Lighting l = dark_;
+  PointLight lamp;
+  lamp.position_world_m = {0.0f, 0.0f, 1.0f};
+  lamp.color = {1.0f, 1.0f, 1.0f};
+  lamp.spread = 1.0f;
+  lamp.direction_world = {0.0f, 0.0f, -1.0f};
+  l.lights.push_back(lamp);
+  const double down = MeanAround(Shoot(l), 80, 60);
+  l.lights[0].direction_world = {1.0f, 0.0f, 0.0f};  // pointing sideways: the floor below gets nothing
+  const double sideways = MeanAround(Shoot(l), 80, 60);
+  EXPECT_GT(down, 150.0);
+  EXPECT_LT(sideways, 1.0);
+}
+
+TEST_F(RendererTest, EmissionFollowsTheLampLevelOrTheSun) {
+  Scene scene;
+  RenderMaterial lamp_panel{Eigen::Vector3f::Ones(), -1, 1.0f, 0.0f};
+  lamp_panel.emissive = {0.5f, 0.5f, 0.5f};
+  RenderMaterial daylight = lamp_panel;
+  daylight.emissive_daylight = true;
+  scene.materials = {lamp_panel, daylight};
+  scene.meshes.push_back(MakeBox({-1.0f, 0.0f, -0.5f}, {1.0f, 3.0f, 0.5f}, 0));  // left half: lamp panel
+  scene.meshes.push_back(MakeBox({1.0f, 0.0f, -0.5f}, {1.0f, 3.0f, 0.5f}, 1));   // right half: daylight
+  renderer_->SetScene(scene);
+  Lighting l;
+  l.shadows = false;
+  l.haze_per_m = 0.0f;
+  l.ambient.setZero();
+  l.sun_color = {1.0f, 0.0f, 0.0f};           // red daylight
+  l.sun_direction_world = {0.0f, 0.0f, 1.0f};  // from below: it lights nothing the camera sees
+  l.lamp_emission = 1.0f;
+  renderer_->SetLighting(l);
+  const RenderOutput on = renderer_->Render(TestCamera(), CameraLookingDown({0, 0, 4}));
+  const uint8_t* left = &on.rgb[(60 * kWidth + 40) * 3];
+  const uint8_t* right = &on.rgb[(60 * kWidth + 120) * 3];
+  EXPECT_NEAR(left[0], std::lround(255 * std::sqrt(0.5)), 2);  // grey glow, display = sqrt(linear)
+  EXPECT_NEAR(left[1], left[0], 1);
+  EXPECT_GT(right[0], 170);  // the window shows the sun's colour
+  EXPECT_LT(right[1], 3);
+  l.lamp_emission = 0.0f;  // lights off: the panel goes dark, the window does not
+  renderer_->SetLighting(l);
+  const RenderOutput off = renderer_->Render(TestCamera(), CameraLookingDown({0, 0, 4}));
+  EXPECT_LT(off.rgb[(60 * kWidth + 40) * 3], 3);
+  EXPECT_GT(off.rgb[(60 * kWidth + 120) * 3], 170);
+}
+
+TEST(RendererShadowTest, MaterialsThatCastNoShadowLetTheSunThrough) {
+  auto renderer = MakeOsmesaRenderer({kWidth, kHeight, 2, 1024});
+  auto shoot = [&](bool pane_casts_shadow) {
+    Scene scene;
+    scene.materials.push_back({Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 1.0f, 0.0f});
+    RenderMaterial pane{Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 1.0f, 0.0f};
+    pane.casts_shadow = pane_casts_shadow;
+    scene.materials.push_back(pane);
+    scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {10.0f, 10.0f, 0.5f}, 0));
+    scene.meshes.push_back(MakeBox({0.0f, 0.0f, 2.0f}, {1.0f, 1.0f, 0.05f}, 1));  // a slab over the floor
+    renderer->SetScene(scene);
+    Lighting l;
+    l.sun_direction_world = {0.0f, 0.0f, -1.0f};  // straight down: the slab's shadow is right under it
+    l.ambient = {0.05f, 0.05f, 0.05f};
+    l.haze_per_m = 0.0f;
+    renderer->SetLighting(l);
+    // From the side, under the slab's height, looking at the floor under it.
+    Eigen::Isometry3d T = CameraLookingAlongX({-4, 0, 1});
+    T.linear() = T.linear() * Eigen::AngleAxisd(-0.25, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const RenderOutput out = renderer->Render(TestCamera(), T);
+    // Floor point (0.3, 0, 0) lies under the slab: find its pixel.
+    const Eigen::Vector3d p = T.inverse() * Eigen::Vector3d(0.3, 0, 0);
+    const int c = static_cast<int>(std::lround(100.0 * p.x() / p.z() + 79.5));
+    const int r = static_cast<int>(std::lround(100.0 * p.y() / p.z() + 59.5));
+    return MeanAround(out, c, r, 1);
+  };
+  const double shaded = shoot(true), lit = shoot(false);
+  EXPECT_LT(shaded, 80.0);
+  EXPECT_GT(lit, 150.0);
+}
+
 }  // namespace
 }  // namespace simloc::render
