@@ -15,7 +15,22 @@ namespace {
 
 using render::RenderMesh;
 
-bool IsPoster(const Material& m) { return m.texture == TextureKind::kPoster; }
+// Picture textures are stretched once over each face (posters, book rows, screens, signs, window views, ...);
+// the others repeat every texture_scale_m.
+bool IsPicture(TextureKind k) {
+  switch (k) {
+    case TextureKind::kPoster:
+    case TextureKind::kBooks:
+    case TextureKind::kBinders:
+    case TextureKind::kWhiteboard:
+    case TextureKind::kScreen:
+    case TextureKind::kKeyboard:
+    case TextureKind::kWindowView:
+    case TextureKind::kSign: return true;
+    default: return false;
+  }
+}
+bool IsPoster(const Material& m) { return IsPicture(m.texture); }
 
 // Appends a quad (p0..p3 counter-clockwise seen from the side `n` points to).
 void AddQuad(RenderMesh& mesh, const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& n,
@@ -317,6 +332,9 @@ float Specular(TextureKind kind) {
     case TextureKind::kTile: return 0.5f;
     case TextureKind::kWood: return 0.3f;
     case TextureKind::kPoster: return 0.25f;
+    case TextureKind::kScreen: return 0.6f;
+    case TextureKind::kWhiteboard: return 0.6f;
+    case TextureKind::kWindowView: return 0.0f;
     case TextureKind::kPaintedWall: return 0.15f;
     default: return 0.1f;
   }
@@ -338,6 +356,13 @@ render::TextureKind RenderTextureKind(TextureKind kind) {
     case TextureKind::kPoster: return render::TextureKind::kPoster;
     case TextureKind::kMetal: return render::TextureKind::kMetal;
     case TextureKind::kTile: return render::TextureKind::kTile;
+    case TextureKind::kBooks: return render::TextureKind::kBooks;
+    case TextureKind::kBinders: return render::TextureKind::kBinders;
+    case TextureKind::kWhiteboard: return render::TextureKind::kWhiteboard;
+    case TextureKind::kScreen: return render::TextureKind::kScreen;
+    case TextureKind::kKeyboard: return render::TextureKind::kKeyboard;
+    case TextureKind::kWindowView: return render::TextureKind::kWindowView;
+    case TextureKind::kSign: return render::TextureKind::kSign;
     case TextureKind::kNone: break;
   }
   return render::TextureKind::kConcrete;
@@ -355,18 +380,21 @@ render::Scene BuildRenderScene(const WorldDescription& world, const RenderSceneP
     render::RenderMaterial rm;
     rm.roughness = static_cast<float>(std::clamp(src.roughness, 0.0, 1.0));
     rm.specular = Specular(src.texture);
+    rm.emissive = src.emissive_rgb.cast<float>();
+    rm.emissive_daylight = src.emissive_daylight;
+    rm.casts_shadow = src.casts_shadow;
     if (src.texture == TextureKind::kNone) {
       rm.base_color = src.color_rgb.cast<float>();
     } else {
       const auto key = std::make_pair(static_cast<int>(src.texture), src.texture_seed);
       auto it = texture_cache.find(key);
       if (it == texture_cache.end()) {
-        const int size = src.texture == TextureKind::kPoster ? params.poster_texture_px : params.texture_px;
+        const int size = IsPicture(src.texture) ? params.poster_texture_px : params.texture_px;
         scene.textures.push_back(render::GenerateTexture(RenderTextureKind(src.texture), src.texture_seed, size));
         it = texture_cache.emplace(key, static_cast<int>(scene.textures.size()) - 1).first;
       }
       rm.texture = it->second;
-      if (src.texture == TextureKind::kPoster) {
+      if (IsPicture(src.texture)) {
         rm.base_color = Eigen::Vector3f::Ones();  // a picture keeps its own colours
       } else {
         // color_rgb is the texture's mean tint: scale the natural texture so its mean becomes that colour.
@@ -444,12 +472,29 @@ render::Lighting RenderLightingFromWorld(const Lighting& l) {
   out.ambient = l.ambient.cast<float>();
   out.sky_zenith = l.sky_zenith.cast<float>();
   out.sky_horizon = l.sky_horizon.cast<float>();
+  const float level = static_cast<float>(std::clamp(l.lamp_level, 0.0, 1.0));
+  out.lamp_emission = level;
+  if (level > 0.0f) {
+    for (const Lamp& lamp : l.lamps) {
+      render::PointLight p;
+      p.position_world_m = lamp.position_m.cast<float>();
+      p.color = (lamp.color * level).cast<float>();
+      p.range_m = static_cast<float>(lamp.range_m);
+      p.direction_world = lamp.direction.cast<float>();
+      p.spread = static_cast<float>(lamp.spread);
+      if (!lamp.bounds.isEmpty()) p.bounds_world = lamp.bounds.cast<float>();
+      out.lights.push_back(p);
+    }
+  }
   return out;
 }
 
 render::Lighting BadRenderLighting(const Lighting& l) {
   render::Lighting out = RenderLightingFromWorld(l);
-  // Keep the sun's azimuth, drop it to about 12 degrees elevation: long hard shadows, grazing light.
+  // The lamps are off (no light, no glowing panels). Keep the sun's azimuth, drop it to about 12 degrees
+  // elevation: long hard shadows, grazing light (indoors: low sun through the windows).
+  out.lights.clear();
+  out.lamp_emission = 0.0f;
   Eigen::Vector2d horizontal = l.sun_direction.head<2>();
   if (horizontal.norm() < 1e-6) horizontal = Eigen::Vector2d(-1.0, 0.0);
   horizontal.normalize();

@@ -17,7 +17,8 @@ namespace simloc::sim {
 
 // Procedural texture kinds understood by the renderer's texture generator; kNone is a flat colour.
 enum class TextureKind { kNone, kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
-                         kPoster, kMetal, kTile };
+                         kPoster, kMetal, kTile, kBooks, kBinders, kWhiteboard, kScreen, kKeyboard, kWindowView,
+                         kSign };
 
 struct Material {
   std::string name;
@@ -26,6 +27,11 @@ struct Material {
   double texture_scale_m = 1.0;  // world metres per texture repeat
   uint32_t texture_seed = 0;     // posters with different seeds have different content
   double roughness = 0.8;        // 0 mirror-like highlight .. 1 fully diffuse
+  // Light the surface gives off (linear): a lamp panel (scaled by Lighting::lamp_level) or, when
+  // emissive_daylight, the daylight seen through a window pane (scaled by the sun's colour).
+  Eigen::Vector3d emissive_rgb{0.0, 0.0, 0.0};
+  bool emissive_daylight = false;
+  bool casts_shadow = true;  // false: the sun shines through it (window panes)
 };
 
 // Terrain: a regular grid of heights. Sample (i, j) sits at x = origin_x_m + i * cell_m,
@@ -87,12 +93,27 @@ struct WorldPath {
   Eigen::Vector2d PointAt(double arclength_m) const;
 };
 
+// A ceiling lamp (from a ceiling_light object): a local light for the camera, radiance `color` at 1 m with an
+// inverse-square falloff windowed to range_m, a lobe about `direction` (spread 0: all round, 1: cosine), and
+// lighting only points inside `bounds` (its room; empty: everywhere). The laser does not see light.
+struct Lamp {
+  std::string name;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d color{1.0, 1.0, 1.0};
+  double range_m = 8.0;
+  Eigen::Vector3d direction{0.0, 0.0, -1.0};
+  double spread = 0.6;
+  Eigen::AlignedBox3d bounds;
+};
+
 struct Lighting {
   Eigen::Vector3d sun_direction{-0.4, -0.3, -0.85};  // direction the light travels, world frame (normalised)
   Eigen::Vector3d sun_color{1.0, 0.97, 0.9};
   Eigen::Vector3d ambient{0.35, 0.37, 0.4};
   Eigen::Vector3d sky_zenith{0.35, 0.55, 0.9};
   Eigen::Vector3d sky_horizon{0.8, 0.87, 0.95};
+  std::vector<Lamp> lamps;  // the lamps that are on or dimmed
+  double lamp_level = 1.0;  // 0..1 scales every lamp and lamp panel (0: all lights off)
 };
 
 struct WorldDescription {

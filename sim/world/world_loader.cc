@@ -23,10 +23,13 @@ constexpr int kMaxRepeat = 1000;  // boards in a shelf, pillars per side, canopy
 
 const std::vector<std::string> kTextureNames = {"none",   "brick",  "concrete", "bark",   "foliage",
                                                 "grass",  "asphalt", "wood",    "carpet", "painted_wall",
-                                                "poster", "metal",  "tile"};
+                                                "poster", "metal",  "tile",     "books",  "binders",
+                                                "whiteboard", "screen", "keyboard", "window_view", "sign"};
 const std::vector<std::string> kObjectKinds = {"box",  "cylinder", "sphere", "capsule", "tree",  "building",
                                                "bridge", "wall",   "pole",   "ramp",    "desk",  "shelf",
-                                               "cabinet", "poster"};
+                                               "cabinet", "poster", "workstation", "chair", "plant", "coat_stand",
+                                               "printer", "fire_extinguisher", "whiteboard", "person",
+                                               "ceiling_light"};
 
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy_rad) {
   // Fixed X-Y-Z (roll first, yaw last): R = Rz(yaw) * Ry(pitch) * Rx(roll).
@@ -185,6 +188,9 @@ class Loader {
       m.texture_scale_m = r.GetPositive("texture_scale_m", m.texture_scale_m);
       m.texture_seed = r.Get<uint32_t>("texture_seed", 0);
       m.roughness = r.GetInRange("roughness", 0.0, 1.0, m.roughness);
+      m.emissive_rgb = GetColor(r, "emissive", m.emissive_rgb, 10.0);
+      m.emissive_daylight = r.GetEnum("emission", {"lamp", "daylight"}, "lamp") == "daylight";
+      m.casts_shadow = r.Get<bool>("casts_shadow", true);
       r.Finish();
       if (m.name == "default" && !user_default_ && !included_) {
         world_.materials[0] = m;  // the file may restyle the fallback material
@@ -388,6 +394,14 @@ class Loader {
     void Sphere(const Eigen::Vector3d& center, double radius, int material) {
       Add(ShapeKind::kSphere, center, Eigen::Matrix3d::Identity(), material).radius_m = radius;
     }
+    // A cylinder or capsule between two points of the object frame (axis from a to b).
+    void Round(ShapeKind kind, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int material) {
+      const Eigen::Vector3d axis = b - a;
+      const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+      Shape& s = Add(kind, 0.5 * (a + b), R, material);
+      s.radius_m = radius;
+      s.half_height_m = 0.5 * axis.norm();
+    }
   };
 
   Eigen::Vector3d GetSize3(const YamlReader& r, std::string_view key) const {
@@ -574,9 +588,44 @@ class Loader {
       e->GroundedBox({0, -half.y() + t / 2}, {half.x(), t / 2}, size.z(), material);
       e->GroundedBox({0, half.y() - t / 2}, {half.x(), t / 2}, size.z(), material);
       e->GroundedBox({-half.x() + t / 2, 0}, {t / 2, half.y() - t}, size.z(), material);
+      std::vector<double> board_z;
       for (int k = 0; k < boards; ++k) {
         const double z = 0.05 + (size.z() - 0.05 - t) * k / std::max(1, boards - 1) + t / 2;
         e->Box({t / 2, 0, z}, {half.x() - t / 2, half.y() - t, t / 2}, material);
+        board_z.push_back(z);
+      }
+      // Rows of books / binders standing on the boards (one textured box per row), drawn from the world's
+      // seed and the object's index, so every shelf is filled differently.
+      std::vector<int> books;
+      if (auto list = r.OptionalChild("book_materials")) {
+        for (const YamlReader& m : list->Items()) {
+          const int index = world_.FindMaterial(m.As<std::string>());
+          if (index < 0) m.FailHere("unknown material '" + m.As<std::string>() + "'");
+          books.push_back(index);
+        }
+        if (books.empty()) r.Fail("book_materials", "needs at least one material");
+      }
+      const double fill = r.GetInRange("book_fill", 0.0, 1.0, 0.85);
+      if (!books.empty()) {
+        std::mt19937_64 rng(static_cast<uint64_t>(world_.seed) * 7919ull + static_cast<uint64_t>(e->object) * 104729ull);
+        const double inner_w = 2 * (half.y() - t), depth = std::min(2 * half.x() - t - 0.02, 0.28);
+        for (std::size_t k = 0; k + 1 < board_z.size(); ++k) {
+          const double z0 = board_z[k] + t / 2, clear = board_z[k + 1] - t / 2 - z0;
+          if (clear < 0.08) continue;
+          double y = -inner_w / 2;
+          const int rows = 1 + static_cast<int>(Uniform01(rng) * 2.99);
+          for (int row = 0; row < rows; ++row) {
+            const double w = inner_w * fill / rows * (0.75 + 0.5 * Uniform01(rng));
+            const double gap = (inner_w * (1 - fill) / rows) * Uniform01(rng);
+            y += gap;
+            const double w_fit = std::min(w, inner_w / 2 - y);
+            if (w_fit < 0.05) break;
+            const double h = clear * (0.72 + 0.22 * Uniform01(rng));
+            const int m = books[static_cast<std::size_t>(Uniform01(rng) * books.size()) % books.size()];
+            e->Box({half.x() - 0.01 - depth / 2, y + w_fit / 2, z0 + h / 2}, {depth / 2, w_fit / 2, h / 2}, m);
+            y += w_fit;
+          }
+        }
       }
     } else if (kind == "cabinet") {
       // Doors face local +x.
@@ -589,7 +638,178 @@ class Loader {
       const Eigen::Vector2d size = GetSize2(r, "size");
       const double t = r.GetPositive("thickness_m", 0.005);
       e->Box({t / 2, 0, size.y() / 2}, {t / 2, size.x() / 2, size.y() / 2}, material);
+    } else {
+      ParseFurniture(r, kind, material, e);
     }
+  }
+
+  // An office chair: five-star base (a flat disc), gas post, seat and back; the sitter faces local +x.
+  void EmitChair(const Eigen::Vector3d& at, double yaw, int fabric, int frame, Emitter* e) {
+    const Eigen::Matrix3d R = RotationFromRpy({0, 0, yaw});
+    auto p = [&](double x, double y, double z) { return Eigen::Vector3d(at + R * Eigen::Vector3d(x, y, z)); };
+    e->Round(ShapeKind::kCylinder, p(0, 0, 0.0), p(0, 0, 0.05), 0.3, frame);
+    e->Round(ShapeKind::kCylinder, p(0, 0, 0.05), p(0, 0, 0.4), 0.03, frame);
+    e->Box(p(0, 0, 0.44), {0.23, 0.23, 0.04}, fabric, R);
+    e->Box(p(-0.22, 0, 0.75), {0.03, 0.21, 0.25}, fabric, R);
+    e->Box(p(-0.2, 0, 0.5), {0.02, 0.03, 0.08}, frame, R);
+  }
+
+  // Office furniture and fittings built from boxes, cylinders, spheres and capsules (docs/formats.md lists each
+  // kind's keys). Local frame: x is the front (the side a user faces or uses), z up, base on the ground.
+  void ParseFurniture(const YamlReader& r, const std::string& kind, int material, Emitter* e) {
+    if (kind == "workstation") {
+      // A desk (local x across its width, the user on the -y side looking +y), monitors at the back, a
+      // keyboard and mouse in front of them, an optional drawer pedestal and an optional chair.
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      const int frame = MaterialIndex(r, "frame_material", material);
+      const int screen = MaterialIndex(r, "screen_material", frame);
+      const int keys = MaterialIndex(r, "keyboard_material", frame);
+      const int chair = MaterialIndex(r, "chair_material", -1);
+      const int monitors = GetCount(r, "monitors", 1, 0, 3);
+      const bool pedestal = r.Get<bool>("pedestal", false);
+      const double chair_yaw = r.Get<double>("chair_yaw_deg", 0.0) * kDegToRad;
+      const double chair_x = r.Get<double>("chair_offset_m", 0.0);
+      const double top_t = 0.03, leg = 0.05;
+      if (size.x() < 0.6 || size.y() < 0.5 || size.z() < 0.4) r.Fail("size", "a workstation desk needs at least 0.6 x 0.5 x 0.4 m");
+      const Eigen::Vector2d half = size.head<2>() / 2;
+      e->Box({0, 0, size.z() - top_t / 2}, {half.x(), half.y(), top_t / 2}, material);
+      for (int sx = -1; sx <= 1; sx += 2) {
+        for (int sy = -1; sy <= 1; sy += 2) {
+          e->GroundedBox({sx * (half.x() - leg / 2), sy * (half.y() - leg / 2)}, {leg / 2, leg / 2}, size.z() - top_t, material);
+        }
+      }
+      e->Box({0, half.y() - 0.02, size.z() * 0.6}, {half.x() - leg, 0.01, size.z() * 0.25}, material);  // modesty panel
+      if (pedestal) e->GroundedBox({half.x() - leg - 0.22, 0.05}, {0.2, half.y() - 0.12}, size.z() - top_t - 0.05, frame);
+      const double top = size.z();
+      for (int m = 0; m < monitors; ++m) {
+        const double x = (m - 0.5 * (monitors - 1)) * 0.58;
+        const double y = half.y() - 0.18;
+        e->Box({x, y + 0.03, top + 0.01}, {0.12, 0.09, 0.01}, frame);
+        e->Box({x, y + 0.05, top + 0.15}, {0.03, 0.015, 0.14}, frame);
+        e->Box({x, y + 0.02, top + 0.34}, {0.28, 0.02, 0.17}, frame);
+        e->Box({x, y - 0.001, top + 0.345}, {0.26, 0.002, 0.15}, screen,
+               RotationFromRpy({0, 0, kPi}));  // the picture reads correctly seen from the user
+      }
+      if (monitors > 0) {
+        e->Box({0, half.y() - 0.45, top + 0.012}, {0.22, 0.075, 0.012}, keys);
+        e->Box({0.33, half.y() - 0.45, top + 0.015}, {0.03, 0.05, 0.015}, frame);
+      }
+      if (chair >= 0) EmitChair({chair_x, -half.y() + 0.05, 0}, kPi / 2 + chair_yaw, chair, frame, e);
+    } else if (kind == "chair") {
+      EmitChair({0, 0, 0}, 0.0, material, MaterialIndex(r, "frame_material", material), e);
+    } else if (kind == "plant") {
+      // A pot with soil and a bushy top of a few foliage spheres.
+      const double h = r.GetPositive("height_m", 1.2);
+      const double pot_r = r.GetPositive("pot_radius_m", 0.2);
+      const int foliage = MaterialIndex(r, "foliage_material");
+      if (h < 3 * pot_r) r.Fail("height_m", "must be at least 3 pot radii");
+      const double pot_h = std::min(0.45, 0.3 * h);
+      e->GroundedCylinder({0, 0}, pot_r, pot_h, material);
+      e->Round(ShapeKind::kCylinder, {0, 0, pot_h}, {0, 0, h - 1.2 * pot_r}, 0.015, foliage);
+      const double fr = 1.3 * pot_r;
+      e->Sphere({0, 0, h - fr}, fr, foliage);
+      for (int k = 0; k < 3; ++k) {
+        const double a = 2 * kPi * k / 3 + 0.4;
+        e->Sphere({0.7 * fr * std::cos(a), 0.7 * fr * std::sin(a), h - 1.7 * fr}, 0.75 * fr, foliage);
+      }
+    } else if (kind == "coat_stand") {
+      const double h = r.GetPositive("height_m", 1.8);
+      const int coat = MaterialIndex(r, "coat_material", -1);
+      e->Round(ShapeKind::kCylinder, {0, 0, 0}, {0, 0, 0.03}, 0.25, material);
+      e->Round(ShapeKind::kCylinder, {0, 0, 0.03}, {0, 0, h}, 0.02, material);
+      e->Sphere({0, 0, h}, 0.035, material);
+      for (int k = 0; k < 4; ++k) {
+        const double a = kPi / 2 * k;
+        e->Round(ShapeKind::kCapsule, {0, 0, h - 0.1}, {0.16 * std::cos(a), 0.16 * std::sin(a), h - 0.02}, 0.012, material);
+      }
+      if (coat >= 0) {
+        e->Box({0.16, 0, h - 0.45}, {0.06, 0.2, 0.36}, coat);
+        e->Sphere({0, -0.17, h - 0.15}, 0.1, coat);  // a hat... or a scarf bundle
+      }
+    } else if (kind == "printer") {
+      const Eigen::Vector3d size = GetSize3(r, "size");
+      const int panel = MaterialIndex(r, "panel_material", material);
+      e->GroundedBox({0, 0}, size.head<2>() / 2, size.z() * 0.85, material);
+      e->Box({-0.05 * size.x(), 0, size.z() * 0.925}, {size.x() * 0.45, size.y() * 0.48, size.z() * 0.075}, panel);
+      e->Box({size.x() * 0.5 + 0.015, 0, size.z() * 0.55}, {0.015, size.y() * 0.4, size.z() * 0.03}, panel);  // tray
+      e->Box({size.x() * 0.5 + 0.003, size.y() * 0.3, size.z() * 0.8}, {0.004, size.y() * 0.12, size.z() * 0.04}, panel);
+    } else if (kind == "fire_extinguisher") {
+      const double h = r.GetPositive("height_m", 0.6);
+      const double rad = r.GetPositive("radius_m", 0.08);
+      const int detail = MaterialIndex(r, "detail_material", material);
+      e->GroundedCylinder({0, 0}, rad, h - rad, material);
+      e->Sphere({0, 0, h - rad}, rad, material);
+      e->Box({0, 0, h + 0.02}, {0.03, 0.05, 0.03}, detail);
+      e->Round(ShapeKind::kCylinder, {0.0, 0.05, h + 0.02}, {0.0, rad + 0.05, 0.3 * h}, 0.012, detail);
+      e->Box({-rad - 0.01, 0, 0.55 * h}, {0.01, 0.7 * rad, 0.04}, detail);  // wall bracket band
+    } else if (kind == "whiteboard") {
+      // Base = bottom centre on the wall, the board facing local +x.
+      const Eigen::Vector2d size = GetSize2(r, "size");
+      const int board = MaterialIndex(r, "board_material");
+      const double f = 0.025;
+      e->Box({0.01, 0, size.y() / 2}, {0.01, size.x() / 2 - f, size.y() / 2 - f}, board);
+      for (int side = -1; side <= 1; side += 2) {
+        e->Box({0.015, side * (size.x() / 2 - f / 2), size.y() / 2}, {0.015, f / 2, size.y() / 2}, material);
+        e->Box({0.015, 0, size.y() / 2 + side * (size.y() / 2 - f / 2)}, {0.015, size.x() / 2 - f, f / 2}, material);
+      }
+      e->Box({0.05, 0, -0.01}, {0.04, size.x() * 0.35, 0.01}, material);  // marker tray
+    } else if (kind == "person") {
+      // A standing person facing local +x: legs, hips, torso, arms, neck and head, scaled to height_m.
+      const double h = r.GetPositive("height_m", 1.75);
+      const int legs = MaterialIndex(r, "legs_material", material);
+      const int skin = MaterialIndex(r, "skin_material", material);
+      const double s = h / 1.75;
+      const double arm_swing = r.Get<double>("arm_swing_deg", 0.0) * kDegToRad;
+      for (int side = -1; side <= 1; side += 2) {
+        e->Round(ShapeKind::kCapsule, {0.0, side * 0.1 * s, 0.07 * s}, {0.0, side * 0.1 * s, 0.85 * s}, 0.07 * s, legs);
+        const Eigen::Vector3d shoulder(0.0, side * 0.23 * s, 1.4 * s);
+        const Eigen::Vector3d hand = shoulder + Eigen::Vector3d(side * std::sin(arm_swing) * 0.6 * s, 0.02 * side * s, -0.6 * s * std::cos(arm_swing));
+        e->Round(ShapeKind::kCapsule, shoulder, hand, 0.05 * s, material);
+      }
+      e->Box({0, 0, 0.95 * s}, {0.11 * s, 0.18 * s, 0.1 * s}, legs);
+      e->Round(ShapeKind::kCapsule, {0, 0, 1.05 * s}, {0, 0, 1.38 * s}, 0.17 * s, material);
+      e->Round(ShapeKind::kCylinder, {0, 0, 1.5 * s}, {0, 0, 1.58 * s}, 0.05 * s, skin);
+      e->Sphere({0, 0, 1.65 * s}, 0.1 * s, skin);
+    } else if (kind == "ceiling_light") {
+      // Base = the centre of the fitting's top, against the ceiling; a housing with a light panel underneath
+      // and a lamp (a light source for the camera) just below it. state: on, dimmed (30 %) or off.
+      const Eigen::Vector2d size = GetSize2(r, "size");
+      const int panel = MaterialIndex(r, "panel_material");
+      const std::string state = r.GetEnum("state", {"on", "dimmed", "off"}, "on");
+      const double intensity = r.GetNonNegative("intensity", 3.0);
+      const Eigen::Vector3d color = GetColor(r, "color", Eigen::Vector3d(1.0, 0.96, 0.9));
+      const double range = r.GetPositive("range_m", 8.0);
+      const double level = state == "on" ? 1.0 : state == "dimmed" ? 0.3 : 0.0;
+      e->Box({0, 0, -0.03}, {size.x() / 2, size.y() / 2, 0.03}, material);
+      e->Box({0, 0, -0.065}, {size.x() / 2 - 0.03, size.y() / 2 - 0.03, 0.005}, PanelMaterial(panel, level));
+      Lamp lamp;
+      lamp.name = world_.objects.back().name;
+      lamp.position_m = e->T_world_object * Eigen::Vector3d(0, 0, -0.1);
+      lamp.direction = e->T_world_object.linear() * Eigen::Vector3d(0, 0, -1);
+      lamp.color = color * (intensity * level);
+      lamp.range_m = range;
+      lamp.spread = 0.6;
+      if (r.Has("room")) {
+        const Eigen::VectorXd v = r.GetVector("room", 4);
+        if (!(v[2] > v[0] && v[3] > v[1])) r.Fail("room", "expected [xmin, ymin, xmax, ymax] with max > min");
+        lamp.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(v[0], v[1], -1e3), Eigen::Vector3d(v[2], v[3], 1e3));
+      }
+      if (level > 0) world_.lighting.lamps.push_back(lamp);
+    }
+  }
+
+  // The panel material as seen at a lamp level: its own for 1, otherwise a copy with the emission scaled
+  // (named "<panel>@<percent>"), made once.
+  int PanelMaterial(int panel, double level) {
+    if (level >= 1.0) return panel;
+    const std::string name = world_.materials[panel].name + "@" + std::to_string(static_cast<int>(std::lround(level * 100)));
+    const int existing = world_.FindMaterial(name);
+    if (existing >= 0) return existing;
+    Material m = world_.materials[panel];
+    m.name = name;
+    m.emissive_rgb *= level;
+    world_.materials.push_back(m);
+    return static_cast<int>(world_.materials.size()) - 1;
   }
 
   struct TreeParams {
@@ -624,43 +844,121 @@ class Loader {
     const int material = MaterialIndex(r, "material");
     const bool on_ground = r.Get<bool>("on_ground", true);
     const double z = r.Get<double>("z", 0.0);
-    // Gaps along the wall (doors), as [start, end] distances from `from`.
-    std::vector<std::pair<double, double>> gaps;
-    std::vector<double> lintel_heights;
+    // Openings along the wall, as [start, end] distances from `from`: doors (from the floor, a lintel above
+    // when height_m > 0) and windows (wall below the sill and above the top, a frame and a pane in between).
+    struct Opening {
+      double start = 0, end = 0;
+      double bottom = 0;  // wall up to here (a window's sill)
+      double top = 0;     // wall from here up (0: none)
+      int frame_material = -1;
+      int pane_material = -1;
+      int mullions = 0;
+      bool window = false;
+      const YamlReader* item = nullptr;
+    };
+    std::vector<Opening> openings;
+    std::vector<YamlReader> items;
     if (auto doors = r.OptionalChild("doors")) {
-      for (const YamlReader& d : doors->Items()) {
-        const double at = d.Get<double>("at_m");
-        const double w = d.GetPositive("width_m");
-        const double h = d.GetNonNegative("height_m", 0.0);
-        d.Finish();
-        if (at - w / 2 < 0 || at + w / 2 > length) d.Fail("at_m", "door does not fit inside the wall");
-        if (h >= height) d.Fail("height_m", "door must be lower than the wall");
-        gaps.emplace_back(at - w / 2, at + w / 2);
-        lintel_heights.push_back(h);
-      }
+      for (const YamlReader& d : doors->Items()) items.push_back(d);
     }
-    std::vector<std::size_t> order(gaps.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gaps[a].first < gaps[b].first; });
+    const std::size_t n_doors = items.size();
+    if (auto windows = r.OptionalChild("windows")) {
+      for (const YamlReader& w : windows->Items()) items.push_back(w);
+    }
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const YamlReader& d = items[i];
+      Opening o;
+      o.item = &items[i];
+      o.window = i >= n_doors;
+      const double at = d.Get<double>("at_m");
+      const double w = d.GetPositive("width_m");
+      if (at - w / 2 < 0 || at + w / 2 > length) d.Fail("at_m", std::string(o.window ? "window" : "door") + " does not fit inside the wall");
+      o.start = at - w / 2;
+      o.end = at + w / 2;
+      o.frame_material = MaterialIndex(d, "frame_material", -1);
+      if (!o.window) {
+        const double h = d.GetNonNegative("height_m", 0.0);
+        if (h >= height) d.Fail("height_m", "door must be lower than the wall");
+        o.top = h;
+        if (o.frame_material >= 0 && h <= 0) d.Fail("frame_material", "a door frame needs the door's height_m");
+      } else {
+        o.bottom = d.GetNonNegative("sill_m", 0.9);
+        o.top = d.GetPositive("top_m", 2.1);
+        if (!(o.top > o.bottom + 0.1)) d.Fail("top_m", "must be at least 0.1 m above sill_m");
+        if (o.top >= height) d.Fail("top_m", "window must end below the top of the wall");
+        o.pane_material = MaterialIndex(d, "pane_material", -1);
+        o.mullions = GetCount(d, "mullions", 1, 0, 20);
+      }
+      d.Finish();
+      openings.push_back(o);
+    }
+    // Skirting boards along both faces of the solid wall (not across doorways).
+    int skirting_material = -1;
+    double skirting_h = 0.08, skirting_t = 0.015;
+    if (auto sk = r.OptionalChild("skirting")) {
+      skirting_material = MaterialIndex(*sk, "material");
+      skirting_h = sk->GetPositive("height_m", skirting_h);
+      skirting_t = sk->GetPositive("thickness_m", skirting_t);
+      if (skirting_h >= height) sk->Fail("height_m", "must be lower than the wall");
+      sk->Finish();
+    }
+    std::sort(openings.begin(), openings.end(), [](const Opening& a, const Opening& b) { return a.start < b.start; });
     const Eigen::Vector2d mid = 0.5 * (from + to);
     const double yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = RotationFromRpy({0, 0, yaw});
     T.translation() = Eigen::Vector3d(mid.x(), mid.y(), z + (on_ground ? world_.terrain.HeightAt(mid.x(), mid.y()) : 0.0));
     Emitter e{this, T, on_ground, static_cast<int>(world_.objects.size()) - 1};
+    const double half_t = thickness / 2;
+    auto skirting = [&](double a, double b) {
+      if (skirting_material < 0 || b - a < 1e-6) return;
+      for (int side = -1; side <= 1; side += 2) {
+        e.Box({0.5 * (a + b) - length / 2, side * (half_t + skirting_t / 2), skirting_h / 2},
+              {0.5 * (b - a), skirting_t / 2, skirting_h / 2}, skirting_material);
+      }
+    };
     double start = 0.0;
     auto segment = [&](double a, double b) {
-      if (b - a > 1e-6) e.GroundedBox({0.5 * (a + b) - length / 2, 0}, {0.5 * (b - a), thickness / 2}, height, material);
-    };
-    for (std::size_t i : order) {
-      if (gaps[i].first < start - 1e-9) r.Fail("doors", "doors overlap");
-      segment(start, gaps[i].first);
-      if (lintel_heights[i] > 0) {
-        const double h = height - lintel_heights[i];
-        e.Box({0.5 * (gaps[i].first + gaps[i].second) - length / 2, 0, lintel_heights[i] + h / 2},
-              {0.5 * (gaps[i].second - gaps[i].first), thickness / 2, h / 2}, material);
+      if (b - a > 1e-6) {
+        e.GroundedBox({0.5 * (a + b) - length / 2, 0}, {0.5 * (b - a), half_t}, height, material);
+        skirting(a, b);
       }
-      start = gaps[i].second;
+    };
+    for (const Opening& o : openings) {
+      if (o.start < start - 1e-9) o.item->Fail("at_m", "openings (doors, windows) overlap");
+      segment(start, o.start);
+      const double cx = 0.5 * (o.start + o.end) - length / 2, half_w = 0.5 * (o.end - o.start);
+      if (o.bottom > 0) {  // wall under the sill
+        e.GroundedBox({cx, 0}, {half_w, half_t}, o.bottom, material);
+        skirting(o.start, o.end);
+      }
+      if (o.top > 0) {  // lintel
+        const double h = height - o.top;
+        e.Box({cx, 0, o.top + h / 2}, {half_w, half_t, h / 2}, material);
+      }
+      if (o.frame_material >= 0) {
+        // Jambs and head trim standing 2 cm proud of both faces; a window also gets a sill board inside.
+        const double fw = 0.05, fd = half_t + 0.02;
+        const double z0 = o.bottom, z1 = o.top;
+        for (int side = -1; side <= 1; side += 2) {
+          e.Box({cx + side * (half_w - fw / 2), 0, 0.5 * (z0 + z1)}, {fw / 2, fd, 0.5 * (z1 - z0)}, o.frame_material);
+        }
+        e.Box({cx, 0, z1 - fw / 2}, {half_w - fw, fd, fw / 2}, o.frame_material);
+        if (o.window) {
+          e.Box({cx, 0, z0 + fw / 2}, {half_w - fw, fd, fw / 2}, o.frame_material);
+          for (int side = -1; side <= 1; side += 2) {
+            e.Box({cx, side * (half_t + 0.06), z0 - 0.015}, {half_w + 0.05, 0.08, 0.015}, o.frame_material);
+          }
+          for (int k = 1; k <= o.mullions; ++k) {
+            const double x = o.start + (o.end - o.start) * k / (o.mullions + 1) - length / 2;
+            e.Box({x, 0, 0.5 * (z0 + z1)}, {0.025, 0.04, 0.5 * (z1 - z0) - fw}, o.frame_material);
+          }
+        }
+      }
+      if (o.window && o.pane_material >= 0) {
+        e.Box({cx, 0, 0.5 * (o.bottom + o.top)}, {half_w - 0.01, 0.006, 0.5 * (o.top - o.bottom) - 0.01}, o.pane_material);
+      }
+      start = o.end;
     }
     segment(start, length);
   }
@@ -834,6 +1132,21 @@ std::vector<std::filesystem::path> WorldSourceFiles(const std::filesystem::path&
 }
 
 void ApplyLighting(Lighting& l, const YamlReader& r) {
+  if (r.Has("time_of_day_h")) {
+    // Daylight by the clock: the sun at the equinox at `latitude_deg` (north +), world x east and y north. Its
+    // colour warms from white towards orange as it sinks below ~30 degrees.
+    if (r.Has("sun_direction")) r.Fail("time_of_day_h", "give either sun_direction or time_of_day_h, not both");
+    const double t = r.GetInRange("time_of_day_h", 6.5, 17.5, 12.0);
+    const double lat = r.GetInRange("latitude_deg", -80.0, 80.0, 48.0) * kDegToRad;
+    const double h = (t - 12.0) * 15.0 * kDegToRad;
+    const Eigen::Vector3d to_sun(-std::sin(h), -std::sin(lat) * std::cos(h), std::cos(lat) * std::cos(h));
+    l.sun_direction = -to_sun.normalized();
+    const double s = std::clamp(to_sun.normalized().z() / 0.5, 0.0, 1.0);
+    const double w = s * s * (3 - 2 * s);
+    l.sun_color = Eigen::Vector3d(1.0, 0.55, 0.3) + w * (Eigen::Vector3d(1.0, 0.96, 0.9) - Eigen::Vector3d(1.0, 0.55, 0.3));
+  } else if (r.Has("latitude_deg")) {
+    r.Fail("latitude_deg", "only with time_of_day_h");
+  }
   if (auto d = r.OptionalVector("sun_direction", 3)) {
     if (d->norm() < 1e-9) r.Fail("sun_direction", "must not be the zero vector");
     l.sun_direction = d->normalized();
@@ -842,6 +1155,7 @@ void ApplyLighting(Lighting& l, const YamlReader& r) {
   l.ambient = GetColor(r, "ambient", l.ambient, 10.0);
   l.sky_zenith = GetColor(r, "sky_zenith", l.sky_zenith);
   l.sky_horizon = GetColor(r, "sky_horizon", l.sky_horizon);
+  l.lamp_level = r.GetInRange("lamp_level", 0.0, 1.0, l.lamp_level);
   r.Finish();
 }
 

@@ -148,8 +148,19 @@ TEST(WorldFilesTest, OfficeRoomFurnitureAndTour) {
   const auto east = rc.CastFirst({5, 4.75, 1.0}, {1, 0, 0}, 30);
   const auto west = rc.CastFirst({5, 4.75, 1.0}, {-1, 0, 0}, 30);
   ASSERT_TRUE(east && west);
-  EXPECT_GT(CountKind(w, "desk"), 3);
+  EXPECT_GT(CountKind(w, "desk") + CountKind(w, "workstation"), 3);
   EXPECT_GE(CountKind(w, "shelf"), 3);
+  // An office a camera recognises: ceiling lights (one off, so fewer lamps than fittings), windows with panes
+  // that let the sun in, and the furniture kinds of issue 16.
+  EXPECT_EQ(CountKind(w, "ceiling_light"), 8);
+  EXPECT_EQ(w.lighting.lamps.size(), 7u);
+  for (const char* kind : {"workstation", "chair", "plant", "coat_stand", "printer", "fire_extinguisher", "whiteboard"}) {
+    EXPECT_GE(CountKind(w, kind), 1) << kind;
+  }
+  const auto up = rc.CastFirst({5, 4.75, 1.0}, {0, 0, 1}, 30);
+  ASSERT_TRUE(up);  // the ceiling (or a lamp under it)
+  EXPECT_LT(up->range_m, 1.81);
+  EXPECT_FALSE(w.materials[w.FindMaterial("view_south")].casts_shadow);
   EXPECT_GE(CountKind(w, "cabinet"), 3);
   EXPECT_GE(CountKind(w, "poster"), 2);
   // The same poster material twice.
@@ -165,9 +176,10 @@ TEST(WorldFilesTest, OfficeRoomFurnitureAndTour) {
   EXPECT_EQ(w.materials[w.FindMaterial("wall")].texture, TextureKind::kPaintedWall);
   EXPECT_EQ(w.materials[w.FindMaterial("wood")].texture, TextureKind::kWood);
   // Interior width: from the west wall face at x = 0 to the east wall face at 15.3 (through the partition
-  // doorway the ray at y = 4.75 stops at the partition, so measure along the tour's doorway row instead).
-  const auto row_e = rc.CastFirst({1.0, 2.0, 1.0}, {1, 0, 0}, 30);
-  const auto row_w = rc.CastFirst({1.0, 2.0, 1.0}, {-1, 0, 0}, 30);
+  // doorway the ray at y = 4.75 stops at the partition, so measure along the tour's doorway row instead, under
+  // the west whiteboard and over the skirting).
+  const auto row_e = rc.CastFirst({1.0, 2.0, 0.5}, {1, 0, 0}, 30);
+  const auto row_w = rc.CastFirst({1.0, 2.0, 0.5}, {-1, 0, 0}, 30);
   ASSERT_TRUE(row_e && row_w);
   EXPECT_NEAR(row_e->range_m + row_w->range_m, 15.3, 1e-9);
   const auto col_n = rc.CastFirst({2.0, 2.0, 2.5}, {0, 1, 0}, 30);

@@ -441,6 +441,127 @@ TEST_F(WorldIncludeTest, BadIncludesNameTheirFileLineAndKey) {
   }
 }
 
+TEST(WorldLoaderTest, WallWindowsFramesAndSkirting) {
+  const WorldDescription w = Load(R"(
+objects:
+  - {kind: wall, material: concrete, from: [0, 0], to: [10, 0], height_m: 2.8, thickness_m: 0.2,
+     skirting: {material: bark, height_m: 0.1},
+     windows: [{at_m: 3, width_m: 1.4, sill_m: 0.9, top_m: 2.2, frame_material: bark, pane_material: poster_a}],
+     doors: [{at_m: 7, width_m: 1.0, height_m: 2.1, frame_material: bark}]}
+)");
+  const WorldRaycaster rc(w);
+  // Under the sill and above the window top: wall; between: the pane in the wall's middle plane.
+  ASSERT_TRUE(rc.CastFirst({3, -5, 0.5}, {0, 1, 0}, 10));
+  EXPECT_NEAR(rc.CastFirst({3, -5, 0.5}, {0, 1, 0}, 10)->range_m, 4.9, 1e-9);
+  ASSERT_TRUE(rc.CastFirst({3, -5, 2.5}, {0, 1, 0}, 10));
+  const auto pane = rc.CastFirst({3.2, -5, 1.5}, {0, 1, 0}, 10);
+  ASSERT_TRUE(pane);
+  EXPECT_NEAR(pane->range_m, 5 - 0.006, 1e-9);
+  // Through the door, nothing; its jambs stand 2 cm proud of the wall.
+  EXPECT_FALSE(rc.CastFirst({7, -5, 1}, {0, 1, 0}, 10));
+  const auto jamb = rc.CastFirst({6.52, -5, 1}, {0, 1, 0}, 10);
+  ASSERT_TRUE(jamb);
+  EXPECT_NEAR(jamb->range_m, 5 - 0.12, 1e-9);
+  // Skirting along the wall face at floor level, not across the doorway.
+  const auto skirting = rc.CastFirst({1, -5, 0.05}, {0, 1, 0}, 10);
+  ASSERT_TRUE(skirting);
+  EXPECT_NEAR(skirting->range_m, 4.9 - 0.015, 1e-9);
+  EXPECT_FALSE(rc.CastFirst({7, -5, 0.05}, {0, 1, 0}, 10));
+}
+
+TEST(WorldLoaderTest, CeilingLightsBecomeLampsByState) {
+  const WorldDescription w = Load(R"(
+materials:
+  - {name: panel, color: [1, 1, 1], emissive: [2, 2, 2]}
+objects:
+  - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [1, 2, 2.8], size: [1.2, 0.6], intensity: 4, room: [0, 0, 5, 5]}
+  - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [3, 2, 2.8], size: [1.2, 0.6], state: dimmed}
+  - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [5, 2, 2.8], size: [1.2, 0.6], state: off}
+)");
+  ASSERT_EQ(w.lighting.lamps.size(), 2u);  // the one that is off gives no light
+  const Lamp& a = w.lighting.lamps[0];
+  EXPECT_NEAR(a.position_m.z(), 2.7, 1e-9);
+  EXPECT_NEAR(a.color.x(), 4.0, 1e-9);
+  EXPECT_TRUE(a.bounds.contains(Eigen::Vector3d(4, 4, 1)));
+  EXPECT_FALSE(a.bounds.contains(Eigen::Vector3d(6, 4, 1)));
+  EXPECT_TRUE(w.lighting.lamps[1].bounds.isEmpty());
+  EXPECT_NEAR(w.lighting.lamps[1].color.x(), 0.3 * 3.0, 1e-9);
+  // Dimmed and off panels glow less: their own derived materials.
+  const int dim = w.FindMaterial("panel@30"), off = w.FindMaterial("panel@0");
+  ASSERT_GE(dim, 0);
+  ASSERT_GE(off, 0);
+  EXPECT_NEAR(w.materials[dim].emissive_rgb.x(), 0.6, 1e-9);
+  EXPECT_NEAR(w.materials[off].emissive_rgb.x(), 0.0, 1e-9);
+}
+
+TEST(WorldLoaderTest, OfficeCompositesStandOnTheFloorAndFillShelves) {
+  const WorldDescription w = Load(R"(
+objects:
+  - {kind: workstation, material: concrete, xy: [0, 0], size: [1.6, 0.8, 0.75], screen_material: poster_a,
+     chair_material: bark, monitors: 2, pedestal: true}
+  - {kind: shelf, material: concrete, xy: [3, 0], size: [0.4, 1.2, 2.0], boards: 5, book_materials: [poster_a]}
+  - {kind: plant, material: bark, foliage_material: leaves, xy: [5, 0], height_m: 1.2}
+  - {kind: person, material: bark, xy: [7, 0], height_m: 1.8}
+  - {kind: coat_stand, material: concrete, coat_material: bark, xy: [9, 0]}
+  - {kind: printer, material: concrete, xy: [11, 0], size: [0.5, 0.5, 0.9]}
+  - {kind: fire_extinguisher, material: bark, xy: [13, 0]}
+  - {kind: whiteboard, material: concrete, board_material: poster_a, xyz: [15, 0, 0.9], size: [1.8, 1.1]}
+  - {kind: chair, material: bark, xy: [17, 0]}
+)");
+  ASSERT_EQ(w.objects.size(), 9u);
+  for (const WorldObject& o : w.objects) {
+    Eigen::AlignedBox3d b;
+    for (int i = 0; i < o.num_shapes; ++i) b.extend(ShapeBounds(w.shapes[o.first_shape + i]));
+    SCOPED_TRACE(o.kind);
+    EXPECT_GT(o.num_shapes, 2);
+    if (o.kind != "whiteboard") EXPECT_NEAR(b.min().z(), 0.0, 0.03);  // standing on the floor
+  }
+  // The person is as tall as asked; the shelf holds books (shapes beyond its 3 sides and 5 boards).
+  Eigen::AlignedBox3d person;
+  for (int i = 0; i < w.objects[3].num_shapes; ++i) person.extend(ShapeBounds(w.shapes[w.objects[3].first_shape + i]));
+  EXPECT_NEAR(person.max().z(), 1.8 * (1.65 + 0.1) / 1.75, 1e-6);
+  EXPECT_GT(w.objects[1].num_shapes, 3 + 5);
+  // Same file, same books: the rows come from the world seed.
+  const WorldDescription again = Load(R"(
+objects:
+  - {kind: workstation, material: concrete, xy: [0, 0], size: [1.6, 0.8, 0.75], screen_material: poster_a,
+     chair_material: bark, monitors: 2, pedestal: true}
+  - {kind: shelf, material: concrete, xy: [3, 0], size: [0.4, 1.2, 2.0], boards: 5, book_materials: [poster_a]}
+)");
+  ASSERT_EQ(again.objects[1].num_shapes, w.objects[1].num_shapes);
+  for (int i = 0; i < w.objects[1].num_shapes; ++i) {
+    EXPECT_TRUE(ShapeBounds(again.shapes[again.objects[1].first_shape + i])
+                    .isApprox(ShapeBounds(w.shapes[w.objects[1].first_shape + i])));
+  }
+}
+
+TEST(WorldLoaderTest, TimeOfDaySetsTheSun) {
+  const WorldDescription noon = Load("lighting: {time_of_day_h: 12, latitude_deg: 48}\n");
+  EXPECT_NEAR(noon.lighting.sun_direction.x(), 0.0, 1e-12);
+  EXPECT_GT(noon.lighting.sun_direction.y(), 0.0);  // from the south, travelling north
+  EXPECT_NEAR(std::asin(-noon.lighting.sun_direction.z()), (90.0 - 48.0) * kPi / 180.0, 1e-9);
+  const WorldDescription evening = Load("lighting: {time_of_day_h: 17}\n");
+  EXPECT_GT(evening.lighting.sun_direction.x(), 0.0);  // in the west, so the light travels east
+  EXPECT_LT(evening.lighting.sun_color.z(), noon.lighting.sun_color.z());  // warmer, low sun
+  EXPECT_LT(-evening.lighting.sun_direction.z(), 0.25);
+  ExpectError("lighting: {time_of_day_h: 12, sun_direction: [0, 0, -1]}\n", "lighting.time_of_day_h", 1);
+  ExpectError("lighting: {latitude_deg: 12}\n", "lighting.latitude_deg", 1);
+  ExpectError("lighting: {time_of_day_h: 23}\n", "lighting.time_of_day_h", 1);
+}
+
+TEST(WorldLoaderTest, EmissiveMaterialsAndLampLevel) {
+  const WorldDescription w = Load(R"(
+lighting: {lamp_level: 0.5}
+materials:
+  - {name: view, texture: window_view, emissive: [0.8, 0.8, 0.8], emission: daylight, casts_shadow: false}
+)");
+  const Material& m = w.materials[w.FindMaterial("view")];
+  EXPECT_TRUE(m.emissive_daylight);
+  EXPECT_FALSE(m.casts_shadow);
+  EXPECT_EQ(m.texture, TextureKind::kWindowView);
+  EXPECT_NEAR(w.lighting.lamp_level, 0.5, 1e-12);
+}
+
 TEST(WorldLoaderTest, ErrorsNameFileLineAndKey) {
   ExpectError("terrain: {flat: {size: [10, 10]}}\nbogus: 1\n", "bogus", 2);
   ExpectError("objects:\n  - {kind: box, material: nope, xyz: [0, 0, 0], size: [1, 1, 1]}\n", "objects[0].material", 2);
@@ -456,6 +577,29 @@ TEST(WorldLoaderTest, ErrorsNameFileLineAndKey) {
               "objects[0].colour", 2);
   ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
               "     doors: [{at_m: 3.8, width_m: 1}]}\n", "objects[0].doors[0].at_m", 3);
+  // Office additions: windows, skirting, lamps, composites, materials.
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+              "     windows: [{at_m: 2, width_m: 1, sill_m: 0.9, top_m: 2.5}]}\n", "objects[0].windows[0].top_m", 3);
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+              "     windows: [{at_m: 2, width_m: 1, sill: 0.9}]}\n", "objects[0].windows[0].sill", 3);
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+              "     doors: [{at_m: 1, width_m: 1}], windows: [{at_m: 1.2, width_m: 1}]}\n",
+              "objects[0].windows[0].at_m", 3);
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+              "     skirting: {material: default, colour: 1}}\n", "objects[0].skirting.colour", 3);
+  ExpectError("objects:\n  - {kind: ceiling_light, material: default, panel_material: default, xyz: [0, 0, 2.8],\n"
+              "     size: [1, 1], state: flickering}\n", "objects[0].state", 3);
+  ExpectError("objects:\n  - {kind: ceiling_light, material: default, panel_material: default, xyz: [0, 0, 2.8],\n"
+              "     size: [1, 1], room: [5, 0, 1, 1]}\n", "objects[0].room", 3);
+  ExpectError("objects:\n  - {kind: workstation, material: default, xy: [0, 0], size: [1, 1, 1], monitors: 7}\n",
+              "objects[0].monitors", 2);
+  ExpectError("objects:\n  - {kind: shelf, material: default, xy: [0, 0], size: [0.4, 1, 2], book_materials: [nope]}\n",
+              "objects[0].book_materials[0]", 2);
+  ExpectError("objects:\n  - {kind: plant, material: default, xy: [0, 0]}\n", "objects[0].foliage_material", 2);
+  ExpectError("objects:\n  - {kind: person, material: default, xy: [0, 0], height_m: -1}\n", "objects[0].height_m", 2);
+  ExpectError("materials:\n  - {name: a, emission: sunlight}\n", "materials[0].emission", 2);
+  ExpectError("materials:\n  - {name: a, emissive: [1, 1, 20]}\n", "materials[0].emissive", 2);
+  ExpectError("lighting: {lamp_level: 2}\n", "lighting.lamp_level", 1);
 }
 
 }  // namespace
