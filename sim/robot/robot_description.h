@@ -87,7 +87,16 @@ struct CameraParams {
   double hfov_rad = 60.0 * 3.14159265358979323846 / 180.0;
   double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;  // 0: derived from hfov and resolution
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
-  double pixel_noise = 2.0;  // Gaussian sigma in 8-bit units
+  double pixel_noise = 2.0;  // Gaussian sigma in 8-bit units (read noise; grows with the exposure's gain)
+  // Camera response (sim/sensors/camera_response.h). Defaults: fixed exposure, no shot noise, no blur.
+  double shot_noise = 0.0;  // variance per 8-bit unit of brightness: sigma^2 = pixel_noise^2 * exposure + this * value
+  bool auto_exposure = false;
+  double auto_exposure_target_mean = 0.45;  // wanted mean display brightness, 0..1
+  double auto_exposure_lag_s = 0.6;         // time constant of the adaptation
+  double auto_exposure_min = 0.25, auto_exposure_max = 16.0;
+  bool motion_blur = false;
+  double motion_blur_exposure_time_s = 0.02;
+  int motion_blur_samples = 5;
   double rate_hz = 0.0;      // 0: only on request
   bool on_pan_tilt = false;
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();  // of the optical frame (z forward)

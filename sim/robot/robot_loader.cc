@@ -151,6 +151,23 @@ void ParseCamera(const YamlReader& r, CameraParams& p) {
     p.k3 = (*d)[4];
   }
   p.pixel_noise = NonNegative(r, "pixel_noise", p.pixel_noise);
+  p.shot_noise = NonNegative(r, "shot_noise", p.shot_noise);
+  if (auto ae = r.OptionalChild("auto_exposure")) {
+    p.auto_exposure = ae->Get<bool>("enabled", true);
+    p.auto_exposure_target_mean = ae->GetInRange("target_mean", 0.02, 0.98, p.auto_exposure_target_mean);
+    p.auto_exposure_lag_s = ae->GetInRange("lag_s", 0.0, 60.0, p.auto_exposure_lag_s);
+    p.auto_exposure_min = Positive(*ae, "min_exposure", p.auto_exposure_min);
+    p.auto_exposure_max = Positive(*ae, "max_exposure", p.auto_exposure_max);
+    if (p.auto_exposure_max < p.auto_exposure_min) ae->Fail("max_exposure", "must not be below min_exposure");
+    ae->Finish();
+  }
+  if (auto mb = r.OptionalChild("motion_blur")) {
+    p.motion_blur = mb->Get<bool>("enabled", true);
+    p.motion_blur_exposure_time_s = mb->GetInRange("exposure_time_s", 1e-4, 1.0, p.motion_blur_exposure_time_s);
+    p.motion_blur_samples = mb->Get<int>("samples", p.motion_blur_samples);
+    if (p.motion_blur_samples < 2 || p.motion_blur_samples > 32) mb->Fail("samples", "must be 2..32");
+    mb->Finish();
+  }
   p.rate_hz = NonNegative(r, "rate_hz", p.rate_hz);
   p.on_pan_tilt = r.Get<bool>("on_pan_tilt", p.on_pan_tilt);
   p.T_base_camera = Pose(r, "mount", p.T_base_camera, R_body_optical());

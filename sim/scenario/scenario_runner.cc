@@ -110,7 +110,10 @@ struct ScenarioRunner::Impl {
     const Eigen::Isometry3d T_base_camera =
         CameraMount(scenario.robot.camera, scenario.robot.pan_tilt, joints.tilt_rad, joints.pan_rad);
     const Eigen::Isometry3d T_world_base = physics.T_world_base();
-    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id);
+    // The true velocity, for motion blur (used only when the camera has it on).
+    const CameraMotion motion = CameraMotionFromBase(T_world_base, T_base_camera, physics.linear_velocity_world_mps(),
+                                                     physics.angular_velocity_world_rps());
+    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id, motion);
     stats.camera_wall_s += Seconds(Clock::now() - t0);
     ++stats.images;
     last_image_tick = tick;

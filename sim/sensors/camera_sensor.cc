@@ -103,7 +103,8 @@ CameraSensor::CameraSensor(const CameraParams& params, render::Renderer& rendere
     : params_(params),
       intrinsics_(CameraIntrinsicsFromParams(params, source)),
       renderer_(renderer),
-      rng_(seed ^ 0xca3e5a11ULL) {
+      response_(CameraResponseFromParams(params), seed ^ 0xca3e5a11ULL) {
+  CameraResponseFromParams(params).ValidateOrThrow(source);
   const CameraIntrinsics& k = intrinsics_;
   if (k.k1 == 0 && k.k2 == 0 && k.p1 == 0 && k.p2 == 0 && k.k3 == 0) return;
   lens_ = std::make_unique<Lens>();
@@ -151,8 +152,24 @@ CameraSensor::CameraSensor(const CameraParams& params, render::Renderer& rendere
 
 CameraSensor::~CameraSensor() = default;
 
+CameraResponseParams CameraResponseFromParams(const CameraParams& p) {
+  CameraResponseParams r;
+  r.read_noise = p.pixel_noise;
+  r.shot_noise = p.shot_noise;
+  r.auto_exposure = p.auto_exposure;
+  r.target_mean = p.auto_exposure_target_mean;
+  r.exposure_lag_s = p.auto_exposure_lag_s;
+  r.min_exposure = p.auto_exposure_min;
+  r.max_exposure = p.auto_exposure_max;
+  r.motion_blur = p.motion_blur;
+  r.exposure_time_s = p.motion_blur_exposure_time_s;
+  r.blur_samples = p.motion_blur_samples;
+  return r;
+}
+
 Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_base,
-                            const Eigen::Isometry3d& T_base_camera, uint64_t request_id) {
+                            const Eigen::Isometry3d& T_base_camera, uint64_t request_id,
+                            const std::optional<CameraMotion>& motion) {
   const Eigen::Isometry3d T_world_camera = T_world_base * T_base_camera;
   Image image;
   image.stamp_s = stamp_s;
@@ -176,13 +193,7 @@ Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_bas
     // Nearest neighbour: interpolating depth across an occlusion edge would invent surfaces in mid-air.
     cv::remap(depth_ideal, depth, lens_->map_x, lens_->map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
   }
-  if (params_.pixel_noise > 0) {
-    std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.pixel_noise));
-    for (uint8_t& v : image.rgb) {
-      const float x = static_cast<float>(v) + noise(rng_);
-      v = static_cast<uint8_t>(std::clamp(std::lround(x), 0L, 255L));
-    }
-  }
+  response_.Apply(stamp_s, intrinsics_, image.rgb, image.depth_m, motion);
   return image;
 }
 

@@ -1,6 +1,7 @@
 // CameraSensor: the robot's camera. Renders the world through render::Renderer from the optical frame's pose,
 // then applies the lens (radial-tangential distortion, by remapping an ideal image rendered with a wider
-// canvas so no borders go black) and Gaussian pixel noise from its own seeded generator. Captures at a fixed
+// canvas so no borders go black) and the camera response (sim/sensors/camera_response.h: motion blur, auto
+// exposure with a lag, shot and read noise) from its own seeded generator. Captures at a fixed
 // rate and/or on request (the scenario runner schedules it). Produces simloc::Image.
 //
 // Frames: CameraParams::T_base_camera is the OPTICAL frame (z forward, x right, y down). When the camera sits
@@ -18,6 +19,7 @@
 #include "localizer/common/messages.h"
 #include "render/renderer.h"
 #include "sim/robot/robot_description.h"
+#include "sim/sensors/camera_response.h"
 #include "sim/world/world_description.h"
 
 namespace simloc::sim {
@@ -35,6 +37,9 @@ CameraIntrinsics CameraIntrinsicsFromParams(const CameraParams& params, const st
 render::CameraModel CameraModelFromIntrinsics(const CameraIntrinsics& intrinsics, double near_m = 0.05,
                                               double far_m = 500.0);
 
+// The camera response's parameters from the camera's (validated by CameraSensor's constructor).
+CameraResponseParams CameraResponseFromParams(const CameraParams& params);
+
 // Pose of the optical frame in the base frame for the current pan/tilt encoder angles.
 Eigen::Isometry3d CameraMount(const CameraParams& camera, const PanTiltParams& pan_tilt, double tilt_rad,
                               double pan_rad);
@@ -51,8 +56,11 @@ class CameraSensor {
   // Renders one image. T_base_camera: optical frame in the base frame. request_id: the SensingRequest::id the
   // image answers (0: a periodic capture), stamped into the image. When to capture (at rate_hz, on a localizer
   // request) is the scenario runner's decision, on its one tick schedule (sim/scenario/tick_schedule.h).
+  // motion: the optical frame's velocity during the exposure (for motion blur; none: a still camera).
   Image Capture(double stamp_s, const Eigen::Isometry3d& T_world_base, const Eigen::Isometry3d& T_base_camera,
-                uint64_t request_id = 0);
+                uint64_t request_id = 0, const std::optional<CameraMotion>& motion = std::nullopt);
+
+  double exposure() const { return response_.exposure(); }  // of the last image (1 without auto exposure)
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const CameraParams& params() const { return params_; }
@@ -62,7 +70,7 @@ class CameraSensor {
   CameraParams params_;
   CameraIntrinsics intrinsics_;
   render::Renderer& renderer_;
-  std::mt19937_64 rng_;
+  CameraResponse response_;
   std::unique_ptr<Lens> lens_;  // null when there is no distortion
 };
 
