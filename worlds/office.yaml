@@ -1,19 +1,64 @@
-# office: a 15.3 x 9.5 m room (interior, x 0..15.3, y 0..9.5) split by a partition with two doorways, with
-# desks, shelves and cabinets (several identical pieces, which makes places look alike) and the same poster
-# twice. The path office_tour is a closed loop through both doorways, office_query an open route the other way round
-# (image queries); both >= 0.8 m clear of everything.
+# office: a 15.3 x 9.5 m room (interior, x 0..15.3, y 0..9.5) under a 2.8 m ceiling, split by a partition with
+# two framed doorways: a west office room with five workstations, bookshelves, a printer, a whiteboard and
+# plants, and an east meeting room with a meeting table, bookshelves, a desk by the exit and a coat stand.
+# Windows (with frames, mullions and a view outside) on the north and south walls, ceiling light panels
+# (one off, one dimmed), skirting, signs and a fire extinguisher in each room. Some pieces repeat (three steel
+# cabinets, the sunset poster twice), which makes places look alike, as in real offices.
+# The path office_tour is a closed loop through both doorways, office_query an open route the other way round
+# (image queries); both >= 0.8 m (plus half the robot) clear of everything below 1.5 m
+# (tests/sim/recording/image_db_test.cc).
 name: office
 seed: 5
 lighting:
-  sun_direction: [-0.2, -0.1, -1.0]
-  ambient: [0.55, 0.55, 0.55]
+  # Daylight from the south-south-east, 53 degrees up: sun patches under the south windows. Ambient stands for
+  # the light bounced around the room (there is no global illumination).
+  sun_direction: [-0.25, 0.55, -0.8]
+  sun_color: [1.0, 0.95, 0.88]
+  ambient: [0.24, 0.24, 0.25]
 materials:
   - {name: carpet, color: [0.35, 0.38, 0.45], texture: carpet, texture_scale_m: 0.5, roughness: 1.0}
   - {name: wall, color: [0.88, 0.86, 0.8], texture: painted_wall, texture_scale_m: 2.0}
   - {name: wood, color: [0.62, 0.46, 0.3], texture: wood, texture_scale_m: 0.8, roughness: 0.6}
+  - {name: desk_light, color: [0.78, 0.72, 0.6], texture: wood, texture_scale_m: 1.2, texture_seed: 4, roughness: 0.5}
   - {name: steel, color: [0.55, 0.57, 0.6], texture: metal, roughness: 0.35}
   - {name: poster_sunset, color: [0.8, 0.5, 0.3], texture: poster, texture_seed: 11, roughness: 0.5}
   - {name: poster_map, color: [0.5, 0.6, 0.7], texture: poster, texture_seed: 23, roughness: 0.5}
+  - {name: ceiling, color: [0.86, 0.86, 0.83], texture: tile, texture_scale_m: 2.4, roughness: 0.95}
+  - {name: lamp_housing, color: [0.85, 0.85, 0.85], roughness: 0.5}
+  - {name: lamp_panel, color: [0.95, 0.95, 0.95], emissive: [1.5, 1.45, 1.35], roughness: 1.0}
+  - {name: frame_white, color: [0.9, 0.9, 0.88], roughness: 0.4}
+  - {name: skirting, color: [0.22, 0.2, 0.18], roughness: 0.5}
+  - {name: view_south, color: [1, 1, 1], texture: window_view, texture_seed: 3, emissive: [0.85, 0.85, 0.85],
+     emission: daylight, casts_shadow: false, roughness: 1.0}
+  - {name: view_north, color: [1, 1, 1], texture: window_view, texture_seed: 8, emissive: [0.7, 0.7, 0.7],
+     emission: daylight, casts_shadow: false, roughness: 1.0}
+  - {name: books_1, texture: books, texture_seed: 1, roughness: 0.8}
+  - {name: books_2, texture: books, texture_seed: 2, roughness: 0.8}
+  - {name: books_3, texture: books, texture_seed: 3, roughness: 0.8}
+  - {name: binders_1, texture: binders, texture_seed: 4, roughness: 0.6}
+  - {name: binders_2, texture: binders, texture_seed: 5, roughness: 0.6}
+  - {name: plastic_dark, color: [0.08, 0.08, 0.09], roughness: 0.4}
+  - {name: screen_1, texture: screen, texture_seed: 1, emissive: [0.2, 0.2, 0.2], roughness: 0.2}
+  - {name: screen_2, texture: screen, texture_seed: 2, emissive: [0.2, 0.2, 0.2], roughness: 0.2}
+  - {name: screen_3, texture: screen, texture_seed: 3, emissive: [0.2, 0.2, 0.2], roughness: 0.2}
+  - {name: screen_4, texture: screen, texture_seed: 4, emissive: [0.2, 0.2, 0.2], roughness: 0.2}
+  - {name: keyboard, texture: keyboard, texture_seed: 1, roughness: 0.6}
+  - {name: fabric_blue, color: [0.12, 0.18, 0.4], texture: carpet, texture_scale_m: 0.3, roughness: 1.0}
+  - {name: fabric_red, color: [0.45, 0.1, 0.08], texture: carpet, texture_scale_m: 0.3, texture_seed: 2, roughness: 1.0}
+  - {name: fabric_grey, color: [0.3, 0.3, 0.32], texture: carpet, texture_scale_m: 0.3, texture_seed: 3, roughness: 1.0}
+  - {name: pot, color: [0.62, 0.33, 0.2], roughness: 0.7}
+  - {name: leaves, color: [0.2, 0.4, 0.12], texture: foliage, texture_scale_m: 0.4, roughness: 0.9}
+  - {name: whiteboard_1, texture: whiteboard, texture_seed: 1, roughness: 0.25}
+  - {name: whiteboard_2, texture: whiteboard, texture_seed: 2, roughness: 0.25}
+  - {name: alu, color: [0.7, 0.7, 0.72], texture: metal, roughness: 0.3}
+  - {name: printer_body, color: [0.82, 0.82, 0.8], roughness: 0.5}
+  - {name: extinguisher_red, color: [0.7, 0.04, 0.03], roughness: 0.3}
+  - {name: sign_exit, texture: sign, texture_seed: 0, emissive: [0.15, 0.15, 0.15], roughness: 0.5}
+  - {name: sign_room_w, texture: sign, texture_seed: 1, roughness: 0.5}
+  - {name: sign_room_e, texture: sign, texture_seed: 5, roughness: 0.5}
+  - {name: sign_fire, texture: sign, texture_seed: 2, roughness: 0.5}
+  - {name: sign_notice, texture: sign, texture_seed: 3, roughness: 0.5}
+  - {name: coat, color: [0.3, 0.2, 0.12], roughness: 0.9}
 terrain:
   material: carpet
   flat: {size: [17, 11.5], origin: [-0.85, -1.0], cell_m: 0.5}
@@ -26,36 +71,99 @@ paths:
   - {name: office_query, material: carpet, width_m: 0.8, closed: false,
      points: [[2.2, 2.0], [2.2, 7.5], [12.9, 7.5], [12.9, 2.0], [8.5, 2.0], [8.5, 6.0]]}
 objects:
-  # Outer walls: centre lines 0.1 m outside the interior so the room is exactly 15.3 x 9.5 m.
-  - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [15.5, -0.1], height_m: 2.8, thickness_m: 0.2}
-  - {kind: wall, name: wall_north, material: wall, from: [-0.2, 9.6], to: [15.5, 9.6], height_m: 2.8, thickness_m: 0.2}
-  - {kind: wall, name: wall_west, material: wall, from: [-0.1, -0.1], to: [-0.1, 9.6], height_m: 2.8, thickness_m: 0.2}
+  # Outer walls: centre lines 0.1 m outside the interior so the room is exactly 15.3 x 9.5 m. Windows: sill
+  # 0.9 m, top 2.2 m; at_m counts from the wall's `from` end.
+  - {kind: wall, name: wall_south, material: wall, from: [-0.2, -0.1], to: [15.5, -0.1], height_m: 2.8, thickness_m: 0.2,
+     skirting: {material: skirting},
+     windows: [{at_m: 1.5, width_m: 1.6, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_south},
+               {at_m: 8.8, width_m: 1.4, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_south},
+               {at_m: 11.8, width_m: 1.4, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_south},
+               {at_m: 14.6, width_m: 1.2, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_south, mullions: 0}]}
+  - {kind: wall, name: wall_north, material: wall, from: [-0.2, 9.6], to: [15.5, 9.6], height_m: 2.8, thickness_m: 0.2,
+     skirting: {material: skirting},
+     windows: [{at_m: 1.5, width_m: 1.4, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_north},
+               {at_m: 6.7, width_m: 1.6, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_north, mullions: 2},
+               {at_m: 14.1, width_m: 1.4, sill_m: 0.9, top_m: 2.2, frame_material: frame_white, pane_material: view_north}]}
+  - {kind: wall, name: wall_west, material: wall, from: [-0.1, -0.1], to: [-0.1, 9.6], height_m: 2.8, thickness_m: 0.2,
+     skirting: {material: skirting}}
   - {kind: wall, name: wall_east, material: wall, from: [15.4, -0.1], to: [15.4, 9.6], height_m: 2.8, thickness_m: 0.2,
-     doors: [{at_m: 8.6, width_m: 1.0, height_m: 2.1}]}
-  # Partition at x = 10 with two doorways (lintels above them at 2.1 m).
+     skirting: {material: skirting},
+     doors: [{at_m: 8.6, width_m: 1.0, height_m: 2.1, frame_material: frame_white}]}
+  # Partition at x = 10 with two framed doorways (lintels above them at 2.1 m).
   - {kind: wall, name: partition, material: wall, from: [10.0, 0.0], to: [10.0, 9.5], height_m: 2.8, thickness_m: 0.2,
-     doors: [{at_m: 2.0, width_m: 2.2, height_m: 2.1}, {at_m: 7.5, width_m: 2.2, height_m: 2.1}]}
-  # Four identical desks in a block inside the loop (west room).
-  - {kind: desk, name: desk_1, material: wood, xy: [4.6, 4.2], size: [1.6, 0.8, 0.75]}
-  - {kind: desk, name: desk_2, material: wood, xy: [6.4, 4.2], size: [1.6, 0.8, 0.75]}
-  - {kind: desk, name: desk_3, material: wood, xy: [4.6, 5.3], size: [1.6, 0.8, 0.75]}
-  - {kind: desk, name: desk_4, material: wood, xy: [6.4, 5.3], size: [1.6, 0.8, 0.75]}
-  # A desk against the west wall.
-  - {kind: desk, name: desk_west, material: wood, xy: [0.6, 4.75], size: [0.8, 1.6, 0.75]}
-  # Identical shelves against the south wall, facing north.
-  - {kind: shelf, name: shelf_s1, material: wood, xy: [3.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5}
-  - {kind: shelf, name: shelf_s2, material: wood, xy: [5.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5}
-  - {kind: shelf, name: shelf_s3, material: wood, xy: [7.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5}
-  # Identical cabinets side by side against the north wall, facing south.
+     skirting: {material: skirting},
+     doors: [{at_m: 2.0, width_m: 2.2, height_m: 2.1, frame_material: frame_white},
+             {at_m: 7.5, width_m: 2.2, height_m: 2.1, frame_material: frame_white}]}
+  # Ceiling over everything, and light panels: three by two in the west room, two in the east room, each lighting
+  # only its own room. One is off, one dimmed.
+  # 1.2 m deep (ceiling and the floor structure above it), so its top is not ground in the MLS map
+  # (patches deeper than 1 m are not ground), else global localization would spread particles over it.
+  - {kind: box, name: ceiling, material: ceiling, xyz: [7.65, 4.75, 3.4], size: [15.7, 9.9, 1.2]}
+  - {kind: ceiling_light, name: lamp_w1, material: lamp_housing, panel_material: lamp_panel, xyz: [1.8, 2.6, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5]}
+  - {kind: ceiling_light, name: lamp_w2, material: lamp_housing, panel_material: lamp_panel, xyz: [5.0, 2.6, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5]}
+  - {kind: ceiling_light, name: lamp_w3, material: lamp_housing, panel_material: lamp_panel, xyz: [8.2, 2.6, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5], state: off}
+  - {kind: ceiling_light, name: lamp_w4, material: lamp_housing, panel_material: lamp_panel, xyz: [1.8, 6.9, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5]}
+  - {kind: ceiling_light, name: lamp_w5, material: lamp_housing, panel_material: lamp_panel, xyz: [5.0, 6.9, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5]}
+  - {kind: ceiling_light, name: lamp_w6, material: lamp_housing, panel_material: lamp_panel, xyz: [8.2, 6.9, 2.8], size: [1.2, 0.6], room: [0, 0, 9.9, 9.5]}
+  - {kind: ceiling_light, name: lamp_e1, material: lamp_housing, panel_material: lamp_panel, xyz: [12.7, 2.6, 2.8], size: [0.6, 1.2], room: [10.1, 0, 15.3, 9.5]}
+  - {kind: ceiling_light, name: lamp_e2, material: lamp_housing, panel_material: lamp_panel, xyz: [12.7, 6.9, 2.8], size: [0.6, 1.2], room: [10.1, 0, 15.3, 9.5], state: dimmed}
+  # West room: a block of four workstations inside the loop (users on the outer sides), each set up differently.
+  - {kind: workstation, name: desk_1, material: wood, xy: [4.6, 4.2], size: [1.6, 0.8, 0.75], frame_material: plastic_dark,
+     screen_material: screen_1, keyboard_material: keyboard, chair_material: fabric_blue, monitors: 2, pedestal: true}
+  - {kind: workstation, name: desk_2, material: wood, xy: [6.4, 4.2], size: [1.6, 0.8, 0.75], frame_material: plastic_dark,
+     screen_material: screen_2, keyboard_material: keyboard, chair_material: fabric_grey, chair_offset_m: 0.3, chair_yaw_deg: 25}
+  - {kind: workstation, name: desk_3, material: desk_light, xy: [4.6, 5.3], rpy_deg: [0, 0, 180], size: [1.6, 0.8, 0.75],
+     frame_material: plastic_dark, screen_material: screen_3, keyboard_material: keyboard, chair_material: fabric_red,
+     chair_yaw_deg: -15, pedestal: true}
+  - {kind: workstation, name: desk_4, material: desk_light, xy: [6.4, 5.3], rpy_deg: [0, 0, 180], size: [1.6, 0.8, 0.75],
+     frame_material: plastic_dark, monitors: 0}
+  - {kind: plant, name: desk_plant, material: pot, foliage_material: leaves, xyz: [6.9, 5.45, 0.75], height_m: 0.45, pot_radius_m: 0.08}
+  - {kind: box, name: desk_4_binders, material: binders_2, xyz: [6.0, 5.5, 0.87], size: [0.35, 0.26, 0.24]}
+  # A workstation against the west wall (the user faces the wall) and a whiteboard and the map poster on it.
+  - {kind: workstation, name: desk_west, material: wood, xy: [0.45, 4.75], rpy_deg: [0, 0, 90], size: [1.6, 0.8, 0.75],
+     frame_material: plastic_dark, screen_material: screen_4, keyboard_material: keyboard, chair_material: fabric_grey}
+  - {kind: whiteboard, name: whiteboard_w, material: alu, board_material: whiteboard_1, xyz: [0.0, 2.0, 0.9], size: [1.8, 1.1]}
+  # Bookshelves against the south wall, facing north, filled differently; a printer between two of them.
+  - {kind: shelf, name: shelf_s1, material: wood, xy: [3.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5,
+     book_materials: [books_1, books_2, binders_1]}
+  - {kind: shelf, name: shelf_s2, material: wood, xy: [5.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5,
+     book_materials: [books_3, books_1], book_fill: 0.7}
+  - {kind: shelf, name: shelf_s3, material: wood, xy: [7.0, 0.25], rpy_deg: [0, 0, 90], size: [0.4, 1.2, 2.0], boards: 5,
+     book_materials: [binders_1, binders_2], book_fill: 0.95}
+  - {kind: printer, name: printer, material: printer_body, panel_material: plastic_dark, xy: [4.0, 0.33], rpy_deg: [0, 0, 90], size: [0.5, 0.55, 0.95]}
+  # Steel cabinets side by side against the north wall, facing south, with binders on top of one.
   - {kind: cabinet, name: cabinet_1, material: steel, xy: [3.0, 9.2], rpy_deg: [0, 0, -90], size: [0.5, 0.8, 1.2]}
   - {kind: cabinet, name: cabinet_2, material: steel, xy: [3.8, 9.2], rpy_deg: [0, 0, -90], size: [0.5, 0.8, 1.2]}
   - {kind: cabinet, name: cabinet_3, material: steel, xy: [4.6, 9.2], rpy_deg: [0, 0, -90], size: [0.5, 0.8, 1.2]}
-  # East room: a meeting table inside the loop, shelves and a cabinet along the east wall facing west.
+  - {kind: box, name: cabinet_binders, material: binders_1, xyz: [3.8, 9.25, 1.32], size: [0.3, 0.6, 0.24]}
+  # Plants in the corners, a fire extinguisher by the partition with its sign, room signs by the doorways.
+  - {kind: plant, name: plant_nw, material: pot, foliage_material: leaves, xy: [0.35, 9.1], height_m: 1.3, pot_radius_m: 0.22}
+  - {kind: plant, name: plant_sw, material: pot, foliage_material: leaves, xy: [0.35, 0.35], height_m: 0.9, pot_radius_m: 0.18}
+  - {kind: plant, name: plant_ne_w, material: pot, foliage_material: leaves, xy: [9.55, 9.1], height_m: 1.1, pot_radius_m: 0.2}
+  - {kind: fire_extinguisher, name: extinguisher_w, material: extinguisher_red, detail_material: plastic_dark, xy: [9.78, 0.3]}
+  - {kind: poster, name: sign_fire_w, material: sign_fire, xyz: [9.9, 0.3, 1.15], rpy_deg: [0, 0, 180], size: [0.2, 0.2]}
+  - {kind: poster, name: sign_room_w, material: sign_room_w, xyz: [9.9, 3.45, 1.45], rpy_deg: [0, 0, 180], size: [0.3, 0.2]}
+  - {kind: poster, name: sign_room_e, material: sign_room_e, xyz: [10.1, 6.1, 1.45], rpy_deg: [0, 0, 0], size: [0.3, 0.2]}
+  # East room: a meeting table with a chair at each end and a whiteboard on the partition behind it.
   - {kind: desk, name: meeting_table, material: wood, xy: [10.9, 4.75], size: [0.8, 2.0, 0.75]}
-  - {kind: shelf, name: shelf_e1, material: wood, xy: [15.05, 3.0], rpy_deg: [0, 0, 180], size: [0.4, 1.2, 2.0], boards: 5}
-  - {kind: shelf, name: shelf_e2, material: wood, xy: [15.05, 5.5], rpy_deg: [0, 0, 180], size: [0.4, 1.2, 2.0], boards: 5}
+  - {kind: chair, name: meeting_chair_s, material: fabric_blue, frame_material: plastic_dark, xy: [10.9, 3.45], rpy_deg: [0, 0, 90]}
+  - {kind: chair, name: meeting_chair_n, material: fabric_red, frame_material: plastic_dark, xy: [10.9, 6.05], rpy_deg: [0, 0, -90]}
+  - {kind: whiteboard, name: whiteboard_e, material: alu, board_material: whiteboard_2, xyz: [10.1, 4.75, 0.9], size: [2.0, 1.1]}
+  # Bookshelves and a desk along the east wall facing west, a cabinet on the south wall, a coat stand in the
+  # north-west corner, the exit sign over the east door and a fire extinguisher beside it.
+  - {kind: shelf, name: shelf_e1, material: wood, xy: [15.05, 3.0], rpy_deg: [0, 0, 180], size: [0.4, 1.2, 2.0], boards: 5,
+     book_materials: [books_2, binders_2, books_3]}
+  - {kind: shelf, name: shelf_e2, material: wood, xy: [15.05, 5.5], rpy_deg: [0, 0, 180], size: [0.4, 1.2, 2.0], boards: 5,
+     book_materials: [books_1, books_3], book_fill: 0.6}
+  - {kind: workstation, name: desk_east, material: desk_light, xy: [14.95, 7.0], rpy_deg: [0, 0, -90], size: [1.2, 0.7, 0.75],
+     frame_material: plastic_dark, screen_material: screen_2, keyboard_material: keyboard, chair_material: fabric_blue}
   - {kind: cabinet, name: cabinet_e, material: steel, xy: [13.0, 0.3], rpy_deg: [0, 0, 90], size: [0.5, 0.8, 1.2]}
+  - {kind: plant, name: plant_se, material: pot, foliage_material: leaves, xy: [14.95, 0.4], height_m: 1.2, pot_radius_m: 0.2}
+  - {kind: coat_stand, name: coat_stand, material: alu, coat_material: coat, xy: [10.5, 9.1], height_m: 1.8}
+  - {kind: poster, name: sign_exit, material: sign_exit, xyz: [15.3, 8.5, 2.2], rpy_deg: [0, 0, 180], size: [0.4, 0.2]}
+  - {kind: fire_extinguisher, name: extinguisher_e, material: extinguisher_red, detail_material: plastic_dark, xy: [15.2, 9.3], rpy_deg: [0, 0, 180]}
+  - {kind: poster, name: sign_notice, material: sign_notice, xyz: [15.3, 9.3, 1.3], rpy_deg: [0, 0, 180], size: [0.25, 0.35]}
   # The same poster twice (north wall of each room) and a different one on the west wall.
-  - {kind: poster, name: poster_1, material: poster_sunset, xyz: [7.5, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
+  - {kind: poster, name: poster_1, material: poster_sunset, xyz: [8.4, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_2, material: poster_sunset, xyz: [12.5, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_3, material: poster_map, xyz: [0.0, 7.5, 1.1], rpy_deg: [0, 0, 0], size: [1.0, 0.7]}

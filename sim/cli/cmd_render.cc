@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -161,7 +162,10 @@ void RunRender(const RenderOptions& o) {
             << o.height << ", fx " << k.fx_px << " px)\n";
 }
 
-void RunOverview(const std::string& world_arg, const std::string& out_file, int size_px, const std::string& light) {
+// cut_above_m: when set, everything higher than this world z is left out (a ceiling, roofs), by putting the
+// near plane there.
+void RunOverview(const std::string& world_arg, const std::string& out_file, int size_px, const std::string& light,
+                 std::optional<double> cut_above_m) {
   const WorldDescription world = LoadWorldArgument(world_arg);
   const Eigen::AlignedBox3d box = world.Bounds();
   if (box.isEmpty()) throw InputError(world.source.string(), 0, "world", "the world is empty");
@@ -174,7 +178,7 @@ void RunOverview(const std::string& world_arg, const std::string& out_file, int 
   cam.fx_px = cam.fy_px = px_per_m;
   cam.cx_px = 0.5 * (cam.width_px - 1);
   cam.cy_px = 0.5 * (cam.height_px - 1);
-  const double top = box.max().z() + 10.0;
+  const double top = cut_above_m ? *cut_above_m + 1.0 : box.max().z() + 10.0;
   cam.near_m = 1.0;
   cam.far_m = top - box.min().z() + 10.0;
   // Looking straight down: image right = world +x, image down = world -y (north up).
@@ -433,8 +437,10 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   overview->add_option("--out", *ov_out, "Output PNG")->required();
   overview->add_option("--size", *ov_size, "Pixels along the longer side")->check(CLI::Range(16, 8192));
   overview->add_option("--light", *ov_light, "normal | bad")->check(CLI::IsMember({"normal", "bad"}));
+  auto ov_cut = std::make_shared<double>(0.0);
+  CLI::Option* cut = overview->add_option("--cut-above", *ov_cut, "Leave out everything above this height [m] (a ceiling)");
   overview->callback([=, &ctx] {
-    RunOverview(*ov_world, *ov_out, *ov_size, *ov_light);
+    RunOverview(*ov_world, *ov_out, *ov_size, *ov_light, cut->count() > 0 ? std::optional<double>(*ov_cut) : std::nullopt);
     ctx.exit_code = 0;
   });
   auto ex_world = std::make_shared<std::string>();

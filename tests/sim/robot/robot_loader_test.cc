@@ -136,6 +136,27 @@ TEST(RobotLoaderTest, OverridesUseTheSameChecksAndLeaveTheRobotUntouchedOnError)
   EXPECT_EQ(e2.line(), 3);
 }
 
+TEST(RobotLoaderTest, CameraResponseKeys) {
+  RobotDescription r = LoadRobot(kData / "robots/pioneer2at.yaml");
+  EXPECT_FALSE(r.camera.auto_exposure);  // off unless asked for
+  EXPECT_FALSE(r.camera.motion_blur);
+  const YamlReader on = YamlReader::LoadString(
+      "sensors:\n  camera:\n    shot_noise: 0.3\n    auto_exposure: {target_mean: 0.4, lag_s: 1.5}\n"
+      "    motion_blur: {exposure_time_s: 0.03, samples: 4}\n", "s.yaml");
+  ApplyRobotOverrides(r, on.Child("sensors"));
+  EXPECT_TRUE(r.camera.auto_exposure);
+  EXPECT_DOUBLE_EQ(r.camera.auto_exposure_lag_s, 1.5);
+  EXPECT_DOUBLE_EQ(r.camera.shot_noise, 0.3);
+  EXPECT_TRUE(r.camera.motion_blur);
+  EXPECT_EQ(r.camera.motion_blur_samples, 4);
+  const YamlReader bad = YamlReader::LoadString("sensors:\n  camera:\n    motion_blur: {samples: 1}\n", "s.yaml");
+  EXPECT_EQ(ExpectInputError([&] { ApplyRobotOverrides(r, bad.Child("sensors")); }).key(),
+            "sensors.camera.motion_blur.samples");
+  const YamlReader typo = YamlReader::LoadString("sensors:\n  camera:\n    auto_exposure: {target: 0.4}\n", "s.yaml");
+  EXPECT_EQ(ExpectInputError([&] { ApplyRobotOverrides(r, typo.Child("sensors")); }).key(),
+            "sensors.camera.auto_exposure.target");
+}
+
 struct BadCase {
   const char* file;
   int line;
