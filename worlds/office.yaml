@@ -23,6 +23,7 @@ materials:
   - {name: steel, color: [0.55, 0.57, 0.6], texture: metal, roughness: 0.35}
   - {name: poster_sunset, color: [0.8, 0.5, 0.3], texture: poster, texture_seed: 11, roughness: 0.5}
   - {name: poster_map, color: [0.5, 0.6, 0.7], texture: poster, texture_seed: 23, roughness: 0.5}
+  - {name: poster_team, texture: poster, texture_seed: 31, roughness: 0.5}
   - {name: ceiling, color: [0.86, 0.86, 0.83], texture: tile, texture_scale_m: 2.4, roughness: 0.95}
   - {name: lamp_housing, color: [0.85, 0.85, 0.85], roughness: 0.5}
   - {name: lamp_panel, color: [0.95, 0.95, 0.95], emissive: [1.5, 1.45, 1.35], roughness: 1.0}
@@ -117,7 +118,8 @@ objects:
      chair_yaw_deg: -15, pedestal: true}
   - {kind: workstation, name: desk_4, material: desk_light, xy: [6.4, 5.3], rpy_deg: [0, 0, 180], size: [1.6, 0.8, 0.75],
      frame_material: plastic_dark, monitors: 0}
-  - {kind: plant, name: desk_plant, material: pot, foliage_material: leaves, xyz: [6.9, 5.45, 0.75], height_m: 0.45, pot_radius_m: 0.08}
+  - {kind: plant, name: desk_plant, material: pot, foliage_material: leaves, xyz: [6.9, 5.45, 0.75], on_ground: false,
+     height_m: 0.45, pot_radius_m: 0.08}
   - {kind: box, name: desk_4_binders, material: binders_2, xyz: [6.0, 5.5, 0.87], size: [0.35, 0.26, 0.24]}
   # A workstation against the west wall (the user faces the wall) and a whiteboard and the map poster on it.
   - {kind: workstation, name: desk_west, material: wood, xy: [0.45, 4.75], rpy_deg: [0, 0, 90], size: [1.6, 0.8, 0.75],
@@ -157,9 +159,14 @@ objects:
      book_materials: [books_1, books_3], book_fill: 0.6}
   - {kind: workstation, name: desk_east, material: desk_light, xy: [14.95, 7.0], rpy_deg: [0, 0, -90], size: [1.2, 0.7, 0.75],
      frame_material: plastic_dark, screen_material: screen_2, keyboard_material: keyboard, chair_material: fabric_blue}
+  # A low bookshelf under the east-room poster, facing south: the tour's north-east corner looks at this wall
+  # from 2 m, where the poster is above the robot camera's view.
+  - {kind: shelf, name: shelf_n_e, material: wood, xy: [12.0, 9.3], rpy_deg: [0, 0, -90], size: [0.4, 1.4, 1.1], boards: 3,
+     book_materials: [books_3, binders_1, books_2], book_fill: 0.9}
   - {kind: cabinet, name: cabinet_e, material: steel, xy: [13.0, 0.3], rpy_deg: [0, 0, 90], size: [0.5, 0.8, 1.2]}
   - {kind: plant, name: plant_se, material: pot, foliage_material: leaves, xy: [14.95, 0.4], height_m: 1.2, pot_radius_m: 0.2}
-  - {kind: coat_stand, name: coat_stand, material: alu, coat_material: coat, xy: [10.5, 9.1], height_m: 1.8}
+  - {kind: coat_stand, name: coat_stand, material: alu, coat_material: coat, xy: [10.5, 9.1], rpy_deg: [0, 0, 180], height_m: 1.8}
+  - {kind: poster, name: poster_4, material: poster_team, xyz: [10.85, 9.5, 0.55], rpy_deg: [0, 0, -90], size: [0.6, 0.8]}
   - {kind: poster, name: sign_exit, material: sign_exit, xyz: [15.3, 8.5, 2.2], rpy_deg: [0, 0, 180], size: [0.4, 0.2]}
   - {kind: fire_extinguisher, name: extinguisher_e, material: extinguisher_red, detail_material: plastic_dark, xy: [15.2, 9.3], rpy_deg: [0, 0, 180]}
   - {kind: poster, name: sign_notice, material: sign_notice, xyz: [15.3, 9.3, 1.3], rpy_deg: [0, 0, 180], size: [0.25, 0.35]}

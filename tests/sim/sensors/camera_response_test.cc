@@ -59,7 +59,9 @@ TEST(CameraResponseTest, AutoExposureBrightensADarkSceneWithALag) {
   for (int i = 2; i < 12; ++i) {
     std::vector<uint8_t> img = Flat(40);
     response.Apply(static_cast<double>(i), k, img, {}, std::nullopt);
-    if (i == 11) EXPECT_NEAR(Mean(img), 0.5 * 255.0, 2.0);  // converged to the target brightness
+    if (i == 11) {
+      EXPECT_NEAR(Mean(img), 0.5 * 255.0, 2.0);  // converged to the target brightness
+    }
   }
 }
 
@@ -129,7 +131,7 @@ TEST(CameraResponseTest, MotionBlurSmearsAlongTheImageMotionOnly) {
 
 TEST(CameraResponseTest, MotionFromBaseAddsTheLeverArm) {
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
-  T_base_camera.translation() = {0.5, 0, 0};
+  T_base_camera.translation() = Eigen::Vector3d(0.5, 0, 0);
   T_base_camera.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical z = base x
   // Turning on the spot at 1 rad/s: the camera 0.5 m ahead moves left (base +y) at 0.5 m/s = optical -x.
   const CameraMotion m = CameraMotionFromBase(Eigen::Isometry3d::Identity(), T_base_camera, Eigen::Vector3d::Zero(),
