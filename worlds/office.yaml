@@ -90,11 +90,11 @@ objects:
   - {kind: wall, name: wall_east, material: wall, from: [15.4, -0.1], to: [15.4, 9.6], height_m: 2.8, thickness_m: 0.2,
      skirting: {material: skirting},
      doors: [{at_m: 8.6, width_m: 1.0, height_m: 2.1, frame_material: frame_white}]}
-  # Partition at x = 10 with two framed doorways (lintels above them at 2.1 m).
+  # Partition at x = 10 with two framed doorways, 2.2 m clear between the jambs as before (lintels at 2.1 m).
   - {kind: wall, name: partition, material: wall, from: [10.0, 0.0], to: [10.0, 9.5], height_m: 2.8, thickness_m: 0.2,
      skirting: {material: skirting},
-     doors: [{at_m: 2.0, width_m: 2.2, height_m: 2.1, frame_material: frame_white},
-             {at_m: 7.5, width_m: 2.2, height_m: 2.1, frame_material: frame_white}]}
+     doors: [{at_m: 2.0, width_m: 2.3, height_m: 2.1, frame_material: frame_white},
+             {at_m: 7.5, width_m: 2.3, height_m: 2.1, frame_material: frame_white}]}
   # Ceiling over everything, and light panels: three by two in the west room, two in the east room, each lighting
   # only its own room. One is off, one dimmed.
   # 1.2 m deep (ceiling and the floor structure above it), so its top is not ground in the MLS map

@@ -470,14 +470,15 @@ objects:
 }
 
 TEST(WorldLoaderTest, CeilingLightsBecomeLampsByState) {
-  const WorldDescription w = Load(R"(
+  const WorldDescription w = LoadWorldFromString(R"(
 materials:
+  - {name: concrete, color: [0.6, 0.6, 0.6], texture: concrete}
   - {name: panel, color: [1, 1, 1], emissive: [2, 2, 2]}
 objects:
   - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [1, 2, 2.8], size: [1.2, 0.6], intensity: 4, room: [0, 0, 5, 5]}
   - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [3, 2, 2.8], size: [1.2, 0.6], state: dimmed}
   - {kind: ceiling_light, material: concrete, panel_material: panel, xyz: [5, 2, 2.8], size: [1.2, 0.6], state: off}
-)");
+)", "t.yaml");
   ASSERT_EQ(w.lighting.lamps.size(), 2u);  // the one that is off gives no light
   const Lamp& a = w.lighting.lamps[0];
   EXPECT_NEAR(a.position_m.z(), 2.7, 1e-9);
@@ -514,7 +515,9 @@ objects:
     for (int i = 0; i < o.num_shapes; ++i) b.extend(ShapeBounds(w.shapes[o.first_shape + i]));
     SCOPED_TRACE(o.kind);
     EXPECT_GT(o.num_shapes, 2);
-    if (o.kind != "whiteboard") EXPECT_NEAR(b.min().z(), 0.0, 0.03);  // standing on the floor
+    if (o.kind != "whiteboard") {
+      EXPECT_NEAR(b.min().z(), 0.0, 0.03);  // standing on the floor
+    }
   }
   // The person is as tall as asked; the shelf holds books (shapes beyond its 3 sides and 5 boards).
   Eigen::AlignedBox3d person;
@@ -550,11 +553,11 @@ TEST(WorldLoaderTest, TimeOfDaySetsTheSun) {
 }
 
 TEST(WorldLoaderTest, EmissiveMaterialsAndLampLevel) {
-  const WorldDescription w = Load(R"(
+  const WorldDescription w = LoadWorldFromString(R"(
 lighting: {lamp_level: 0.5}
 materials:
   - {name: view, texture: window_view, emissive: [0.8, 0.8, 0.8], emission: daylight, casts_shadow: false}
-)");
+)", "t.yaml");
   const Material& m = w.materials[w.FindMaterial("view")];
   EXPECT_TRUE(m.emissive_daylight);
   EXPECT_FALSE(m.casts_shadow);
@@ -580,9 +583,9 @@ TEST(WorldLoaderTest, ErrorsNameFileLineAndKey) {
   // Office additions: windows, skirting, lamps, composites, materials.
   ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
               "     windows: [{at_m: 2, width_m: 1, sill_m: 0.9, top_m: 2.5}]}\n", "objects[0].windows[0].top_m", 3);
-  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 3,\n"
               "     windows: [{at_m: 2, width_m: 1, sill: 0.9}]}\n", "objects[0].windows[0].sill", 3);
-  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
+  ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 3,\n"
               "     doors: [{at_m: 1, width_m: 1}], windows: [{at_m: 1.2, width_m: 1}]}\n",
               "objects[0].windows[0].at_m", 3);
   ExpectError("objects:\n  - {kind: wall, material: default, from: [0, 0], to: [4, 0], height_m: 2,\n"
