@@ -13,13 +13,18 @@ simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common siml
 # models: measurement models (the beam model).
 simloc_module(simloc_localizer_models models PUBLIC simloc_localizer_filter simloc_localizer_map
               PRIVATE OpenMP::OpenMP_CXX)
-# mcl: the localizer that wires a filter, models and a sensing policy.
-simloc_module(simloc_localizer_mcl mcl PUBLIC simloc_localizer_filter simloc_localizer_models)
+# place_recognition: visual vocabulary, tf-idf index, re-ranking, relative pose, the place database file.
+simloc_module(simloc_localizer_place_recognition place_recognition PUBLIC simloc_localizer_common ${OpenCV_LIBS}
+              PRIVATE ZLIB::ZLIB)
+target_include_directories(simloc_localizer_place_recognition SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# mcl: the localizer that wires a filter, models and a sensing policy (and its camera / Mixture-MCL variants).
+simloc_module(simloc_localizer_mcl mcl PUBLIC simloc_localizer_filter simloc_localizer_models
+              simloc_localizer_place_recognition)
 # evaluation: metrics and statistics against ground truth.
 simloc_module(simloc_localizer_evaluation evaluation PUBLIC simloc_localizer_common)
 
 # Everything of the localizer, for its tests and the simulator.
 add_library(simloc_localizer INTERFACE)
 target_link_libraries(simloc_localizer INTERFACE simloc_localizer_common simloc_localizer_map
-                      simloc_localizer_filter simloc_localizer_models simloc_localizer_mcl
+                      simloc_localizer_filter simloc_localizer_models simloc_localizer_place_recognition simloc_localizer_mcl
                       simloc_localizer_evaluation)
