@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "localizer/common/input_error.h"
+#include "localizer/place_recognition/place_database.h"
 
 namespace simloc {
 namespace {
@@ -23,6 +24,15 @@ const std::vector<Algorithm>& Algorithms() {
       {"mcl",
        [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
          return std::make_unique<MclLocalizer>(std::move(map), spec.mcl);
+       }},
+      {"c2f",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         auto db = std::make_shared<const PlaceDatabase>(LoadPlaceDatabase(spec.c2f.database_file, "database"));
+         return std::make_unique<CoarseToFineLocalizer>(std::move(map), spec.mcl, spec.c2f, std::move(db));
+       }},
+      {"mixture",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         return std::make_unique<MixtureMclLocalizer>(std::move(map), spec.mcl, spec.mixture);
        }},
   };
   return table;

@@ -11,13 +11,17 @@
 
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
+#include "localizer/mcl/coarse_to_fine_localizer.h"
 #include "localizer/mcl/mcl_localizer.h"
+#include "localizer/mcl/mixture_mcl_localizer.h"
 
 namespace simloc {
 
 struct LocalizerSpec {
   std::string algorithm = "mcl";  // one of KnownLocalizerAlgorithms()
   MclParams mcl;                  // algorithm "mcl": passive Monte Carlo localization
+  CoarseToFineParams c2f;         // algorithm "c2f": mcl plus camera place recognition (its database file)
+  MixtureParams mixture;          // algorithm "mixture": mcl plus dual samples (Mixture MCL)
 };
 
 // The algorithm names MakeLocalizer accepts, in table order.

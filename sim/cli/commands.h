@@ -17,5 +17,6 @@ void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      
 void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // render, world ..., dataset, bench render
 void RegisterMclCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);       // bench mcl
 void RegisterPhysicsCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench physics
+void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // place ..., bench place
 
 }  // namespace simloc::cli

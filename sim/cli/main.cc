@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterRenderCommands(app, *bench, ctx);
   simloc::cli::RegisterMclCommands(app, *bench, ctx);
   simloc::cli::RegisterPhysicsCommands(app, *bench, ctx);
+  simloc::cli::RegisterPlaceCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);

@@ -19,8 +19,10 @@ std::optional<EvaluationSections> ParseEvaluationSections(const Scenario& scenar
 
 LocalizerSpec LocalizerSpecFromConfig(const LocalizerConfig& config) {
   LocalizerSpec spec;
-  spec.algorithm = "mcl";
+  spec.algorithm = config.algorithm;
   spec.mcl = config.mcl;
+  spec.c2f = config.c2f;
+  spec.mixture = config.mixture;
   return spec;
 }
 

@@ -37,6 +37,7 @@ nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<Upd
                         {"entropy", Round(d.weight_entropy)},
                         {"resampled", d.resampled},
                         {"converged_model", d.converged_model}};
+    if (d.particles_injected) u["injected"] = *d.particles_injected;  // Mixture MCL / place recognition
     if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
     if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
     per_update.push_back(u);

@@ -52,9 +52,56 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-void ParseAlgorithm(const YamlReader& r, MclParams& p) {
-  const std::string kind = r.GetEnum("kind", {"passive"}, "passive");
-  (void)kind;
+void ParseC2f(const YamlReader& r, CoarseToFineParams& c) {
+  const std::filesystem::path f = r.Get<std::string>("database");
+  c.database_file = f.is_absolute() ? f : DefaultPlaceCacheDir() / f;
+  if (!std::filesystem::exists(c.database_file))
+    r.Fail("database", "place database not found: " + c.database_file.string() +
+                           " (build it with scripts/experiments/place_db.sh or `simloc place build`)");
+  c.query.score = r.GetEnum("score", {"inner_product", "min_frequency"}, "inner_product") == "inner_product"
+                      ? SimilarityScore::kInnerProduct
+                      : SimilarityScore::kMinFrequency;
+  c.query.rerank = r.Get<bool>("rerank", c.query.rerank);
+  c.min_inliers = r.Get<int>("min_inliers", c.min_inliers);
+  c.latency_s = r.GetNonNegative("latency_s", c.latency_s);
+  c.min_injected = r.Get<int>("min_injected", c.min_injected);
+  if (auto t = r.OptionalChild("trigger")) {
+    c.trigger.ess_fraction = t->GetInRange("ess_fraction", 0.0, 1.0, c.trigger.ess_fraction);
+    c.trigger.entropy_change_nats = t->GetNonNegative("entropy_change_nats", c.trigger.entropy_change_nats);
+    c.trigger.min_updates_between = t->Get<int>("min_updates_between", c.trigger.min_updates_between);
+    t->Finish();
+  }
+  if (auto p = r.OptionalChild("pointed")) {
+    if (auto sh = p->OptionalVector("shares", 3)) c.pointed.shares = {(*sh)[0], (*sh)[1], (*sh)[2]};
+    c.pointed.sigma_xy_m = p->GetPositive("sigma_xy_m", c.pointed.sigma_xy_m);
+    c.pointed.radius_m = p->GetPositive("radius_m", c.pointed.radius_m);
+    c.pointed.sigma_yaw_rad = DegToRad(p->GetNonNegative("sigma_yaw_deg", RadToDeg(c.pointed.sigma_yaw_rad)));
+    p->Finish();
+  }
+  ValidateAt(r, [&] { c.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseMixture(const YamlReader& r, MixtureParams& m) {
+  m.phi = r.GetInRange("phi", 0.0, 1.0, m.phi);
+  m.grid_xy_m = r.GetPositive("grid_xy_m", m.grid_xy_m);
+  m.grid_yaw_deg = r.GetPositive("grid_yaw_deg", m.grid_yaw_deg);
+  m.dual_candidates = r.Get<int>("dual_candidates", m.dual_candidates);
+  m.density_bin_xy_m = r.GetPositive("density_bin_xy_m", m.density_bin_xy_m);
+  m.density_bin_yaw_deg = r.GetPositive("density_bin_yaw_deg", m.density_bin_yaw_deg);
+  m.density_floor = r.GetPositive("density_floor", m.density_floor);
+  ValidateAt(r, [&] { m.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseAlgorithm(const YamlReader& r, LocalizerConfig& c) {
+  MclParams& p = c.mcl;
+  const std::string kind = r.GetEnum("kind", {"passive", "c2f", "mixture"}, "passive");
+  c.algorithm = kind == "passive" ? "mcl" : kind;
+  if (kind == "c2f") ParseC2f(r.Child("c2f"), c.c2f);
+  if (kind == "mixture") {
+    if (auto m = r.OptionalChild("mixture")) ParseMixture(*m, c.mixture);
+  }
   const bool has_tilt = r.Has("tilt_deg"), has_sweep = r.Has("sweep");
   if (has_tilt && has_sweep) r.FailHere("give either `tilt_deg` or `sweep`, not both");
   if (has_sweep) {
@@ -126,6 +173,11 @@ void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
 
 }  // namespace
 
+std::filesystem::path DefaultPlaceCacheDir() {
+  if (const char* env = std::getenv("SIMLOC_PLACE_CACHE"); env && *env) return env;
+  return DataDirectory() / "build" / "place_cache";
+}
+
 std::filesystem::path DefaultMapCacheDir() {
   if (const char* env = std::getenv("SIMLOC_MAP_CACHE"); env && *env) return env;
   return DataDirectory() / "build" / "map_cache";
@@ -136,7 +188,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   LocalizerConfig c;
   MclParams& p = c.mcl;
   ParseMap(section.Child("map"), scenario, c.map);
-  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, p);
+  if (auto a = section.OptionalChild("algorithm")) ParseAlgorithm(*a, c);
   p.filter.num_particles = section.Get<int>("particles", 1000);
   if (p.filter.num_particles < 1 || p.filter.num_particles > 5'000'000)
     section.Fail("particles", "must be in [1, 5000000]");

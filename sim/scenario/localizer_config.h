@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "localizer/mcl/localizer_factory.h"
 #include "localizer/mcl/mcl_localizer.h"
 #include "sim/scenario/scenario.h"
 #include "sim/common/yaml_reader.h"
@@ -32,7 +33,15 @@ struct LocalizerConfig {
   MapSpec map;
   MclParams mcl;  // T_world_base_init is the scenario's start pose; seeds derive from the scenario seed
   std::string beam_preset = "mls";  // mls | coag (which defaults the noise.beam keys start from)
+  // algorithm.kind: passive -> "mcl", c2f -> "c2f" (camera place recognition, c2f), mixture -> "mixture".
+  std::string algorithm = "mcl";
+  CoarseToFineParams c2f;
+  MixtureParams mixture;
 };
+
+// Folder where relative place database paths (algorithm.c2f.database) are looked up: $SIMLOC_PLACE_CACHE,
+// else <data dir>/build/place_cache.
+std::filesystem::path DefaultPlaceCacheDir();
 
 // One `expect:` entry: metric name, comparison and threshold.
 struct Expectation {

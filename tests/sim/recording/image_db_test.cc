@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/scenario/scenario.h"
 #include "sim/world/world_description.h"
@@ -41,6 +42,23 @@ double BoundsClearanceM(const WorldDescription& w, const WorldPath& path) {
   return min_m;
 }
 
+// The same for a polyline of waypoints, sampled every 0.05 m.
+double PointsClearanceM(const WorldDescription& w, const std::vector<Eigen::Vector2d>& points) {
+  double min_m = 1e9;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const double len = (points[i] - points[i - 1]).norm();
+    for (double s = 0; s <= len; s += 0.05) {
+      const Eigen::Vector2d p = points[i - 1] + (len > 0 ? s / len : 0.0) * (points[i] - points[i - 1]);
+      for (const Shape& shape : w.shapes) {
+        const Eigen::AlignedBox3d b = ShapeBounds(shape);
+        if (b.min().z() > kRobotHeightM || b.max().z() < 0.0) continue;
+        min_m = std::min(min_m, Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>()).exteriorDistance(p));
+      }
+    }
+  }
+  return min_m;
+}
+
 TEST(ImageDbTest, DatabaseScenarioGivesAtLeast120Images) {
   const Scenario s = LoadScenario(kData / "scenarios" / "office_image_db.yaml");
   EXPECT_EQ(s.world.name, "office");
@@ -48,7 +66,11 @@ TEST(ImageDbTest, DatabaseScenarioGivesAtLeast120Images) {
   ASSERT_GT(s.robot.camera.rate_hz, 0.0);
   ASSERT_EQ(s.controller.kind, ControllerSpec::Kind::kWaypoints);
   const RouteSpec& r = s.controller.route;
-  EXPECT_EQ(r.path_name, "office_tour");
+  // Its own waypoints (scripts/experiments/place_db_route.py): the tour with circles at stations, so every
+  // place is seen in every heading; the robot stays clear of everything.
+  EXPECT_TRUE(r.path_name.empty());
+  const WorldDescription w = LoadWorld(kData / "worlds" / "office.yaml");
+  EXPECT_GE(PointsClearanceM(w, r.points_m), 0.3 + kRobotHalfWidthM);
   // The robot never drives faster than speed_mps, so the lap takes at least length / speed; the duration must
   // not cut it short.
   const double drive_s = RouteLengthM(r) / r.speed_mps * std::max(1, r.laps);

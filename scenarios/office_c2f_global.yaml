@@ -1,0 +1,25 @@
+# Global localization in the office (the coarse-to-fine paper's Fig. 5 set-up), method: the coarse-to-fine localizer: MCL plus camera place recognition that injects N - ESS pointed particles (6:3:1 around the top 3, within 1.5 m) when ESS < 0.5 N or the weight entropy jumps (localizer/mcl/coarse_to_fine_localizer.h); the place database is built by scripts/experiments/place_db.sh into build/place_cache/ ($SIMLOC_PLACE_CACHE).
+# As in the paper: 1,000 particles uniform over the room, the robot at 0.25 m/s, a level 2-D scan (tilt 0).
+# Same route, seeds, map and beam model as office_pf_global / office_mixture_global / office_c2f_global, so the
+# three differ only in the method. Full run: 120 s of the tour (30 m at 0.25 m/s). Results: docs/place_recognition.md.
+name: office_c2f_global
+world: office
+robot: pioneer2at
+seed: 1
+duration_s: 120
+controller:
+  waypoints: {path: office_tour, speed_mps: 0.25, loop: true, laps: 1, lookahead_m: 0.8}
+pan_tilt: {mode: localizer, tilt_deg: 0}
+sensors:
+  camera: {rate_hz: 0}
+outputs: {points_ply: false, scans: false}
+localizer:
+  map: {build: {kind: mls, source: geometry, cell_m: 0.05}}
+  algorithm: {kind: c2f, tilt_deg: 0, c2f: {database: office_image_db_sift.simplace}}
+  particles: 1000
+  init: {global: {region: [0, 0, 15.3, 9.5]}}
+  noise: {beam: {sigma_m: 0.3, max_beams: 40, log_likelihood_scale: 0.1}}
+  anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
+  converged: {max_spread_m: 0.5}
+expect:
+  updates: {min: 10}
