@@ -52,7 +52,12 @@ void CoarseToFineLocalizer::OnUpdate(const UpdateDiagnostics& d, const ParticleS
     awaiting_image_ = true;
     ++images_requested_;
   }
-  if (observer_) observer_(d, particles, estimate);
+  if (observer_) {
+    UpdateDiagnostics with = d;
+    if (auto it = injected_before_update_.find(d.update_index); it != injected_before_update_.end())
+      with.particles_injected = it->second;
+    observer_(with, particles, estimate);
+  }
 }
 
 void CoarseToFineLocalizer::OnImage(const Image& image) {
@@ -89,7 +94,7 @@ void CoarseToFineLocalizer::OnLaserScan(const LaserScan& scan) {
     const std::vector<Particle> proposals =
         SamplePointedParticles(moved, std::min(pending_->count, n), -std::log(static_cast<double>(n)), params_.pointed, rng_);
     const int injected = mcl_.InjectParticles(proposals);
-    injected_since_update_ = injected_since_update_.value_or(0) + injected;
+    injected_before_update_[mcl_.update_count()] += injected;
     ++injections_;
     pending_.reset();
   }
@@ -99,10 +104,9 @@ void CoarseToFineLocalizer::OnLaserScan(const LaserScan& scan) {
 std::vector<UpdateDiagnostics> CoarseToFineLocalizer::TakeDiagnostics() {
   std::vector<UpdateDiagnostics> d = mcl_.TakeDiagnostics();
   // An injection counts for the update that first weighs the injected particles.
-  if (injected_since_update_ && !d.empty()) {
-    d.back().particles_injected = *injected_since_update_;
-    injected_since_update_.reset();
-  }
+  for (UpdateDiagnostics& u : d)
+    if (auto it = injected_before_update_.find(u.update_index); it != injected_before_update_.end())
+      u.particles_injected = it->second;
   return d;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -78,7 +79,7 @@ class CoarseToFineLocalizer final : public Localizer {
     int count;
   };
   std::optional<Pending> pending_;
-  std::optional<int> injected_since_update_;
+  std::map<int, int> injected_before_update_;  // update index -> particles injected before it
   int images_requested_ = 0, recognitions_failed_ = 0, injections_ = 0;
 };
 

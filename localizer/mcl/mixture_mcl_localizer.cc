@@ -58,6 +58,13 @@ MixtureMclLocalizer::MixtureMclLocalizer(std::shared_ptr<const Map> map, const M
   grid_.Resize(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) grid_.Set(i, cells[i]);
   FollowTerrain(*map_, mcl.filter.terrain, ImuAttitude{}, grid_, rng_);
+  mcl_.SetUpdateObserver([this](const UpdateDiagnostics& d, const ParticleSet& p, const PoseEstimate& e) {
+    if (!observer_) return;
+    UpdateDiagnostics with = d;
+    if (auto it = injected_before_update_.find(d.update_index); it != injected_before_update_.end())
+      with.particles_injected = it->second;
+    observer_(with, p, e);
+  });
 }
 
 void MixtureMclLocalizer::OnOdometry(const Odometry& odometry) {
@@ -85,7 +92,7 @@ void MixtureMclLocalizer::OnLaserScan(const LaserScan& scan) {
   if (count < 1) return;
   const std::vector<Particle> dual = SampleDual(scan, prior, delta, count);
   const int injected = mcl_.InjectParticles(dual);
-  injected_since_take_ = injected_since_take_.value_or(0) + injected;
+  injected_before_update_[mcl_.update_count()] += injected;
 }
 
 std::vector<Particle> MixtureMclLocalizer::SampleDual(const LaserScan& scan, const ParticleSet& prior,
@@ -148,10 +155,9 @@ std::vector<Particle> MixtureMclLocalizer::SampleDual(const LaserScan& scan, con
 
 std::vector<UpdateDiagnostics> MixtureMclLocalizer::TakeDiagnostics() {
   std::vector<UpdateDiagnostics> d = mcl_.TakeDiagnostics();
-  if (injected_since_take_ && !d.empty()) {
-    d.back().particles_injected = *injected_since_take_;
-    injected_since_take_.reset();
-  }
+  for (UpdateDiagnostics& u : d)
+    if (auto it = injected_before_update_.find(u.update_index); it != injected_before_update_.end())
+      u.particles_injected = it->second;
   return d;
 }
 

@@ -8,8 +8,10 @@
 // pose (the paper's dual weights), estimated by a histogram of the particles before the update moved by the
 // update's odometry (bins density_bin_xy_m x density_bin_yaw_deg, plus a floor so no weight is 0),
 // normalised among the dual samples and scaled to the share phi, as the paper mixes the two sample sets.
+// Diagnostics: `particles_injected` of update k counts the dual samples injected after update k - 1.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -40,7 +42,7 @@ class MixtureMclLocalizer final : public Localizer {
   PoseEstimate Estimate() const override { return mcl_.Estimate(); }
   SensingRequest NextRequest() const override { return mcl_.NextRequest(); }
   std::vector<UpdateDiagnostics> TakeDiagnostics() override;
-  void SetUpdateObserver(UpdateObserver observer) override { mcl_.SetUpdateObserver(std::move(observer)); }
+  void SetUpdateObserver(UpdateObserver observer) override { observer_ = std::move(observer); }
 
   std::size_t grid_size() const { return grid_.size(); }
 
@@ -58,7 +60,8 @@ class MixtureMclLocalizer final : public Localizer {
   std::optional<Odometry> latest_odometry_;
   Eigen::Isometry3d T_odom_base_at_update_ = Eigen::Isometry3d::Identity();
   ImuAttitude imu_;
-  std::optional<int> injected_since_take_;
+  std::map<int, int> injected_before_update_;  // update index -> dual samples injected before it
+  UpdateObserver observer_;
 };
 
 }  // namespace simloc

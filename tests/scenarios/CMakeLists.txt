@@ -37,3 +37,4 @@ add_test(NAME scenario_rate.logic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/succe
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios.cmake OPTIONAL)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/health.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/place.cmake)

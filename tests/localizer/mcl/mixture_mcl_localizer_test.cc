@@ -61,9 +61,10 @@ TEST(MixtureMclLocalizerTest, InjectsAShareOfDualSamplesEveryUpdateAndLocalizes)
   MixtureParams mp;
   MixtureMclLocalizer loc(map, Params(), mp);
   EXPECT_GT(loc.grid_size(), 1000u);
-  const Drive r = DriveRoom(loc, *map, 150, MakePose(3, 2, 0, 0, 0, 0));
+  const Drive r = DriveRoom(loc, *map, 300, MakePose(3, 2, 0, 0, 0, 0));
   ASSERT_GT(r.diagnostics.size(), 5u);
-  for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+  EXPECT_FALSE(r.diagnostics[0].particles_injected.has_value());  // injected after each update, counted at the next
+  for (std::size_t i = 1; i < r.diagnostics.size(); ++i) {
     ASSERT_TRUE(r.diagnostics[i].particles_injected.has_value()) << i;
     EXPECT_EQ(*r.diagnostics[i].particles_injected, 50);
   }
