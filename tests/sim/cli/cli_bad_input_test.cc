@@ -61,6 +61,8 @@ const BadCase kCases[] = {
     // Caught by `simloc validate` too, before any map is built.
     {"bad_localizer_value.yaml", "bad_localizer_value.yaml", 9, "localizer.converged.max_spread_m"},
     {"bad_expectation.yaml", "bad_expectation.yaml", 10, "expect.position_error_mean_m"},
+    {"bad_c2f_database.yaml", "bad_c2f_database.yaml", 10, "localizer.algorithm.c2f.database"},
+    {"bad_mixture_phi.yaml", "bad_mixture_phi.yaml", 10, "localizer.algorithm.mixture.phi"},
 };
 
 class BadScenarioTest : public testing::TestWithParam<BadCase> {};
