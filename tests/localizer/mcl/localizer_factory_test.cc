@@ -26,7 +26,7 @@ LocalizerSpec TrackingSpec(int particles) {
 }
 
 TEST(LocalizerFactoryTest, MclIsKnownAndBuildsAnMclLocalizerWithTheSpecsParams) {
-  EXPECT_EQ(KnownLocalizerAlgorithms(), std::vector<std::string>{"mcl"});
+  EXPECT_EQ(KnownLocalizerAlgorithms(), (std::vector<std::string>{"mcl", "c2f", "mixture"}));
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   std::unique_ptr<Localizer> localizer = MakeLocalizer(TrackingSpec(123), map);
   ASSERT_NE(localizer, nullptr);
