@@ -7,6 +7,7 @@
 
 #include "localizer/coag/coag_model.h"
 #include "localizer/common/input_error.h"
+#include "localizer/place_recognition/place_database.h"
 
 namespace simloc {
 namespace {
@@ -29,12 +30,22 @@ const std::vector<Algorithm>& Algorithms() {
        [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
          auto model = std::make_unique<CoagModel>(map, spec.mcl.beam, spec.coag);
          return std::make_unique<MclLocalizer>(std::move(map), spec.mcl, std::move(model));
+       }},
       {"active_mcl",
        [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
          spec.active.ValidateOrThrow();
          auto localizer = std::make_unique<MclLocalizer>(std::move(map), spec.mcl);
          localizer->SetSensingPolicy(std::make_unique<ActiveTiltPolicy>(spec.active));
          return localizer;
+       }},
+      {"c2f",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         auto db = std::make_shared<const PlaceDatabase>(LoadPlaceDatabase(spec.c2f.database_file, "database"));
+         return std::make_unique<CoarseToFineLocalizer>(std::move(map), spec.mcl, spec.c2f, std::move(db));
+       }},
+      {"mixture",
+       [](const LocalizerSpec& spec, std::shared_ptr<const Map> map) -> std::unique_ptr<Localizer> {
+         return std::make_unique<MixtureMclLocalizer>(std::move(map), spec.mcl, spec.mixture);
        }},
   };
   return table;

@@ -13,7 +13,9 @@
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
 #include "localizer/mcl/active_tilt_policy.h"
+#include "localizer/mcl/coarse_to_fine_localizer.h"
 #include "localizer/mcl/mcl_localizer.h"
+#include "localizer/mcl/mixture_mcl_localizer.h"
 
 namespace simloc {
 
@@ -22,6 +24,8 @@ struct LocalizerSpec {
   MclParams mcl;                  // algorithm "mcl": passive Monte Carlo localization
   CoagParams coag;                // algorithm "coag": the same MCL with the COAG model (mcl.beam scores its beams)
   ActiveTiltParams active;        // algorithm "active_mcl": the same MCL with the active tilt policy (mcl.sensing unused)
+  CoarseToFineParams c2f;         // algorithm "c2f": mcl plus camera place recognition (its database file)
+  MixtureParams mixture;          // algorithm "mixture": mcl plus dual samples (Mixture MCL)
 };
 
 // The algorithm names MakeLocalizer accepts, in table order.

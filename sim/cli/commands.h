@@ -20,5 +20,6 @@ void RegisterPhysicsCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);  
 void RegisterCoagCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);      // coag table, bench coag
 void RegisterSweepCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // sweep, sweep merge
 void RegisterActiveCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // bench active
+void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // place ..., bench place
 
 }  // namespace simloc::cli

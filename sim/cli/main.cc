@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterCoagCommands(app, *bench, ctx);
   simloc::cli::RegisterSweepCommands(app, *bench, ctx);
   simloc::cli::RegisterActiveCommands(app, *bench, ctx);
+  simloc::cli::RegisterPlaceCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);

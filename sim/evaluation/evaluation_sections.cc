@@ -23,6 +23,8 @@ LocalizerSpec LocalizerSpecFromConfig(const LocalizerConfig& config) {
   spec.mcl = config.mcl;
   spec.coag = config.coag;
   spec.active = config.active;
+  spec.c2f = config.c2f;
+  spec.mixture = config.mixture;
   return spec;
 }
 

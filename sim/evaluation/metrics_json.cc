@@ -38,6 +38,7 @@ nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<Upd
                         {"entropy", Round(d.weight_entropy)},
                         {"resampled", d.resampled},
                         {"converged_model", d.converged_model}};
+    if (d.particles_injected) u["injected"] = *d.particles_injected;  // Mixture MCL / place recognition
     if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
     if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
     if (d.tilt_chosen_rad) {  // active sensing: the tilt asked for next and every action's gain

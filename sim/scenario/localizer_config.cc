@@ -74,6 +74,48 @@ void ParseCoag(const YamlReader& r, CoagParams& c) {
   r.Finish();
 }
 
+void ParseC2f(const YamlReader& r, CoarseToFineParams& c) {
+  const std::filesystem::path f = r.Get<std::string>("database");
+  c.database_file = f.is_absolute() ? f : DefaultPlaceCacheDir() / f;
+  if (!std::filesystem::exists(c.database_file))
+    r.Fail("database", "place database not found: " + c.database_file.string() +
+                           " (build it with scripts/experiments/place_db.sh or `simloc place build`)");
+  c.query.score = r.GetEnum("score", {"inner_product", "min_frequency"}, "inner_product") == "inner_product"
+                      ? SimilarityScore::kInnerProduct
+                      : SimilarityScore::kMinFrequency;
+  c.query.rerank = r.Get<bool>("rerank", c.query.rerank);
+  c.min_inliers = r.Get<int>("min_inliers", c.min_inliers);
+  c.latency_s = r.GetNonNegative("latency_s", c.latency_s);
+  c.min_injected = r.Get<int>("min_injected", c.min_injected);
+  if (auto t = r.OptionalChild("trigger")) {
+    c.trigger.ess_fraction = t->GetInRange("ess_fraction", 0.0, 1.0, c.trigger.ess_fraction);
+    c.trigger.entropy_change_nats = t->GetNonNegative("entropy_change_nats", c.trigger.entropy_change_nats);
+    c.trigger.min_updates_between = t->Get<int>("min_updates_between", c.trigger.min_updates_between);
+    t->Finish();
+  }
+  if (auto p = r.OptionalChild("pointed")) {
+    if (auto sh = p->OptionalVector("shares", 3)) c.pointed.shares = {(*sh)[0], (*sh)[1], (*sh)[2]};
+    c.pointed.sigma_xy_m = p->GetPositive("sigma_xy_m", c.pointed.sigma_xy_m);
+    c.pointed.radius_m = p->GetPositive("radius_m", c.pointed.radius_m);
+    c.pointed.sigma_yaw_rad = DegToRad(p->GetNonNegative("sigma_yaw_deg", RadToDeg(c.pointed.sigma_yaw_rad)));
+    p->Finish();
+  }
+  ValidateAt(r, [&] { c.ValidateOrThrow(); });
+  r.Finish();
+}
+
+void ParseMixture(const YamlReader& r, MixtureParams& m) {
+  m.phi = r.GetInRange("phi", 0.0, 1.0, m.phi);
+  m.grid_xy_m = r.GetPositive("grid_xy_m", m.grid_xy_m);
+  m.grid_yaw_deg = r.GetPositive("grid_yaw_deg", m.grid_yaw_deg);
+  m.dual_candidates = r.Get<int>("dual_candidates", m.dual_candidates);
+  m.density_bin_xy_m = r.GetPositive("density_bin_xy_m", m.density_bin_xy_m);
+  m.density_bin_yaw_deg = r.GetPositive("density_bin_yaw_deg", m.density_bin_yaw_deg);
+  m.density_floor = r.GetPositive("density_floor", m.density_floor);
+  ValidateAt(r, [&] { m.ValidateOrThrow(); });
+  r.Finish();
+}
+
 // kind: active -> the active tilt policy (docs/active.md): the action set, the gain mode and its limits; the
 // laser geometry comes from the robot file (the calibration a real robot would give).
 void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig& c) {
@@ -109,10 +151,15 @@ void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig&
 
 void ParseAlgorithm(const YamlReader& r, const Scenario& scenario, LocalizerConfig& config) {
   MclParams& p = config.mcl;
-  const std::string kind = r.GetEnum("kind", {"passive", "active", "coag"}, "passive");
+  const std::string kind = r.GetEnum("kind", {"passive", "active", "coag", "c2f", "mixture"}, "passive");
   if (kind == "active") {
     ParseActive(r, scenario, config);
     return;
+  }
+  if (kind == "c2f" || kind == "mixture") config.algorithm = kind;
+  if (kind == "c2f") ParseC2f(r.Child("c2f"), config.c2f);
+  if (kind == "mixture") {
+    if (auto m = r.OptionalChild("mixture")) ParseMixture(*m, config.mixture);
   }
   if (kind == "coag") {
     // COAG classifies whole sweeps: a sweep is required, and the update waits for each half-sweep.
@@ -192,6 +239,11 @@ void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
 }
 
 }  // namespace
+
+std::filesystem::path DefaultPlaceCacheDir() {
+  if (const char* env = std::getenv("SIMLOC_PLACE_CACHE"); env && *env) return env;
+  return DataDirectory() / "build" / "place_cache";
+}
 
 std::filesystem::path DefaultMapCacheDir() {
   if (const char* env = std::getenv("SIMLOC_MAP_CACHE"); env && *env) return env;

@@ -13,6 +13,7 @@
 
 #include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/coag/coag_features.h"
+#include "localizer/mcl/localizer_factory.h"
 #include "localizer/mcl/mcl_localizer.h"
 #include "sim/scenario/scenario.h"
 #include "sim/common/yaml_reader.h"
@@ -38,7 +39,15 @@ struct LocalizerConfig {
   std::string algorithm = "mcl";
   ActiveTiltParams active;
   CoagParams coag;                  // kind coag: algorithm.coag
+  // algorithm.kind: passive -> "mcl", c2f -> "c2f" (camera place recognition, c2f), mixture -> "mixture".
+  std::string algorithm = "mcl";
+  CoarseToFineParams c2f;
+  MixtureParams mixture;
 };
+
+// Folder where relative place database paths (algorithm.c2f.database) are looked up: $SIMLOC_PLACE_CACHE,
+// else <data dir>/build/place_cache.
+std::filesystem::path DefaultPlaceCacheDir();
 
 // One `expect:` entry: metric name, comparison and threshold.
 struct Expectation {

@@ -63,6 +63,8 @@ const BadCase kCases[] = {
     {"bad_expectation.yaml", "bad_expectation.yaml", 10, "expect.position_error_mean_m"},
     {"duplicate_key.yaml", "duplicate_key.yaml", 6, "duration_s"},
     {"deep_nesting.yaml", "deep_nesting.yaml", 3, ""},
+    {"bad_c2f_database.yaml", "bad_c2f_database.yaml", 10, "localizer.algorithm.c2f.database"},
+    {"bad_mixture_phi.yaml", "bad_mixture_phi.yaml", 10, "localizer.algorithm.mixture.phi"},
 };
 
 class BadScenarioTest : public testing::TestWithParam<BadCase> {};
