@@ -1,6 +1,6 @@
 // LocalizerConfig: a scenario's `localizer:` and `expect:` sections as typed, validated data (format:
 // docs/localizer.md). `localizer:` names the map (a map file, or a map built from the scenario's world and
-// cached), the algorithm (passive MCL with a fixed tilt or a tilt sweep), the particle count, the
+// cached), the algorithm (passive MCL with a fixed tilt or a tilt sweep, active MCL, COAG, coarse-to-fine, Mixture MCL), the particle count, the
 // initialisation (tracking around the start pose or global over a region), the noise parameters and the
 // attitude source. `expect:` lists checks on the run's metrics ({max: X}, {min: X} or {equals: B}). Both are
 // parsed strictly: unknown keys, wrong types and out-of-range values throw InputError with file, line and key.
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/coag/coag_features.h"
+#include "localizer/mcl/active_tilt_policy.h"
 #include "localizer/mcl/localizer_factory.h"
 #include "localizer/mcl/mcl_localizer.h"
 #include "sim/scenario/scenario.h"
@@ -35,12 +35,12 @@ struct LocalizerConfig {
   MapSpec map;
   MclParams mcl;  // T_world_base_init is the scenario's start pose; seeds derive from the scenario seed
   std::string beam_preset = "mls";  // mls | coag (which defaults the noise.beam keys start from)
-  // algorithm.kind: passive -> "mcl"; active -> "active_mcl" with `active` (laser geometry from the robot file).
+  // The LocalizerSpec algorithm from algorithm.kind: passive -> "mcl"; active -> "active_mcl" with `active`
+  // (laser geometry from the robot file); coag -> "coag" with `coag`; c2f -> "c2f" (camera place recognition)
+  // with `c2f`; mixture -> "mixture" (Mixture MCL) with `mixture`.
   std::string algorithm = "mcl";
   ActiveTiltParams active;
-  CoagParams coag;                  // kind coag: algorithm.coag
-  // algorithm.kind: passive -> "mcl", c2f -> "c2f" (camera place recognition, c2f), mixture -> "mixture".
-  std::string algorithm = "mcl";
+  CoagParams coag;
   CoarseToFineParams c2f;
   MixtureParams mixture;
 };
