@@ -86,11 +86,14 @@ Eigen::Vector2d TerrainRollPitch(const Map& map, double x_m, double y_m, double 
 int FollowTerrain(const Map& map, const TerrainFollowParams& params, const ImuAttitude& imu, ParticleSet& particles,
                   std::mt19937_64& rng) {
   int off_surface = 0;
+  const bool top_surface_only = map.TopSurfaceOnly();
   std::normal_distribution<double> normal(0.0, 1.0);
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const auto surface = NearestSurface(map.GroundHeights(particles.x_m[i], particles.y_m[i]), particles.z_m[i]);
     if (surface && std::abs(*surface - particles.z_m[i]) <= params.max_step_m) {
       particles.z_m[i] = *surface;
+    } else if (surface && top_surface_only && *surface > particles.z_m[i]) {
+      // Under an overhang of a top-surface map: the ground here is unknown, so no evidence either way.
     } else {
       particles.log_weight[i] += params.off_surface_log_penalty;
       ++off_surface;

@@ -39,6 +39,10 @@ struct TerrainFollowParams {
   double normal_probe_m = 0.25;     // half the baseline for the terrain-normal finite differences
   // A particle whose nearest surface is farther than this from its previous z (or that has no surface under
   // it) is off the drivable area: it keeps its z and gets off_surface_log_penalty added to its log-weight.
+  // On a map that holds only top surfaces (Map::TopSurfaceOnly, an aerial elevation map) a surface more than
+  // this far ABOVE the particle is an overhang the map cannot see under (the robot drives beneath a canopy):
+  // the particle keeps its z without a penalty, since penalising it would push the cloud out from under every
+  // tree along a route.
   double max_step_m = 0.5;
   double off_surface_log_penalty = -3.0;
 };

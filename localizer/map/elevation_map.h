@@ -33,6 +33,7 @@ class ElevationMap final : public Map {
   std::vector<double> GroundHeights(double x_m, double y_m) const override;
   MapBounds Bounds() const override;
   std::string Kind() const override { return "elevation"; }
+  bool TopSurfaceOnly() const override { return true; }
 
   // Same model without the pyramid, cell by cell; tests compare the two.
   std::optional<double> CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,

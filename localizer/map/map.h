@@ -43,6 +43,9 @@ class Map {
 
   virtual MapBounds Bounds() const = 0;
   virtual std::string Kind() const = 0;
+  // True when the map holds only the highest surface of each cell (a 2.5-D elevation map seen from the air):
+  // what lies under a canopy, an eave or a bridge is unknown to it, not absent.
+  virtual bool TopSurfaceOnly() const { return false; }
 };
 
 }  // namespace simloc

@@ -9,6 +9,7 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/map/elevation_map.h"
 #include "tests/localizer/test_support/mcl_test_map.h"
 
 namespace simloc {
@@ -131,6 +132,35 @@ TEST(MotionModelTest, OffMapParticlesArePenalised) {
   TerrainFollowParams params;
   EXPECT_EQ(FollowTerrain(map, params, ImuAttitude{}, s, rng), 1);
   EXPECT_DOUBLE_EQ(s.log_weight[0], params.off_surface_log_penalty);
+}
+
+// An aerial elevation map holds only the top surface: a particle beneath a canopy sees a "surface" far above
+// it. That is an overhang the map cannot see under, not evidence against the particle; a drop far below still
+// is. (Maps with every level, MLS, list the ground under a deck, so the case does not arise there.)
+TEST(MotionModelTest, OnATopSurfaceMapAnOverhangIsNotPenalisedButADropIs) {
+  MapGrid grid{0.5, 0.0, 0.0, 20, 20};
+  std::vector<float> heights(grid.NumCells(), 0.0f);
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 20; ++i) {
+      if (i >= 12 && i < 18 && j >= 2 && j < 8) heights[grid.Index(i, j)] = 8.0f;    // a canopy, x 6-9, y 1-4
+      if (i >= 2 && i < 8 && j >= 12 && j < 18) heights[grid.Index(i, j)] = -3.0f;   // a pit, x 1-4, y 6-9
+    }
+  const ElevationMap map(grid, heights);
+  ASSERT_TRUE(map.TopSurfaceOnly());
+  ParticleSet s;
+  s.Resize(3);
+  s.x_m = {7.5, 2.5, 5.0};
+  s.y_m = {2.5, 7.5, 5.0};
+  s.z_m = {0.0, 0.0, 0.1};
+  std::mt19937_64 rng(1);
+  TerrainFollowParams params;
+  params.use_imu_attitude = false;
+  EXPECT_EQ(FollowTerrain(map, params, ImuAttitude{}, s, rng), 1);  // only the one above the pit
+  EXPECT_DOUBLE_EQ(s.log_weight[0], 0.0);                           // under the canopy: no penalty
+  EXPECT_DOUBLE_EQ(s.z_m[0], 0.0);                                  // and it stays on its ground
+  EXPECT_DOUBLE_EQ(s.log_weight[1], params.off_surface_log_penalty);
+  EXPECT_DOUBLE_EQ(s.z_m[2], 0.0);                                  // open ground: snapped as before
+
 }
 
 TEST(MotionModelTest, AttitudeFromTerrainNormalOrImu) {
