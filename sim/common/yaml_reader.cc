@@ -40,7 +40,7 @@ void CheckNoDuplicateKeys(const YAML::Node& root, const std::string& file) {
     if (node.IsMap()) {
       std::map<std::string, int> first_line;
       for (auto it = node.begin(); it != node.end(); ++it) {
-        const YAML::Node& key = it->first;
+        const YAML::Node key = it->first;  // a copy: the iterator hands out a proxy that dies with the expression
         const std::string key_text = key.IsScalar() ? key.Scalar() : std::string();
         const int line = key.Mark().is_null() ? 0 : key.Mark().line + 1;
         const std::string key_path = path.empty() ? key_text : path + "." + key_text;
