@@ -25,6 +25,7 @@ void ParticleFilterParams::ValidateOrThrow() const {
   kld.ValidateOrThrow();
   anneal.ValidateOrThrow();
   clustering.ValidateOrThrow();
+  if (drivable) drivable->ValidateOrThrow();
 }
 
 void AnnealParams::ValidateOrThrow() const {
@@ -113,7 +114,8 @@ void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu
                        "found drivable ground for only " + std::to_string(i) + " of " + std::to_string(n) +
                            " particles (is the region inside the map's drivable area?)");
     const double x = ux(rng_), y = uy(rng_);
-    const std::vector<double> levels = map_->GroundHeights(x, y);
+    const std::vector<double> levels =
+        params_.drivable ? DrivableGroundHeights(*map_, x, y, *params_.drivable) : map_->GroundHeights(x, y);
     if (levels.empty()) continue;
     std::uniform_int_distribution<std::size_t> pick(0, levels.size() - 1);
     Particle p;

@@ -8,11 +8,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <span>
 #include <vector>
 
 #include "localizer/filter/clustering.h"
+#include "localizer/map/drivable_ground.h"
 #include "localizer/map/map.h"
 #include "localizer/filter/measurement_model.h"
 #include "localizer/filter/motion_model.h"
@@ -46,6 +48,9 @@ struct ParticleFilterParams {
   KldParams kld;  // adaptive particle count after resampling (off by default)
   AnnealParams anneal;  // adaptive likelihood gain (off by default: tracking uses the model as it is)
   int max_init_attempts_per_particle = 1000;  // rejection sampling of the global init
+  // The global init draws only ground the robot could stand on (footprint, slope, head-room, terrain extent);
+  // nullopt: every GroundHeights level.
+  std::optional<DrivableGroundParams> drivable;
   void ValidateOrThrow() const;
 };
 
@@ -67,8 +72,8 @@ class ParticleFilter {
   // Tracking: x, y, yaw Gaussian around T_world_base; z on the surface nearest its z; attitude as configured.
   void InitGaussian(const Eigen::Isometry3d& T_world_base, double sigma_xy_m, double sigma_yaw_rad,
                     const ImuAttitude& imu);
-  // Global: uniform over the drivable area inside region (clipped to the map), any heading; a cell with several
-  // drivable levels gets each level with equal probability. Throws InputError when the region holds no
+  // Global: uniform over the drivable area inside region (clipped to the map; params.drivable when set), any
+  // heading; a cell with several drivable levels gets each level with equal probability. Throws InputError when the region holds no
   // drivable surface.
   void InitUniform(const MapBounds& region, const ImuAttitude& imu);
 

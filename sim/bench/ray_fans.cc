@@ -18,7 +18,9 @@ void AppendFan(const Eigen::Isometry3d& T_world_sensor, std::vector<Ray>& rays) 
   }
 }
 
-std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed) {
+std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed,
+                                                 const DrivableGroundParams& drivable) {
+  drivable.ValidateOrThrow();
   std::mt19937_64 rng(seed);
   const MapBounds b = ground.Bounds();
   std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uyaw(-M_PI, M_PI),
@@ -27,7 +29,7 @@ std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, u
   for (int attempt = 0; static_cast<int>(poses.size()) < count; ++attempt) {
     if (attempt > 1000 * count + 10000) throw InputError("<map>", 0, "", "the map has almost no drivable ground");
     const double x = ux(rng), y = uy(rng);
-    const std::vector<double> heights = ground.GroundHeights(x, y);
+    const std::vector<double> heights = DrivableGroundHeights(ground, x, y, drivable);
     if (heights.empty()) continue;
     const double h = heights[std::uniform_int_distribution<std::size_t>(0, heights.size() - 1)(rng)];
     const double yaw = uyaw(rng), tilt = utilt(rng);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "localizer/map/drivable_ground.h"
 #include "localizer/map/map.h"
 
 namespace simloc::sim {
@@ -20,8 +21,9 @@ inline constexpr double kFanMaxTiltRad = 45.0 * std::numbers::pi / 180.0;
 void AppendFan(const Eigen::Isometry3d& T_world_sensor, std::vector<Ray>& rays);
 
 // `count` sensor poses kFanSensorHeightM over random drivable surfaces of `ground` (a random level where there
-// are several), random yaw, tilt -45..+45 deg; deterministic for a seed. Throws InputError when the map has
-// almost no drivable ground.
-std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed);
+// are several; only ground the robot of `drivable` could stand on, drivable_ground.h), random yaw, tilt
+// -45..+45 deg; deterministic for a seed. Throws InputError when the map has almost no drivable ground.
+std::vector<Eigen::Isometry3d> RandomGroundPoses(const Map& ground, int count, uint64_t seed,
+                                                 const DrivableGroundParams& drivable = {});
 
 }  // namespace simloc::sim

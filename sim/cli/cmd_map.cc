@@ -429,6 +429,10 @@ void BenchMapAgreement(const AgreementOptions& o) {
     mj["share_within_0_1m"] = a.share_within_0_1m;
     mj["share_truth_hits"] = a.share_truth_hits;
     mj["share_misses_agreeing"] = a.share_misses_agreeing;
+    mj["by_surface"] = nlohmann::json::array();
+    for (const sim::SurfaceAgreement& s : a.by_surface)
+      mj["by_surface"].push_back({{"surface", s.surface}, {"beams", s.beams}, {"signed_median_m", s.signed_median_m},
+                                  {"median_abs_error_m", s.median_abs_error_m}, {"share_within_0_1m", s.share_within_0_1m}});
     mj[std::string(maps[m].how) == "built" ? "build_time_s" : "load_time_s"] = maps[m].time_s;
     j["maps"].push_back(mj);
   }
@@ -447,6 +451,14 @@ void BenchMapAgreement(const AgreementOptions& o) {
     std::printf("%-18s %7.2f %10.3f %9.3f %9.1f%% %11.1f%% %.2f s (%s)\n", maps[m].name.c_str(), maps[m].cell_m,
                 a.median_abs_error_m, a.p95_abs_error_m, 100 * a.share_within_0_1m, 100 * a.share_misses_agreeing,
                 maps[m].time_s, maps[m].how);
+  }
+  std::printf("by surface (signed = map - exact: negative where the map's surface stands out towards the sensor)\n");
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    std::printf("%s\n", maps[m].name.c_str());
+    std::printf("  %-16s %8s %14s %10s %8s\n", "surface", "beams", "signed_median", "median_m", "<=0.1m");
+    for (const sim::SurfaceAgreement& s : r.maps[m].by_surface)
+      std::printf("  %-16s %8zu %14.3f %10.3f %7.1f%%\n", s.surface.c_str(), s.beams, s.signed_median_m,
+                  s.median_abs_error_m, 100 * s.share_within_0_1m);
   }
   std::printf("%s\n", MachineLoadLine(r.load).c_str());
 }

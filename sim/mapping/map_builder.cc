@@ -150,7 +150,7 @@ void AerialSurveyParams::Validate() const {
 
 void GeometryMlsParams::Validate() const {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
-  if (samples_per_axis < 2 || samples_per_axis > 16) Bad("samples_per_axis", "must be in 2..16");
+  if (samples_per_axis < 1 || samples_per_axis > 15) Bad("samples_per_axis", "must be in 1..15");
   if (!(terrain_depth_m >= 0)) Bad("terrain_depth_m", "must be >= 0");
   if (!(map.gap_threshold_m >= 0) || !(map.clearance_m >= 0) || !(map.max_ground_depth_m >= 0))
     Bad("map", "MLS thresholds must be >= 0");
@@ -236,6 +236,126 @@ std::vector<ZInterval> VerticalIntervals(const WorldRaycaster& caster, double x_
   return intervals;
 }
 
+namespace {
+
+// A shape the majority vote could lose: narrower than 2 cells across in some horizontal direction (a pole, a
+// chair post, a window mullion). Such a shape covers the majority of no cell when it sits on a cell corner, so it
+// keeps the old any-probe rule: a cell is solid where any of its probes is inside it.
+bool HorizontallyThin(const Shape& shape, double thin_width_m) {
+  switch (shape.kind) {
+    case ShapeKind::kCylinder:
+    case ShapeKind::kCapsule:
+    case ShapeKind::kSphere:
+      return 2 * shape.radius_m < thin_width_m;
+    case ShapeKind::kBox:
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d axis = shape.T_world_shape.linear().col(k);
+        if (std::abs(axis.z()) < 0.7 && 2 * shape.half_extents_m[k] < thin_width_m) return true;
+      }
+      return false;
+  }
+  return false;
+}
+
+// What one vertical probe crosses: the solids of voted (thick) shapes, of thin shapes, and the terrain height
+// (NaN when the probe misses the terrain). Each list is a union of disjoint intervals, ascending.
+struct ProbeColumn {
+  std::vector<ZInterval> thick, thin;
+  double terrain_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+void UniteIntervals(std::vector<ZInterval>& v) {
+  if (v.size() < 2) return;
+  std::sort(v.begin(), v.end(), [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m; });
+  std::size_t out = 0;
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    if (v[k].bottom_m <= v[out].top_m) v[out].top_m = std::max(v[out].top_m, v[k].top_m);
+    else v[++out] = v[k];
+  }
+  v.resize(out + 1);
+}
+
+// Every primitive is convex, so a vertical probe enters and leaves each shape at most once: the crossings give
+// one interval per shape. A shape still open at the terrain ends there (the part under the terrain is never
+// seen); one still open at the bottom of the probe reaches z_bottom_m.
+void ProbeShapes(const WorldRaycaster& caster, const std::vector<uint8_t>& thin, double x_m, double y_m,
+                 double z_top_m, double z_bottom_m, ProbeColumn& out) {
+  out.thick.clear();
+  out.thin.clear();
+  out.terrain_m = std::numeric_limits<double>::quiet_NaN();
+  const auto crossings = caster.CastAll({x_m, y_m, z_top_m}, {0, 0, -1}, z_top_m - z_bottom_m);
+  std::vector<std::pair<int, double>> open;  // shape, z where the probe entered it
+  double floor_m = z_bottom_m;
+  for (const RayCrossing& c : crossings) {
+    const double z = z_top_m - c.range_m;
+    if (c.shape < 0) {
+      if (!c.entering) continue;  // the underside of the terrain is never seen
+      out.terrain_m = z;
+      floor_m = z;
+      break;
+    }
+    if (c.entering) {
+      open.push_back({c.shape, z});
+      continue;
+    }
+    const auto it = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == c.shape; });
+    if (it == open.end()) continue;
+    (thin[c.shape] ? out.thin : out.thick).push_back({z, it->second});
+    open.erase(it);
+  }
+  for (const auto& [shape, top] : open) (thin[shape] ? out.thin : out.thick).push_back({floor_m, top});
+  UniteIntervals(out.thick);
+  UniteIntervals(out.thin);
+}
+
+// The cell's solid intervals from its probes (sub-cell centres): a height is solid where more than half of the
+// probes are inside a thick shape or under the terrain (so a vertical face lies at the cell border nearest to
+// it, unbiased, instead of a whole cell out), plus every thin shape's interval of any probe. The terrain counts
+// as solid from below; the merged interval that reaches down there is cut to [min terrain - depth, ...].
+void VoteCell(const std::vector<const ProbeColumn*>& probes, double terrain_depth_m, double z_floor_m,
+              std::vector<std::pair<double, int>>& events, std::vector<ZInterval>& out) {
+  out.clear();
+  events.clear();
+  double min_terrain = kInf;
+  for (const ProbeColumn* p : probes) {
+    double below = -kInf;  // the terrain column's top, merged with the solids that touch it
+    if (!std::isnan(p->terrain_m)) {
+      below = p->terrain_m;
+      min_terrain = std::min(min_terrain, p->terrain_m);
+    }
+    for (const ZInterval& iv : p->thick) {
+      if (below > -kInf && iv.bottom_m <= below) {
+        below = std::max(below, iv.top_m);
+        continue;
+      }
+      events.push_back({iv.bottom_m, +1});
+      events.push_back({iv.top_m, -1});
+    }
+    if (below > -kInf) {
+      events.push_back({z_floor_m, +1});
+      events.push_back({below, -1});
+    }
+    out.insert(out.end(), p->thin.begin(), p->thin.end());
+  }
+  // Ascending; at equal heights the ends before the starts, so a solid needs a majority over a positive extent.
+  std::sort(events.begin(), events.end());
+  const int need = static_cast<int>(probes.size()) / 2 + 1;
+  int count = 0;
+  double start = 0;
+  for (const auto& [z, delta] : events) {
+    const int before = count;
+    count += delta;
+    if (before < need && count >= need) start = z;
+    if (before >= need && count < need && z > start) {
+      ZInterval iv{start, z};
+      if (start <= z_floor_m && min_terrain < kInf) iv.bottom_m = std::min(z, min_terrain) - terrain_depth_m;
+      out.push_back(iv);
+    }
+  }
+}
+
+}  // namespace
+
 MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParams& params, int threads) {
   params.Validate();
   const WorldDescription& world = caster.world();
@@ -244,23 +364,26 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   const double z_top = box.max().z() + 1.0, z_bottom = box.min().z() - 1.0;
   const int num_threads = ResolveThreads(threads);
 
-  // Probes sit on a lattice with (n - 1) steps per cell, so a cell and its neighbour share their edge probes.
-  const int steps = params.samples_per_axis - 1;
-  const int lattice_cols = grid.cols * steps + 1;
-  const double spacing = grid.cell_m / steps;
+  std::vector<uint8_t> thin(world.shapes.size(), 0);
+  for (std::size_t s = 0; s < world.shapes.size(); ++s)
+    thin[s] = HorizontallyThin(world.shapes[s], 2 * grid.cell_m) ? 1 : 0;
+
+  // n x n probes per cell at the sub-cell centres (i + (a + 0.5) / n) * cell.
+  const int n = params.samples_per_axis;
+  const double spacing = grid.cell_m / n;
   const ShapeCoverage coverage(world, spacing);
-  auto probe = [&](int a, int b, std::vector<ZInterval>& out) {
-    const double x = grid.origin_x_m + a * spacing, y = grid.origin_y_m + b * spacing;
+  auto probe = [&](int a, int b, ProbeColumn& out) {
+    const double x = grid.origin_x_m + (a + 0.5) * spacing, y = grid.origin_y_m + (b + 0.5) * spacing;
     if (coverage.Covered(x, y)) {
-      out = VerticalIntervals(caster, x, y, z_top, z_bottom, params.terrain_depth_m);
+      ProbeShapes(caster, thin, x, y, z_top, z_bottom, out);
     } else {
-      out.clear();
-      if (const auto h = TerrainHeight(world.terrain, x, y)) out.push_back({*h - params.terrain_depth_m, *h});
+      out.thick.clear();
+      out.thin.clear();
+      out.terrain_m = TerrainHeight(world.terrain, x, y).value_or(std::numeric_limits<double>::quiet_NaN());
     }
   };
 
-  // One parallel loop over chunks of cell rows (a parallel region per row spins idle threads); each chunk walks
-  // its lattice rows with a rolling band, so only the rows where chunks meet are probed twice.
+  // One parallel loop over chunks of cell rows (a parallel region per row spins idle threads).
   constexpr int kChunkRows = 8;
   const int num_chunks = (grid.rows + kChunkRows - 1) / kChunkRows;
   struct Chunk {
@@ -268,26 +391,26 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
     std::vector<MlsPatch> patches;
   };
   std::vector<Chunk> chunks(num_chunks);
+  const int probe_cols = grid.cols * n;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads)
   for (int chunk = 0; chunk < num_chunks; ++chunk) {
     Chunk& out = chunks[chunk];
-    std::vector<std::vector<std::vector<ZInterval>>> band(steps + 1, std::vector<std::vector<ZInterval>>(lattice_cols));
-    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
-    for (int a = 0; a < lattice_cols; ++a) probe(a, j_begin * steps, band[0][a]);
+    std::vector<std::vector<ProbeColumn>> band(n, std::vector<ProbeColumn>(probe_cols));
+    std::vector<const ProbeColumn*> cell_probes(n * n);
+    std::vector<std::pair<double, int>> events;
     std::vector<ZInterval> intervals;
+    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
     for (int j = j_begin; j < j_end; ++j) {
-      for (int r = 1; r <= steps; ++r)
-        for (int a = 0; a < lattice_cols; ++a) probe(a, j * steps + r, band[r][a]);
+      for (int r = 0; r < n; ++r)
+        for (int a = 0; a < probe_cols; ++a) probe(a, j * n + r, band[r][a]);
       for (int i = 0; i < grid.cols; ++i) {
-        intervals.clear();
-        for (int r = 0; r <= steps; ++r)
-          for (int a = i * steps; a <= i * steps + steps; ++a)
-            intervals.insert(intervals.end(), band[r][a].begin(), band[r][a].end());
+        for (int r = 0; r < n; ++r)
+          for (int a = 0; a < n; ++a) cell_probes[r * n + a] = &band[r][i * n + a];
+        VoteCell(cell_probes, params.terrain_depth_m, z_bottom, events, intervals);
         const auto cell = PatchesFromIntervals(intervals, params.map.gap_threshold_m);
         out.counts.push_back(static_cast<uint32_t>(cell.size()));
         out.patches.insert(out.patches.end(), cell.begin(), cell.end());
       }
-      std::swap(band[0], band[steps]);
     }
   }
 
@@ -299,7 +422,7 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   std::vector<MlsPatch> patches;
   patches.reserve(total);
   for (Chunk& c : chunks) {
-    for (uint32_t n : c.counts) offsets.push_back(offsets.back() + n);
+    for (uint32_t k : c.counts) offsets.push_back(offsets.back() + k);
     patches.insert(patches.end(), c.patches.begin(), c.patches.end());
     c = Chunk{};
   }

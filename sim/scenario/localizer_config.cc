@@ -8,6 +8,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "sim/common/data_paths.h"
+#include "sim/scenario/drivable_ground_config.h"
 #include "sim/scenario/scenario_runner.h"
 
 namespace simloc::sim {
@@ -321,6 +322,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   section.Finish();
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");
+  p.filter.drivable = DrivableGroundFor(scenario.world, scenario.robot);
   p.T_world_base_init = scenario.T_world_base_start;
   ValidateAt(section, [&] { p.ValidateOrThrow(); });
   return c;

@@ -49,6 +49,26 @@ TEST(ParticleFilterTest, GlobalInitSamplesAmongLevels) {
   EXPECT_NEAR(elsewhere / 20000.0, 0.75, 0.015);
 }
 
+TEST(ParticleFilterTest, GlobalInitWithDrivableGroundSkipsAWallTop) {
+  // A 0.3 m wide wall (top 0.8 m) that the map calls ground; the robot cannot stand on it.
+  auto map = std::make_shared<BoxWorldMap>(
+      MapBounds{0, 0, 20, 10},
+      std::vector<BoxWorldMap::Box>{{Eigen::AlignedBox3d(Eigen::Vector3d(9.85, 0, 0.0), Eigen::Vector3d(10.15, 10, 0.8)), true}});
+  ParticleFilterParams params;
+  params.num_particles = 20000;
+  params.terrain.use_imu_attitude = false;
+  auto on_wall = [&](const ParticleFilterParams& p) {
+    ParticleFilter filter(map, p);
+    filter.InitUniform(MapBounds{0, 0, 20, 10}, ImuAttitude{});
+    int n = 0;
+    for (std::size_t i = 0; i < filter.particles().size(); ++i) n += filter.particles().z_m[i] > 0.5 ? 1 : 0;
+    return n;
+  };
+  EXPECT_GT(on_wall(params), 100);  // 1.5 % of the area
+  params.drivable = DrivableGroundParams{};
+  EXPECT_EQ(on_wall(params), 0);
+}
+
 TEST(ParticleFilterTest, GlobalInitOutsideTheMapIsBadInput) {
   auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
   ParticleFilter filter(map, ParticleFilterParams{});

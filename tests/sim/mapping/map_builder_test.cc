@@ -182,6 +182,89 @@ TEST_F(MapBuilderTest, MlsRayCastsAgreeWithTheExactWorld) {
   EXPECT_GT(double(std::lower_bound(errors.begin(), errors.end(), 0.1) - errors.begin()) / errors.size(), 0.9);
 }
 
+// Walls 0.3 m thick whose near faces sit at known x, each at a different offset inside a 0.1 m cell (the grid
+// starts at the terrain's x = -10). Beams cast square onto each face from 0.5 m up.
+const char* kWallsYaml = R"(
+name: walls_test
+materials:
+  - {name: concrete}
+terrain:
+  flat: {size: [20, 24], cell_m: 1.0}
+objects:
+  - {kind: box, xyz: [2.146, -10.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.171, -8.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.196, -6.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.221, -4.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.246, -2.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.271, 0.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.296, 2.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.321, 4.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.154, 6.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+  - {kind: box, xyz: [2.254, 8.0, 0.75], size: [0.3, 1.0, 1.5], material: concrete}
+)";
+
+TEST(MapBuilderSurfaceTest, WallFacesLieWhereTheWallsAre) {
+  const WorldDescription world = LoadWorldFromString(kWallsYaml, "walls_test.yaml");
+  const WorldRaycaster caster(world);
+  const MlsMap mls = BuildMlsFromGeometry(caster, GeometryMlsParams{});
+  ASSERT_NEAR(mls.grid().origin_x_m, -10.0, 1e-9);
+  constexpr double kOnBorderTolerance = 0.01;    // a face within 4 mm of a cell border: the map has it there
+  constexpr double kHalfCellTolerance = 0.0501;  // any face: at the nearest cell border
+  const Eigen::Vector3d d(1, 0, 0);
+  double sum_signed = 0;
+  int walls = 0;
+  for (int k = 0; k < 10; ++k) {
+    const double y = -10.0 + 2.0 * k;
+    const double face_x = world.shapes[k].T_world_shape.translation().x() - 0.15;
+    const auto truth = caster.CastFirst({0.0, y, 0.5}, d, 30.0);
+    ASSERT_TRUE(truth);
+    ASSERT_NEAR(truth->range_m, face_x, 1e-9);
+    const auto cast = mls.Cast({0.0, y, 0.5}, d, 30.0);
+    ASSERT_TRUE(cast) << "wall at x " << face_x;
+    const double error = *cast - truth->range_m;
+    const double to_border = std::abs(face_x * 10.0 - std::round(face_x * 10.0)) / 10.0;
+    EXPECT_LE(std::abs(error), to_border < 0.005 ? kOnBorderTolerance : kHalfCellTolerance) << "wall at x " << face_x;
+    sum_signed += error;
+    ++walls;
+  }
+  // Faces 0.004 .. 0.096 m into their cells: the map pushes them neither out nor in on average (the old
+  // any-probe rule put each one at its cell's near border, -0.05 m on average).
+  EXPECT_LT(std::abs(sum_signed / walls), 0.01);
+}
+
+// The same on oblique beams and the wall's far faces: every range within 1 cm where the face is on a border.
+TEST(MapBuilderSurfaceTest, AWallOnACellBorderGivesRangesWithinOneCentimetre) {
+  const WorldDescription world = LoadWorldFromString(R"(
+name: wall_test
+materials:
+  - {name: concrete}
+terrain:
+  flat: {size: [20, 20], cell_m: 1.0}
+objects:
+  - {kind: box, xyz: [3.152, 0.0, 1.0], size: [0.3, 8.0, 2.0], material: concrete}
+)", "wall_test.yaml");
+  const WorldRaycaster caster(world);
+  const MlsMap mls = BuildMlsFromGeometry(caster, GeometryMlsParams{});
+  constexpr double kTolerance = 0.01;
+  int beams = 0;
+  for (int step = -12; step <= 12; ++step)
+    for (const double x0 : {0.0, 6.0}) {
+      const double yaw = 0.05 * step;
+      const Eigen::Vector3d d = x0 == 0.0 ? Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)
+                                          : Eigen::Vector3d(-std::cos(yaw), std::sin(yaw), 0);
+      const Eigen::Vector3d o(x0, 0.3, 0.5);
+      const auto truth = caster.CastFirst(o, d, 30.0);
+      ASSERT_TRUE(truth);
+      const auto cast = mls.Cast(o, d, 30.0);
+      ASSERT_TRUE(cast);
+      // The near face at x = 3.002 and the far one at 3.302: both 2 mm from a border, 1 / cos(yaw) further along
+      // the beam.
+      EXPECT_NEAR(*cast, truth->range_m, kTolerance) << "from x " << x0 << " yaw " << yaw;
+      ++beams;
+    }
+  EXPECT_EQ(beams, 50);
+}
+
 TEST(MapBuilderPointsTest, PointsClusterIntoLevelsByTheGapThreshold) {
   std::vector<Eigen::Vector3f> points;
   for (int k = 0; k < 100; ++k) {
