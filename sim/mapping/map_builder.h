@@ -46,11 +46,14 @@ struct AerialSurveyParams {
 
 ElevationMap BuildAerialElevationMap(const WorldRaycaster& world, const AerialSurveyParams& params, int threads = 0);
 
-// Exact multi-level truth from vertical probes with all crossings.
+// Exact multi-level truth from vertical probes with all crossings. A height of a cell is solid where more than
+// half of its probes are inside a shape or under the terrain, so vertical faces lie at the nearest cell border
+// (unbiased) rather than a cell out; shapes narrower than 2 cells (poles) keep the any-probe rule, or a majority
+// would lose them. Every level (decks, eaves, canopies over trunks) is kept.
 struct GeometryMlsParams {
   double cell_m = 0.1;
-  // Probes per cell side including both cell edges (shared with the neighbours), so terrain intervals reach
-  // the cell borders and neighbouring patches leave no gap a grazing ray could slip through.
+  // Probes per cell side, at the sub-cell centres (odd: one sits at the cell centre and a straight face's
+  // majority flips exactly at the centre).
   int samples_per_axis = 3;
   double terrain_depth_m = 0.1;  // the terrain is a surface: its interval is [h - terrain_depth_m, h]
   MlsMapParams map;
