@@ -54,8 +54,9 @@ MapAgreementResult RunMapAgreement(const WorldDescription& world, const std::vec
   const MachineLoadMeter meter;
   const WorldRaycaster caster(world);
   // Poses on the first map's (multi-level) ground, shared by every map.
-  const std::vector<Eigen::Isometry3d> sensor_poses =
-      RandomGroundPoses(*maps[0], poses, seed, DrivableGroundFor(world, RobotDescription{}));
+  DrivableGroundParams drivable;  // the Pioneer's footprint and height (robots/pioneer2at.yaml)
+  drivable.terrain_extent = TerrainExtent(world);
+  const std::vector<Eigen::Isometry3d> sensor_poses = RandomGroundPoses(*maps[0], poses, seed, drivable);
   std::vector<Ray> rays;
   for (const auto& T : sensor_poses) AppendFan(T, rays);
   std::vector<double> truth(rays.size());

@@ -12,9 +12,14 @@ DrivableGroundParams DrivableGroundFor(const WorldDescription& world, const Robo
   p.footprint_width_m = robot.body.size_m.y();
   const double laser_z = (robot.pan_tilt.T_base_pantilt * robot.pan_tilt.T_pantilt_laser).translation().z();
   p.height_m = std::max(robot.body.ground_clearance_m + robot.body.size_m.z(), laser_z + kScannerHeadM);
-  const Heightfield& t = world.terrain;
-  if (t.cols >= 2 && t.rows >= 2) p.terrain_extent = MapBounds{t.origin_x_m, t.origin_y_m, t.max_x_m(), t.max_y_m()};
+  p.terrain_extent = TerrainExtent(world);
   return p;
+}
+
+std::optional<MapBounds> TerrainExtent(const WorldDescription& world) {
+  const Heightfield& t = world.terrain;
+  if (t.cols < 2 || t.rows < 2) return std::nullopt;
+  return MapBounds{t.origin_x_m, t.origin_y_m, t.max_x_m(), t.max_y_m()};
 }
 
 }  // namespace simloc::sim
