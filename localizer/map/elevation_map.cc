@@ -38,14 +38,39 @@ double ElevationMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d
   const float* heights = heights_m_.data();
   const int cols = grid_.cols;
   const double oz = o.z(), dz = d.z();
-  auto cell_hit = [heights, cols, oz, dz](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
+  // Under an overhang (the origin below the top of its own cell: a sensor beneath a canopy, eaves or a deck
+  // that the map only knows from above) the ray passes under every column it stays below, contiguously from the
+  // origin; the first cell in which it reaches the top ends the cover, and from there on columns are solid. The
+  // walk hands the cells over in ray order, each with its own [t0, t1]; a gap between one cell's t1 and the
+  // next one's t0 means the pyramid skipped blocks the ray passed above, so the cover ended there.
+  bool covered = false;
+  double cover_t1 = 0.0;
+  auto cell_hit = [heights, cols, oz, dz, &covered, &cover_t1](int i, int j, double t0, double t1,
+                                                                bool origin_in_cell) -> double {
     const double h = heights[static_cast<std::size_t>(j) * cols + i];
+    const double z0 = oz + dz * t0, z1 = oz + dz * t1;
+    if (origin_in_cell) {
+      if (!std::isnan(h) && oz < h) {
+        // Starting inside a column is not entering it; the cover goes on if the ray leaves the cell below its top.
+        covered = z1 < h;
+        cover_t1 = t1;
+        return -1.0;
+      }
+      covered = false;
+    } else if (covered) {
+      const bool contiguous = std::abs(t0 - cover_t1) <= 1e-9 * (1.0 + std::abs(t0));
+      covered = false;
+      if (contiguous && !std::isnan(h)) {
+        if (std::max(z0, z1) < h) {  // still under the overhang
+          covered = true;
+          cover_t1 = t1;
+          return -1.0;
+        }
+        if (z0 < h) return -1.0;  // rises out of the cover through this cell's top
+      }
+    }
     if (std::isnan(h)) return -1.0;
-    // Starting inside a column is not entering it.
-    if (origin_in_cell && oz < h) return -1.0;
-    const double z0 = oz + dz * t0;
     if (z0 <= h) return t0;  // through a side face (or the top exactly at the entry)
-    const double z1 = oz + dz * t1;
     if (z1 <= h) return std::clamp((h - oz) / dz, t0, t1);  // down through the top face
     return -1.0;
   };

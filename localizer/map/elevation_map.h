@@ -1,8 +1,11 @@
 // ElevationMap: the 2.5-D aerial elevation map of the COAG paper: one height per cell, the highest surface seen
 // from above (NaN = unknown). Its model: every known cell is a solid column from -infinity up to its height, so
 // a ray hits the first column it enters below the top, through the top face or a side face. A ray that starts
-// inside a column (a sensor under a canopy the map only knows from above) leaves that column unhurt and hits
-// the next one it enters. Immutable after construction.
+// inside a column (a sensor under a canopy, eaves or a deck the map only knows from above) passes under that
+// overhang: it goes through every column it stays below, contiguously from its origin, and only the columns it
+// enters after it first reached a cell's top (free space) are solid for it. (Before: only the origin's own
+// cell was exempt, so under a canopy spanning many cells every beam "hit" the neighbouring cell at ~0.2 m.)
+// Immutable after construction.
 #pragma once
 
 #include <optional>

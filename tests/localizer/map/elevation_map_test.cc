@@ -37,11 +37,46 @@ ElevationMap RandomMap(int cols, int rows, double cell_m, uint32_t seed, int lev
   return ElevationMap(grid, std::move(h), params);
 }
 
-// Independent reference: first entry into any column box [x0,x1] x [y0,y1] x (-inf, h], skipping the column
-// the ray starts in.
+// Independent reference: first entry into any column box [x0,x1] x [y0,y1] x (-inf, h] at or after t_free, the
+// first parameter at which the ray is in free space (above the top of the cell it is in, in an unknown cell or
+// outside the grid): a ray starting under an overhang passes under the columns it stays below until then.
 std::optional<double> BruteForce(const ElevationMap& map, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                  double max_range) {
   const MapGrid& g = map.grid();
+  double t_free = std::numeric_limits<double>::infinity();
+  if (!g.CellOf(o.x(), o.y())) t_free = 0.0;
+  for (int j = 0; j < g.rows && t_free > 0.0; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      // The ray's parameter interval over the cell's footprint.
+      const double lo[3] = {g.origin_x_m + i * g.cell_m, g.origin_y_m + j * g.cell_m, -1e30};
+      const double hi[3] = {lo[0] + g.cell_m, lo[1] + g.cell_m, 1e30};
+      double ta = 0.0, tb = std::numeric_limits<double>::infinity();
+      bool crosses = true;
+      for (int a = 0; a < 2 && crosses; ++a) {
+        if (d[a] == 0.0) {
+          crosses = o[a] >= lo[a] && o[a] < hi[a];
+          continue;
+        }
+        double t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
+        if (t0 > t1) std::swap(t0, t1);
+        ta = std::max(ta, t0);
+        tb = std::min(tb, t1);
+      }
+      if (!crosses || ta > tb) continue;
+      const double h = map.HeightAt(i, j);
+      double t = std::numeric_limits<double>::infinity();
+      if (std::isnan(h) || o.z() + d.z() * ta >= h) t = ta;
+      else if (d.z() > 0 && o.z() + d.z() * tb >= h) t = (h - o.z()) / d.z();
+      t_free = std::min(t_free, t);
+    }
+  // Leaving the grid box is free space too.
+  double t_exit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 2; ++a) {
+    if (d[a] == 0.0) continue;
+    const double bound = d[a] > 0 ? (a == 0 ? g.max_x_m() : g.max_y_m()) : (a == 0 ? g.origin_x_m : g.origin_y_m);
+    t_exit = std::min(t_exit, (bound - o[a]) / d[a]);
+  }
+  t_free = std::min(t_free, t_exit);
   double best = std::numeric_limits<double>::infinity();
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.cols; ++i) {
@@ -50,7 +85,8 @@ std::optional<double> BruteForce(const ElevationMap& map, const Eigen::Vector3d&
       const double lo[3] = {g.origin_x_m + i * g.cell_m, g.origin_y_m + j * g.cell_m, -1e30};
       const double hi[3] = {lo[0] + g.cell_m, lo[1] + g.cell_m, h};
       if (o.x() >= lo[0] && o.x() < hi[0] && o.y() >= lo[1] && o.y() < hi[1] && o.z() < h) continue;
-      if (const auto t = map_test::RayBoxEntry(o, d, lo, hi, max_range)) best = std::min(best, *t);
+      if (const auto t = map_test::RayBoxEntry(o, d, lo, hi, max_range); t && *t >= t_free - 1e-12)
+        best = std::min(best, *t);
     }
   if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
   return best;
@@ -70,13 +106,14 @@ TEST(ElevationMapTest, CastMatchesBruteForceColumnModel) {
     const Eigen::Vector3d d = RandomDirection(rng, 1.5);
     const auto expected = BruteForce(map, o, d, 15.0);
     const auto got = map.Cast(o, d, 15.0);
-    ASSERT_EQ(expected.has_value(), got.has_value()) << "ray " << k;
+    ASSERT_EQ(expected.has_value(), got.has_value())
+        << "ray " << k << " o " << o.transpose() << " d " << d.transpose() << " expected " << expected.value_or(-1);
     if (expected) {
       EXPECT_NEAR(*expected, *got, kTolerance) << "ray " << k;
       ++hits;
     }
   }
-  EXPECT_GT(hits, 1000);  // the comparison must exercise hits, not just misses
+  EXPECT_GT(hits, 800);  // the comparison must exercise hits, not just misses (rays from below the terrain pass under it)
 }
 
 TEST(ElevationMapTest, AxisAlignedAndVerticalRaysMatchBruteForce) {
@@ -144,6 +181,33 @@ TEST(ElevationMapTest, RayStartingInsideAColumnHitsTheNextColumnItEnters) {
   const auto r = map.Cast({0.5, 0.5, 1.0}, {1, 0, 0}, 20);
   ASSERT_TRUE(r);
   EXPECT_NEAR(*r, 2.5, kTolerance);
+}
+
+// Issue 11's bug: a sensor under a canopy 8 cells wide. Before, the ray "hit" the neighbouring canopy cell at
+// 0.5 m; it must pass under the canopy and hit the wall beyond it, as the real beam does.
+TEST(ElevationMapTest, RayFromUnderACanopyPassesUnderItAndHitsTheWallBeyond) {
+  MapGrid grid{0.25, 0.0, 0.0, 40, 1};
+  std::vector<float> h(40, 0.0f);
+  for (int i = 0; i < 8; ++i) h[i] = 6.0f;      // canopy columns over x in [0, 2)
+  for (int i = 30; i < 40; ++i) h[i] = 4.0f;    // a building from x = 7.5
+  const ElevationMap map(grid, h);
+  const auto level = map.Cast({0.6, 0.1, 0.5}, {1, 0, 0}, 30);
+  ASSERT_TRUE(level);
+  EXPECT_NEAR(*level, 7.5 - 0.6, kTolerance);
+  EXPECT_EQ(map.CastPlain({0.6, 0.1, 0.5}, {1, 0, 0}, 30), level);
+  // Rising out through the canopy's top (6 m at x = 1.5) it flies over the building: no hit.
+  EXPECT_FALSE(map.Cast({0.6, 0.1, 0.5}, Eigen::Vector3d(0.15, 0, 1).normalized(), 30));
+  // Once in free space, the canopy is solid again: a ray from x = 3 back towards it hits its side face at x = 2.
+  const auto back = map.Cast({3.0, 0.1, 0.5}, {-1, 0, 0}, 30);
+  ASSERT_TRUE(back);
+  EXPECT_NEAR(*back, 1.0, kTolerance);
+  // Leaving the cover and entering another overhang later: the second one is solid (no second cover).
+  std::vector<float> h2 = h;
+  for (int i = 12; i < 16; ++i) h2[i] = 6.0f;  // a second canopy over [3, 4)
+  const ElevationMap map2(grid, h2);
+  const auto second = map2.Cast({0.6, 0.1, 0.5}, {1, 0, 0}, 30);
+  ASSERT_TRUE(second);
+  EXPECT_NEAR(*second, 3.0 - 0.6, kTolerance);
 }
 
 TEST(ElevationMapTest, GroundHeightsIsTheCellHeightWhereKnown) {
