@@ -38,6 +38,9 @@ struct CoagTableOptions : CoagCommonOptions {
   int poses = 1000;
   std::string picture;
   int picture_pose = 0;
+  std::string dump_beams;
+  int dump_poses = 5;
+  std::vector<double> dump_at;  // x, y, yaw_deg
 };
 
 struct CoagBenchOptions : CoagCommonOptions {
@@ -115,6 +118,26 @@ nlohmann::json StatsJson(const sim::CoagErrorStats& s, double bin_m) {
           {"histogram_bin_m", bin_m}, {"histogram", s.histogram}};
 }
 
+// One CSV row per beam of the first --dump-poses poses (docs/coag.md, "Diagnosing the prediction errors").
+void WriteBeamDump(const CoagTableOptions& o, const Loaded& l, const sim::WorldRaycaster& caster,
+                   const sim::CoagTableParams& params) {
+  const std::vector<sim::CoagBeamRecord> beams =
+      sim::DumpCoagBeams(caster, l.robot, *l.ground, *l.reference, params, 0, std::min(o.dump_poses, params.poses),
+                         o.dump_at.empty() ? std::nullopt
+                                           : std::optional<Eigen::Isometry3d>(sim::TerrainPose(
+                                                 l.scenario.world, *l.ground, o.dump_at[0], o.dump_at[1], DegToRad(o.dump_at[2]))));
+  std::FILE* f = std::fopen(o.dump_beams.c_str(), "w");
+  if (!f) throw InputError(o.dump_beams, 0, "--dump-beams", "cannot write the file");
+  std::fprintf(f, "pose,class,scan,measured_m,predicted_m,ox,oy,oz,dx,dy,dz,world_hit,cell_i,cell_j,cell_height_m\n");
+  for (const sim::CoagBeamRecord& b : beams)
+    std::fprintf(f, "%d,%s,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%s,%d,%d,%.3f\n", b.pose,
+                 b.cls < 0 ? "unclassified" : CoagClassName(static_cast<CoagClass>(b.cls)), b.scan, b.measured_m,
+                 b.predicted_m, b.origin_world.x(), b.origin_world.y(), b.origin_world.z(), b.direction_world.x(),
+                 b.direction_world.y(), b.direction_world.z(), b.world_kind.c_str(), b.map_cell_i, b.map_cell_j,
+                 b.map_cell_height_m);
+  std::fclose(f);
+}
+
 void CoagTable(const CoagTableOptions& o) {
   sim::CoagTableParams params = SweepParams(o);
   params.poses = o.poses;
@@ -127,13 +150,14 @@ void CoagTable(const CoagTableOptions& o) {
   const sim::CoagTableResult r = sim::RunCoagTable(caster, l.robot, *l.ground, *l.reference, params);
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.picture.empty()) {
-    const auto poses = sim::RandomTerrainPoses(l.scenario.world, *l.ground, o.picture_pose + 1, params.seed);
+    const auto poses = sim::RandomTerrainPoses(caster, *l.ground, o.picture_pose + 1, params.seed);
     const Eigen::Isometry3d& T = poses[o.picture_pose];
     const sim::StandingSweep sweep =
         sim::SimulateStandingSweep(caster, l.robot, T, params, params.seed * 1000003ull + o.picture_pose);
     sim::WriteCoagSweepPicture(*l.reference, T, ClassifySweep(sweep.scans, sweep.context, params.coag), 20.0, o.picture);
   }
   const char* names[kNumCoagClasses] = {"CO", "PCO", "NCO", "UN"};
+  if (!o.dump_beams.empty()) WriteBeamDump(o, l, caster, params);
   if (o.json) {
     nlohmann::json classes = nlohmann::json::object();
     for (int k = 0; k < kNumCoagClasses; ++k) {
@@ -223,6 +247,9 @@ void RegisterCoagCommands(CLI::App& app, CLI::App& bench, CliContext& /*ctx*/) {
   t->add_option("--poses", table->poses, "random drivable poses")->capture_default_str();
   t->add_option("--picture", table->picture, "PNG of one sweep's classified points over the map (Fig. 9)");
   t->add_option("--picture-pose", table->picture_pose, "which pose the picture shows")->capture_default_str();
+  t->add_option("--dump-beams", table->dump_beams, "CSV of every beam of the first --dump-poses poses (diagnostics)");
+  t->add_option("--dump-poses", table->dump_poses, "poses in --dump-beams")->capture_default_str();
+  t->add_option("--dump-at", table->dump_at, "dump the one pose X Y YAW_DEG on the terrain instead")->expected(3);
   t->callback([table] { CoagTable(*table); });
 
   auto b = std::make_shared<CoagBenchOptions>();

@@ -37,7 +37,7 @@ CoagBenchResult RunCoagBench(const WorldRaycaster& world, const RobotDescription
   CoagBenchResult r;
   r.threads = params.threads > 0 ? params.threads : omp_get_max_threads();
   const int needed = std::max(params.sweeps, 2 * params.cycles);
-  const auto poses = RandomTerrainPoses(world.world(), ground, needed, params.seed);
+  const auto poses = RandomTerrainPoses(world, ground, needed, params.seed);
   std::vector<StandingSweep> sweeps;
   for (int i = 0; i < needed; ++i)
     sweeps.push_back(SimulateStandingSweep(world, robot, poses[i], params.sweep, params.seed * 7919 + i));

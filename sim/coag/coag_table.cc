@@ -12,6 +12,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "localizer/filter/motion_model.h"
+#include "localizer/map/elevation_map.h"
 #include "localizer/models/beam_model.h"
 #include "sim/sensors/laser_scanner.h"
 #include "sim/sensors/pan_tilt_unit.h"
@@ -66,8 +67,20 @@ void CoagTableParams::ValidateOrThrow() const {
 }
 
 std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> RandomTerrainPoses(
-    const WorldDescription& world, const Map& ground, int count, uint64_t seed) {
+    const WorldRaycaster& caster, const Map& ground, int count, uint64_t seed, double clearance_m) {
+  const WorldDescription& world = caster.world();
   const Heightfield& terrain = world.terrain;
+  // Rays from the base's vertical axis at the chassis and laser heights, 16 headings.
+  auto fits = [&](double x, double y, double h) {
+    if (clearance_m <= 0) return true;
+    for (double above : {0.15, 0.5, 0.9})
+      for (int k = 0; k < 16; ++k) {
+        const double a = k * M_PI / 8;
+        const Eigen::Vector3d o(x, y, h + above), d(std::cos(a), std::sin(a), 0.0);
+        if (const auto hit = caster.CastFirst(o, d, clearance_m); hit && hit->shape >= 0) return false;
+      }
+    return true;
+  };
   if (terrain.cols < 2 || terrain.rows < 2) throw InputError("<world>", 0, "terrain", "the world has no terrain");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(terrain.origin_x_m, terrain.max_x_m()), uy(terrain.origin_y_m, terrain.max_y_m()),
@@ -79,11 +92,17 @@ std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> Rand
     const double h_terrain = terrain.HeightAt(x, y);
     bool on_terrain = false;
     for (double h : ground.GroundHeights(x, y)) on_terrain = on_terrain || std::abs(h - h_terrain) < 0.15;
-    if (!on_terrain) continue;
+    if (!on_terrain || !fits(x, y, h_terrain)) continue;
     const Eigen::Vector2d rp = TerrainRollPitch(ground, x, y, h_terrain, yaw, 0.25);
     poses.push_back(MakePose(x, y, h_terrain, rp.x(), rp.y(), yaw));
   }
   return poses;
+}
+
+Eigen::Isometry3d TerrainPose(const WorldDescription& world, const Map& ground, double x_m, double y_m, double yaw_rad) {
+  const double h_terrain = world.terrain.HeightAt(x_m, y_m);
+  const Eigen::Vector2d rp = TerrainRollPitch(ground, x_m, y_m, h_terrain, yaw_rad, 0.25);
+  return MakePose(x_m, y_m, h_terrain, rp.x(), rp.y(), yaw_rad);
 }
 
 StandingSweep SimulateStandingSweep(const WorldRaycaster& world, const RobotDescription& robot,
@@ -112,10 +131,91 @@ StandingSweep SimulateStandingSweep(const WorldRaycaster& world, const RobotDesc
   return out;
 }
 
+namespace {
+
+// The beams of Table I at one pose: every feature (label = class) and the returns of the fixed-tilt scan
+// (label -1), with measured and predicted ranges; with `detail`, what each hit in the world and in the map.
+std::vector<CoagBeamRecord> PoseBeams(const WorldRaycaster& world, const RobotDescription& robot, const Map& reference,
+                                      const Eigen::Isometry3d& T_world_base, const CoagTableParams& params,
+                                      uint64_t seed, bool detail, long* points) {
+  const StandingSweep sweep = SimulateStandingSweep(world, robot, T_world_base, params, seed);
+  const CoagSweepResult result = ClassifySweep(sweep.scans, sweep.context, params.coag);
+  if (points) *points = static_cast<long>(result.sweep.points.size());
+  // Unclassified: the returns of the fixed 0 deg scan (the first of the sweep when it starts there).
+  const LaserScan& level = sweep.scans.front();
+  const BeamSet fan = BeamSetFromScans(std::span<const LaserScan>(&level, 1));
+  BeamSet returns;
+  returns.max_range_m = fan.max_range_m;
+  returns.T_base_laser = fan.T_base_laser;
+  for (std::size_t j = 0; j < fan.size(); ++j) {
+    if (fan.no_return[j] || fan.range_m[j] < params.coag.min_range_m) continue;
+    returns.direction_laser.push_back(fan.direction_laser[j]);
+    returns.origin_base_m.push_back(fan.origin_base_m[j]);
+    returns.direction_base.push_back(fan.direction_base[j]);
+    returns.range_m.push_back(fan.range_m[j]);
+    returns.no_return.push_back(0);
+    returns.label.push_back(BeamSet::kNoLabel);
+    returns.stamp_s.push_back(fan.stamp_s[j]);
+    returns.scan.push_back(0);
+  }
+  std::vector<CoagBeamRecord> out;
+  auto add = [&](const BeamSet& beams, bool classified) {
+    const std::vector<float> predicted = Predict(reference, beams, T_world_base, params.max_range_m);
+    for (std::size_t j = 0; j < beams.size(); ++j) {
+      CoagBeamRecord b;
+      b.cls = classified ? beams.label[j] : -1;
+      b.scan = classified ? result.sweep.points[result.features[j].point].scan : 0;
+      b.measured_m = beams.range_m[j];
+      b.predicted_m = predicted[j];
+      if (detail) {
+        const Eigen::Isometry3d T_world_laser = T_world_base * beams.T_base_laser[beams.scan[j]];
+        b.origin_world = T_world_laser.translation();
+        b.direction_world = (T_world_laser.linear() * beams.direction_laser[j]).normalized();
+        const auto hit = world.CastFirst(b.origin_world, b.direction_world, params.max_range_m + 1.0);
+        b.world_kind = !hit ? "none" : hit->shape < 0 ? "terrain" : world.world().objects[world.world().shapes[hit->shape].object].kind;
+        if (const auto* elevation = dynamic_cast<const ElevationMap*>(&reference); elevation && b.predicted_m < params.max_range_m) {
+          // Just inside the face the predicted ray entered.
+          const Eigen::Vector3d p = b.origin_world + (b.predicted_m + 1e-4) * b.direction_world;
+          if (const auto cell = elevation->grid().CellOf(p.x(), p.y())) {
+            b.map_cell_i = cell->first;
+            b.map_cell_j = cell->second;
+            b.map_cell_height_m = elevation->HeightAt(cell->first, cell->second);
+          }
+        }
+      }
+      out.push_back(b);
+    }
+  };
+  add(result.beams, true);
+  add(returns, false);
+  return out;
+}
+
+}  // namespace
+
+std::vector<CoagBeamRecord> DumpCoagBeams(const WorldRaycaster& world, const RobotDescription& robot, const Map& ground,
+                                          const Map& reference, const CoagTableParams& params, int first, int count,
+                                          const std::optional<Eigen::Isometry3d>& at) {
+  params.ValidateOrThrow();
+  if (at) {
+    std::vector<CoagBeamRecord> out = PoseBeams(world, robot, reference, *at, params, params.seed * 1000003ull, true, nullptr);
+    for (CoagBeamRecord& b : out) b.pose = 0;
+    return out;
+  }
+  const auto poses = RandomTerrainPoses(world, ground, first + count, params.seed);
+  std::vector<CoagBeamRecord> out;
+  for (int i = first; i < first + count; ++i)
+    for (CoagBeamRecord b : PoseBeams(world, robot, reference, poses[i], params, params.seed * 1000003ull + i, true, nullptr)) {
+      b.pose = i;
+      out.push_back(b);
+    }
+  return out;
+}
+
 CoagTableResult RunCoagTable(const WorldRaycaster& world, const RobotDescription& robot, const Map& ground,
                              const Map& reference, const CoagTableParams& params) {
   params.ValidateOrThrow();
-  const auto poses = RandomTerrainPoses(world.world(), ground, params.poses, params.seed);
+  const auto poses = RandomTerrainPoses(world, ground, params.poses, params.seed);
   struct PoseErrors {
     std::array<std::vector<double>, kNumCoagClasses> per_class;
     std::vector<double> unclassified;
@@ -125,33 +225,13 @@ CoagTableResult RunCoagTable(const WorldRaycaster& world, const RobotDescription
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
   for (long i = 0; i < static_cast<long>(poses.size()); ++i) {
-    const StandingSweep sweep = SimulateStandingSweep(world, robot, poses[i], params, params.seed * 1000003ull + i);
-    const CoagSweepResult result = ClassifySweep(sweep.scans, sweep.context, params.coag);
-    const std::vector<float> predicted = Predict(reference, result.beams, poses[i], params.max_range_m);
     PoseErrors& e = per_pose[i];
-    e.points = static_cast<long>(result.sweep.points.size());
-    for (std::size_t j = 0; j < result.beams.size(); ++j)
-      e.per_class[result.beams.label[j]].push_back(std::abs(result.beams.range_m[j] - predicted[j]));
-    // Unclassified: the returns of the fixed 0 deg scan (the first of the sweep when it starts there).
-    const LaserScan& level = sweep.scans.front();
-    const BeamSet fan = BeamSetFromScans(std::span<const LaserScan>(&level, 1));
-    BeamSet returns;
-    returns.max_range_m = fan.max_range_m;
-    returns.T_base_laser = fan.T_base_laser;
-    for (std::size_t j = 0; j < fan.size(); ++j) {
-      if (fan.no_return[j] || fan.range_m[j] < params.coag.min_range_m) continue;
-      returns.direction_laser.push_back(fan.direction_laser[j]);
-      returns.origin_base_m.push_back(fan.origin_base_m[j]);
-      returns.direction_base.push_back(fan.direction_base[j]);
-      returns.range_m.push_back(fan.range_m[j]);
-      returns.no_return.push_back(0);
-      returns.label.push_back(BeamSet::kNoLabel);
-      returns.stamp_s.push_back(fan.stamp_s[j]);
-      returns.scan.push_back(0);
+    for (const CoagBeamRecord& b :
+         PoseBeams(world, robot, reference, poses[i], params, params.seed * 1000003ull + i, false, &e.points)) {
+      const double error = std::abs(b.measured_m - b.predicted_m);
+      if (b.cls < 0) e.unclassified.push_back(error);
+      else e.per_class[b.cls].push_back(error);
     }
-    const std::vector<float> level_predicted = Predict(reference, returns, poses[i], params.max_range_m);
-    for (std::size_t j = 0; j < returns.size(); ++j)
-      e.unclassified.push_back(std::abs(returns.range_m[j] - level_predicted[j]));
   }
   CoagTableResult r;
   r.poses = static_cast<int>(poses.size());

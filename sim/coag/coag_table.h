@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "localizer/coag/coag_model.h"
@@ -52,9 +54,15 @@ struct CoagTableResult {
 };
 
 // Base poses on the terrain (not on decks or roofs) that `ground` (an exact MLS map) calls drivable, random
-// position and yaw, roll and pitch from the terrain; deterministic for a seed.
+// position and yaw, roll and pitch from the terrain; deterministic for a seed. A pose counts only where the
+// robot fits: no solid within clearance_m of the base centre at the heights of the chassis and the laser (a
+// pose half inside a wall, a trunk or a pole is not a place the robot could stand; 0 disables the check).
 std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> RandomTerrainPoses(
-    const WorldDescription& world, const Map& ground, int count, uint64_t seed);
+    const WorldRaycaster& world, const Map& ground, int count, uint64_t seed, double clearance_m = 0.6);
+
+// The base pose standing on the terrain at (x, y) with heading yaw_rad, roll and pitch from `ground` (as
+// RandomTerrainPoses makes them).
+Eigen::Isometry3d TerrainPose(const WorldDescription& world, const Map& ground, double x_m, double y_m, double yaw_rad);
 
 // The scans of one sweep by a robot standing at T_world_base, as the localizer receives them (T_base_laser at
 // each tilt), and the context (standing: no motion; the true roll and pitch as the IMU attitude).
@@ -65,6 +73,26 @@ struct StandingSweep {
 StandingSweep SimulateStandingSweep(const WorldRaycaster& world, const RobotDescription& robot,
                                     const Eigen::Isometry3d& T_world_base, const CoagTableParams& params,
                                     uint64_t seed);
+
+// One beam of Table I at one pose, with what it hit in the world and in the map (`simloc coag table
+// --dump-beams`): the diagnostics of a prediction error. World frame throughout.
+struct CoagBeamRecord {
+  int pose = 0;
+  int cls = -1;   // CoagClass, or -1 for a beam of the unclassified fixed-tilt scan
+  int scan = 0;   // scan of the sweep (tilt step)
+  double measured_m = 0.0, predicted_m = 0.0;
+  Eigen::Vector3d origin_world = Eigen::Vector3d::Zero(), direction_world = Eigen::Vector3d::UnitX();
+  std::string world_kind;  // what the true beam hit: "terrain" or the object's kind ("tree", "building", ...)
+  int map_cell_i = -1, map_cell_j = -1;  // the map cell of the predicted hit (-1: none, max range)
+  double map_cell_height_m = std::numeric_limits<double>::quiet_NaN();  // its top surface (elevation map only)
+};
+
+// The records of every beam (features of all classes, then the unclassified scan) at poses [first, first+count)
+// of RandomTerrainPoses(params.seed); the same sweeps and predictions as RunCoagTable. With `at`, the one pose
+// `at` instead (reported as pose 0).
+std::vector<CoagBeamRecord> DumpCoagBeams(const WorldRaycaster& world, const RobotDescription& robot, const Map& ground,
+                                          const Map& reference, const CoagTableParams& params, int first, int count,
+                                          const std::optional<Eigen::Isometry3d>& at = std::nullopt);
 
 // Table I over params.poses poses; predictions cast in `reference` from the true pose.
 CoagTableResult RunCoagTable(const WorldRaycaster& world, const RobotDescription& robot, const Map& ground,
