@@ -20,7 +20,7 @@ localizer:
   algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO]}}
   particles: 1000
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
-  noise: {beam: {preset: coag}}
+  noise: {beam: {preset: coag, log_likelihood_scale: 0.1}}  # tempering: docs/coag.md, "Closed-loop runs"
   use_imu_attitude: true
 expect:
   position_error_mean_m: {max: 2.0}

@@ -16,5 +16,5 @@ localizer:
   algorithm: {kind: passive, tilt_deg: 0}
   particles: 1000
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
-  noise: {beam: {preset: coag, max_beams: 90}}
+  noise: {beam: {preset: coag, max_beams: 90, log_likelihood_scale: 0.1}}  # as the COAG runs: docs/coag.md
   use_imu_attitude: true

@@ -13,5 +13,8 @@ localizer:
   algorithm: {kind: passive, tilt_deg: 0}
   particles: 500
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
-  noise: {beam: {preset: coag, max_beams: 90}}
+  noise: {beam: {preset: coag, max_beams: 90, log_likelihood_scale: 0.1}}  # as the COAG runs: docs/coag.md
   use_imu_attitude: true
+expect:  # the baseline tracks here, worse than COAG (seed 1: 2.38 / 4.61 m); the bounds keep it from diverging
+  position_error_mean_m: {max: 4.0}
+  position_error_max_m: {max: 8.0}
