@@ -142,6 +142,7 @@ void CoagTable(const CoagTableOptions& o) {
   sim::CoagTableParams params = SweepParams(o);
   params.poses = o.poses;
   params.ValidateOrThrow();
+  if (!o.dump_beams.empty() && o.dump_poses < 1) throw InputError("--dump-poses", 0, "", "must be >= 1");
   if (!o.picture.empty() && (o.picture_pose < 0 || o.picture_pose >= o.poses))
     throw InputError("--picture-pose", 0, "", "must be in [0, --poses)");
   const Loaded l = Load(o);
