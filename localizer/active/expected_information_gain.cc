@@ -42,6 +42,8 @@ void InformationGainParams::ValidateOrThrow() const {
   if (max_clusters < max_source_clusters)
     throw InputError("", 0, "max_clusters", "must be >= max_source_clusters");
   if (particle_casts < 1) throw InputError("", 0, "particle_casts", "must be >= 1");
+  if (!(refine_mass >= 0.0 && refine_mass <= 1.0)) throw InputError("", 0, "refine_mass", "must be in [0, 1]");
+  if (refine_max_particles < 0) throw InputError("", 0, "refine_max_particles", "must be >= 0");
 }
 
 BeamSet ActionBeams(const LaserGeometry& laser, double tilt_rad, int beams) {
@@ -86,6 +88,115 @@ int ArgMaxGain(std::span<const ActionGain> actions) {
   return best;
 }
 
+namespace {
+
+// The fast mode's groups: particles of one cluster that share one cast.
+struct Group {
+  std::vector<uint32_t> members;
+  double W = 0.0;  // sum of the members' weights (renormalised over the covered clusters)
+  double S = 0.0;  // sum of w log w over the members (same weights)
+};
+
+// Metres of beam-end motion per radian of heading in the grouping metric: at the ~5-10 m where most beams of a
+// tilted fan end, a degree of heading moves the end 9-17 cm, as much as 9-17 cm of position.
+constexpr double kYawScaleM = 8.0;
+
+// Splits `idx` (particles of one cluster, mean heading `mean_yaw`) into `groups` compact parts by recursive
+// weighted-median splits along the widest of x, y and heading * kYawScaleM. groups <= idx.size().
+void SplitIntoGroups(const ParticleSet& p, std::span<const double> w, std::vector<uint32_t> idx, int groups,
+                     double mean_yaw, std::vector<std::vector<uint32_t>>& out) {
+  if (groups <= 1 || idx.size() <= 1) {
+    out.push_back(std::move(idx));
+    return;
+  }
+  double total = 0.0;
+  for (uint32_t i : idx) total += w[i];
+  const bool weightless = !(total > 0.0);
+  auto wt = [&](uint32_t i) { return weightless ? 1.0 : w[i]; };
+  if (weightless) total = static_cast<double>(idx.size());
+  auto coord = [&](uint32_t i, int axis) {
+    return axis == 0 ? p.x_m[i]
+                     : axis == 1 ? p.y_m[i] : kYawScaleM * std::remainder(p.yaw_rad[i] - mean_yaw, 2.0 * std::numbers::pi);
+  };
+  int axis = 0;
+  double widest = -1.0;
+  for (int a = 0; a < 3; ++a) {
+    double m = 0.0, m2 = 0.0;
+    for (uint32_t i : idx) {
+      const double c = coord(i, a);
+      m += wt(i) * c;
+      m2 += wt(i) * c * c;
+    }
+    m /= total;
+    const double var = m2 / total - m * m;
+    if (var > widest) widest = var, axis = a;
+  }
+  std::stable_sort(idx.begin(), idx.end(), [&](uint32_t a, uint32_t b) { return coord(a, axis) < coord(b, axis); });
+  const int g1 = groups / 2, g2 = groups - g1;
+  const double target = total * g1 / groups;
+  std::size_t split = 0;
+  double cum = 0.0;
+  while (split < idx.size() && cum + 0.5 * wt(idx[split]) < target) cum += wt(idx[split++]);
+  split = std::clamp<std::size_t>(split, static_cast<std::size_t>(g1), idx.size() - static_cast<std::size_t>(g2));
+  std::vector<uint32_t> right(idx.begin() + static_cast<std::ptrdiff_t>(split), idx.end());
+  idx.resize(split);
+  SplitIntoGroups(p, w, std::move(idx), g1, mean_yaw, out);
+  SplitIntoGroups(p, w, std::move(right), g2, mean_yaw, out);
+}
+
+// Every action's beams in one set (action a is scan a), so the casts of a decision are a few batched calls (one
+// parallel region each, which matters on a loaded machine) rather than a few per action. first_beam[a] .. [a+1].
+BeamSet AllActionBeams(const LaserGeometry& laser, std::span<const double> tilts_rad, int beams,
+                       std::vector<std::size_t>& first_beam) {
+  BeamSet all;
+  first_beam = {0};
+  for (std::size_t a = 0; a < tilts_rad.size(); ++a) {
+    const BeamSet one = ActionBeams(laser, tilts_rad[a], beams);
+    all.T_base_laser.push_back(one.T_base_laser[0]);
+    all.max_range_m = one.max_range_m;
+    for (std::size_t b = 0; b < one.size(); ++b) {
+      all.origin_base_m.push_back(one.origin_base_m[b]);
+      all.direction_base.push_back(one.direction_base[b]);
+      all.direction_laser.push_back(one.direction_laser[b]);
+      all.range_m.push_back(one.range_m[b]);
+      all.no_return.push_back(0);
+      all.label.push_back(BeamSet::kNoLabel);
+      all.stamp_s.push_back(0.0);
+      all.scan.push_back(static_cast<int32_t>(a));
+    }
+    first_beam.push_back(all.size());
+  }
+  return all;
+}
+
+// log p(z^a_j | pose p) for every source j, action a and pose p: out[(j * actions + a) * poses + p].
+std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, const BeamSet& all,
+                                         std::span<const std::size_t> first_beam, std::span<const float> z_sources,
+                                         std::size_t sources, std::span<const float> predicted, std::size_t poses) {
+  const std::size_t k = all.size(), actions = first_beam.size() - 1;
+  std::vector<double> out(sources * actions * poses, 0.0), scratch(poses * k);
+  for (std::size_t j = 0; j < sources; ++j) {
+    const BeamSet measured = Measured(all, z_sources.subspan(j * k, k));
+    model.ScoreBeams(measured, predicted, scratch);
+    for (std::size_t a = 0; a < actions; ++a)
+      for (std::size_t p = 0; p < poses; ++p) {
+        double sum_l = 0.0;
+        for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
+        out[(j * actions + a) * poses + p] = sum_l;
+      }
+  }
+  return out;
+}
+
+ParticleSet ToSet(const std::vector<Particle>& poses) {
+  ParticleSet s;
+  s.Resize(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) s.Set(i, poses[i]);
+  return s;
+}
+
+}  // namespace
+
 InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std::span<const double> weights,
                                                std::span<const ParticleCluster> clusters, const Map& map,
                                                const MeasurementModel& model, const LaserGeometry& laser,
@@ -107,157 +218,179 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
   if (!(covered > 0.0)) throw std::invalid_argument("ExpectedInformationGains: the clusters carry no weight");
   result.covered_weight = fast ? covered : 1.0;
 
-  // Source poses: the centres of the heaviest clusters.
-  ParticleSet source_poses;
-  source_poses.Resize(sources);
-  for (std::size_t j = 0; j < sources; ++j) source_poses.Set(j, ClusterCentrePose(particles, weights, clusters[j], map));
-  // Renormalised source weights w(I_j).
+  // Source poses (the centres of the heaviest clusters) and their renormalised weights w(I_j).
+  std::vector<Particle> source_list;
+  for (std::size_t j = 0; j < sources; ++j) source_list.push_back(ClusterCentrePose(particles, weights, clusters[j], map));
+  const ParticleSet source_poses = ToSet(source_list);
   std::vector<double> source_w(sources);
   for (std::size_t j = 0; j < sources; ++j) source_w[j] = clusters[j].weight / result.source_weight;
 
-  // Prior entropy and, for kFast, the groups: their casting poses, W_g and S_g = sum w log w (weights
-  // renormalised over the covered clusters).
-  std::vector<double> W, S;
-  ParticleSet group_poses;
-  if (fast) {
-    std::vector<Particle> poses;
-    for (std::size_t k = 0; k < side; ++k) {
-      const ParticleCluster& cl = clusters[k];
-      const double wk = cl.weight / covered;
-      const int groups = static_cast<int>(std::clamp<double>(std::round(params.particle_casts * wk), 1.0,
-                                                             static_cast<double>(cl.indices.size())));
-      if (groups == 1) {
-        double s = 0.0;
-        for (uint32_t i : cl.indices) s += XLogX(weights[i] / covered);
-        poses.push_back(ClusterCentrePose(particles, weights, cl, map));
-        W.push_back(wk);
-        S.push_back(s);
-        result.entropy_nats -= s;
-        continue;
-      }
-      // Runs of the cluster's particles in the order of their heading about the cluster's mean heading (at the
-      // ranges that matter, a few degrees of heading move a beam's end more than the cluster's width does), each
-      // about wk / groups of weight (by count when weightless).
-      std::vector<uint32_t> order(cl.indices.begin(), cl.indices.end());
-      std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-        return std::remainder(particles.yaw_rad[a] - cl.mean_yaw_rad, 2.0 * std::numbers::pi) <
-               std::remainder(particles.yaw_rad[b] - cl.mean_yaw_rad, 2.0 * std::numbers::pi);
-      });
-      const bool weightless = !(cl.weight > 0.0);
-      const double total = weightless ? static_cast<double>(cl.indices.size()) : cl.weight;
-      double cum = 0.0;
-      std::size_t at = 0;
-      for (int g = 0; g < groups && at < order.size(); ++g) {
-        const double end = total * (g + 1) / groups, mid = total * (g + 0.5) / groups;
-        double wg = 0.0, s = 0.0;
-        std::size_t rep = order[at];
-        bool rep_set = false;
-        while (at < order.size() && (cum < end || g == groups - 1)) {
-          const uint32_t i = order[at++];
-          const double wi = weightless ? 1.0 : weights[i];
-          if (!rep_set && cum + wi >= mid) {
-            rep = i;
-            rep_set = true;
-          }
-          cum += wi;
-          wg += weights[i] / covered;
-          s += XLogX(weights[i] / covered);
-        }
-        poses.push_back(particles.Get(rep));
-        W.push_back(wg);
-        S.push_back(s);
-        result.entropy_nats -= s;
-      }
-    }
-    group_poses.Resize(poses.size());
-    for (std::size_t g = 0; g < poses.size(); ++g) group_poses.Set(g, poses[g]);
-  } else {
-    for (double w : weights) result.entropy_nats -= XLogX(w);
-  }
-  std::vector<double> log_w;  // kExact: log w[i], -inf for 0
-  if (!fast) {
-    log_w.resize(weights.size());
-    for (std::size_t i = 0; i < weights.size(); ++i)
-      log_w[i] = weights[i] > 0.0 ? std::log(weights[i]) : -std::numeric_limits<double>::infinity();
-  }
+  std::vector<std::size_t> first_beam;
+  const BeamSet all = AllActionBeams(laser, tilts_rad, params.beams_per_action, first_beam);
+  const std::size_t k = all.size(), actions = tilts_rad.size();
+  const double kInf = std::numeric_limits<double>::infinity();
 
-  result.casting_poses = static_cast<int>(fast ? group_poses.size() : particles.size());
-  // Every action's beams in one set (action a is scan a), so the casts of a decision are two batched calls (one
-  // parallel region each, which matters on a loaded machine) rather than two per action.
-  BeamSet all;
-  std::vector<std::size_t> first_beam = {0};
-  for (std::size_t a = 0; a < tilts_rad.size(); ++a) {
-    const BeamSet one = ActionBeams(laser, tilts_rad[a], params.beams_per_action);
-    all.T_base_laser.push_back(one.T_base_laser[0]);
-    all.max_range_m = one.max_range_m;
-    for (std::size_t b = 0; b < one.size(); ++b) {
-      all.origin_base_m.push_back(one.origin_base_m[b]);
-      all.direction_base.push_back(one.direction_base[b]);
-      all.direction_laser.push_back(one.direction_laser[b]);
-      all.range_m.push_back(one.range_m[b]);
-      all.no_return.push_back(0);
-      all.label.push_back(BeamSet::kNoLabel);
-      all.stamp_s.push_back(0.0);
-      all.scan.push_back(static_cast<int32_t>(a));
-    }
-    first_beam.push_back(all.size());
-  }
-  const std::size_t k = all.size();
   auto t0 = Clock::now();
-  // The hypothetical measurements z^a_j from the source centres, and the predictions they are scored against.
+  // The hypothetical measurements z^a_j from the source centres.
   std::vector<float> z_sources(sources * k, 0.0f);
   model.PredictRanges(all, source_poses, z_sources);
-  const ParticleSet& targets = fast ? group_poses : particles;
-  std::vector<float> predicted(targets.size() * k, 0.0f);
-  model.PredictRanges(all, targets, predicted);
-  result.rays += static_cast<long long>((sources + targets.size()) * k);
+  result.rays += static_cast<long long>(sources * k);
   result.casting_ms += MsSince(t0);
+  std::vector<double> expected_entropy(actions, 0.0);
 
-  t0 = Clock::now();
-  const std::size_t poses = targets.size();
-  std::vector<double> expected_entropy(tilts_rad.size(), 0.0);
-  std::vector<double> scratch(predicted.size()), log_l(poses);
-  for (std::size_t j = 0; j < sources; ++j) {
-    const BeamSet measured = Measured(all, std::span<const float>(z_sources.data() + j * k, k));
-    model.ScoreBeams(measured, predicted, scratch);
-    for (std::size_t a = 0; a < tilts_rad.size(); ++a) {
-      for (std::size_t p = 0; p < poses; ++p) {
-        double sum_l = 0.0;
-        for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
-        log_l[p] = sum_l;
-      }
-      double h = 0.0;
-      if (fast) {
-        // log p(z | a) = log sum_g W_g p(z | r_g); a_g = log p(z | r_g) - log p(z | a).
-        double top = -std::numeric_limits<double>::infinity();
-        for (std::size_t c = 0; c < W.size(); ++c)
-          if (W[c] > 0.0) top = std::max(top, log_l[c]);
+  if (!fast) {
+    for (double w : weights) result.entropy_nats -= XLogX(w);
+    std::vector<double> log_w(weights.size());
+    for (std::size_t i = 0; i < weights.size(); ++i) log_w[i] = weights[i] > 0.0 ? std::log(weights[i]) : -kInf;
+    const std::size_t poses = particles.size();
+    t0 = Clock::now();
+    std::vector<float> predicted(poses * k, 0.0f);
+    model.PredictRanges(all, particles, predicted);
+    result.rays += static_cast<long long>(poses * k);
+    result.casting_ms += MsSince(t0);
+    result.casting_poses = static_cast<int>(poses);
+    t0 = Clock::now();
+    const std::vector<double> log_l = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, poses);
+    for (std::size_t j = 0; j < sources; ++j)
+      for (std::size_t a = 0; a < actions; ++a) {
+        const double* l = log_l.data() + (j * actions + a) * poses;
+        double top = -kInf;
+        for (std::size_t i = 0; i < poses; ++i) top = std::max(top, l[i] + log_w[i]);
         double sum = 0.0;
-        for (std::size_t c = 0; c < W.size(); ++c)
-          if (W[c] > 0.0) sum += W[c] * std::exp(log_l[c] - top);
+        for (std::size_t i = 0; i < poses; ++i) sum += std::exp(l[i] + log_w[i] - top);
         const double log_z = top + std::log(sum);
-        for (std::size_t c = 0; c < W.size(); ++c) {
-          if (!(W[c] > 0.0)) continue;
-          const double e = log_l[c] - log_z;
-          h -= std::exp(e) * (W[c] * e + S[c]);
-        }
-      } else {
-        double top = -std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < poses; ++i) top = std::max(top, log_l[i] + log_w[i]);
-        double sum = 0.0;
-        for (std::size_t i = 0; i < poses; ++i) sum += std::exp(log_l[i] + log_w[i] - top);
-        const double log_z = top + std::log(sum);
-        // h = -sum pi log pi with log pi = l - log_z.
+        double h = 0.0;  // -sum pi log pi, log pi = l + log w - log_z
         for (std::size_t i = 0; i < poses; ++i) {
-          const double l = log_l[i] + log_w[i] - log_z;
-          if (std::isfinite(l)) h -= std::exp(l) * l;
+          const double lp = l[i] + log_w[i] - log_z;
+          if (std::isfinite(lp)) h -= std::exp(lp) * lp;
         }
+        expected_entropy[a] += source_w[j] * h;
       }
-      expected_entropy[a] += source_w[j] * h;
+    result.scoring_ms += MsSince(t0);
+  } else {
+    // Groups: each covered cluster gets about particle_casts * w(I_k) of them (at least one), compact in position
+    // and heading; a group's cast is from its weighted mean pose (z on the map surface).
+    std::vector<Group> groups;
+    std::vector<Particle> group_pose_list;
+    for (std::size_t c = 0; c < side; ++c) {
+      const ParticleCluster& cl = clusters[c];
+      const double wk = cl.weight / covered;
+      const int n = static_cast<int>(std::clamp<double>(std::round(params.particle_casts * wk), 1.0,
+                                                        static_cast<double>(cl.indices.size())));
+      std::vector<std::vector<uint32_t>> parts;
+      SplitIntoGroups(particles, weights, cl.indices, n, cl.mean_yaw_rad, parts);
+      for (auto& members : parts) {
+        Group g;
+        for (uint32_t i : members) {
+          g.W += weights[i] / covered;
+          g.S += XLogX(weights[i] / covered);
+        }
+        result.entropy_nats -= g.S;
+        if (members.size() == 1) {
+          group_pose_list.push_back(particles.Get(members.front()));  // a group of one is cast exactly
+        } else {
+          ParticleCluster as_cluster;
+          as_cluster.indices = members;
+          group_pose_list.push_back(ClusterCentrePose(particles, weights, as_cluster, map));
+        }
+        g.members = std::move(members);
+        groups.push_back(std::move(g));
+      }
     }
+    const std::size_t G = groups.size();
+    t0 = Clock::now();
+    std::vector<float> predicted(G * k, 0.0f);
+    model.PredictRanges(all, ToSet(group_pose_list), predicted);
+    result.rays += static_cast<long long>(G * k);
+    result.casting_ms += MsSince(t0);
+    t0 = Clock::now();
+    const std::vector<double> log_lg = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, G);
+    // Pass 1: the posterior mass each group takes, weighted by its source, for every (source, action). A group
+    // whose mass reaches refine_mass somewhere is where sharing one likelihood among its members would flatten
+    // a sharp posterior most (the entropy error of a group is at most its mass times log of its size).
+    std::vector<double> importance(G, 0.0);
+    for (std::size_t j = 0; j < sources; ++j)
+      for (std::size_t a = 0; a < actions; ++a) {
+        const double* l = log_lg.data() + (j * actions + a) * G;
+        double top = -kInf;
+        for (std::size_t g = 0; g < G; ++g)
+          if (groups[g].W > 0.0) top = std::max(top, l[g] + std::log(groups[g].W));
+        double sum = 0.0;
+        for (std::size_t g = 0; g < G; ++g)
+          if (groups[g].W > 0.0) sum += std::exp(l[g] + std::log(groups[g].W) - top);
+        const double log_z = top + std::log(sum);
+        for (std::size_t g = 0; g < G; ++g)
+          if (groups[g].W > 0.0 && groups[g].members.size() > 1)
+            importance[g] = std::max(importance[g], source_w[j] * std::exp(l[g] + std::log(groups[g].W) - log_z));
+      }
+    result.scoring_ms += MsSince(t0);
+    // Refinement: the most important groups (down to refine_mass, up to refine_max_particles particles in all)
+    // are cast from every member, so that their posterior is exact.
+    std::vector<uint32_t> by_importance(G);
+    for (std::size_t g = 0; g < G; ++g) by_importance[g] = static_cast<uint32_t>(g);
+    std::stable_sort(by_importance.begin(), by_importance.end(),
+                     [&](uint32_t a, uint32_t b) { return importance[a] > importance[b]; });
+    std::vector<uint8_t> refined(G, 0);
+    std::vector<uint32_t> refined_particles;
+    for (uint32_t g : by_importance) {
+      if (!(importance[g] >= params.refine_mass) || importance[g] <= 0.0) break;
+      if (refined_particles.size() + groups[g].members.size() > static_cast<std::size_t>(params.refine_max_particles))
+        continue;
+      refined[g] = 1;
+      refined_particles.insert(refined_particles.end(), groups[g].members.begin(), groups[g].members.end());
+    }
+    const std::size_t R = refined_particles.size();
+    std::vector<double> log_lr;
+    if (R > 0) {
+      std::vector<Particle> list;
+      for (uint32_t i : refined_particles) list.push_back(particles.Get(i));
+      t0 = Clock::now();
+      std::vector<float> predicted_r(R * k, 0.0f);
+      model.PredictRanges(all, ToSet(list), predicted_r);
+      result.rays += static_cast<long long>(R * k);
+      result.casting_ms += MsSince(t0);
+      t0 = Clock::now();
+      log_lr = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted_r, R);
+      result.scoring_ms += MsSince(t0);
+    }
+    result.refined_particles = static_cast<int>(R);
+    result.casting_poses = static_cast<int>(G + R);
+    t0 = Clock::now();
+    std::vector<double> log_wr(R);
+    for (std::size_t r = 0; r < R; ++r) {
+      const double w = weights[refined_particles[r]] / covered;
+      log_wr[r] = w > 0.0 ? std::log(w) : -kInf;
+    }
+    for (std::size_t j = 0; j < sources; ++j)
+      for (std::size_t a = 0; a < actions; ++a) {
+        const double* l = log_lg.data() + (j * actions + a) * G;
+        const double* lr = R > 0 ? log_lr.data() + (j * actions + a) * R : nullptr;
+        // log p(z | a) = log (sum over unrefined groups W_g p(z | r_g) + sum over refined particles w_i p(z | x_i)).
+        double top = -kInf;
+        for (std::size_t g = 0; g < G; ++g)
+          if (!refined[g] && groups[g].W > 0.0) top = std::max(top, l[g] + std::log(groups[g].W));
+        for (std::size_t r = 0; r < R; ++r) top = std::max(top, lr[r] + log_wr[r]);
+        double sum = 0.0;
+        for (std::size_t g = 0; g < G; ++g)
+          if (!refined[g] && groups[g].W > 0.0) sum += std::exp(l[g] + std::log(groups[g].W) - top);
+        for (std::size_t r = 0; r < R; ++r) sum += std::exp(lr[r] + log_wr[r] - top);
+        const double log_z = top + std::log(sum);
+        double h = 0.0;
+        // An unrefined group: sum_{i in g} pi_i log pi_i = e^(a_g) (W_g a_g + S_g), a_g = log p(z | r_g) - log_z.
+        for (std::size_t g = 0; g < G; ++g) {
+          if (refined[g] || !(groups[g].W > 0.0)) continue;
+          const double e = l[g] - log_z;
+          h -= std::exp(e) * (groups[g].W * e + groups[g].S);
+        }
+        for (std::size_t r = 0; r < R; ++r) {
+          const double lp = lr[r] + log_wr[r] - log_z;
+          if (std::isfinite(lp)) h -= std::exp(lp) * lp;
+        }
+        expected_entropy[a] += source_w[j] * h;
+      }
+    result.scoring_ms += MsSince(t0);
   }
-  result.scoring_ms += MsSince(t0);
-  for (std::size_t a = 0; a < tilts_rad.size(); ++a)
+  for (std::size_t a = 0; a < actions; ++a)
     result.actions.push_back({tilts_rad[a], expected_entropy[a], result.entropy_nats - expected_entropy[a]});
   return result;
 }

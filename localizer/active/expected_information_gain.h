@@ -10,16 +10,21 @@
 // MeasurementModel (PredictRanges + ScoreBeams, with its tempering scale), so the gain sees what the update will.
 //
 // Modes: kExact casts the beams of every action from every particle (N x beams x actions rays) and scores every
-// source measurement against every particle. kFast shares casts: the particles of a cluster are split into
-// groups (a cluster gets about particle_casts * w(I_k) of them, at least one; contiguous runs of its particles
-// by weight), and every particle of group g takes the likelihood of the group's representative r_g (the cluster
-// centre when the cluster is one group, else the particle at the middle of the run's weight):
-// p(z | x[i]) ~ p(z | r_g(i)). The sum over a group's particles is then closed-form,
-//   sum_{i in g} pi_i log pi_i = e^(a_g) (W_g a_g + S_g),  a_g = log p(z | r_g) - log p(z | a),  S_g = sum w log w,
-// so the cost is sources x groups x beams per action, bounded whatever N. With one particle per cluster it is
-// the exact mode. Both use at most max_source_clusters sources (the heaviest; their weights renormalised) and the
-// fast mode at most max_clusters particle-side clusters (the heaviest; the rest of the weight is left out and
-// reported as `covered_weight` < 1).
+// source measurement against every particle. kFast shares casts and refines where it matters:
+//  1. the particles of a cluster are split into groups (a cluster gets about particle_casts * w(I_k) of them, at
+//     least one), compact in x, y and heading (recursive weighted-median splits); every particle of group g takes
+//     the likelihood of a cast from the group's weighted mean pose r_g: p(z | x[i]) ~ p(z | r_g(i)). The sum over
+//     a group's particles is then closed-form, sum_{i in g} pi_i log pi_i = e^(a_g) (W_g a_g + S_g),
+//     a_g = log p(z | r_g) - log p(z | a), S_g = sum w log w;
+//  2. sharing a likelihood flattens the posterior inside a group, and with a sharp many-beam likelihood that
+//     error is large exactly where the posterior concentrates (near each source). So the groups whose posterior
+//     mass, weighted by the source's weight, reaches refine_mass for some (source, action) are cast again from
+//     every member (at most refine_max_particles particles in all, the most important groups first), and their
+//     particles enter the sums exactly. An unrefined group of mass pi_g errs by at most pi_g log |g| nats.
+// The cost is bounded whatever N (particle_casts + refine_max_particles poses). refine_mass 0 with
+// refine_max_particles >= N is the exact mode. Both modes use at most max_source_clusters sources (the heaviest;
+// their weights renormalised) and the fast mode at most max_clusters particle-side clusters (the heaviest; the
+// rest of the weight is left out and reported as `covered_weight` < 1).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -56,7 +61,9 @@ struct InformationGainParams {
   int beams_per_action = 30;
   int max_source_clusters = 16;  // clusters whose centres give the hypothetical measurements
   int max_clusters = 2048;       // kFast: particle-side clusters evaluated
-  int particle_casts = 256;      // kFast: groups (casting poses) over the particle side, about; >= 1
+  int particle_casts = 96;       // kFast: groups (casting poses) over the particle side, about; >= 1
+  double refine_mass = 0.01;      // kFast: groups of at least this source-weighted posterior mass are refined
+  int refine_max_particles = 256; // kFast: particles cast one by one in the refinement, at most; >= 0
   void ValidateOrThrow() const;
 };
 
@@ -72,7 +79,8 @@ struct InformationGainResult {
   int source_clusters = 0;
   double source_weight = 0.0;   // weight of the source clusters before renormalising
   double covered_weight = 1.0;  // weight of the particles the sums run over (kFast may leave light clusters out)
-  int casting_poses = 0;        // poses the particle side was cast from (kFast: groups; kExact: particles)
+  int casting_poses = 0;        // poses the particle side was cast from (kFast: groups + refined; kExact: N)
+  int refined_particles = 0;    // kFast: particles of the refined groups
   long long rays = 0;           // ray casts done
   double casting_ms = 0.0, scoring_ms = 0.0;
 };

@@ -129,7 +129,59 @@ void ClusteringParams::ValidateOrThrow() const {
     throw InputError("", 0, "max_diameter_m", "must be a finite number > 0");
   if (!(cell_m > 0.0) || cell_m > max_diameter_m / std::sqrt(3.0) * (1.0 + 1e-12))
     throw InputError("", 0, "cell_m", "must be in (0, max_diameter_m / sqrt(3)]");
+  if (max_qt_cells < 1) throw InputError("", 0, "max_qt_cells", "must be >= 1");
 }
+
+namespace {
+
+// Weight, weighted centroid and circular mean heading of a cluster's particles (plain means when weightless).
+void FinishCluster(const ParticleSet& particles, std::span<const double> weights, ParticleCluster& cluster) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double w_sum = 0.0, ys = 0.0, yc = 0.0;
+  for (uint32_t i : cluster.indices) {
+    sum += weights[i] * Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
+    w_sum += weights[i];
+    ys += weights[i] * std::sin(particles.yaw_rad[i]);
+    yc += weights[i] * std::cos(particles.yaw_rad[i]);
+  }
+  cluster.weight = w_sum;
+  if (w_sum > 0.0) {
+    cluster.centroid_m = sum / w_sum;
+  } else {
+    ys = yc = 0.0;
+    cluster.centroid_m.setZero();
+    for (uint32_t i : cluster.indices) {
+      cluster.centroid_m += Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
+      ys += std::sin(particles.yaw_rad[i]);
+      yc += std::cos(particles.yaw_rad[i]);
+    }
+    cluster.centroid_m /= static_cast<double>(cluster.indices.size());
+  }
+  cluster.mean_yaw_rad = std::atan2(ys, yc);
+}
+
+// The grid partition of a sparse set: every occupied cube of side max_diameter_m / sqrt(3) (its diagonal is the
+// diameter) is one cluster, in the order of first occupation before the sort by weight.
+std::vector<ParticleCluster> GridClusters(const ParticleSet& particles, std::span<const double> weights,
+                                          const ClusteringParams& params) {
+  const double side_m = params.max_diameter_m / std::sqrt(3.0) * (1.0 - 1e-9);
+  auto bin = [&](double v) { return static_cast<int64_t>(std::floor(v / side_m)); };
+  std::unordered_map<CellKey, uint32_t> index_of;
+  index_of.reserve(particles.size() / 2 + 1);
+  std::vector<ParticleCluster> clusters;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const CellKey key = KeyOf(bin(particles.x_m[i]), bin(particles.y_m[i]), bin(particles.z_m[i]));
+    auto [it, inserted] = index_of.try_emplace(key, static_cast<uint32_t>(clusters.size()));
+    if (inserted) clusters.emplace_back();
+    clusters[it->second].indices.push_back(static_cast<uint32_t>(i));
+  }
+  for (ParticleCluster& c : clusters) FinishCluster(particles, weights, c);
+  std::stable_sort(clusters.begin(), clusters.end(),
+                   [](const ParticleCluster& a, const ParticleCluster& b) { return a.weight > b.weight; });
+  return clusters;
+}
+
+}  // namespace
 
 std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std::span<const double> weights,
                                               const ClusteringParams& params) {
@@ -137,6 +189,7 @@ std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std:
     throw std::invalid_argument("ClusterParticles: one weight per particle expected");
   BallIndex index(particles, weights, params);
   std::vector<Cell>& cells = index.cells();
+  if (cells.size() > static_cast<std::size_t>(params.max_qt_cells)) return GridClusters(particles, weights, params);
   // Max-heap of (score, -key) per cell; a popped entry is re-scored and accepted only when still the best.
   struct Entry {
     BallScore score;
@@ -177,27 +230,7 @@ std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std:
     }
     ParticleCluster cluster;
     cluster.indices = index.Take(centre);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double w_sum = 0.0, ys = 0.0, yc = 0.0;
-    for (uint32_t i : cluster.indices) {
-      sum += weights[i] * Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
-      w_sum += weights[i];
-      ys += weights[i] * std::sin(particles.yaw_rad[i]);
-      yc += weights[i] * std::cos(particles.yaw_rad[i]);
-    }
-    cluster.weight = w_sum;
-    if (w_sum > 0.0) {
-      cluster.centroid_m = sum / w_sum;
-    } else {
-      ys = yc = 0.0;
-      for (uint32_t i : cluster.indices) {
-        cluster.centroid_m += Eigen::Vector3d(particles.x_m[i], particles.y_m[i], particles.z_m[i]);
-        ys += std::sin(particles.yaw_rad[i]);
-        yc += std::cos(particles.yaw_rad[i]);
-      }
-      cluster.centroid_m /= static_cast<double>(cluster.indices.size());
-    }
-    cluster.mean_yaw_rad = std::atan2(ys, yc);
+    FinishCluster(particles, weights, cluster);
     clusters.push_back(std::move(cluster));
     // The cell's own ball may still hold free particles (the shifted ball missed them): score it again later.
     if (cells[top.cell].free > 0) heap.push({index.Score(cell_centre), top.key, top.cell});

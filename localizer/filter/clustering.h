@@ -10,6 +10,10 @@
 // its own cell's centre, so every particle ends in a cluster. Cost: each candidate evaluation visits the cells
 // overlapping one ball (27 at cell_m = max_diameter_m / 2), so the time is O(N) times a constant set by the
 // particle density, with no N^2 term (bench: `simloc bench active`). Deterministic (ties broken by cell key).
+// Sparse sets (a global set spread over a whole campus: more than max_qt_cells occupied cells) are partitioned
+// by a grid instead, every occupied cube of side max_diameter_m / sqrt(3) one cluster: the same diameter
+// guarantee, one hashing pass (O(N), bounded time at 500,000 particles), but more and smaller clusters than the
+// greedy balls would make, which matters little while the particles are spread out.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +29,7 @@ namespace simloc {
 struct ClusteringParams {
   double max_diameter_m = 1.0;
   double cell_m = 0.5;  // candidate spacing; must be in (0, max_diameter_m / sqrt(3)]
+  int max_qt_cells = 16384;  // more occupied cells of cell_m than this: the grid partition; >= 1
   void ValidateOrThrow() const;
 };
 

@@ -1,10 +1,12 @@
-# Active-MCL paper, Fig. 3 (the active line) and the histogram of chosen tilts: the active policy's tracking runs
-# on the campus loop, the same seeds as active_fig3.yaml's passive tilts. Tilt sign: positive is DOWN.
-#   simloc sweep scenarios/sweeps/active_fig3_active.yaml --out runs/sweeps/active_fig3_active --jobs 2
+# The active line and chosen-tilt histogram of active_fig3.yaml (docs/active.md): campus_active_tracking, the default action set
+# (11 tilts, 20 deg up (-20) to 10 deg down (+10) in 3 deg steps; positive tilts the beam DOWN), the same seeds.
+#   scripts/experiments/active_fig3.sh scenarios/sweeps/active_fig3.yaml   (runs both sweeps, then the Fig. 3 view)
 name: active_fig3_active
 scenarios: [campus_active_tracking]
+configurations:
+  - {name: active, set: {}}
 seeds: 1-10
-timeout_s: 14400
+timeout_s: 28800
 metrics:
   position_error_mean_m: position_error_m.mean
   position_error_max_m: position_error_m.max

@@ -1,36 +1,21 @@
 #!/usr/bin/env bash
-# Fig. 4 of the active-MCL paper: global localization on the campus, R (share of particles within 1 m of the
-# truth) against the resampling step, active against passive (level laser), mean and band over seeds; a Welch
-# t-test on the steps until R >= 0.9 and on the area under R, and the histogram of the chosen tilts.
-# Full size (the issue's): 500,000 particles on 5 seeds and 100,000 on 20 seeds:
-#   scripts/experiments/active_fig4.sh --particles 500000 --seeds 1-5 --out runs/active_fig4_500k
-#   scripts/experiments/active_fig4.sh --particles 100000 --seeds 1-20 --out runs/active_fig4_100k
-# Reduced (what docs/active.md reports): --base campus_global_fast --seeds 1-4 (20,000 particles, 30 x 20 m).
-# Map from scans: --map-file FILE (see active_fig3.sh).
+# Fig. 4 of the active-MCL paper, a thin wrapper: runs the sweeps (SWEEP_FILE and its _active twin, into OUT/passive and OUT/active; resumable),
+# then adds what the sweep does not compute: the steps until R >= 0.9 and the area under R per seed with Welch
+# t-tests, R per resampling step (mean, min-max band) and the chosen-tilt histogram (OUT/fig4_summary.md/.json,
+# fig4.png, fig4_hist.png). Tilt sign: positive tilts the beam plane down.
+#   scripts/experiments/active_fig4.sh [SWEEP_FILE] [OUT]
+# Full size: active_fig4.yaml (100,000 particles, 20 seeds) and active_fig4_500k.yaml (500,000, 5 seeds).
+# Reduced (default; docs/active.md): scenarios/sweeps/active_fig4_fast.yaml into runs/sweeps/active_fig4_fast.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-source scripts/experiments/active_lib.sh
-
-seeds="1-20"
-base="campus_global"
-particles=""
-map_file=""
-out="runs/active_fig4"
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --seeds) seeds="$2"; shift 2 ;;
-    --base) base="$2"; shift 2 ;;
-    --particles) particles="$2"; shift 2 ;;
-    --map-file) map_file="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    *) echo "usage: $0 [--seeds 1-20] [--base campus_global] [--particles N] [--map-file F] [--out DIR]" >&2; exit 2 ;;
-  esac
+sweep="${1:-scenarios/sweeps/active_fig4_fast.yaml}"
+out="${2:-runs/sweeps/$(basename "$sweep" .yaml)}"
+# The passive sweep and its _active twin (a --set cannot swap the algorithm mapping, so they are two sweeps).
+for part in passive active; do
+  file="$sweep"
+  [[ $part == active ]] && file="${sweep%.yaml}_active.yaml"
+  nice -n 10 "${SIMLOC:-build/release/simloc}" sweep "$file" --out "$out/$part" --jobs "${JOBS:-2}"
+  rc=$?
+  [[ $rc -eq 2 || $rc -eq 130 ]] && exit $rc  # bad input, or stopped (rerun the same command to resume)
 done
-mkdir -p "$out/scenarios"
-seed_list=$(expand_seeds "$seeds")
-make_variant "scenarios/$base.yaml" "$out/scenarios/passive.yaml" "passive" "{kind: passive, tilt_deg: 0}" "$map_file" "$particles"
-make_variant "scenarios/${base/campus_/campus_active_}.yaml" "$out/scenarios/active.yaml" "active" "{kind: active, gain: fast}" \
-  "$map_file" "$particles"
-run_seeds "$out/scenarios/passive.yaml" "$out/passive" $seed_list || exit 2
-run_seeds "$out/scenarios/active.yaml" "$out/active" $seed_list || exit 2
-"$PYTHON" scripts/experiments/active_summary.py fig4 "$out" --map "${map_file:-exact geometry MLS}"
+/usr/bin/python3 scripts/experiments/active_summary.py fig4 "$out" --map "${MAP_LABEL:-exact geometry MLS}"

@@ -1,25 +1,19 @@
 #!/usr/bin/env bash
-# Kidnapped robot on the campus (scenarios/campus_active_kidnap.yaml): the robot is teleported mid-run; the time
-# from the teleport to `tracking` again (the localizer's own status, after it first said `lost`) and to R >= 0.9
-# (ground truth), active against passive (level laser), every seed.
-# Full size: scripts/experiments/active_kidnap.sh --seeds 1-10 --out runs/active_kidnap
+# Kidnapped robot on the campus, a thin wrapper: runs scenarios/sweeps/active_kidnap.yaml and active_kidnap_active.yaml (the robot teleported
+# at 60 s; passive level laser against active), then the time from the teleport to `tracking` again and to
+# R >= 0.9 per seed with a Welch t-test (OUT/kidnap_summary.md/.json).
+#   scripts/experiments/active_kidnap.sh [SWEEP_FILE] [OUT]
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-source scripts/experiments/active_lib.sh
-
-seeds="1-10"
-out="runs/active_kidnap"
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --seeds) seeds="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    *) echo "usage: $0 [--seeds 1-10] [--out DIR]" >&2; exit 2 ;;
-  esac
+sweep="${1:-scenarios/sweeps/active_kidnap.yaml}"
+out="${2:-runs/sweeps/$(basename "$sweep" .yaml)}"
+# The passive sweep and its _active twin (a --set cannot swap the algorithm mapping, so they are two sweeps).
+for part in passive active; do
+  file="$sweep"
+  [[ $part == active ]] && file="${sweep%.yaml}_active.yaml"
+  nice -n 10 "${SIMLOC:-build/release/simloc}" sweep "$file" --out "$out/$part" --jobs "${JOBS:-2}"
+  rc=$?
+  [[ $rc -eq 2 || $rc -eq 130 ]] && exit $rc  # bad input, or stopped (rerun the same command to resume)
 done
-mkdir -p "$out/scenarios"
-seed_list=$(expand_seeds "$seeds")
-make_variant scenarios/campus_active_kidnap.yaml "$out/scenarios/passive.yaml" passive "{kind: passive, tilt_deg: 0}"
-make_variant scenarios/campus_active_kidnap.yaml "$out/scenarios/active.yaml" active "{kind: active, gain: fast}"
-run_seeds "$out/scenarios/passive.yaml" "$out/passive" $seed_list || exit 2
-run_seeds "$out/scenarios/active.yaml" "$out/active" $seed_list || exit 2
-"$PYTHON" scripts/experiments/active_summary.py kidnap "$out" --event-s "$(sed -n 's/.*at_s: *\([0-9.]*\).*/\1/p' scenarios/campus_active_kidnap.yaml | head -1)"
+/usr/bin/python3 scripts/experiments/active_summary.py kidnap "$out" \
+  --event-s "$(sed -n 's/.*at_s: *\([0-9.]*\).*/\1/p' scenarios/campus_active_kidnap.yaml | head -1)"

@@ -1,15 +1,17 @@
 #!/usr/bin/python3
-"""Statistics and figures of the active-MCL experiments (scripts/experiments/active_*.sh).
+"""Statistics and figures of the active-MCL experiments over a `simloc sweep` folder (scripts/experiments/active_*.sh).
 
-Reads OUT/<config>/seed_N/metrics.json of every run (no seed is left out; a run whose expectations failed is
-still a result), writes OUT/summary.md, OUT/summary.json and PNG figures (gnuplot). Tilts: positive tilts the
-beam plane down (the project's convention).
+Reads OUT/*/results.csv and OUT/*/runs/<id>_s<seed>/metrics.json (OUT/passive and OUT/active, one sweep each) of every run (no seed is left out; a run whose
+expectations failed is still a result), writes OUT/<figure>_summary.md, OUT/<figure>_summary.json and PNG
+figures (gnuplot) beside the sweep's own report. Tilts: positive tilts the beam plane down (the project's
+convention). Configurations: passive_up<T>, passive_0, passive_down<T>, active (fig3); passive, active (fig4,
+kidnap).
   fig3 OUT    error against tilt (passive_tilt_T) with 95 % CI, the active mean as a line, chosen-tilt histogram
   fig4 OUT    R per resampling step (mean and band), Welch t-tests on steps to R >= 0.9 and on the area under R
   kidnap OUT  time from the teleport to `tracking` again and to R >= 0.9, Welch t-test
 """
 import argparse
-import glob
+import csv
 import json
 import math
 import os
@@ -20,17 +22,42 @@ import sys
 from scipy import stats
 
 
+def sweep_rows(out):
+    """The rows of the results.csv of every `simloc sweep` folder under OUT (OUT/passive, OUT/active), one per
+    complete run whatever its outcome, each with the folder it came from."""
+    rows = []
+    for folder in sorted(os.listdir(out)):
+        f = os.path.join(out, folder, "results.csv")
+        if os.path.exists(f):
+            with open(f) as h:
+                for row in csv.DictReader(h):
+                    row["folder"] = os.path.join(out, folder)
+                    rows.append(row)
+    return rows
+
+
 def runs(out, config):
+    """(seed, metrics, exit code) of every run of configuration `config` (its name) in sweep folder `out`, by seed.
+    A run without metrics.json (a crash) is kept with empty metrics, so no seed is dropped."""
     res = []
-    for d in sorted(glob.glob(os.path.join(out, config, "seed_*")), key=lambda p: int(p.rsplit("_", 1)[1])):
-        f = os.path.join(d, "metrics.json")
-        if not os.path.exists(f):
+    for row in sweep_rows(out):
+        if row["name"] != config:
             continue
-        with open(f) as h:
-            m = json.load(h)
-        rc = open(os.path.join(d, "exit_code")).read().strip() if os.path.exists(os.path.join(d, "exit_code")) else "?"
-        res.append((int(d.rsplit("_", 1)[1]), m, rc))
-    return res
+        f = os.path.join(row["folder"], "runs", f"{row['configuration']}_s{row['seed']}", "metrics.json")
+        m = {}
+        if os.path.exists(f):
+            with open(f) as h:
+                m = json.load(h)
+        res.append((int(row["seed"]), m, row["exit_code"] + ("" if row["outcome"] in ("success", "failed") else f" ({row['outcome']})")))
+    return sorted(res, key=lambda r: r[0])
+
+
+def tilt_of(name):
+    """passive_up15 -> -15, passive_0 -> 0, passive_down3 -> 3 (positive: down)."""
+    m = re.fullmatch(r"passive_(up|down)?(\d+(?:\.\d+)?)", name)
+    if not m:
+        return None
+    return -float(m.group(2)) if m.group(1) == "up" else float(m.group(2))
 
 
 def mean_sd_ci(xs):
@@ -97,19 +124,19 @@ plot '{data}' using 1:2 with boxes notitle
 
 def fig3(a):
     out = a.out
-    configs = sorted((os.path.basename(p) for p in glob.glob(os.path.join(out, "passive_tilt_*"))),
-                     key=lambda c: float(c[len("passive_tilt_"):]))
+    names = {row["name"] for row in sweep_rows(out)}
+    configs = sorted((n for n in names if tilt_of(n) is not None), key=tilt_of)
     rows, summary = [], {"map": a.map, "tilt_sign": "positive tilts the beam plane down", "passive": [], "active": None}
     for c in configs:
         rs = runs(out, c)
-        errs = [m["position_error_m"]["mean"] for _, m, _ in rs]
+        errs = [m["position_error_m"]["mean"] for _, m, _ in rs if m]
         mu, sd, ci = mean_sd_ci(errs)
-        tilt = float(c[len("passive_tilt_"):])
+        tilt = tilt_of(c)
         summary["passive"].append({"tilt_deg": tilt, "seeds": [s for s, _, _ in rs], "errors_m": errs,
                                    "exit_codes": [rc for _, _, rc in rs], "mean_m": mu, "sd_m": sd, "ci95_m": ci})
         rows.append((tilt, mu, sd, ci, len(errs), errs, [rc for _, _, rc in rs]))
     ars = runs(out, "active")
-    aerrs = [m["position_error_m"]["mean"] for _, m, _ in ars]
+    aerrs = [m["position_error_m"]["mean"] for _, m, _ in ars if m]
     amu, asd, aci = mean_sd_ci(aerrs)
     tilts, counts = histogram(ars)
     summary["active"] = {"seeds": [s for s, _, _ in ars], "errors_m": aerrs, "exit_codes": [rc for _, _, rc in ars],
@@ -127,9 +154,9 @@ def fig3(a):
         md += ["", f"Best passive: {best[0]:g} deg ({best[1]:.3f} m). Welch t-test active vs best passive: t = {t:.2f}, p = {p:.3g}."]
         summary["active_vs_best_passive"] = {"best_tilt_deg": best[0], "t": t, "p": p}
     md += ["", "Chosen tilts (active, all decisions of all seeds):", "", hist_md(tilts, counts)]
-    with open(os.path.join(out, "summary.md"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
-    with open(os.path.join(out, "summary.json"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     data = os.path.join(out, "fig3.dat")
     with open(data, "w") as f:
@@ -160,14 +187,14 @@ def fig4(a):
     steps, areas = {}, {}
     for c in ("passive", "active"):
         rs = runs(out, c)
-        rates = [[u.get("convergence_rate", 0.0) for u in m["per_update"] if u.get("resampled", True)] for _, m, _ in rs]
+        rates = [[u.get("convergence_rate", 0.0) for u in m["per_update"] if u.get("resampled", True)] for _, m, _ in rs if m]
         curves[c] = rates
         steps[c] = [steps_to(r, 0.9) for r in rates]
         n_min = min((len(r) for r in rates), default=0)
         areas[c] = [sum(r[:n_min]) / max(1, n_min) for r in rates]
         summary[c] = {"seeds": [s for s, _, _ in rs], "exit_codes": [rc for _, _, rc in rs],
                       "steps_to_R_0.9": steps[c], "mean_R_over_first_steps": areas[c], "first_steps": n_min,
-                      "global_success": [m["global_success"] for _, m, _ in rs]}
+                      "global_success": [m.get("global_success") for _, m, _ in rs]}
         if c == "active":
             summary[c]["tilts_deg"], summary[c]["chosen_counts"] = histogram(rs)
     n_common = min([len(r) for c in curves for r in curves[c]] or [0])
@@ -191,9 +218,9 @@ def fig4(a):
            f"Welch t-test, mean R over the first {n_common} steps (area under R), active vs passive: t = {t2:.2f}, p = {p2:.3g}.",
            "", "Chosen tilts (active, all decisions of all seeds):", "",
            hist_md(summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])]
-    with open(os.path.join(out, "summary.md"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
-    with open(os.path.join(out, "summary.json"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     plots = []
     for c in ("passive", "active"):
@@ -248,9 +275,9 @@ def kidnap(a):
     md += ["", f"Recovered (tracking again): passive {len(times['passive'])} of {len(summary['passive'])}, "
                f"active {len(times['active'])} of {len(summary['active'])}. Welch t-test on the recovery times of the "
                f"recovered seeds: t = {t:.2f}, p = {p:.3g}."]
-    with open(os.path.join(out, "summary.md"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
-    with open(os.path.join(out, "summary.json"), "w") as f:
+    with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     print("\n".join(md))
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <ctime>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -15,6 +16,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Process CPU time (all threads) [ms]: under load, the figure that wall clock hides.
+double CpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -67,7 +75,15 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     ActiveBenchCase c;
     c.particles = n;
     c.global = n > p.tracking_max_particles;
-    std::vector<double> clustering, casting, scoring, total, exact_total, covered, clusters_n, abs_err, loss;
+    std::vector<double> clustering, casting, scoring, total, exact_total, covered, clusters_n, abs_err, loss, cpu,
+        exact_cpu, refined, poses_cast;
+    const std::size_t A = tilts.size();
+    c.exact_choices.assign(A, 0);
+    c.fast_choices.assign(A, 0);
+    c.exact_gain_mean.assign(A, 0.0);
+    c.return_share.assign(A, 0.0);
+    c.ground_share.assign(A, 0.0);
+    int beam_poses = 0;
     int same = 0, compared = 0;
     double abs_err_max = 0.0;
     for (int pose = 0; pose < p.poses; ++pose) {
@@ -99,8 +115,38 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       InformationGainParams fast = p.gain;
       fast.mode = InformationGainParams::Mode::kFast;
       t0 = Clock::now();
+      double c0 = CpuMs();
       const auto rf = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, fast);
       const double decision_ms = MsSince(t0);
+      cpu.push_back(CpuMs() - c0);
+      refined.push_back(rf.refined_particles);
+      poses_cast.push_back(rf.casting_poses);
+      ++c.fast_choices[ArgMaxGain(rf.actions)];
+      if (!c.global) {
+        // What each action's beams see from the cloud's true pose: returns, and returns from the ground.
+        const Eigen::Isometry3d T_world_base = MakePose(x0, y0, z0, 0, 0, yaw0);
+        const double z_max = std::min(p.beam.max_range_m, p.laser.max_range_m);
+        for (std::size_t a = 0; a < A; ++a) {
+          const BeamSet beams = ActionBeams(p.laser, tilts[a], p.gain.beams_per_action);
+          int returns = 0, ground = 0;
+          for (std::size_t b = 0; b < beams.size(); ++b) {
+            const Eigen::Vector3d o = T_world_base * beams.origin_base_m[b];
+            const Eigen::Vector3d d = T_world_base.linear() * beams.direction_base[b];
+            const auto r = map->Cast(o, d, z_max);
+            if (!r || *r >= z_max) continue;
+            ++returns;
+            const Eigen::Vector3d hit = o + *r * d;
+            for (double g : map->GroundHeights(hit.x(), hit.y()))
+              if (hit.z() - g > -p.ground_tolerance_m && hit.z() - g < p.ground_tolerance_m) {
+                ++ground;
+                break;
+              }
+          }
+          c.return_share[a] += static_cast<double>(returns) / beams.size();
+          c.ground_share[a] += static_cast<double>(ground) / beams.size();
+        }
+        ++beam_poses;
+      }
       casting.push_back(rf.casting_ms);
       scoring.push_back(rf.scoring_ms);
       total.push_back(clustering.back() + decision_ms);
@@ -109,9 +155,13 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
         InformationGainParams exact = p.gain;
         exact.mode = InformationGainParams::Mode::kExact;
         t0 = Clock::now();
+        c0 = CpuMs();
         const auto re = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, exact);
         exact_total.push_back(clustering.back() + MsSince(t0));
+        exact_cpu.push_back(CpuMs() - c0);
         const int af = ArgMaxGain(rf.actions), ae = ArgMaxGain(re.actions);
+        ++c.exact_choices[ae];
+        for (std::size_t a = 0; a < A; ++a) c.exact_gain_mean[a] += re.actions[a].expected_gain_nats;
         same += af == ae;
         ++compared;
         loss.push_back(re.actions[ae].expected_gain_nats - re.actions[af].expected_gain_nats);
@@ -127,6 +177,16 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     c.casting_ms = Median(casting);
     c.scoring_ms = Median(scoring);
     c.total_ms = Median(total);
+    c.cpu_ms = Median(cpu);
+    c.exact_cpu_ms = Median(exact_cpu);
+    double rs = 0.0, ps = 0.0;
+    for (std::size_t i = 0; i < refined.size(); ++i) rs += refined[i], ps += poses_cast[i];
+    c.refined_particles_mean = rs / refined.size();
+    c.casting_poses_mean = ps / poses_cast.size();
+    for (std::size_t a = 0; a < A; ++a) {
+      if (compared > 0) c.exact_gain_mean[a] /= compared;
+      if (beam_poses > 0) c.return_share[a] /= beam_poses, c.ground_share[a] /= beam_poses;
+    }
     double cm = 0.0, cw = 0.0;
     for (std::size_t i = 0; i < clusters_n.size(); ++i) cm += clusters_n[i], cw += covered[i];
     c.clusters_mean = cm / clusters_n.size();

@@ -27,6 +27,7 @@ struct ActiveBenchParams {
   BeamModelParams beam;
   int exact_max_particles = 1000;  // exact mode (and the agreement) only up to this size
   int poses = 8;                   // random drivable poses; each case repeats over them
+  double ground_tolerance_m = 0.15;
   uint64_t seed = 20240611;
   void ValidateOrThrow() const;    // InputError naming the option
 };
@@ -46,6 +47,13 @@ struct ActiveBenchCase {
   double gain_abs_error_mean = -1.0;    // |fast - exact| over every action [nats]
   double gain_abs_error_max = -1.0;
   double chosen_gain_loss_mean = -1.0;  // exact gain of the exact choice minus exact gain of the fast choice
+  double cpu_ms = 0.0, exact_cpu_ms = 0.0;  // medians of the process CPU time per decision (all threads) [ms]
+  double refined_particles_mean = 0.0, casting_poses_mean = 0.0;  // of the fast mode
+  // Per action (the bench's tilts, in order): how often the exact / fast mode chose it, its mean exact gain
+  // [nats], and from the cloud's true pose the share of its beams that return and that return from the ground
+  // (a hit within ground_tolerance_m above a drivable surface of the map at the hit's x, y).
+  std::vector<int> exact_choices, fast_choices;
+  std::vector<double> exact_gain_mean, return_share, ground_share;
 };
 
 struct ActiveBenchResult {

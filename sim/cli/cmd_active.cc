@@ -35,6 +35,9 @@ struct BenchActiveOptions {
   int beams_per_action = InformationGainParams{}.beams_per_action;
   int max_source_clusters = InformationGainParams{}.max_source_clusters;
   int max_clusters = InformationGainParams{}.max_clusters;
+  int particle_casts = InformationGainParams{}.particle_casts;
+  double refine_mass = InformationGainParams{}.refine_mass;
+  int refine_max = InformationGainParams{}.refine_max_particles;
   int exact_max = 1000;
   int threads = 0;
   bool json = false;
@@ -50,6 +53,9 @@ void BenchActive(const BenchActiveOptions& o) {
   params.gain.beams_per_action = o.beams_per_action;
   params.gain.max_source_clusters = o.max_source_clusters;
   params.gain.max_clusters = o.max_clusters;
+  params.gain.particle_casts = o.particle_casts;
+  params.gain.refine_mass = o.refine_mass;
+  params.gain.refine_max_particles = o.refine_max;
   params.beam.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   params.laser.T_base_pantilt = robot.pan_tilt.T_base_pantilt;
   params.laser.T_pantilt_laser = robot.pan_tilt.T_pantilt_laser;
@@ -78,8 +84,11 @@ void BenchActive(const BenchActiveOptions& o) {
   }
   if (!o.json)
     std::printf("bench active: %s, 11 tilts -20..+10 deg (positive: beam plane down), %d beams per action, %d "
-                "threads, %d poses per size\n",
-                map_name.c_str(), o.beams_per_action, params.beam.threads, o.poses);
+                "threads, %d poses per size; fast mode: %d casts, refine mass %.3g, up to %d refined particles\n",
+                map_name.c_str(), o.beams_per_action, params.beam.threads, o.poses, o.particle_casts,
+                o.refine_mass, o.refine_max);
+  std::vector<double> tilts_deg;
+  for (int deg = -20; deg <= 10; deg += 3) tilts_deg.push_back(deg);
   auto print_case = [&](const sim::ActiveBenchCase& c) {
     if (o.json) return;
     std::printf("  %7d particles (%s, %.0f clusters): median %8.2f ms/decision = clustering %.2f + casting %.2f + "
@@ -88,11 +97,19 @@ void BenchActive(const BenchActiveOptions& o) {
                 c.casting_ms, c.scoring_ms, c.covered_weight_mean,
                 c.particles == 1000 ? (c.total_ms <= 20.0 ? "  [target <= 20 ms: met]" : "  [target <= 20 ms: MISSED]")
                                     : "");
-    if (c.exact_decisions > 0)
-      std::printf("           exact mode %.2f ms; fast picks the exact action in %.0f %% of %d decisions, |gain "
-                  "error| mean %.4f max %.4f nats, exact gain lost by the fast choice %.4f nats\n",
-                  c.exact_total_ms, 100.0 * c.same_action_share, c.exact_decisions, c.gain_abs_error_mean,
-                  c.gain_abs_error_max, c.chosen_gain_loss_mean);
+    std::printf("           CPU %.2f ms/decision (all threads, without clustering); %.0f casting poses of which %.0f "
+                "refined particles\n",
+                c.cpu_ms, c.casting_poses_mean, c.refined_particles_mean);
+    if (c.exact_decisions > 0) {
+      std::printf("           exact mode %.2f ms (CPU %.2f ms); fast picks the exact action in %.0f %% of %d decisions, "
+                  "|gain error| mean %.4f max %.4f nats, exact gain lost by the fast choice %.4f nats\n",
+                  c.exact_total_ms, c.exact_cpu_ms, 100.0 * c.same_action_share, c.exact_decisions,
+                  c.gain_abs_error_mean, c.gain_abs_error_max, c.chosen_gain_loss_mean);
+      std::printf("           tilt [deg, + down]:   exact chose  fast chose  mean exact gain [nats]  returns  ground returns\n");
+      for (std::size_t a = 0; a < c.exact_choices.size(); ++a)
+        std::printf("           %+6.1f             %8d  %10d  %22.3f  %7.2f  %14.2f\n", tilts_deg[a], c.exact_choices[a],
+                    c.fast_choices[a], c.exact_gain_mean[a], c.return_share[a], c.ground_share[a]);
+    }
     std::fflush(stdout);
   };
   const sim::ActiveBenchResult r = sim::RunActiveBench(map, params, print_case);
@@ -106,13 +123,22 @@ void BenchActive(const BenchActiveOptions& o) {
                         {"decisions", c.decisions},          {"clusters_mean", c.clusters_mean},
                         {"median_ms_per_decision", c.total_ms}, {"clustering_ms", c.clustering_ms},
                         {"casting_ms", c.casting_ms},        {"scoring_ms", c.scoring_ms},
-                        {"covered_weight_mean", c.covered_weight_mean}};
+                        {"covered_weight_mean", c.covered_weight_mean}, {"cpu_ms_per_decision", c.cpu_ms},
+                        {"casting_poses_mean", c.casting_poses_mean},
+                        {"refined_particles_mean", c.refined_particles_mean}};
     if (c.exact_decisions > 0) {
       j["exact_median_ms_per_decision"] = c.exact_total_ms;
       j["fast_same_action_share"] = c.same_action_share;
       j["fast_gain_abs_error_mean_nats"] = c.gain_abs_error_mean;
       j["fast_gain_abs_error_max_nats"] = c.gain_abs_error_max;
       j["fast_chosen_gain_loss_mean_nats"] = c.chosen_gain_loss_mean;
+      j["exact_cpu_ms_per_decision"] = c.exact_cpu_ms;
+      nlohmann::json per = nlohmann::json::array();
+      for (std::size_t a = 0; a < c.exact_choices.size(); ++a)
+        per.push_back({{"tilt_deg", tilts_deg[a]}, {"exact_chose", c.exact_choices[a]}, {"fast_chose", c.fast_choices[a]},
+                       {"exact_gain_mean_nats", c.exact_gain_mean[a]}, {"return_share", c.return_share[a]},
+                       {"ground_return_share", c.ground_share[a]}});
+      j["per_action"] = per;
     }
     results.push_back(j);
   }
@@ -122,6 +148,9 @@ void BenchActive(const BenchActiveOptions& o) {
                       {"beams_per_action", o.beams_per_action},
                       {"max_source_clusters", o.max_source_clusters},
                       {"max_clusters", o.max_clusters},
+                      {"particle_casts", o.particle_casts},
+                      {"refine_mass", o.refine_mass},
+                      {"refine_max_particles", o.refine_max},
                       {"threads", params.beam.threads},
                       {"robot", robot.name},
                       {"results", results}};
@@ -144,6 +173,11 @@ void RegisterActiveCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ct
   cmd->add_option("--max-source-clusters", opts->max_source_clusters, "clusters giving hypothetical measurements")
       ->capture_default_str();
   cmd->add_option("--max-clusters", opts->max_clusters, "fast mode: particle-side clusters")->capture_default_str();
+  cmd->add_option("--particle-casts", opts->particle_casts, "fast mode: groups (casting poses)")->capture_default_str();
+  cmd->add_option("--refine-mass", opts->refine_mass, "fast mode: posterior mass at which a group is refined")
+      ->capture_default_str();
+  cmd->add_option("--refine-max", opts->refine_max, "fast mode: refined particles at most (0: no refinement)")
+      ->capture_default_str();
   cmd->add_option("--exact-max", opts->exact_max, "run the exact mode (and the agreement) up to this many particles")
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads (0: all)")->capture_default_str();

@@ -142,6 +142,80 @@ TEST(ExpectedInformationGainTest, FastModeEqualsExactWhenEveryParticleIsItsOwnCl
     EXPECT_NEAR(a.actions[i].expected_gain_nats, b.actions[i].expected_gain_nats, 1e-9);
 }
 
+// A tracking cloud in the test room: 300 particles, 0.3 m and 5 deg, uneven weights.
+ParticleSet TrackingCloud(std::vector<double>& w, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 0.3), nyaw(0.0, 5 * kDeg);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  std::vector<Particle> ps;
+  w.clear();
+  double sum = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    ps.push_back({8.0 + n(rng), 6.0 + n(rng), 0, 0, 0, 0.4 + nyaw(rng), 0});
+    sum += (w.emplace_back(u(rng)));
+  }
+  for (double& v : w) v /= sum;
+  return MakeSet(ps);
+}
+
+double MaxAbsGainError(const InformationGainResult& a, const InformationGainResult& b) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < a.actions.size(); ++i)
+    e = std::max(e, std::abs(a.actions[i].expected_gain_nats - b.actions[i].expected_gain_nats));
+  return e;
+}
+
+TEST(ExpectedInformationGainTest, FastModeRefiningEveryGroupIsExact) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  std::vector<double> w;
+  const ParticleSet s = TrackingCloud(w, 11);
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{0.5, 0.25});
+  ASSERT_GT(clusters.size(), 2u);
+  InformationGainParams fast, exact;
+  fast.particle_casts = 16;
+  fast.refine_mass = 0.0;
+  fast.refine_max_particles = 1000;
+  exact.mode = InformationGainParams::Mode::kExact;
+  const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), fast);
+  const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+  EXPECT_GT(a.refined_particles, 250);
+  EXPECT_NEAR(a.entropy_nats, b.entropy_nats, 1e-9);
+  EXPECT_LT(MaxAbsGainError(a, b), 1e-6);
+}
+
+TEST(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
+  // The sharp tracking model (sigma 0.2 m, 30 beams): sharing one likelihood among a group's particles flattens
+  // the posterior; refining the groups that carry the posterior mass removes most of that error.
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  for (uint64_t seed : {21, 22, 23}) {
+    std::vector<double> w;
+    const ParticleSet s = TrackingCloud(w, seed);
+    const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+    InformationGainParams shared, refined, exact;
+    shared.particle_casts = refined.particle_casts = 48;
+    shared.refine_max_particles = 0;
+    refined.refine_max_particles = 120;
+    exact.mode = InformationGainParams::Mode::kExact;
+    const auto rs = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), shared);
+    const auto rr = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), refined);
+    const auto re = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+    EXPECT_EQ(rs.refined_particles, 0);
+    EXPECT_GT(rr.refined_particles, 0);
+    EXPECT_LE(rr.refined_particles, 120);
+    const double e_shared = MaxAbsGainError(rs, re), e_refined = MaxAbsGainError(rr, re);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": shared " + std::to_string(e_shared) + ", refined " +
+                 std::to_string(e_refined) + " nats");
+    EXPECT_GT(e_shared, 0.1);  // the flattening is real here
+    EXPECT_LT(e_refined, 0.5 * e_shared);
+  }
+}
+
 TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   const BeamModel model(map, BeamModelParams{});
@@ -196,6 +270,12 @@ TEST(ExpectedInformationGainTest, RejectsBadParams) {
   EXPECT_THROW(gp.ValidateOrThrow(), InputError);
   gp = InformationGainParams{};
   gp.max_clusters = 2;
+  EXPECT_THROW(gp.ValidateOrThrow(), InputError);
+  gp = InformationGainParams{};
+  gp.refine_mass = 1.5;
+  EXPECT_THROW(gp.ValidateOrThrow(), InputError);
+  gp = InformationGainParams{};
+  gp.refine_max_particles = -1;
   EXPECT_THROW(gp.ValidateOrThrow(), InputError);
   LaserGeometry g;
   g.fov_rad = 0;

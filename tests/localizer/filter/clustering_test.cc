@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -82,7 +84,9 @@ TEST(ClusteringTest, ClustersRespectTheDiameterBound) {
     for (double& x : w) x /= w_sum;
     for (const ClusteringParams& params :
          {ClusteringParams{}, ClusteringParams{1.0, 0.25}, ClusteringParams{1.0, 1.0 / std::sqrt(3.0)},
-          ClusteringParams{0.3, 0.15}, ClusteringParams{2.0, 0.7}}) {
+          ClusteringParams{0.3, 0.15}, ClusteringParams{2.0, 0.7},
+          // the grid partition of sparse sets (forced: one cell allowed for the greedy balls)
+          ClusteringParams{1.0, 0.5, 1}, ClusteringParams{0.3, 0.15, 1}}) {
       SCOPED_TRACE("set " + std::to_string(set) + " diameter " + std::to_string(params.max_diameter_m) + " cell " +
                    std::to_string(params.cell_m));
       ExpectPartitionWithinDiameter(s, w, params);
@@ -106,8 +110,33 @@ TEST(ClusteringTest, ACompactCloudIsOneCluster) {
   }
 }
 
+TEST(ClusteringTest, SparseSetsTakeTheGridPartition) {
+  // 20,000 particles spread over 200 x 200 m occupy ~20,000 cells: above max_qt_cells, so the grid partition,
+  // whose clusters are the occupied cubes of side 1 / sqrt(3) m. The same set with the cap lifted takes the balls,
+  // which gather up to a 1 m ball's worth: at most as many clusters.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 200.0);
+  ParticleSet s;
+  s.Resize(20000);
+  for (int i = 0; i < 20000; ++i) s.Set(i, Particle{u(rng), u(rng), 0, 0, 0, 0, 0});
+  const std::vector<double> w(20000, 1.0 / 20000);
+  ClusteringParams grid;
+  grid.max_qt_cells = 1000;
+  const auto g = ClusterParticles(s, w, grid);
+  std::set<std::tuple<int64_t, int64_t>> cubes;
+  const double side = 1.0 / std::sqrt(3.0) * (1.0 - 1e-9);
+  for (int i = 0; i < 20000; ++i)
+    cubes.insert({static_cast<int64_t>(std::floor(s.x_m[i] / side)), static_cast<int64_t>(std::floor(s.y_m[i] / side))});
+  EXPECT_EQ(g.size(), cubes.size());
+  ClusteringParams balls;
+  balls.max_qt_cells = 1 << 30;
+  EXPECT_LE(ClusterParticles(s, w, balls).size(), g.size());
+  ExpectPartitionWithinDiameter(s, w, grid);
+}
+
 TEST(ClusteringTest, RejectsACellTooCoarseForTheDiameter) {
   EXPECT_THROW((ClusteringParams{1.0, 0.6}.ValidateOrThrow()), InputError);
+  EXPECT_THROW((ClusteringParams{1.0, 0.5, 0}.ValidateOrThrow()), InputError);
   EXPECT_THROW((ClusteringParams{0.0, 0.1}.ValidateOrThrow()), InputError);
   EXPECT_NO_THROW((ClusteringParams{1.0, 0.5}.ValidateOrThrow()));
 }

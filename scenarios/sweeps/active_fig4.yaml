@@ -1,0 +1,20 @@
+# Active-MCL paper, Fig. 4: global localization on the campus (region 120 x 80 m), R (share of particles within
+# 1 m of the truth) per resampling step, active against passive (level laser), mean and band over seeds, and
+# the histogram of the tilts the active policy chose (docs/active.md). Tilt sign: positive tilts the beam DOWN.
+# Exact geometry MLS map. The steps until R >= 0.9 and the area under R, with Welch t-tests, are computed from
+# the runs by scripts/experiments/active_fig4.sh (which runs this sweep first).
+# Full size, 100,000 particles on 20 seeds (the 500,000 of the paper: active_fig4_500k.yaml, 5 seeds):
+#   simloc sweep scenarios/sweeps/active_fig4.yaml --out runs/sweeps/active_fig4 --jobs 2
+name: active_fig4
+scenarios: [campus_global]
+configurations:
+  - {name: passive, set: {localizer.algorithm.tilt_deg: 0}}
+seeds: 1-20
+timeout_s: 36000
+metrics:
+  global_success: global_success
+  success_update: success_update
+  converged_after_update: converged_after_update
+  position_error_mean_converged_m: position_error_m.mean_converged
+curves:
+  convergence_rate: per_update[].convergence_rate
