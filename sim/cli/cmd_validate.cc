@@ -14,6 +14,7 @@
 #include "sim/robot/robot_loader.h"
 #include "sim/evaluation/evaluation_sections.h"
 #include "sim/scenario/scenario.h"
+#include "sim/sensors/camera_sensor.h"
 #include "sim/world/world_loader.h"
 #include "sim/common/yaml_reader.h"
 
@@ -49,6 +50,14 @@ std::optional<FileKind> KindFromFolder(const std::filesystem::path& file) {
   return std::nullopt;
 }
 
+// The checks the camera makes when a run creates it (so `validate` fails where `run` would).
+void CheckCamera(const sim::RobotDescription& robot) {
+  if (!robot.camera.enabled) return;
+  const std::string source = robot.source.empty() ? std::string("robot") : robot.source;
+  sim::CameraIntrinsicsFromParams(robot.camera, source);
+  sim::CameraResponseFromParams(robot.camera).ValidateOrThrow(source);
+}
+
 // Loads one file; returns a one-line summary. Throws InputError.
 std::string Validate(const std::filesystem::path& file) {
   std::error_code ec;
@@ -70,10 +79,12 @@ std::string Validate(const std::filesystem::path& file) {
     }
     case FileKind::kRobot: {
       const sim::RobotDescription r = sim::LoadRobot(file);
+      CheckCamera(r);
       return "robot '" + r.name + "'";
     }
     case FileKind::kScenario: {
       const sim::Scenario s = sim::LoadScenario(file);
+      CheckCamera(s.robot);
       std::string summary = "scenario '" + s.name + "' (world '" + s.world.name + "', robot '" + s.robot.name +
                             "', " + sim::ControllerKindName(s.controller.kind) + ")";
       // The localizer and expectation sections too, short of building the map.

@@ -3,6 +3,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -144,6 +145,12 @@ T YamlReader::As() const {
     T value = node_.as<T>();
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(value)) FailHere("expected a finite number, got '" + node_.Scalar() + "'");
+      if (std::abs(value) > kMaxAbsNumber) {
+        FailHere("absurd magnitude '" + node_.Scalar() + "': no quantity in these files exceeds 1e9 in magnitude");
+      }
+      if (value != 0 && std::fpclassify(value) == FP_SUBNORMAL) {
+        FailHere("'" + node_.Scalar() + "' is below the smallest normal number; use 0 or a sensible value");
+      }
     }
     return value;
   } catch (const YAML::Exception&) {
@@ -186,28 +193,51 @@ SIMLOC_YAML_INSTANTIATE(bool)
 SIMLOC_YAML_INSTANTIATE(std::string)
 #undef SIMLOC_YAML_INSTANTIATE
 
+namespace {
+// A number as a short text for messages (std::to_string prints 1e-6 as 0.000001 and 1e-9 as 0.000000).
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+}  // namespace
+
 double YamlReader::GetPositive(std::string_view key) const {
   const double v = Get<double>(key);
-  if (!(v > 0)) Fail(key, "must be positive, got " + std::to_string(v));
+  if (!(v > 0)) Fail(key, "must be positive, got " + Num(v));
   return v;
 }
 
 double YamlReader::GetPositive(std::string_view key, double fallback) const {
   const double v = Get<double>(key, fallback);
-  if (!(v > 0)) Fail(key, "must be positive, got " + std::to_string(v));
+  if (!(v > 0)) Fail(key, "must be positive, got " + Num(v));
   return v;
 }
 
 double YamlReader::GetNonNegative(std::string_view key, double fallback) const {
   const double v = Get<double>(key, fallback);
-  if (!(v >= 0)) Fail(key, "must not be negative, got " + std::to_string(v));
+  if (!(v >= 0)) Fail(key, "must not be negative, got " + Num(v));
   return v;
 }
 
 double YamlReader::GetInRange(std::string_view key, double lo, double hi, double fallback) const {
   const double v = Get<double>(key, fallback);
   if (!(v >= lo && v <= hi)) {
-    Fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    Fail(key, "must be in [" + Num(lo) + ", " + Num(hi) + "], got " + Num(v));
+  }
+  return v;
+}
+
+double YamlReader::GetInRange(std::string_view key, double lo, double hi) const {
+  const std::optional<double> v = Optional<double>(key);
+  if (!v) Fail(key, "required key is missing");
+  return GetInRange(key, lo, hi, *v);
+}
+
+int YamlReader::GetIntInRange(std::string_view key, int lo, int hi, int fallback) const {
+  const int v = Get<int>(key, fallback);
+  if (v < lo || v > hi) {
+    Fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
   }
   return v;
 }

@@ -45,11 +45,17 @@ class YamlReader {
   template <typename T>
   std::optional<T> Optional(std::string_view key) const;
 
-  // Numbers with a range check: Positive (> 0), NonNegative (>= 0), InRange [lo, hi].
+  // Numbers with a range check: Positive (> 0), NonNegative (>= 0), InRange [lo, hi]. Every number read from a
+  // file is also finite, not subnormal and at most kMaxAbsNumber in magnitude (no quantity here is larger), so
+  // 1e300 or 1e-320 never reaches a consumer whatever its own range; docs/formats.md, "Value ranges".
+  static constexpr double kMaxAbsNumber = 1e9;
   double GetPositive(std::string_view key) const;
   double GetPositive(std::string_view key, double fallback) const;
   double GetNonNegative(std::string_view key, double fallback) const;
   double GetInRange(std::string_view key, double lo, double hi, double fallback) const;
+  double GetInRange(std::string_view key, double lo, double hi) const;  // required
+  // An integer in [lo, hi] (counts, pixels, beams).
+  int GetIntInRange(std::string_view key, int lo, int hi, int fallback) const;
   // A fixed-length list of numbers, e.g. `size: [1, 2, 3]`.
   Eigen::VectorXd GetVector(std::string_view key, int length) const;
   std::optional<Eigen::VectorXd> OptionalVector(std::string_view key, int length) const;

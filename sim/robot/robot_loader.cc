@@ -20,24 +20,18 @@ Eigen::Matrix3d R_body_optical() {
   return R;
 }
 
-double Positive(const YamlReader& r, std::string_view key, double current) { return r.GetPositive(key, current); }
-double NonNegative(const YamlReader& r, std::string_view key, double current) {
-  return r.GetNonNegative(key, current);
+// Every robot quantity has a physically sensible range (docs/formats.md, "Value ranges"): a body 1e300 m high
+// or a 1e-320 m wheel would reach Bullet, and 1e8 beams would fill the memory.
+double Range(const YamlReader& r, std::string_view key, double current, double lo, double hi) {
+  return r.GetInRange(key, lo, hi, current);
 }
-double Deg(const YamlReader& r, std::string_view key, double current_rad) {
-  return DegToRad(r.Get<double>(key, RadToDeg(current_rad)));
+double RangeDeg(const YamlReader& r, std::string_view key, double current_rad, double lo_deg, double hi_deg) {
+  return DegToRad(r.GetInRange(key, lo_deg, hi_deg, RadToDeg(current_rad)));
 }
-double PositiveDeg(const YamlReader& r, std::string_view key, double current_rad) {
-  return DegToRad(r.GetPositive(key, RadToDeg(current_rad)));
+int IntRange(const YamlReader& r, std::string_view key, int current, int lo, int hi) {
+  return r.GetIntInRange(key, lo, hi, current);
 }
-double NonNegativeDeg(const YamlReader& r, std::string_view key, double current_rad) {
-  return DegToRad(r.GetNonNegative(key, RadToDeg(current_rad)));
-}
-int PositiveInt(const YamlReader& r, std::string_view key, int current) {
-  const int v = r.Get<int>(key, current);
-  if (v <= 0) r.Fail(key, "must be a positive integer, got " + std::to_string(v));
-  return v;
-}
+constexpr double kMaxMountOffsetM = 10.0;  // a sensor mount further than this from the base frame is a typo
 
 // `key: {xyz: [x, y, z], rpy_deg: [roll, pitch, yaw]}`; either part may be left out to keep its current value.
 // `to_frame` post-multiplies the rotation (the camera's optical frame); the file gives the body orientation.
@@ -47,8 +41,12 @@ Eigen::Isometry3d Pose(const YamlReader& r, std::string_view key, const Eigen::I
   if (!c) return current;
   if (!c->IsMap()) r.Fail(key, "expected a mapping with xyz and/or rpy_deg");
   Eigen::Isometry3d T = current;
-  if (std::optional<Eigen::VectorXd> xyz = c->OptionalVector("xyz", 3)) T.translation() = *xyz;
+  if (std::optional<Eigen::VectorXd> xyz = c->OptionalVector("xyz", 3)) {
+    if (!(xyz->cwiseAbs().maxCoeff() <= kMaxMountOffsetM)) c->Fail("xyz", "each coordinate must be in [-10, 10] m");
+    T.translation() = *xyz;
+  }
   if (std::optional<Eigen::VectorXd> rpy = c->OptionalVector("rpy_deg", 3)) {
+    if (!(rpy->cwiseAbs().maxCoeff() <= 360.0)) c->Fail("rpy_deg", "each angle must be in [-360, 360] degrees");
     T.linear() = RotationFromRpy({DegToRad((*rpy)[0]), DegToRad((*rpy)[1]), DegToRad((*rpy)[2])}) * to_frame;
   }
   c->Finish();
@@ -58,106 +56,112 @@ Eigen::Isometry3d Pose(const YamlReader& r, std::string_view key, const Eigen::I
 void ParseBody(const YamlReader& r, BodyParams& p) {
   if (std::optional<Eigen::VectorXd> size = r.OptionalVector("size_m", 3)) {
     for (int i = 0; i < 3; ++i) {
-      if (!((*size)[i] > 0)) r.Fail("size_m", "every size must be positive");
+      if (!((*size)[i] >= 0.05 && (*size)[i] <= 10.0)) r.Fail("size_m", "every size must be in [0.05, 10] m");
     }
     p.size_m = *size;
   }
-  p.mass_kg = Positive(r, "mass_kg", p.mass_kg);
-  p.ground_clearance_m = Positive(r, "ground_clearance_m", p.ground_clearance_m);
+  p.mass_kg = Range(r, "mass_kg", p.mass_kg, 0.1, 1e4);
+  p.ground_clearance_m = Range(r, "ground_clearance_m", p.ground_clearance_m, 1e-3, 2.0);
 }
 
 void ParseWheels(const YamlReader& r, WheelParams& p) {
-  p.radius_m = Positive(r, "radius_m", p.radius_m);
-  p.width_m = Positive(r, "width_m", p.width_m);
-  p.mass_kg = Positive(r, "mass_kg", p.mass_kg);
-  p.track_m = Positive(r, "track_m", p.track_m);
-  p.wheelbase_m = Positive(r, "wheelbase_m", p.wheelbase_m);
-  p.friction = Positive(r, "friction", p.friction);
-  p.max_torque_nm = Positive(r, "max_torque_nm", p.max_torque_nm);
+  p.radius_m = Range(r, "radius_m", p.radius_m, 0.01, 2.0);
+  p.width_m = Range(r, "width_m", p.width_m, 0.005, 2.0);
+  p.mass_kg = Range(r, "mass_kg", p.mass_kg, 0.01, 1000.0);
+  p.track_m = Range(r, "track_m", p.track_m, 0.05, 10.0);
+  p.wheelbase_m = Range(r, "wheelbase_m", p.wheelbase_m, 0.01, 10.0);
+  p.friction = Range(r, "friction", p.friction, 0.01, 10.0);
+  p.max_torque_nm = Range(r, "max_torque_nm", p.max_torque_nm, 0.01, 1e5);
 }
 
 void ParseLimits(const YamlReader& r, DriveLimits& p) {
-  p.max_speed_mps = Positive(r, "max_speed_mps", p.max_speed_mps);
-  p.max_yaw_rate_rps = PositiveDeg(r, "max_yaw_rate_deg_s", p.max_yaw_rate_rps);
-  p.max_accel_mps2 = Positive(r, "max_accel_mps2", p.max_accel_mps2);
+  p.max_speed_mps = Range(r, "max_speed_mps", p.max_speed_mps, 0.01, 50.0);
+  p.max_yaw_rate_rps = RangeDeg(r, "max_yaw_rate_deg_s", p.max_yaw_rate_rps, 0.1, 3600.0);
+  p.max_accel_mps2 = Range(r, "max_accel_mps2", p.max_accel_mps2, 0.01, 100.0);
 }
 
 void ParsePanTilt(const YamlReader& r, PanTiltParams& p) {
   p.T_base_pantilt = Pose(r, "mount", p.T_base_pantilt);
   p.T_pantilt_laser = Pose(r, "laser_offset", p.T_pantilt_laser);
-  p.tilt_min_rad = Deg(r, "tilt_min_deg", p.tilt_min_rad);
-  p.tilt_max_rad = Deg(r, "tilt_max_deg", p.tilt_max_rad);
-  p.pan_min_rad = Deg(r, "pan_min_deg", p.pan_min_rad);
-  p.pan_max_rad = Deg(r, "pan_max_deg", p.pan_max_rad);
-  p.max_rate_rps = PositiveDeg(r, "max_rate_deg_s", p.max_rate_rps);
-  p.max_accel_rps2 = PositiveDeg(r, "max_accel_deg_s2", p.max_accel_rps2);
-  p.encoder_resolution_rad = NonNegativeDeg(r, "encoder_resolution_deg", p.encoder_resolution_rad);
-  p.encoder_noise_rad = NonNegativeDeg(r, "encoder_noise_deg", p.encoder_noise_rad);
+  p.tilt_min_rad = RangeDeg(r, "tilt_min_deg", p.tilt_min_rad, -180.0, 180.0);
+  p.tilt_max_rad = RangeDeg(r, "tilt_max_deg", p.tilt_max_rad, -180.0, 180.0);
+  p.pan_min_rad = RangeDeg(r, "pan_min_deg", p.pan_min_rad, -360.0, 360.0);
+  p.pan_max_rad = RangeDeg(r, "pan_max_deg", p.pan_max_rad, -360.0, 360.0);
+  p.max_rate_rps = RangeDeg(r, "max_rate_deg_s", p.max_rate_rps, 0.01, 3600.0);
+  p.max_accel_rps2 = RangeDeg(r, "max_accel_deg_s2", p.max_accel_rps2, 0.01, 1e5);
+  p.encoder_resolution_rad = RangeDeg(r, "encoder_resolution_deg", p.encoder_resolution_rad, 0.0, 10.0);
+  p.encoder_noise_rad = RangeDeg(r, "encoder_noise_deg", p.encoder_noise_rad, 0.0, 10.0);
 }
 
+// More beams than a real scanner has, times a rate, is memory: 20000 beams x 1000 Hz stays far below a GB/s.
+constexpr int kMaxLaserBeams = 20000;
+
 void ParseLaser(const YamlReader& r, LaserParams& p) {
-  p.beams = PositiveInt(r, "beams", p.beams);
-  if (p.beams < 2) r.Fail("beams", "a scan needs at least 2 beams");
+  p.beams = IntRange(r, "beams", p.beams, 2, kMaxLaserBeams);
   p.fov_rad = DegToRad(r.GetInRange("fov_deg", 1e-3, 360.0, RadToDeg(p.fov_rad)));
-  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
-  p.max_range_m = Positive(r, "max_range_m", p.max_range_m);
-  p.range_noise_m = NonNegative(r, "range_noise_m", p.range_noise_m);
+  p.rate_hz = Range(r, "rate_hz", p.rate_hz, 0.01, 1000.0);
+  p.max_range_m = Range(r, "max_range_m", p.max_range_m, 0.1, 1000.0);
+  p.range_noise_m = Range(r, "range_noise_m", p.range_noise_m, 0.0, 10.0);
   p.dropout_probability = r.GetInRange("dropout_probability", 0.0, 1.0, p.dropout_probability);
 }
 
 void ParseImu(const YamlReader& r, ImuParams& p) {
-  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
+  p.rate_hz = Range(r, "rate_hz", p.rate_hz, 0.1, 5000.0);
   p.gyro_noise_density_rps_sqrt_hz =
-      NonNegative(r, "gyro_noise_density_rad_s_sqrt_hz", p.gyro_noise_density_rps_sqrt_hz);
-  p.gyro_bias_walk_rps_sqrt_s = NonNegative(r, "gyro_bias_walk_rad_s_sqrt_s", p.gyro_bias_walk_rps_sqrt_s);
-  p.gyro_bias_initial_rps = NonNegative(r, "gyro_bias_initial_rad_s", p.gyro_bias_initial_rps);
+      Range(r, "gyro_noise_density_rad_s_sqrt_hz", p.gyro_noise_density_rps_sqrt_hz, 0.0, 1.0);
+  p.gyro_bias_walk_rps_sqrt_s = Range(r, "gyro_bias_walk_rad_s_sqrt_s", p.gyro_bias_walk_rps_sqrt_s, 0.0, 1.0);
+  p.gyro_bias_initial_rps = Range(r, "gyro_bias_initial_rad_s", p.gyro_bias_initial_rps, 0.0, 1.0);
   p.accel_noise_density_mps2_sqrt_hz =
-      NonNegative(r, "accel_noise_density_mps2_sqrt_hz", p.accel_noise_density_mps2_sqrt_hz);
-  p.accel_bias_walk_mps2_sqrt_s = NonNegative(r, "accel_bias_walk_mps2_sqrt_s", p.accel_bias_walk_mps2_sqrt_s);
-  p.accel_bias_initial_mps2 = NonNegative(r, "accel_bias_initial_mps2", p.accel_bias_initial_mps2);
-  p.attitude_time_constant_s = Positive(r, "attitude_time_constant_s", p.attitude_time_constant_s);
+      Range(r, "accel_noise_density_mps2_sqrt_hz", p.accel_noise_density_mps2_sqrt_hz, 0.0, 10.0);
+  p.accel_bias_walk_mps2_sqrt_s = Range(r, "accel_bias_walk_mps2_sqrt_s", p.accel_bias_walk_mps2_sqrt_s, 0.0, 10.0);
+  p.accel_bias_initial_mps2 = Range(r, "accel_bias_initial_mps2", p.accel_bias_initial_mps2, 0.0, 10.0);
+  p.attitude_time_constant_s = Range(r, "attitude_time_constant_s", p.attitude_time_constant_s, 0.01, 1e4);
 }
 
 void ParseOdometry(const YamlReader& r, OdometryParams& p) {
-  p.rate_hz = Positive(r, "rate_hz", p.rate_hz);
-  p.encoder_ticks_per_rev = PositiveInt(r, "encoder_ticks_per_rev", p.encoder_ticks_per_rev);
+  p.rate_hz = Range(r, "rate_hz", p.rate_hz, 0.1, 5000.0);
+  p.encoder_ticks_per_rev = IntRange(r, "encoder_ticks_per_rev", p.encoder_ticks_per_rev, 1, 10'000'000);
   p.scale_error_left = r.GetInRange("scale_error_left", -0.5, 0.5, p.scale_error_left);
   p.scale_error_right = r.GetInRange("scale_error_right", -0.5, 0.5, p.scale_error_right);
   p.track_error = r.GetInRange("track_error", -0.5, 0.5, p.track_error);
-  p.noise_per_tick = NonNegative(r, "noise_per_tick", p.noise_per_tick);
+  p.noise_per_tick = Range(r, "noise_per_tick", p.noise_per_tick, 0.0, 100.0);
 }
+
+// The same limits as the camera sensor's own check (sim/sensors/camera_sensor.cc), here with the file's line.
+constexpr int kMaxCameraPixels = 8192;
 
 void ParseCamera(const YamlReader& r, CameraParams& p) {
   p.enabled = r.Get<bool>("enabled", p.enabled);
-  p.width_px = PositiveInt(r, "width", p.width_px);
-  p.height_px = PositiveInt(r, "height", p.height_px);
-  p.hfov_rad = DegToRad(r.GetInRange("hfov_deg", 1.0, 179.0, RadToDeg(p.hfov_rad)));
+  p.width_px = IntRange(r, "width", p.width_px, 2, kMaxCameraPixels);
+  p.height_px = IntRange(r, "height", p.height_px, 2, kMaxCameraPixels);
+  p.hfov_rad = DegToRad(r.GetInRange("hfov_deg", 1.0, 170.0, RadToDeg(p.hfov_rad)));
   // Explicit intrinsics come together or not at all; 0 means "derive from hfov".
   const bool any_intrinsic = r.Has("fx") || r.Has("fy") || r.Has("cx") || r.Has("cy");
   if (any_intrinsic) {
     for (const char* key : {"fx", "fy", "cx", "cy"}) {
       if (!r.Has(key)) r.Fail(key, "fx, fy, cx and cy must be given together");
     }
-    p.fx_px = Positive(r, "fx", p.fx_px);
-    p.fy_px = Positive(r, "fy", p.fy_px);
-    p.cx_px = Positive(r, "cx", p.cx_px);
-    p.cy_px = Positive(r, "cy", p.cy_px);
+    p.fx_px = Range(r, "fx", p.fx_px, 0.01 * p.width_px, 1e6);
+    p.fy_px = Range(r, "fy", p.fy_px, 0.01 * p.height_px, 1e6);
+    p.cx_px = Range(r, "cx", p.cx_px, 0.0, p.width_px - 1.0);
+    p.cy_px = Range(r, "cy", p.cy_px, 0.0, p.height_px - 1.0);
   }
   if (std::optional<Eigen::VectorXd> d = r.OptionalVector("distortion", 5)) {
+    if (!(d->cwiseAbs().maxCoeff() <= 10.0)) r.Fail("distortion", "each coefficient must be in [-10, 10]");
     p.k1 = (*d)[0];
     p.k2 = (*d)[1];
     p.p1 = (*d)[2];
     p.p2 = (*d)[3];
     p.k3 = (*d)[4];
   }
-  p.pixel_noise = NonNegative(r, "pixel_noise", p.pixel_noise);
-  p.shot_noise = NonNegative(r, "shot_noise", p.shot_noise);
+  p.pixel_noise = Range(r, "pixel_noise", p.pixel_noise, 0.0, 100.0);
+  p.shot_noise = Range(r, "shot_noise", p.shot_noise, 0.0, 100.0);
   if (auto ae = r.OptionalChild("auto_exposure")) {
     p.auto_exposure = ae->Get<bool>("enabled", true);
     p.auto_exposure_target_mean = ae->GetInRange("target_mean", 0.02, 0.98, p.auto_exposure_target_mean);
     p.auto_exposure_lag_s = ae->GetInRange("lag_s", 0.0, 60.0, p.auto_exposure_lag_s);
-    p.auto_exposure_min = Positive(*ae, "min_exposure", p.auto_exposure_min);
-    p.auto_exposure_max = Positive(*ae, "max_exposure", p.auto_exposure_max);
+    p.auto_exposure_min = Range(*ae, "min_exposure", p.auto_exposure_min, 1e-4, 1e4);
+    p.auto_exposure_max = Range(*ae, "max_exposure", p.auto_exposure_max, 1e-4, 1e4);
     if (p.auto_exposure_max < p.auto_exposure_min) ae->Fail("max_exposure", "must not be below min_exposure");
     ae->Finish();
   }
@@ -168,7 +172,7 @@ void ParseCamera(const YamlReader& r, CameraParams& p) {
     if (p.motion_blur_samples < 2 || p.motion_blur_samples > 32) mb->Fail("samples", "must be 2..32");
     mb->Finish();
   }
-  p.rate_hz = NonNegative(r, "rate_hz", p.rate_hz);
+  p.rate_hz = Range(r, "rate_hz", p.rate_hz, 0.0, 1000.0);
   p.on_pan_tilt = r.Get<bool>("on_pan_tilt", p.on_pan_tilt);
   p.T_base_camera = Pose(r, "mount", p.T_base_camera, R_body_optical());
 }

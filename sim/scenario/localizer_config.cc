@@ -41,6 +41,17 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
       if (!std::filesystem::is_regular_file(spec.world_file))
         b.Fail("world", "unknown world '" + *world + "' (no " + spec.world_file.string() + ")");
     }
+    if (spec.world_file.empty()) {
+      // The map covers the world's bounds; the builder refuses more than 4e8 cells. Say so here, at this key
+      // (simloc validate runs this), not later as a map-builder error without a file.
+      const Eigen::AlignedBox3d box = scenario.world.Bounds();
+      const double cells = std::ceil(box.sizes().x() / spec.cell_m) * std::ceil(box.sizes().y() / spec.cell_m);
+      if (!box.isEmpty() && cells > 4e8) {
+        b.Fail("cell_m", "a " + std::to_string(static_cast<long>(box.sizes().x())) + " x " +
+                             std::to_string(static_cast<long>(box.sizes().y())) + " m world at this cell size needs " +
+                             std::to_string(static_cast<long long>(cells)) + " cells (at most 4e8)");
+      }
+    }
     b.Finish();
   }
   if (auto dir = r.Optional<std::string>("cache_dir")) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -20,6 +21,17 @@ constexpr double kDegToRad = kPi / 180.0;
 constexpr long kMaxTerrainSamples = 40'000'000;  // ~160 MB of floats: refuse larger grids instead of dying
 constexpr int kMaxScatterCount = 20'000;
 constexpr int kMaxRepeat = 1000;  // boards in a shelf, pillars per side, canopy spheres, ...
+// Physically sensible ranges (docs/formats.md, "Value ranges"): a size or length is 1 mm .. 10 km, a height
+// or z is within 10 km of 0, a position within 100 km of the origin, a terrain cell 1 cm .. 100 m. An object may
+// reach at most kMaxOutsideTerrainM past the terrain's edge: the maps cover the world's bounds, so a 1e6 m box
+// would otherwise fail later, in the map builder, blaming the map's cell size.
+constexpr double kMinLengthM = 1e-3;
+constexpr double kMaxLengthM = 1e4;
+constexpr double kMaxHeightM = 1e4;
+constexpr double kMaxCoordinateM = 1e5;
+constexpr double kMinTerrainCellM = 0.01;
+constexpr double kMaxTerrainCellM = 100.0;
+constexpr double kMaxOutsideTerrainM = 100.0;
 
 const std::vector<std::string> kTextureNames = {"none",   "brick",  "concrete", "bark",   "foliage",
                                                 "grass",  "asphalt", "wood",    "carpet", "painted_wall",
@@ -53,6 +65,7 @@ Eigen::Vector3d GetColor(const YamlReader& r, std::string_view key, const Eigen:
 
 Eigen::Vector2d GetPoint2(const YamlReader& r, std::string_view key) {
   const Eigen::VectorXd v = r.GetVector(key, 2);
+  if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinateM)) r.Fail(key, "each coordinate must be in [-100000, 100000] m");
   return {v[0], v[1]};
 }
 
@@ -64,6 +77,8 @@ std::vector<Eigen::Vector2d> GetPoints2(const YamlReader& r, std::string_view ke
     const std::vector<YamlReader> xy = item.IsSequence() ? item.Items() : std::vector<YamlReader>{};
     if (xy.size() != 2) item.FailHere("expected a point [x, y]");
     points.emplace_back(xy[0].As<double>(), xy[1].As<double>());
+    if (!(points.back().cwiseAbs().maxCoeff() <= kMaxCoordinateM))
+      item.FailHere("each coordinate must be in [-100000, 100000] m");
   }
   if (points.size() < min_count) r.Fail(key, "needs at least " + std::to_string(min_count) + " points");
   return points;
@@ -89,7 +104,8 @@ Range GetPositiveRange(const YamlReader& r, std::string_view key, Range fallback
     const double v = c.As<double>();
     range = {v, v};
   }
-  if (!(range.lo > 0 && range.hi >= range.lo)) r.Fail(key, "expected a positive number or a range [lo, hi] with 0 < lo <= hi");
+  if (!(range.lo >= kMinLengthM && range.hi >= range.lo && range.hi <= kMaxLengthM))
+    r.Fail(key, "expected a length or a range [lo, hi] with 0.001 <= lo <= hi <= 10000 m");
   return range;
 }
 
@@ -185,7 +201,7 @@ class Loader {
       m.color_rgb = GetColor(r, "color", m.color_rgb);
       const std::string tex = r.GetEnum("texture", kTextureNames, "none");
       m.texture = static_cast<TextureKind>(std::find(kTextureNames.begin(), kTextureNames.end(), tex) - kTextureNames.begin());
-      m.texture_scale_m = r.GetPositive("texture_scale_m", m.texture_scale_m);
+      m.texture_scale_m = r.GetInRange("texture_scale_m", kMinLengthM, kMaxLengthM, m.texture_scale_m);
       m.texture_seed = r.Get<uint32_t>("texture_seed", 0);
       m.roughness = r.GetInRange("roughness", 0.0, 1.0, m.roughness);
       m.emissive_rgb = GetColor(r, "emissive", m.emissive_rgb, 10.0);
@@ -222,7 +238,7 @@ class Loader {
       p.points_m = GetPoints2(r, "points", 2);
       p.closed = r.Get<bool>("closed", false);
       if (p.closed && p.points_m.size() < 3) r.Fail("points", "a closed path needs at least 3 points");
-      p.width_m = r.GetPositive("width_m", p.width_m);
+      p.width_m = r.GetInRange("width_m", kMinLengthM, kMaxLengthM, p.width_m);
       p.material = MaterialIndex(r, "material", 0);
       r.Finish();
       world_.paths.push_back(std::move(p));
@@ -239,7 +255,7 @@ class Loader {
     const Eigen::Vector2d origin = r.Has("origin") ? GetPoint2(r, "origin") : Eigen::Vector2d(-size / 2);
     g.origin_x_m = origin.x();
     g.origin_y_m = origin.y();
-    g.cell_m = r.GetPositive("cell_m", default_cell_m);
+    g.cell_m = r.GetInRange("cell_m", kMinTerrainCellM, kMaxTerrainCellM, default_cell_m);
     if ((size.x() / g.cell_m + 1) * (size.y() / g.cell_m + 1) > kMaxTerrainSamples) {
       r.Fail("cell_m", "grid too fine: more than " + std::to_string(kMaxTerrainSamples) + " samples");
     }
@@ -260,7 +276,7 @@ class Loader {
     if (has_flat) {
       const YamlReader f = t->Child("flat");
       const internal::GridSpec g = ParseGrid(f, 1.0);
-      world_.terrain = internal::MakeFlatTerrain(g, f.Get<double>("height_m", 0.0));
+      world_.terrain = internal::MakeFlatTerrain(g, f.GetInRange("height_m", -kMaxHeightM, kMaxHeightM, 0.0));
       f.Finish();
     } else if (has_map) {
       ParseHeightmap(t->Child("heightmap"));
@@ -268,14 +284,14 @@ class Loader {
       const YamlReader p = t->Child("procedural");
       internal::ProceduralTerrainParams params;
       params.grid = ParseGrid(p, 0.5);
-      params.base_height_m = p.Get<double>("base_height_m", 0.0);
+      params.base_height_m = p.GetInRange("base_height_m", -kMaxHeightM, kMaxHeightM, 0.0);
       params.seed = p.Get<uint64_t>("seed", world_.seed);
       params.max_slope_deg = p.GetInRange("max_slope_deg", 0.0, 89.0, 89.0);
       if (auto octaves = p.OptionalChild("octaves")) {
         for (const YamlReader& o : octaves->Items()) {
           internal::NoiseOctave oct;
-          oct.wavelength_m = o.GetPositive("wavelength_m");
-          oct.amplitude_m = o.GetNonNegative("amplitude_m", 1.0);
+          oct.wavelength_m = o.GetInRange("wavelength_m", kMinLengthM, kMaxLengthM);
+          oct.amplitude_m = o.GetInRange("amplitude_m", 0.0, kMaxLengthM, 1.0);
           o.Finish();
           params.octaves.push_back(oct);
         }
@@ -318,9 +334,9 @@ class Loader {
       r.Fail("file", "heightmap must be a single-channel 8- or 16-bit image (16-bit PNG recommended)");
     }
     if (image.cols < 2 || image.rows < 2) r.Fail("file", "heightmap must be at least 2 x 2 pixels");
-    const double cell_m = r.GetPositive("cell_m");
-    const double z_min = r.Get<double>("z_min_m", 0.0);
-    const double z_max = r.Get<double>("z_max_m");
+    const double cell_m = r.GetInRange("cell_m", kMinTerrainCellM, kMaxTerrainCellM);
+    const double z_min = r.GetInRange("z_min_m", -kMaxHeightM, kMaxHeightM, 0.0);
+    const double z_max = r.GetInRange("z_max_m", -kMaxHeightM, kMaxHeightM);
     if (!(z_max >= z_min)) r.Fail("z_max_m", "must not be below z_min_m");
     Heightfield& hf = world_.terrain;
     hf.cols = image.cols;
@@ -406,12 +422,12 @@ class Loader {
 
   Eigen::Vector3d GetSize3(const YamlReader& r, std::string_view key) const {
     const Eigen::VectorXd v = r.GetVector(key, 3);
-    if (!(v.minCoeff() > 0)) r.Fail(key, "all sizes must be positive");
+    if (!(v.minCoeff() >= kMinLengthM && v.maxCoeff() <= kMaxLengthM)) r.Fail(key, "every size must be in [0.001, 10000] m");
     return v;
   }
   Eigen::Vector2d GetSize2(const YamlReader& r, std::string_view key) const {
     const Eigen::VectorXd v = r.GetVector(key, 2);
-    if (!(v.minCoeff() > 0)) r.Fail(key, "all sizes must be positive");
+    if (!(v.minCoeff() >= kMinLengthM && v.maxCoeff() <= kMaxLengthM)) r.Fail(key, "every size must be in [0.001, 10000] m");
     return v;
   }
   int GetCount(const YamlReader& r, std::string_view key, int fallback, int lo, int hi) const {
@@ -430,6 +446,7 @@ class Loader {
       BeginObject(kind, name);
       ParseWall(r);
       EndObject();
+      CheckObjectExtent(r);
       r.Finish();
       return;
     }
@@ -437,10 +454,14 @@ class Loader {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
     if (r.Has("xyz")) {
       xyz = r.GetVector("xyz", 3);
+      if (!(xyz.head<2>().cwiseAbs().maxCoeff() <= kMaxCoordinateM && std::abs(xyz.z()) <= kMaxHeightM))
+        r.Fail("xyz", "x and y must be in [-100000, 100000] m and z in [-10000, 10000] m");
     } else {
       xyz.head<2>() = GetPoint2(r, "xy");
     }
-    const Eigen::Vector3d rpy = r.OptionalVector("rpy_deg", 3).value_or(Eigen::Vector3d::Zero()) * kDegToRad;
+    const Eigen::Vector3d rpy_deg = r.OptionalVector("rpy_deg", 3).value_or(Eigen::Vector3d::Zero());
+    if (!(rpy_deg.cwiseAbs().maxCoeff() <= 360.0)) r.Fail("rpy_deg", "each angle must be in [-360, 360] degrees");
+    const Eigen::Vector3d rpy = rpy_deg * kDegToRad;
     const bool on_ground = r.Get<bool>("on_ground", !primitive);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = RotationFromRpy(rpy);
@@ -459,7 +480,37 @@ class Loader {
       ParseComposite(r, kind, &e);
     }
     EndObject();
+    CheckObjectExtent(r);
     r.Finish();
+  }
+
+  // The last object must stay within kMaxOutsideTerrainM of the terrain in x and y (and within kMaxHeightM in z):
+  // blamed on its size key when it has one (the usual culprit), else on its position.
+  void CheckObjectExtent(const YamlReader& r) const {
+    const WorldObject& o = world_.objects.back();
+    Eigen::AlignedBox3d box;
+    for (int k = o.first_shape; k < o.first_shape + o.num_shapes; ++k) box.extend(ShapeBounds(world_.shapes[k]));
+    if (box.isEmpty()) return;
+    const Heightfield& t = world_.terrain;
+    const double m = kMaxOutsideTerrainM;
+    const bool inside = box.min().x() >= t.origin_x_m - m && box.max().x() <= t.max_x_m() + m &&
+                        box.min().y() >= t.origin_y_m - m && box.max().y() <= t.max_y_m() + m &&
+                        box.min().z() >= -kMaxHeightM && box.max().z() <= kMaxHeightM;
+    if (inside) return;
+    std::string key = "xy";
+    for (const char* k : {"size", "length_m", "radius_m", "height_m", "canopy_radius_m", "to", "xyz"}) {
+      if (r.Has(k)) {
+        key = k;
+        break;
+      }
+    }
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "object '%s' spans x [%.6g, %.6g], y [%.6g, %.6g], z [%.6g, %.6g] m: more than %.0f m past the "
+                  "terrain (x [%.6g, %.6g], y [%.6g, %.6g]) or beyond 10 km in height",
+                  o.name.substr(0, 60).c_str(), box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(),
+                  box.max().z(), m, t.origin_x_m, t.max_x_m(), t.origin_y_m, t.max_y_m());
+    r.Fail(key, msg);
   }
 
   void BeginObject(const std::string& kind, const std::string& name) {
@@ -479,12 +530,12 @@ class Loader {
     if (kind == "box") {
       e->Box(Eigen::Vector3d::Zero(), GetSize3(r, "size") / 2, material);
     } else if (kind == "sphere") {
-      e->Sphere(Eigen::Vector3d::Zero(), r.GetPositive("radius_m"), material);
+      e->Sphere(Eigen::Vector3d::Zero(), r.GetInRange("radius_m", kMinLengthM, kMaxLengthM), material);
     } else {
       Shape& s = e->Add(kind == "cylinder" ? ShapeKind::kCylinder : ShapeKind::kCapsule, Eigen::Vector3d::Zero(),
                         Eigen::Matrix3d::Identity(), material);
-      s.radius_m = r.GetPositive("radius_m");
-      s.half_height_m = r.GetPositive("height_m") / 2;
+      s.radius_m = r.GetInRange("radius_m", kMinLengthM, kMaxLengthM);
+      s.half_height_m = r.GetInRange("height_m", kMinLengthM, kMaxLengthM) / 2;
     }
   }
 
@@ -492,32 +543,32 @@ class Loader {
     const int material = MaterialIndex(r, "material");
     if (kind == "tree") {
       TreeParams p;
-      p.trunk_radius_m = r.GetPositive("trunk_radius_m", p.trunk_radius_m);
-      p.trunk_height_m = r.GetPositive("trunk_height_m", p.trunk_height_m);
-      p.canopy_radius_m = r.GetPositive("canopy_radius_m", p.canopy_radius_m);
+      p.trunk_radius_m = r.GetInRange("trunk_radius_m", kMinLengthM, kMaxLengthM, p.trunk_radius_m);
+      p.trunk_height_m = r.GetInRange("trunk_height_m", kMinLengthM, kMaxLengthM, p.trunk_height_m);
+      p.canopy_radius_m = r.GetInRange("canopy_radius_m", kMinLengthM, kMaxLengthM, p.canopy_radius_m);
       p.canopy_spheres = GetCount(r, "canopy_spheres", p.canopy_spheres, 1, 16);
       p.canopy_material = MaterialIndex(r, "canopy_material");
       EmitTree(p, material, e);
     } else if (kind == "pole") {
-      const double radius = r.GetPositive("radius_m", 0.08);
-      const double height = r.GetPositive("height_m", 4.0);
-      const double head = r.GetNonNegative("head_radius_m", 0.0);
+      const double radius = r.GetInRange("radius_m", kMinLengthM, kMaxLengthM, 0.08);
+      const double height = r.GetInRange("height_m", kMinLengthM, kMaxLengthM, 4.0);
+      const double head = r.GetInRange("head_radius_m", 0.0, kMaxLengthM, 0.0);
       EmitPole(radius, height, head, material, e);
     } else if (kind == "building") {
       const Eigen::Vector3d size = GetSize3(r, "size");
       double top = size.z();
       e->GroundedBox({0, 0}, size.head<2>() / 2, top, material);
       if (auto u = r.OptionalChild("upper_floor")) {
-        const double h = u->GetPositive("height_m");
-        const double o = u->GetNonNegative("overhang_m", 1.0);
+        const double h = u->GetInRange("height_m", kMinLengthM, kMaxLengthM);
+        const double o = u->GetInRange("overhang_m", 0.0, kMaxLengthM, 1.0);
         const int m = MaterialIndex(*u, "material", material);
         u->Finish();
         e->Box({0, 0, top + h / 2}, {size.x() / 2 + o, size.y() / 2 + o, h / 2}, m);
         top += h;
       }
       if (auto eaves = r.OptionalChild("eaves")) {
-        const double o = eaves->GetNonNegative("overhang_m", 0.6);
-        const double t = eaves->GetPositive("thickness_m", 0.2);
+        const double o = eaves->GetInRange("overhang_m", 0.0, kMaxLengthM, 0.6);
+        const double t = eaves->GetInRange("thickness_m", kMinLengthM, kMaxLengthM, 0.2);
         const int m = MaterialIndex(*eaves, "material", material);
         eaves->Finish();
         double half_x = size.x() / 2 + o, half_y = size.y() / 2 + o;
@@ -529,13 +580,13 @@ class Loader {
         e->Box({0, 0, top + t / 2}, {half_x, half_y, t / 2}, m);
       }
     } else if (kind == "bridge") {
-      const double length = r.GetPositive("length_m");
-      const double width = r.GetPositive("width_m");
-      const double thickness = r.GetPositive("deck_thickness_m", 0.4);
-      const double clearance = r.GetPositive("clearance_m");
-      const double pillar_r = r.GetPositive("pillar_radius_m", 0.3);
+      const double length = r.GetInRange("length_m", kMinLengthM, kMaxLengthM);
+      const double width = r.GetInRange("width_m", kMinLengthM, kMaxLengthM);
+      const double thickness = r.GetInRange("deck_thickness_m", kMinLengthM, kMaxLengthM, 0.4);
+      const double clearance = r.GetInRange("clearance_m", kMinLengthM, kMaxLengthM);
+      const double pillar_r = r.GetInRange("pillar_radius_m", kMinLengthM, kMaxLengthM, 0.3);
       const int per_side = GetCount(r, "pillars_per_side", 2, 2, kMaxRepeat);
-      const double railing = r.GetNonNegative("railing_height_m", 0.0);
+      const double railing = r.GetInRange("railing_height_m", 0.0, kMaxLengthM, 0.0);
       const int pillar_material = MaterialIndex(r, "pillar_material", material);
       if (2 * pillar_r >= length || 2 * pillar_r >= width) r.Fail("pillar_radius_m", "pillars do not fit under the deck");
       e->Box({0, 0, clearance + thickness / 2}, {length / 2, width / 2, thickness / 2}, material);
@@ -550,11 +601,11 @@ class Loader {
         }
       }
     } else if (kind == "ramp") {
-      const double length = r.GetPositive("length_m");
-      const double width = r.GetPositive("width_m");
+      const double length = r.GetInRange("length_m", kMinLengthM, kMaxLengthM);
+      const double width = r.GetInRange("width_m", kMinLengthM, kMaxLengthM);
       const double angle = r.GetInRange("angle_deg", 0.1, 45.0, 10.0) * kDegToRad;
-      const double thickness = r.GetPositive("thickness_m", 0.3);
-      const double platform = r.GetNonNegative("platform_length_m", 0.0);
+      const double thickness = r.GetInRange("thickness_m", kMinLengthM, kMaxLengthM, 0.3);
+      const double platform = r.GetInRange("platform_length_m", 0.0, kMaxLengthM, 0.0);
       const double rise = length * std::tan(angle);
       // The top face runs from the ground line at x = 0 to (length, rise); extending it by `bury` below
       // ground makes the foot meet the terrain without a step.
@@ -568,8 +619,8 @@ class Loader {
       if (platform > 0) e->GroundedBox({length + platform / 2, 0}, {platform / 2, width / 2}, rise, material);
     } else if (kind == "desk") {
       const Eigen::Vector3d size = GetSize3(r, "size");
-      const double top_t = r.GetPositive("top_thickness_m", 0.04);
-      const double leg = r.GetPositive("leg_size_m", 0.05);
+      const double top_t = r.GetInRange("top_thickness_m", kMinLengthM, kMaxLengthM, 0.04);
+      const double leg = r.GetInRange("leg_size_m", kMinLengthM, kMaxLengthM, 0.05);
       if (top_t >= size.z() || 2 * leg >= size.x() || 2 * leg >= size.y()) r.Fail("size", "too small for its top and legs");
       e->Box({0, 0, size.z() - top_t / 2}, {size.x() / 2, size.y() / 2, top_t / 2}, material);
       for (int sx = -1; sx <= 1; sx += 2) {
@@ -582,7 +633,7 @@ class Loader {
       // Open side faces local +x; the back panel is at -x.
       const Eigen::Vector3d size = GetSize3(r, "size");
       const int boards = GetCount(r, "boards", 4, 1, kMaxRepeat);
-      const double t = r.GetPositive("board_thickness_m", 0.03);
+      const double t = r.GetInRange("board_thickness_m", kMinLengthM, kMaxLengthM, 0.03);
       if (3 * t >= size.x() || 3 * t >= size.y() || (boards + 1) * t >= size.z()) r.Fail("size", "too small for its boards");
       const Eigen::Vector2d half = size.head<2>() / 2;
       e->GroundedBox({0, -half.y() + t / 2}, {half.x(), t / 2}, size.z(), material);
@@ -636,7 +687,7 @@ class Loader {
     } else if (kind == "poster") {
       // Base = bottom centre of the poster; its face looks along local +x.
       const Eigen::Vector2d size = GetSize2(r, "size");
-      const double t = r.GetPositive("thickness_m", 0.005);
+      const double t = r.GetInRange("thickness_m", kMinLengthM, kMaxLengthM, 0.005);
       e->Box({t / 2, 0, size.y() / 2}, {t / 2, size.x() / 2, size.y() / 2}, material);
     } else {
       ParseFurniture(r, kind, material, e);
@@ -667,8 +718,8 @@ class Loader {
       const int chair = MaterialIndex(r, "chair_material", -1);
       const int monitors = GetCount(r, "monitors", 1, 0, 3);
       const bool pedestal = r.Get<bool>("pedestal", false);
-      const double chair_yaw = r.Get<double>("chair_yaw_deg", 0.0) * kDegToRad;
-      const double chair_x = r.Get<double>("chair_offset_m", 0.0);
+      const double chair_yaw = r.GetInRange("chair_yaw_deg", -360.0, 360.0, 0.0) * kDegToRad;
+      const double chair_x = r.GetInRange("chair_offset_m", -10.0, 10.0, 0.0);
       const double top_t = 0.03, leg = 0.05;
       if (size.x() < 0.6 || size.y() < 0.5 || size.z() < 0.4) r.Fail("size", "a workstation desk needs at least 0.6 x 0.5 x 0.4 m");
       const Eigen::Vector2d half = size.head<2>() / 2;
@@ -699,8 +750,8 @@ class Loader {
       EmitChair({0, 0, 0}, 0.0, material, MaterialIndex(r, "frame_material", material), e);
     } else if (kind == "plant") {
       // A pot with soil and a bushy top of a few foliage spheres.
-      const double h = r.GetPositive("height_m", 1.2);
-      const double pot_r = r.GetPositive("pot_radius_m", 0.2);
+      const double h = r.GetInRange("height_m", kMinLengthM, kMaxLengthM, 1.2);
+      const double pot_r = r.GetInRange("pot_radius_m", kMinLengthM, kMaxLengthM, 0.2);
       const int foliage = MaterialIndex(r, "foliage_material");
       if (h < 3 * pot_r) r.Fail("height_m", "must be at least 3 pot radii");
       const double pot_h = std::min(0.45, 0.3 * h);
@@ -713,7 +764,7 @@ class Loader {
         e->Sphere({0.7 * fr * std::cos(a), 0.7 * fr * std::sin(a), h - 1.7 * fr}, 0.75 * fr, foliage);
       }
     } else if (kind == "coat_stand") {
-      const double h = r.GetPositive("height_m", 1.8);
+      const double h = r.GetInRange("height_m", kMinLengthM, kMaxLengthM, 1.8);
       const int coat = MaterialIndex(r, "coat_material", -1);
       e->Round(ShapeKind::kCylinder, {0, 0, 0}, {0, 0, 0.03}, 0.25, material);
       e->Round(ShapeKind::kCylinder, {0, 0, 0.03}, {0, 0, h}, 0.02, material);
@@ -734,8 +785,8 @@ class Loader {
       e->Box({size.x() * 0.5 + 0.015, 0, size.z() * 0.55}, {0.015, size.y() * 0.4, size.z() * 0.03}, panel);  // tray
       e->Box({size.x() * 0.5 + 0.003, size.y() * 0.3, size.z() * 0.8}, {0.004, size.y() * 0.12, size.z() * 0.04}, panel);
     } else if (kind == "fire_extinguisher") {
-      const double h = r.GetPositive("height_m", 0.6);
-      const double rad = r.GetPositive("radius_m", 0.08);
+      const double h = r.GetInRange("height_m", kMinLengthM, kMaxLengthM, 0.6);
+      const double rad = r.GetInRange("radius_m", kMinLengthM, kMaxLengthM, 0.08);
       const int detail = MaterialIndex(r, "detail_material", material);
       e->GroundedCylinder({0, 0}, rad, h - rad, material);
       e->Sphere({0, 0, h - rad}, rad, material);
@@ -755,11 +806,11 @@ class Loader {
       e->Box({0.05, 0, -0.01}, {0.04, size.x() * 0.35, 0.01}, material);  // marker tray
     } else if (kind == "person") {
       // A standing person facing local +x: legs, hips, torso, arms, neck and head, scaled to height_m.
-      const double h = r.GetPositive("height_m", 1.75);
+      const double h = r.GetInRange("height_m", kMinLengthM, kMaxLengthM, 1.75);
       const int legs = MaterialIndex(r, "legs_material", material);
       const int skin = MaterialIndex(r, "skin_material", material);
       const double s = h / 1.75;
-      const double arm_swing = r.Get<double>("arm_swing_deg", 0.0) * kDegToRad;
+      const double arm_swing = r.GetInRange("arm_swing_deg", -90.0, 90.0, 0.0) * kDegToRad;
       for (int side = -1; side <= 1; side += 2) {
         e->Round(ShapeKind::kCapsule, {0.0, side * 0.1 * s, 0.07 * s}, {0.0, side * 0.1 * s, 0.85 * s}, 0.07 * s, legs);
         const Eigen::Vector3d shoulder(0.0, side * 0.23 * s, 1.4 * s);
@@ -776,9 +827,9 @@ class Loader {
       const Eigen::Vector2d size = GetSize2(r, "size");
       const int panel = MaterialIndex(r, "panel_material");
       const std::string state = r.GetEnum("state", {"on", "dimmed", "off"}, "on");
-      const double intensity = r.GetNonNegative("intensity", 3.0);
+      const double intensity = r.GetInRange("intensity", 0.0, 100.0, 3.0);
       const Eigen::Vector3d color = GetColor(r, "color", Eigen::Vector3d(1.0, 0.96, 0.9));
-      const double range = r.GetPositive("range_m", 8.0);
+      const double range = r.GetInRange("range_m", kMinLengthM, kMaxLengthM, 8.0);
       const double level = state == "on" ? 1.0 : state == "dimmed" ? 0.3 : 0.0;
       e->Box({0, 0, -0.03}, {size.x() / 2, size.y() / 2, 0.03}, material);
       e->Box({0, 0, -0.065}, {size.x() / 2 - 0.03, size.y() / 2 - 0.03, 0.005}, PanelMaterial(panel, level));
@@ -839,11 +890,11 @@ class Loader {
     const Eigen::Vector2d from = GetPoint2(r, "from"), to = GetPoint2(r, "to");
     const double length = (to - from).norm();
     if (length < 1e-6) r.Fail("to", "wall has zero length");
-    const double height = r.GetPositive("height_m");
-    const double thickness = r.GetPositive("thickness_m", 0.2);
+    const double height = r.GetInRange("height_m", kMinLengthM, kMaxLengthM);
+    const double thickness = r.GetInRange("thickness_m", kMinLengthM, kMaxLengthM, 0.2);
     const int material = MaterialIndex(r, "material");
     const bool on_ground = r.Get<bool>("on_ground", true);
-    const double z = r.Get<double>("z", 0.0);
+    const double z = r.GetInRange("z", -kMaxHeightM, kMaxHeightM, 0.0);
     // Openings along the wall, as [start, end] distances from `from`: doors (from the floor, a lintel above
     // when height_m > 0) and windows (wall below the sill and above the top, a frame and a pane in between).
     struct Opening {
@@ -870,20 +921,20 @@ class Loader {
       Opening o;
       o.item = &items[i];
       o.window = i >= n_doors;
-      const double at = d.Get<double>("at_m");
-      const double w = d.GetPositive("width_m");
+      const double at = d.GetInRange("at_m", 0.0, kMaxLengthM);
+      const double w = d.GetInRange("width_m", kMinLengthM, kMaxLengthM);
       if (at - w / 2 < 0 || at + w / 2 > length) d.Fail("at_m", std::string(o.window ? "window" : "door") + " does not fit inside the wall");
       o.start = at - w / 2;
       o.end = at + w / 2;
       o.frame_material = MaterialIndex(d, "frame_material", -1);
       if (!o.window) {
-        const double h = d.GetNonNegative("height_m", 0.0);
+        const double h = d.GetInRange("height_m", 0.0, kMaxLengthM, 0.0);
         if (h >= height) d.Fail("height_m", "door must be lower than the wall");
         o.top = h;
         if (o.frame_material >= 0 && h <= 0) d.Fail("frame_material", "a door frame needs the door's height_m");
       } else {
-        o.bottom = d.GetNonNegative("sill_m", 0.9);
-        o.top = d.GetPositive("top_m", 2.1);
+        o.bottom = d.GetInRange("sill_m", 0.0, kMaxLengthM, 0.9);
+        o.top = d.GetInRange("top_m", kMinLengthM, kMaxLengthM, 2.1);
         if (!(o.top > o.bottom + 0.1)) d.Fail("top_m", "must be at least 0.1 m above sill_m");
         if (o.top >= height) d.Fail("top_m", "window must end below the top of the wall");
         o.pane_material = MaterialIndex(d, "pane_material", -1);
@@ -897,8 +948,8 @@ class Loader {
     double skirting_h = 0.08, skirting_t = 0.015;
     if (auto sk = r.OptionalChild("skirting")) {
       skirting_material = MaterialIndex(*sk, "material");
-      skirting_h = sk->GetPositive("height_m", skirting_h);
-      skirting_t = sk->GetPositive("thickness_m", skirting_t);
+      skirting_h = sk->GetInRange("height_m", kMinLengthM, kMaxLengthM, skirting_h);
+      skirting_t = sk->GetInRange("thickness_m", kMinLengthM, kMaxLengthM, skirting_t);
       if (skirting_h >= height) sk->Fail("height_m", "must be lower than the wall");
       sk->Finish();
     }
@@ -969,9 +1020,9 @@ class Loader {
     const std::string templ = r.GetEnum("template", {"tree", "pole"}, "");
     const int count = GetCount(r, "count", 0, 0, kMaxScatterCount);
     const uint64_t seed = r.Get<uint64_t>("seed", static_cast<uint64_t>(world_.seed) * 1000003ull + index);
-    const double spacing = r.GetNonNegative("min_spacing_m", 0.0);
-    const double path_clearance = r.GetNonNegative("path_clearance_m", 1.0);
-    const double object_clearance = r.GetNonNegative("object_clearance_m", 1.0);
+    const double spacing = r.GetInRange("min_spacing_m", 0.0, kMaxLengthM, 0.0);
+    const double path_clearance = r.GetInRange("path_clearance_m", 0.0, kMaxLengthM, 1.0);
+    const double object_clearance = r.GetInRange("object_clearance_m", 0.0, kMaxLengthM, 1.0);
     const int material = MaterialIndex(r, "material");
     // Region: a rectangle [xmin, ymin, xmax, ymax] or a polygon.
     const YamlReader region = r.Child("region");

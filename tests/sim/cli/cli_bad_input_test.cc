@@ -65,6 +65,12 @@ const BadCase kCases[] = {
     {"deep_nesting.yaml", "deep_nesting.yaml", 3, ""},
     {"bad_c2f_database.yaml", "bad_c2f_database.yaml", 10, "localizer.algorithm.c2f.database"},
     {"bad_mixture_phi.yaml", "bad_mixture_phi.yaml", 10, "localizer.algorithm.mixture.phi"},
+    // Absurd finite values (issue 14): blamed where they are written, by `validate` as by `run`.
+    {"huge_object.yaml", "worlds/huge_object.yaml", 9, "objects[0].size"},
+    {"huge_camera.yaml", "huge_camera.yaml", 9, "sensors.camera.width"},
+    {"huge_beams.yaml", "huge_beams.yaml", 8, "sensors.laser.beams"},
+    {"absurd_start.yaml", "absurd_start.yaml", 7, "start.x"},
+    {"map_too_fine.yaml", "map_too_fine.yaml", 8, "localizer.map.build.cell_m"},
 };
 
 class BadScenarioTest : public testing::TestWithParam<BadCase> {};

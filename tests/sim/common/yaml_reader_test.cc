@@ -5,6 +5,15 @@
 namespace simloc::sim {
 namespace {
 
+std::string ExpectKey(const YamlReader& r, const std::string& key) {
+  try {
+    r.Get<double>(key);
+  } catch (const InputError& e) {
+    return e.key();
+  }
+  return "<no error>";
+}
+
 TEST(YamlReaderTest, ReadsTypedValues) {
   const YamlReader r = YamlReader::LoadString("a: 1.5\nb: 3\nc: hello\nd: [1, 2, 3]\n", "t.yaml");
   EXPECT_DOUBLE_EQ(r.Get<double>("a"), 1.5);
@@ -51,6 +60,37 @@ TEST(YamlReaderTest, MalformedYamlReportsLine) {
 TEST(YamlReaderTest, NegativeSizeIsRejected) {
   const YamlReader r = YamlReader::LoadString("radius: -1\n", "t.yaml");
   EXPECT_THROW(r.GetPositive("radius"), InputError);
+}
+
+// Finite but absurd numbers never reach a parser: magnitudes past 1e9 and subnormals (issue 14).
+TEST(YamlReaderTest, AbsurdMagnitudesAndSubnormalsAreRejected) {
+  const YamlReader r = YamlReader::LoadString("big: 1e300\ntiny: 1e-320\nok: 1e9\nsmall: 1e-300\nzero: 0\nv: [1, 2e10]\n", "t.yaml");
+  try {
+    r.Get<double>("big");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "big");
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(e.reason().find("absurd magnitude"), std::string::npos) << e.reason();
+  }
+  EXPECT_EQ(ExpectKey(r, "tiny"), "tiny");
+  EXPECT_DOUBLE_EQ(r.Get<double>("ok"), 1e9);
+  EXPECT_DOUBLE_EQ(r.Get<double>("small"), 1e-300);  // normal: a consumer's own range decides
+  EXPECT_DOUBLE_EQ(r.Get<double>("zero"), 0.0);
+  EXPECT_THROW(r.GetVector("v", 2), InputError);
+}
+
+TEST(YamlReaderTest, RangesAreReportedReadably) {
+  const YamlReader r = YamlReader::LoadString("a: 0.0000001\nn: 7\n", "t.yaml");
+  try {
+    r.GetInRange("a", 1e-3, 1e4);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("[0.001, 10000], got 1e-07"), std::string::npos) << e.reason();
+  }
+  EXPECT_THROW(r.GetInRange("missing", 0, 1), InputError);
+  EXPECT_EQ(r.GetIntInRange("n", 1, 10, 3), 7);
+  EXPECT_THROW(r.GetIntInRange("n", 1, 5, 3), InputError);
 }
 
 TEST(YamlReaderTest, MissingFileIsInputError) {

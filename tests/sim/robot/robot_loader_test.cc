@@ -180,7 +180,13 @@ INSTANTIATE_TEST_SUITE_P(
     Files, BadRobotFileTest,
     ::testing::Values(BadCase{"unknown_key.yaml", 5, "laser.fov_degrees", "unknown key"},
                       BadCase{"wrong_type.yaml", 5, "wheels.track_m", "number"},
-                      BadCase{"negative_size.yaml", 5, "body.size_m", "positive"},
+                      BadCase{"negative_size.yaml", 5, "body.size_m", "must be in [0.05, 10] m"},
+                      // Absurd finite values (issue 14): each class has a range with the file's line.
+                      BadCase{"absurd_body_height.yaml", 5, "body.size_m[2]", "absurd magnitude"},
+                      BadCase{"huge_beams.yaml", 5, "laser.beams", "[2, 20000]"},
+                      BadCase{"pan_limit.yaml", 5, "pan_tilt.pan_max_deg", "[-360, 360]"},
+                      BadCase{"distortion.yaml", 5, "camera.distortion", "[-10, 10]"},
+                      BadCase{"camera_width.yaml", 5, "camera.width", "[2, 8192]"},
                       BadCase{"tilt_order.yaml", 5, "pan_tilt.tilt_max_deg", "must not exceed"},
                       BadCase{"bad_pose.yaml", 4, "pan_tilt.mount.xyz", "3 numbers"}));
 
