@@ -31,12 +31,12 @@ if [ "$CACHED" = 1 ] && [ -f "$OUT/KEY" ] && [ "$(cat "$OUT/KEY")" = "$KEY" ]; t
   exit 0
 fi
 rm -f "$OUT/KEY"
-nice -n 10 "$S" dataset scenarios/office_image_db.yaml --out "$OUT/office_image_db"
-nice -n 10 "$S" dataset scenarios/office_image_query.yaml --out "$OUT/office_image_query"
+nice -n 10 "$S" dataset scenarios/office_image_db.yaml --out "$OUT/office_image_db" --force
+nice -n 10 "$S" dataset scenarios/office_image_query.yaml --out "$OUT/office_image_query" --force
 # The control: the same query route and camera in the normally lit office without the occluders.
 sed 's/^world: office_cluttered/world: office/; s/^name: office_image_query/name: office_image_query_normal/' \
   scenarios/office_image_query.yaml > "$OUT/office_image_query_normal.yaml"
-nice -n 10 "$S" dataset "$OUT/office_image_query_normal.yaml" --out "$OUT/office_image_query_normal"
+nice -n 10 "$S" dataset "$OUT/office_image_query_normal.yaml" --out "$OUT/office_image_query_normal" --force
 for f in $KINDS; do
   nice -n 10 "$S" place build "$OUT/office_image_db" --features "$f" --words "$WORDS" \
     --out "$OUT/office_image_db_$f.simplace"

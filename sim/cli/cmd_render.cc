@@ -30,6 +30,7 @@
 #include "sim/common/data_paths.h"
 #include "sim/recording/dataset_loader.h"
 #include "sim/recording/dataset_writer.h"
+#include "sim/recording/output_folder.h"
 #include "sim/recording/recorder.h"
 #include "sim/scene/render_scene.h"
 #include "sim/scenario/scenario.h"
@@ -208,6 +209,7 @@ struct DatasetOptions {
   double duration_s = 0.0;
   int width = 0;
   int height = 0;
+  bool force = false;  // clear a used --out folder (sim/recording/output_folder.h)
 };
 
 void RunDataset(const DatasetOptions& o) {
@@ -226,6 +228,7 @@ void RunDataset(const DatasetOptions& o) {
     throw InputError("<command line>", 0, "--rate", "camera rate must be in (0, physics_hz]");
   }
   scenario.robot.camera = cp;
+  const sim::OutputFolder folder = sim::OutputFolder::Prepare(o.out, o.force, "simloc dataset " + o.scenario);
   // The runner's own camera renders on its exact tick schedule; the sink only writes.
   sim::ScenarioRunner runner(scenario, nullptr, sim::RunnerParams{});
   sim::DatasetInfo info;
@@ -268,6 +271,7 @@ void RunDataset(const DatasetOptions& o) {
   sweeps.Finish();
   writer.SetSweeps(sweeps.sweeps());
   writer.Finish();
+  folder.MarkComplete();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "wrote " << writer.count() << " images (" << cp.width_px << "x" << cp.height_px << " at " << rate
             << " Hz over " << stats.sim_time_s << " s simulated, " << wall << " s wall) to " << o.out << "\n";
@@ -461,6 +465,7 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   dataset->add_option("--duration", ds->duration_s, "Override the scenario duration (s)");
   dataset->add_option("--width", ds->width, "Override the image width")->check(CLI::Range(2, 8192));
   dataset->add_option("--height", ds->height, "Override the image height")->check(CLI::Range(2, 8192));
+  dataset->add_flag("--force", ds->force, "Clear a used --out folder first (without it, it is refused)");
   dataset->callback([ds, &ctx] {
     RunDataset(*ds);
     ctx.exit_code = 0;

@@ -18,8 +18,10 @@
 #include "sim/common/data_paths.h"
 #include "sim/common/yaml_overrides.h"
 #include "sim/evaluation/closed_loop_evaluation.h"
+#include "sim/evaluation/expectation_checks.h"
 #include "sim/evaluation/expectations.h"
 #include "sim/physics/physics_world.h"
+#include "sim/recording/output_folder.h"
 #include "sim/recording/recorder.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/scenario_runner.h"
@@ -34,6 +36,7 @@ struct RunOptions {
   std::optional<double> duration_s;
   std::string junit;
   bool quiet = false;
+  bool force = false;  // --force: clear a used --out folder instead of refusing it
   int threads = 1;
   std::vector<std::string> set;  // --set key.path=value, in order
 };
@@ -200,6 +203,8 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
       WithSetContext(sets, [&] { return sim::ClosedLoopEvaluation::Create(scenario, &std::cerr); });
   Localizer* localizer = evaluation ? evaluation->localizer() : nullptr;
 
+  // After every input check: a bad file leaves no folder. Marked INCOMPLETE until the last file is written.
+  const sim::OutputFolder folder = sim::OutputFolder::Prepare(o.out_dir, o.force, "simloc run " + o.scenario);
   sim::RecorderOptions rec_options;
   rec_options.scans = scenario.outputs.scans;
   rec_options.scans_csv = scenario.outputs.scans_csv;
@@ -226,6 +231,9 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
                 st.sim_time_s, st.wall_time_s, st.real_time_factor(),
                 st.route_done ? "route finished" : "duration reached", st.route_progress_m);
   results.push_back({"run completed", true, msg, st.wall_time_s});
+  // An unfinished route is a failed run (issue 14), not "duration reached".
+  if (std::optional<sim::ExpectationResult> route = sim::RouteCompletedCheck(scenario, st.route_done, st.route_progress_m))
+    results.push_back(*route);
   if (evaluation) {
     const auto checks = evaluation->Finish(o.out_dir, &std::cerr);
     results.insert(results.end(), checks.begin(), checks.end());
@@ -248,6 +256,7 @@ void RunCommand(const RunOptions& o, CliContext& ctx) {
   }
   recorder.WriteJson("run.json", run);
   if (!o.junit.empty()) sim::WriteJUnit(o.junit, scenario.name, results, st.wall_time_s);
+  folder.MarkComplete();
   if (!o.quiet) std::cout << sim::FormatResults(results) << "outputs: " << o.out_dir << "\n";
   ctx.exit_code = sim::ExitCodeFor(results);
 }
@@ -311,6 +320,8 @@ void RegisterRunCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
                   "Change a scenario key before parsing, KEY.PATH=YAML (e.g. localizer.particles=5000); repeatable; "
                   "checked as strictly as the file (an unknown key is an error naming it)");
   cmd->add_flag("--quiet", run->quiet, "No progress or summary output");
+  cmd->add_flag("--force", run->force,
+                "Clear a used --out folder first (without it, a folder holding anything but logs is refused)");
   cmd->callback([run, &ctx] { RunCommand(*run, ctx); });
 
   auto b = std::make_shared<BenchOptions>();

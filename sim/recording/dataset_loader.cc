@@ -9,6 +9,7 @@
 
 #include "localizer/common/input_error.h"
 #include "sim/common/yaml_reader.h"
+#include "sim/recording/output_folder.h"
 
 namespace simloc::sim {
 namespace {
@@ -53,6 +54,7 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
 Dataset LoadDataset(const std::filesystem::path& dir) {
   Dataset ds;
   ds.dir = dir;
+  RequireCompleteFolder(dir, "camera dataset");
   const YamlReader meta = YamlReader::LoadFile(dir / "meta.yaml");
   if (meta.Get<std::string>("format") != "simloc-camera-dataset") meta.Fail("format", "not a simloc camera dataset");
   if (meta.Get<int>("version") != 1) meta.Fail("version", "unsupported version (this reader knows 1)");

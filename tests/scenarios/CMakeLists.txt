@@ -14,7 +14,7 @@ function(simloc_add_scenario_test name scenario)
   add_test(NAME scenario.${name}
            COMMAND simloc run ${SIMLOC_SOURCE_DIR}/scenarios/${scenario}
                    --out ${CMAKE_BINARY_DIR}/scenario_runs/${name}
-                   --junit ${CMAKE_BINARY_DIR}/scenario_runs/${name}/junit.xml ${ARG_ARGS})
+                   --junit ${CMAKE_BINARY_DIR}/scenario_runs/${name}/junit.xml --force ${ARG_ARGS})
   simloc_label_scenario_test(scenario.${name} "${ARG_LONG}" 7200)
 endfunction()
 
@@ -41,3 +41,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/health.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/coag.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/active.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/place.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/faults.cmake)
