@@ -72,7 +72,12 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   metrics_.status = ComputeStatusMetrics(trajectories_.statuses, event_stamps_s);
   std::filesystem::create_directories(out_dir);
   const LocalizerConfig& config = sections_.localizer;
-  std::vector<ExpectationResult> results = EvaluateExpectations(sections_.expectations, metrics_);
+  RunFacts facts;
+  facts.last_event_end_s = LastEventEndS(scenario_);
+  if (!trajectories_.odometry.empty())
+    facts.odometry_position_error_mean_m = ComputeMetrics(trajectories_.ground_truth, trajectories_.odometry, {}, {})
+                                               .position_error_mean_m;
+  std::vector<ExpectationResult> results = EvaluateExpectations(sections_.expectations, metrics_, facts);
 
   MetricsRunInfo info;
   info.map_kind = map_->Kind();

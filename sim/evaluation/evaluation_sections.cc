@@ -7,8 +7,14 @@ namespace simloc::sim {
 
 std::optional<EvaluationSections> ParseEvaluationSections(const Scenario& scenario) {
   if (!scenario.localizer_section) {
-    if (scenario.expect_section)
-      scenario.expect_section->FailHere("expectations need a `localizer:` section to measure against");
+    if (scenario.expect_section) {
+      // Only the run-level route_completed can be checked without an estimate.
+      for (const std::string& key : scenario.expect_section->Keys()) {
+        if (key != "route_completed")
+          scenario.expect_section->Fail(key, "this expectation needs a `localizer:` section to measure against");
+      }
+      ParseExpectations(*scenario.expect_section);
+    }
     return std::nullopt;
   }
   EvaluationSections sections;

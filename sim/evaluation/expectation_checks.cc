@@ -1,6 +1,7 @@
 // Expectation checks against localization metrics, with messages that say the miss.
 #include "sim/evaluation/expectation_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -14,7 +15,51 @@ namespace simloc::sim {
 
 using internal::Fixed;
 
-double ExpectationMetricValue(const std::string& metric, const LocalizationMetrics& m) {
+double RecoveredWithinS(const LocalizationMetrics& m, double after_s, double radius_m) {
+  const std::size_t n = std::min(m.estimate_stamps_s.size(), m.position_error_m.size());
+  std::optional<std::size_t> from;  // first index of the final run of estimates within the radius
+  for (std::size_t i = 0; i < n; ++i) {
+    if (m.estimate_stamps_s[i] < after_s) continue;
+    if (m.position_error_m[i] <= radius_m) {
+      if (!from) from = i;
+    } else {
+      from.reset();
+    }
+  }
+  return from ? std::max(0.0, m.estimate_stamps_s[*from] - after_s) : -1.0;
+}
+
+double LastEventEndS(const Scenario& scenario) {
+  double end_s = 0.0;
+  for (const ScenarioEvent& e : scenario.events) end_s = std::max(end_s, e.at_s + e.duration_s);
+  return end_s;
+}
+
+std::optional<ExpectationResult> RouteCompletedCheck(const Scenario& s, bool route_done, double route_progress_m) {
+  const bool has_route = s.controller.kind != ControllerSpec::Kind::kVelocityScript;
+  std::optional<bool> wanted;
+  std::string where;
+  if (s.expect_section && s.expect_section->Has("route_completed")) {
+    const YamlReader e = s.expect_section->Child("route_completed");
+    wanted = e.Get<bool>("equals");
+    where = " [" + e.file() + ":" + std::to_string(e.line()) + "]";
+    if (!has_route && *wanted) e.Fail("equals", "a velocity_script has no route to complete");
+  } else if (has_route && !s.controller.route.loop) {
+    wanted = true;
+    where = " [default for a route that ends]";
+  }
+  if (!wanted) return std::nullopt;
+  ExpectationResult r;
+  r.name = std::string("route_completed == ") + (*wanted ? "true" : "false");
+  r.ok = route_done == *wanted;
+  std::ostringstream msg;
+  msg << std::setprecision(4) << "measured " << (route_done ? "true" : "false") << " (" << route_progress_m
+      << " m driven" << (route_done ? "" : ", duration_s ended first") << ")" << where;
+  r.message = msg.str();
+  return r;
+}
+
+double ExpectationMetricValue(const std::string& metric, const LocalizationMetrics& m, const RunFacts& facts) {
   if (metric == "position_error_mean_m") return m.position_error_mean_m;
   if (metric == "position_error_rms_m") return m.position_error_rms_m;
   if (metric == "position_error_max_m") return m.position_error_max_m;
@@ -48,14 +93,21 @@ double ExpectationMetricValue(const std::string& metric, const LocalizationMetri
   if (metric == "lost_after_event_s") return never_is_inf(st.lost_after_event_s);
   if (metric == "tracking_longest_updates") return st.longest_tracking_updates;
   if (metric == "tracking_from_update") return never_is_inf(st.tracking_from_update);
+  if (metric == "recovered_within_s") return never_is_inf(RecoveredWithinS(m, facts.last_event_end_s));
+  if (metric == "odometry_position_error_mean_m") return never_is_inf(facts.odometry_position_error_mean_m);
+  if (metric == "position_error_mean_over_odometry") {
+    if (!(facts.odometry_position_error_mean_m > 0)) return std::numeric_limits<double>::infinity();
+    return m.position_error_mean_m / facts.odometry_position_error_mean_m;
+  }
   throw InputError("", 0, metric, "unknown metric");
 }
 
 std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectation>& expectations,
-                                                    const LocalizationMetrics& m) {
+                                                    const LocalizationMetrics& m, const RunFacts& facts) {
   std::vector<ExpectationResult> results;
   for (const Expectation& e : expectations) {
-    const double v = ExpectationMetricValue(e.metric, m);
+    if (e.metric == "route_completed") continue;  // RouteCompletedCheck
+    const double v = ExpectationMetricValue(e.metric, m, facts);
     ExpectationResult r;
     std::ostringstream msg;
     msg << std::setprecision(4);

@@ -354,7 +354,12 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
       {"lost_within_updates", false},          {"first_tracking_update", false},
       {"first_tracking_s", false},             {"lost_after_event_updates", false},
       {"lost_after_event_s", false},           {"tracking_longest_updates", false},
-      {"tracking_from_update", false}};
+      {"tracking_from_update", false},
+      // Run level (issue 14): did the route end before duration_s (sim/evaluation/expectation_checks.h), and
+      // seconds from the end of the last event to the estimate staying within 1 m of the truth.
+      {"route_completed", true},               {"recovered_within_s", false},
+      // Graceful degradation: the wheel odometry's own mean position error, and the estimate's over it.
+      {"odometry_position_error_mean_m", false}, {"position_error_mean_over_odometry", false}};
   return metrics;
 }
 

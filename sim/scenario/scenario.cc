@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "localizer/common/pose.h"
 #include "sim/common/data_paths.h"
@@ -12,12 +13,17 @@
 namespace simloc::sim {
 namespace {
 
+// Positions within 100 km of the origin and heights within 10 km (docs/formats.md, "Value ranges").
+constexpr double kMaxCoordinateM = 1e5;
+constexpr double kMaxHeightM = 1e4;
+
 std::vector<Eigen::Vector2d> ParsePoints(const YamlReader& list) {
   std::vector<Eigen::Vector2d> pts;
   for (const YamlReader& item : list.Items()) {
     const std::vector<YamlReader> xy = item.IsSequence() ? item.Items() : std::vector<YamlReader>{};
     if (xy.size() != 2) item.FailHere("expected a point [x, y] in metres");
     pts.emplace_back(xy[0].As<double>(), xy[1].As<double>());
+    if (!(pts.back().cwiseAbs().maxCoeff() <= kMaxCoordinateM)) item.FailHere("each coordinate must be in [-100000, 100000] m");
   }
   return pts;
 }
@@ -44,14 +50,14 @@ RouteSpec ParseRoute(const YamlReader& r, const WorldDescription& world) {
     default_loop = path->closed;
   }
   if (route.points_m.size() < 2) r.Fail(has_points ? "points" : "path", "a route needs at least 2 points");
-  route.speed_mps = r.GetPositive("speed_mps", route.speed_mps);
+  route.speed_mps = r.GetInRange("speed_mps", 0.01, 50.0, route.speed_mps);
   route.loop = r.Get<bool>("loop", default_loop);
   const int laps = r.Get<int>("laps", 1);
-  if (laps < 0) r.Fail("laps", "must not be negative (0 = loop until duration_s)");
+  if (laps < 0 || laps > 1'000'000) r.Fail("laps", "must be in [0, 1000000] (0 = loop until duration_s)");
   if (r.Has("laps") && !route.loop) r.Fail("laps", "only a looping route (loop: true) has laps");
   route.laps = laps;
-  route.lookahead_m = r.GetPositive("lookahead_m", route.lookahead_m);
-  route.goal_tolerance_m = r.GetPositive("goal_tolerance_m", route.goal_tolerance_m);
+  route.lookahead_m = r.GetInRange("lookahead_m", 0.01, 1000.0, route.lookahead_m);
+  route.goal_tolerance_m = r.GetInRange("goal_tolerance_m", 0.01, 1000.0, route.goal_tolerance_m);
   return route;
 }
 
@@ -70,16 +76,16 @@ ControllerSpec ParseController(const YamlReader& c, const WorldDescription& worl
     const YamlReader r = c.Child(kind);
     spec.kind = kind == "waypoints" ? ControllerSpec::Kind::kWaypoints : ControllerSpec::Kind::kStopScanGo;
     spec.route = ParseRoute(r, world);
-    if (spec.kind == ControllerSpec::Kind::kStopScanGo) spec.every_m = r.GetPositive("every_m");
+    if (spec.kind == ControllerSpec::Kind::kStopScanGo) spec.every_m = r.GetInRange("every_m", 0.01, 1e4);
     r.Finish();
   } else if (kind == "velocity_script") {
     const YamlReader list = c.Child(kind);
     spec.kind = ControllerSpec::Kind::kVelocityScript;
     for (const YamlReader& item : list.Items()) {
       VelocitySegment seg;
-      seg.duration_s = item.GetPositive("duration_s");
-      seg.v_mps = item.Get<double>("v_mps", 0.0);
-      seg.omega_rps = DegToRad(item.Get<double>("omega_deg_s", 0.0));
+      seg.duration_s = item.GetInRange("duration_s", 1e-3, kMaxScenarioDurationS);
+      seg.v_mps = item.GetInRange("v_mps", -50.0, 50.0, 0.0);
+      seg.omega_rps = DegToRad(item.GetInRange("omega_deg_s", -3600.0, 3600.0, 0.0));
       item.Finish();
       spec.script.push_back(seg);
     }
@@ -100,7 +106,7 @@ PanTiltSpec ParsePanTilt(const YamlReader& r) {
   spec.tilt_rad = DegToRad(r.GetInRange("tilt_deg", -90.0, 90.0, RadToDeg(spec.tilt_rad)));
   spec.sweep_from_rad = DegToRad(r.GetInRange("sweep_from_deg", -90.0, 90.0, RadToDeg(spec.sweep_from_rad)));
   spec.sweep_to_rad = DegToRad(r.GetInRange("sweep_to_deg", -90.0, 90.0, RadToDeg(spec.sweep_to_rad)));
-  spec.rate_rps = DegToRad(r.GetPositive("rate_deg_s", RadToDeg(spec.rate_rps)));
+  spec.rate_rps = DegToRad(r.GetInRange("rate_deg_s", 0.01, 3600.0, RadToDeg(spec.rate_rps)));
   if (spec.mode == PanTiltSpec::Mode::kSweep && spec.sweep_from_rad == spec.sweep_to_rad) {
     r.Fail("sweep_to_deg", "a sweep needs two different angles");
   }
@@ -108,8 +114,24 @@ PanTiltSpec ParsePanTilt(const YamlReader& r) {
   return spec;
 }
 
-// `events: [{at_s, teleport: {x, y, yaw_deg, z}}, ...]`: each strictly after the one before and before the end,
-// each teleport target on the world's terrain grid.
+const std::vector<std::string> kEventKinds = {"teleport",        "odometry_jump",       "laser_outage",
+                                              "laser_spurious",  "camera_blackout",     "camera_overexposure",
+                                              "imu_bias_step",   "wheel_slip"};
+
+Eigen::Vector3d GetVector3InRange(const YamlReader& r, std::string_view key, double limit) {
+  const std::optional<Eigen::VectorXd> v = r.OptionalVector(key, 3);
+  if (!v) return Eigen::Vector3d::Zero();
+  if (!(v->cwiseAbs().maxCoeff() <= limit)) {
+    char msg[64];
+    std::snprintf(msg, sizeof(msg), "each component must be in [-%g, %g]", limit, limit);
+    r.Fail(key, msg);
+  }
+  return *v;
+}
+
+// `events: [{at_s: S, duration_s: D, KIND: {...}}, ...]` with KIND one of kEventKinds: in non-decreasing time
+// order, each before the end of the run; faults need duration_s, instant events must not have one; each
+// teleport target on the world's terrain grid.
 std::vector<ScenarioEvent> ParseEvents(const YamlReader& list, const Scenario& s) {
   if (!list.IsSequence()) list.FailHere("expected a list of events ({at_s: S, teleport: {x: X, y: Y, yaw_deg: D}})");
   std::vector<ScenarioEvent> events;
@@ -121,21 +143,68 @@ std::vector<ScenarioEvent> ParseEvents(const YamlReader& list, const Scenario& s
     if (!(e.at_s < s.duration_s))
       item.Fail("at_s", "the event at " + std::to_string(e.at_s) + " s is not before the end of the run (duration_s " +
                             std::to_string(s.duration_s) + " s)");
-    if (!events.empty() && !(e.at_s > events.back().at_s))
+    if (!events.empty() && !(e.at_s >= events.back().at_s))
       item.Fail("at_s", "events must be in increasing time order (the one before is at " +
                             std::to_string(events.back().at_s) + " s)");
-    const YamlReader t = item.Child("teleport");
-    const double x = t.Get<double>("x"), y = t.Get<double>("y");
-    const Heightfield& hf = s.world.terrain;
-    if (!(x >= hf.origin_x_m && x <= hf.max_x_m()))
-      t.Fail("x", "off the map: world '" + s.world.name + "' spans x in [" + std::to_string(hf.origin_x_m) + ", " +
-                      std::to_string(hf.max_x_m()) + "] m");
-    if (!(y >= hf.origin_y_m && y <= hf.max_y_m()))
-      t.Fail("y", "off the map: world '" + s.world.name + "' spans y in [" + std::to_string(hf.origin_y_m) + ", " +
-                      std::to_string(hf.max_y_m()) + "] m");
-    const double yaw = DegToRad(t.Get<double>("yaw_deg", 0.0));
-    const std::optional<double> z = t.Optional<double>("z");
-    e.T_world_base_teleport = MakePose(x, y, z ? *z : hf.HeightAt(x, y), 0.0, 0.0, yaw);
+    std::string kind;
+    for (const std::string& k : kEventKinds) {
+      if (!item.Has(k)) continue;
+      if (!kind.empty()) item.Fail(k, "one event, one kind: '" + kind + "' is given already (make two events)");
+      kind = k;
+    }
+    if (kind.empty()) {
+      std::string names;
+      for (const std::string& k : kEventKinds) names += (names.empty() ? "" : ", ") + k;
+      item.Fail("teleport", "an event needs one of: " + names);
+    }
+    e.kind = static_cast<ScenarioEvent::Kind>(std::find(kEventKinds.begin(), kEventKinds.end(), kind) - kEventKinds.begin());
+    const bool instant = e.kind == ScenarioEvent::Kind::kTeleport || e.kind == ScenarioEvent::Kind::kOdometryJump;
+    if (instant) {
+      if (item.Has("duration_s")) item.Fail("duration_s", "a " + kind + " is instant: no duration_s");
+    } else {
+      e.duration_s = item.GetInRange("duration_s", 1e-3, kMaxScenarioDurationS);
+    }
+    const YamlReader t = item.Child(kind);
+    if (!t.IsMap()) t.FailHere("expected a mapping (use {} for no settings)");
+    switch (e.kind) {
+      case ScenarioEvent::Kind::kTeleport: {
+        const double x = t.Get<double>("x"), y = t.Get<double>("y");
+        const Heightfield& hf = s.world.terrain;
+        if (!(x >= hf.origin_x_m && x <= hf.max_x_m()))
+          t.Fail("x", "off the map: world '" + s.world.name + "' spans x in [" + std::to_string(hf.origin_x_m) + ", " +
+                          std::to_string(hf.max_x_m()) + "] m");
+        if (!(y >= hf.origin_y_m && y <= hf.max_y_m()))
+          t.Fail("y", "off the map: world '" + s.world.name + "' spans y in [" + std::to_string(hf.origin_y_m) + ", " +
+                          std::to_string(hf.max_y_m()) + "] m");
+        const double yaw = DegToRad(t.GetInRange("yaw_deg", -360.0, 360.0, 0.0));
+        const std::optional<double> z =
+            t.Has("z") ? std::optional<double>(t.GetInRange("z", -kMaxHeightM, kMaxHeightM)) : t.Optional<double>("z");
+        e.T_world_base_teleport = MakePose(x, y, z ? *z : hf.HeightAt(x, y), 0.0, 0.0, yaw);
+        break;
+      }
+      case ScenarioEvent::Kind::kOdometryJump:
+        e.odometry_jump = MakePose(t.GetInRange("x_m", -1000.0, 1000.0, 0.0), t.GetInRange("y_m", -1000.0, 1000.0, 0.0),
+                                   0.0, 0.0, 0.0, DegToRad(t.GetInRange("yaw_deg", -360.0, 360.0, 0.0)));
+        break;
+      case ScenarioEvent::Kind::kLaserOutage:
+        e.laser_silent = t.GetEnum("mode", {"dropouts", "silent"}, "dropouts") == "silent";
+        break;
+      case ScenarioEvent::Kind::kLaserSpurious:
+        e.spurious_fraction = t.GetInRange("fraction", 0.0, 1.0, e.spurious_fraction);
+        e.spurious_max_range_m = t.GetInRange("max_range_m", 0.1, 1000.0, e.spurious_max_range_m);
+        break;
+      case ScenarioEvent::Kind::kCameraBlackout: break;
+      case ScenarioEvent::Kind::kCameraOverexposure:
+        e.overexposure_gain = t.GetInRange("gain", 1.0, 1000.0, e.overexposure_gain);
+        break;
+      case ScenarioEvent::Kind::kImuBiasStep:
+        e.gyro_bias_rps = GetVector3InRange(t, "gyro_rad_s", 1.0);
+        e.accel_bias_mps2 = GetVector3InRange(t, "accel_mps2", 10.0);
+        break;
+      case ScenarioEvent::Kind::kWheelSlip:
+        e.wheel_slip = t.GetInRange("slip", -0.9, 10.0, e.wheel_slip);
+        break;
+    }
     t.Finish();
     item.Finish();
     events.push_back(e);
@@ -209,12 +278,13 @@ Scenario ParseScenario(const YamlReader& r) {
     y = pts[0].y();
     yaw = std::atan2(pts[1].y() - pts[0].y(), pts[1].x() - pts[0].x());
   } else if (start) {
-    x = start->Get<double>("x");
-    y = start->Get<double>("y");
-    yaw = DegToRad(start->Get<double>("yaw_deg", 0.0));
+    x = start->GetInRange("x", -kMaxCoordinateM, kMaxCoordinateM);
+    y = start->GetInRange("y", -kMaxCoordinateM, kMaxCoordinateM);
+    yaw = DegToRad(start->GetInRange("yaw_deg", -360.0, 360.0, 0.0));
   }
   if (start) {
-    z = start->Optional<double>("z");
+    z = start->Has("z") ? std::optional<double>(start->GetInRange("z", -kMaxHeightM, kMaxHeightM))
+                        : start->Optional<double>("z");
     start->Finish();
   }
   const double z_m = z ? *z : s.world.terrain.HeightAt(x, y);
@@ -244,6 +314,10 @@ Scenario ParseScenario(const YamlReader& r) {
 }
 
 }  // namespace
+
+const char* ScenarioEventKindName(ScenarioEvent::Kind kind) {
+  return kEventKinds[static_cast<std::size_t>(kind)].c_str();
+}
 
 const char* PanTiltModeName(PanTiltSpec::Mode mode) {
   switch (mode) {

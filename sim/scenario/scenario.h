@@ -37,15 +37,34 @@ struct OutputSpec {
   bool scans_csv = false;
 };
 
-// Something the simulator does to the run at a given time, behind the localizer's back.
-// kTeleport (the kidnapped robot): the true robot is put down at T_world_base_teleport (x, y and yaw as given,
-// z from `z` or the terrain; PhysicsWorld::Teleport), at rest; neither the localizer nor the odometry is told.
+// Something the simulator does to the run at a given time, behind the localizer's back (`events:`,
+// docs/formats.md). Instant events: kTeleport (the kidnapped robot: the true robot is put down at
+// T_world_base_teleport, x, y and yaw as given, z from `z` or the terrain; PhysicsWorld::Teleport; neither the
+// localizer nor the odometry is told) and kOdometryJump (the odometry pose jumps by odometry_jump, in its own
+// frame; later increments are right again). Faults over [at_s, at_s + duration_s): kLaserOutage (no scans,
+// or every beam a dropout), kLaserSpurious (a share of the beams read short), kCameraBlackout (black images),
+// kCameraOverexposure (brightness times a gain), kImuBiasStep (a bias added to the rates and accelerations),
+// kWheelSlip (the encoders over-report the wheels' travel by a factor). With no events the run is unchanged.
 struct ScenarioEvent {
-  enum class Kind { kTeleport };
+  enum class Kind { kTeleport, kOdometryJump, kLaserOutage, kLaserSpurious, kCameraBlackout, kCameraOverexposure,
+                    kImuBiasStep, kWheelSlip };
   Kind kind = Kind::kTeleport;
-  double at_s = 0.0;  // in [0, duration_s); events are in increasing time order
+  double at_s = 0.0;        // in [0, duration_s); events are in non-decreasing time order
+  double duration_s = 0.0;  // faults: the window's length (clipped to the run's end); 0 for instant events
   Eigen::Isometry3d T_world_base_teleport = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d odometry_jump = Eigen::Isometry3d::Identity();  // planar: x, y, yaw
+  bool laser_silent = false;              // laser_outage mode: silent (no scans) or dropouts (all invalid)
+  double spurious_fraction = 0.3;         // laser_spurious: share of beams replaced by a short reading
+  double spurious_max_range_m = 2.0;      // ... drawn uniformly in [0.05, max_range_m]
+  double overexposure_gain = 4.0;         // camera_overexposure
+  Eigen::Vector3d gyro_bias_rps = Eigen::Vector3d::Zero();   // imu_bias_step
+  Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
+  double wheel_slip = 0.3;                // wheel_slip: encoders report (1 + slip) x the true wheel rotation
+
+  bool ActiveAt(double t_s) const { return duration_s > 0 && t_s >= at_s && t_s < at_s + duration_s; }
 };
+
+const char* ScenarioEventKindName(ScenarioEvent::Kind kind);
 
 // Longest accepted duration_s: keeps the tick count far from integer overflow and a typo from running for years.
 inline constexpr double kMaxScenarioDurationS = 1e6;

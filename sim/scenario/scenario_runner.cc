@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "localizer/common/pose.h"
@@ -113,7 +114,8 @@ struct ScenarioRunner::Impl {
     // The true velocity, for motion blur (used only when the camera has it on).
     const CameraMotion motion = CameraMotionFromBase(T_world_base, T_base_camera, physics.linear_velocity_world_mps(),
                                                      physics.angular_velocity_world_rps());
-    const Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id, motion);
+    Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id, motion);
+    ApplyCameraFaults(TickTime(tick), image);
     stats.camera_wall_s += Seconds(Clock::now() - t0);
     ++stats.images;
     last_image_tick = tick;
@@ -170,7 +172,9 @@ struct ScenarioRunner::Impl {
     if (odometry_schedule.Due(tick)) {
       std::array<double, 4> wheels{};
       for (int w = 0; w < PhysicsWorld::kNumWheels; ++w) wheels[w] = physics.wheel_angle_rad(w);
-      const Odometry odo = odometry.Update(t, wheels);
+      ApplyWheelSlip(t, wheels);
+      Odometry odo = odometry.Update(t, wheels);
+      odo.T_odom_base = T_odom_jump * odo.T_odom_base;  // identity until an odometry_jump
       T_odom_base_latest = odo.T_odom_base;
       ++stats.odometry_samples;
       for (RunSink* sink : sinks) sink->OnOdometry(odo, T_world_odom);
@@ -181,7 +185,12 @@ struct ScenarioRunner::Impl {
       truth.T_world_base = physics.T_world_base();
       truth.angular_velocity_world_rps = physics.angular_velocity_world_rps();
       truth.linear_acceleration_world_mps2 = physics.linear_acceleration_world_mps2();
-      const Imu sample = imu.Sample(t, truth, last_imu_s ? t - *last_imu_s : 0.0);
+      Imu sample = imu.Sample(t, truth, last_imu_s ? t - *last_imu_s : 0.0);
+      for (const ScenarioEvent& e : scenario.events) {
+        if (e.kind != ScenarioEvent::Kind::kImuBiasStep || !e.ActiveAt(t)) continue;
+        sample.angular_velocity_rps += e.gyro_bias_rps;
+        sample.linear_acceleration_mps2 += e.accel_bias_mps2;
+      }
       last_imu_s = t;
       ++stats.imu_samples;
       for (RunSink* sink : sinks) sink->OnImu(sample);
@@ -198,10 +207,15 @@ struct ScenarioRunner::Impl {
       pose.request_id = pan_tilt.request_id();
       pose.sweep_index = pan_tilt.sweep_index();
       const Clock::time_point t0 = Clock::now();
-      const LaserScan scan = laser.Scan(raycaster, t, pose);
+      LaserScan scan = laser.Scan(raycaster, t, pose);
       stats.laser_wall_s += Seconds(Clock::now() - t0);
-      ++stats.scans;
       stats.rays = laser.rays_cast();
+      // A silent outage delivers nothing (the laser's own noise stream still advanced, so the scans after the
+      // window are those of a run without it).
+      if (!ApplyLaserFaults(t, scan)) {
+        ++stats.suppressed_scans;
+      } else {
+      ++stats.scans;
       const ScanTruth truth{pose.T_world_base, pose.T_base_laser_true};
       for (RunSink* sink : sinks) sink->OnLaserScan(scan, truth);
       if (localizer != nullptr) {
@@ -213,10 +227,59 @@ struct ScenarioRunner::Impl {
         }
         for (RunSink* sink : sinks) sink->OnEstimate(last_estimate);
       }
+      }
     }
     if (camera_schedule.Due(tick)) CaptureImage(stats);
     ApplyLocalizerRequest(stats);
   }
+
+  // ---- timed faults (Scenario::events); each is a no-op outside its window ----
+  // False when the scan is not delivered at all (a silent outage).
+  bool ApplyLaserFaults(double t, LaserScan& scan) {
+    for (const ScenarioEvent& e : scenario.events) {
+      if (!e.ActiveAt(t)) continue;
+      if (e.kind == ScenarioEvent::Kind::kLaserOutage) {
+        if (e.laser_silent) return false;
+        std::fill(scan.max_range.begin(), scan.max_range.end(), LaserScan::kBeamInvalid);
+        std::fill(scan.ranges_m.begin(), scan.ranges_m.end(), static_cast<float>(scan.max_range_m));
+      } else if (e.kind == ScenarioEvent::Kind::kLaserSpurious) {
+        for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+          if (EventUniform() >= e.spurious_fraction) continue;
+          const double lo = 0.05, hi = std::min(e.spurious_max_range_m, scan.max_range_m);
+          scan.ranges_m[i] = static_cast<float>(lo + (hi - lo) * EventUniform());
+          scan.max_range[i] = LaserScan::kBeamHit;
+        }
+      }
+    }
+    return true;
+  }
+
+  void ApplyCameraFaults(double t, Image& image) const {
+    for (const ScenarioEvent& e : scenario.events) {
+      if (!e.ActiveAt(t)) continue;
+      if (e.kind == ScenarioEvent::Kind::kCameraBlackout) {
+        std::fill(image.rgb.begin(), image.rgb.end(), uint8_t{0});
+      } else if (e.kind == ScenarioEvent::Kind::kCameraOverexposure) {
+        for (uint8_t& v : image.rgb) v = static_cast<uint8_t>(std::min(255.0, std::round(v * e.overexposure_gain)));
+      }
+    }
+  }
+
+  // The encoders over-report each wheel's rotation by the slip factor during a wheel_slip window; the extra
+  // rotation they reported stays in their count afterwards (as on a real robot).
+  void ApplyWheelSlip(double t, std::array<double, 4>& wheels) {
+    for (int w = 0; w < PhysicsWorld::kNumWheels; ++w) {
+      const double delta = last_true_wheel_rad ? wheels[w] - (*last_true_wheel_rad)[w] : 0.0;
+      for (const ScenarioEvent& e : scenario.events) {
+        if (e.kind == ScenarioEvent::Kind::kWheelSlip && e.ActiveAt(t)) wheel_slip_extra_rad[w] += e.wheel_slip * delta;
+      }
+    }
+    last_true_wheel_rad = wheels;
+    for (int w = 0; w < PhysicsWorld::kNumWheels; ++w) wheels[w] += wheel_slip_extra_rad[w];
+  }
+
+  // Portable uniform draw in [0, 1) from the events' own stream (drawn only while a fault needs it).
+  double EventUniform() { return static_cast<double>(event_rng() >> 11) * (1.0 / 9007199254740992.0); }
 
   // The pose the controller steers on: truth, or what the robot knows (see RunnerParams).
   Eigen::Isometry3d ControllerPose() const {
@@ -256,6 +319,10 @@ struct ScenarioRunner::Impl {
   bool started = false;
   bool scan_sweep_requested = false;
   std::optional<double> last_imu_s;
+  std::mt19937_64 event_rng{DeriveSeed(scenario.seed, "events")};
+  std::optional<std::array<double, 4>> last_true_wheel_rad;
+  std::array<double, 4> wheel_slip_extra_rad{};
+  Eigen::Isometry3d T_odom_jump = Eigen::Isometry3d::Identity();
   uint64_t acted_request_id = 0;      // the last localizer request acted on
   uint64_t image_request_id = 0;      // a requested image deferred to the next tick
   std::optional<double> hold_after_sweep;  // the tilt a counted sweep of the current request ends on
@@ -295,7 +362,9 @@ bool ScenarioRunner::Step() {
   for (; m.next_event < m.scenario.events.size() &&
          std::llround(m.scenario.events[m.next_event].at_s * m.scenario.physics_hz) <= m.tick;
        ++m.next_event) {
-    m.physics.Teleport(m.scenario.events[m.next_event].T_world_base_teleport);
+    const ScenarioEvent& e = m.scenario.events[m.next_event];
+    if (e.kind == ScenarioEvent::Kind::kTeleport) m.physics.Teleport(e.T_world_base_teleport);
+    if (e.kind == ScenarioEvent::Kind::kOdometryJump) m.T_odom_jump = e.odometry_jump * m.T_odom_jump;
   }
 
   ControllerInput in;

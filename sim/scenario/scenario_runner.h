@@ -50,6 +50,7 @@ struct RunStats {
   double laser_wall_s = 0.0;
   double localizer_wall_s = 0.0;
   int64_t scans = 0;
+  int64_t suppressed_scans = 0;  // scans a silent laser outage (Scenario::events) did not deliver
   int64_t imu_samples = 0;
   int64_t odometry_samples = 0;
   int64_t rays = 0;
