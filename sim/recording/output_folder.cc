@@ -1,7 +1,5 @@
 #include "sim/recording/output_folder.h"
 
-#include <unistd.h>
-
 #include <fstream>
 #include <system_error>
 
@@ -46,8 +44,8 @@ OutputFolder OutputFolder::Prepare(const std::filesystem::path& dir, bool force,
   if (ec) throw InputError(dir.string(), 0, "--out", "cannot create output folder: " + ec.message());
   {
     std::ofstream marker(dir / kIncompleteMarker);
-    marker << "This folder is being written by '" << command << "' (pid " << getpid()
-           << ") or its writer was stopped before the end.\nIts files are not a complete run; loaders refuse it.\n";
+    marker << "This folder is being written by '" << command
+           << "', or its writer was stopped before the end.\nIts files are not a complete run; loaders refuse it.\n";
     marker.flush();
     if (!marker) throw InputError(dir.string(), 0, "--out", "cannot write into the output folder");
   }
