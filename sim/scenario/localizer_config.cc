@@ -42,6 +42,17 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
       if (!std::filesystem::is_regular_file(spec.world_file))
         b.Fail("world", "unknown world '" + *world + "' (no " + spec.world_file.string() + ")");
     }
+    if (spec.world_file.empty()) {
+      // The map covers the world's bounds; the builder refuses more than 4e8 cells. Say so here, at this key
+      // (simloc validate runs this), not later as a map-builder error without a file.
+      const Eigen::AlignedBox3d box = scenario.world.Bounds();
+      const double cells = std::ceil(box.sizes().x() / spec.cell_m) * std::ceil(box.sizes().y() / spec.cell_m);
+      if (!box.isEmpty() && cells > 4e8) {
+        b.Fail("cell_m", "a " + std::to_string(static_cast<long>(box.sizes().x())) + " x " +
+                             std::to_string(static_cast<long>(box.sizes().y())) + " m world at this cell size needs " +
+                             std::to_string(static_cast<long long>(cells)) + " cells (at most 4e8)");
+      }
+    }
     b.Finish();
   }
   if (auto dir = r.Optional<std::string>("cache_dir")) {
@@ -347,7 +358,12 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
       {"lost_within_updates", false},          {"first_tracking_update", false},
       {"first_tracking_s", false},             {"lost_after_event_updates", false},
       {"lost_after_event_s", false},           {"tracking_longest_updates", false},
-      {"tracking_from_update", false}};
+      {"tracking_from_update", false},
+      // Run level (issue 14): did the route end before duration_s (sim/evaluation/expectation_checks.h), and
+      // seconds from the end of the last event to the estimate staying within 1 m of the truth.
+      {"route_completed", true},               {"recovered_within_s", false},
+      // Graceful degradation: the wheel odometry's own mean position error, and the estimate's over it.
+      {"odometry_position_error_mean_m", false}, {"position_error_mean_over_odometry", false}};
   return metrics;
 }
 
