@@ -27,6 +27,7 @@ struct UpdateDiagnostics {
   bool resampled = false;
   bool converged_model = false;  // this update used the converged (tracking) model of MclParams::converged
   double wall_time_ms = 0.0;
+  double cpu_time_ms = 0.0;  // process CPU time (all threads) over the same interval as wall_time_ms
 
   // Health: the status after this update and what it was computed from.
   EstimateStatus status = EstimateStatus::kUncertain;

@@ -79,6 +79,16 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
   }
   pyramid_ = internal::BuildZRangePyramid(grid_, bottom, top, params_.pyramid_factor, params_.pyramid_levels, band_lo,
                                           band_hi);
+  if (params_.clearance_skip && pyramid_.global_min_bottom_m <= pyramid_.global_max_top_m) {
+    std::vector<float> patch_bottom(patches_.size()), patch_top(patches_.size());
+    for (std::size_t p = 0; p < patches_.size(); ++p) {
+      patch_bottom[p] = patches_[p].bottom_m();
+      patch_top[p] = patches_[p].z_m;
+    }
+    clearance_ = internal::BuildClearanceGrid(grid_, offsets_, patch_bottom, patch_top, params_.clearance_block_cells,
+                                              params_.clearance_slab_m, pyramid_.global_min_bottom_m,
+                                              pyramid_.global_max_top_m);
+  }
 
   // Row-major CSR -> tiled CSR.
   tiles_x_ = static_cast<std::size_t>((grid_.cols + kTile - 1) / kTile);
@@ -145,8 +155,7 @@ MlsMap MlsMap::FromCells(const MapGrid& grid, const MlsMapParams& params,
   return MlsMap(grid, params, std::move(offsets), std::move(patches));
 }
 
-double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range_m,
-                        bool use_pyramid) const {
+double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_range_m, Walk walk) const {
   const auto ray = internal::PrepareRay(grid_, o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), max_range_m,
                                         double(pyramid_.global_min_bottom_m) - internal::kSkipSlackM,
                                         double(pyramid_.global_max_top_m) + internal::kSkipSlackM);
@@ -184,24 +193,25 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
     }
     return best < std::numeric_limits<double>::infinity() ? best : -1.0;
   };
-  return internal::WalkGrid(grid_, pyramid_, *ray, use_pyramid, cell_hit);
+  if (walk == Walk::kClearance) return internal::WalkGridWithClearance(grid_, pyramid_, clearance_, *ray, cell_hit);
+  return internal::WalkGrid(grid_, pyramid_, *ray, walk == Walk::kPyramid, cell_hit);
 }
 
 std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                    double max_range_m) const {
-  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, true));
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, FastestWalk()));
 }
 
 std::optional<double> MlsMap::CastPlain(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                         double max_range_m) const {
-  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, false));
+  return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, Walk::kPlain));
 }
 
 void MlsMap::CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
                        int threads) const {
   internal::ParallelCast(rays, max_range_m, ranges_m_out, threads,
-                         [this](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r) {
-                           return CastImpl(o, d, r, true);
+                         [this, walk = FastestWalk()](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r) {
+                           return CastImpl(o, d, r, walk);
                          });
 }
 
@@ -239,7 +249,7 @@ std::size_t MlsMap::MultiLevelCells() const {
 
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
-         cast_cells_.capacity() * sizeof(CastCell) + pyramid_.MemoryBytes();
+         cast_cells_.capacity() * sizeof(CastCell) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
 }
 
 }  // namespace simloc

@@ -34,6 +34,12 @@ struct MlsMapParams {
   double max_ground_depth_m = 1.0;
   int pyramid_factor = 4;  // cells per block side per pyramid level
   int pyramid_levels = 3;  // 0 disables the acceleration
+  // Empty-space jumps over (block, height slab) boxes (internal::ClearanceGrid): blocks of this many cells per
+  // side, slabs of this height; same ranges as the pyramid walk alone. Off: on the campus map it measured 3x
+  // slower than the pyramid (docs/benchmarks.md, `bench raycast --compare-walks`). Not stored in map files.
+  bool clearance_skip = false;
+  int clearance_block_cells = 4;
+  double clearance_slab_m = 0.25;
 };
 
 // One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).
@@ -88,8 +94,10 @@ class MlsMap final : public Map {
   std::size_t MemoryBytes() const;
 
  private:
+  enum class Walk { kPlain, kPyramid, kClearance };
   double CastImpl(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction, double max_range_m,
-                  bool use_pyramid) const;
+                  Walk walk) const;
+  Walk FastestWalk() const { return clearance_.empty() ? Walk::kPyramid : Walk::kClearance; }
 
   // In memory the cells are stored in 4 x 4 tiles (slot = tile * 16 + cell in tile), so the cells a fan of
   // beams touches near each other share cache lines; the grid is padded to whole tiles with empty cells.
@@ -112,6 +120,7 @@ class MlsMap final : public Map {
   };
   std::vector<CastCell> cast_cells_;
   internal::ZRangePyramid pyramid_;
+  internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
 };
 
 }  // namespace simloc

@@ -6,11 +6,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 
 namespace simloc {
+namespace {
+
+// CPU seconds of the whole process (all threads: the measurement model's casts run in parallel).
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
 
 void ConvergedSwitch::ValidateOrThrow() const {
   beam.ValidateOrThrow();
@@ -145,6 +156,7 @@ void MclLocalizer::OnLaserScan(const LaserScan& scan) {
 }
 
 void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* trigger) {
+  const double cpu_start_s = ProcessCpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   if (updated_once_) {
     filter_.Predict(
@@ -188,6 +200,7 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   }
   const CorrectionResult result = filter_.Correct(*model_, beams);
   const auto end = std::chrono::steady_clock::now();
+  const double cpu_end_s = ProcessCpuSeconds();
 
   T_odom_base_at_update_ = T_odom_now;
   updated_once_ = true;
@@ -210,6 +223,7 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   d.resampled = result.resampled;
   d.converged_model = converged_model_;
   d.wall_time_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  d.cpu_time_ms = 1000.0 * (cpu_end_s - cpu_start_s);
   d.status = estimate_at_update_.status;
   d.beams = health.fit.beams;
   d.mean_beam_log_likelihood = health.fit.mean_log_likelihood;

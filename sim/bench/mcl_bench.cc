@@ -11,7 +11,6 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "localizer/filter/particle_filter.h"
-#include "localizer/models/beam_model.h"
 
 namespace simloc::sim {
 namespace {
@@ -40,19 +39,48 @@ double Median(std::vector<double> v) {
   return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
 }
 
+bool Inside(const MapBounds& b, const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d t = T.translation();
+  return t.x() >= b.min_x_m && t.x() <= b.max_x_m && t.y() >= b.min_y_m && t.y() <= b.max_y_m;
+}
+
 }  // namespace
 
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+BeamModelParams MclBenchParams::DefaultGlobalModel() {
+  BeamModelParams p;
+  p.max_beams = 40;
+  p.sigma_m = 0.5;
+  p.log_likelihood_scale = 0.1;
+  return p;
+}
+
 void MclBenchParams::ValidateOrThrow() const {
-  if (particles.empty()) throw InputError("<command line>", 0, "--particles", "give at least one particle count");
+  if (particles.empty() && global_particles.empty())
+    throw InputError("<command line>", 0, "--particles", "give at least one particle count");
   for (int n : particles)
     if (n <= 0) throw InputError("<command line>", 0, "--particles", "must be positive");
+  for (int n : global_particles)
+    if (n <= 0) throw InputError("<command line>", 0, "--global-particles", "must be positive");
   if (beams <= 0) throw InputError("<command line>", 0, "--beams", "must be positive");
+  if (scan_beams <= 0) throw InputError("<command line>", 0, "--scan-beams", "must be positive");
+  if (global_model.max_beams <= 0) throw InputError("<command line>", 0, "--global-beams", "must be positive");
+  if (!(tracking_sigma_xy_m >= 0) || !(tracking_sigma_yaw_rad >= 0))
+    throw InputError("<command line>", 0, "--tracking-sigma", "must not be negative");
+  if (!(global_region.max_x_m > global_region.min_x_m && global_region.max_y_m > global_region.min_y_m))
+    throw InputError("<command line>", 0, "--global-region", "needs min_x < max_x and min_y < max_y");
   if (threads <= 0) throw InputError("<command line>", 0, "--threads", "must be positive");
   if (!(max_range_m > 0)) throw InputError("<command line>", 0, "max_range_m", "must be positive");
   if (!(seconds_per_size >= 0)) throw InputError("<command line>", 0, "--seconds", "must not be negative");
   if (min_updates < 1 || max_updates < min_updates)
     throw InputError("<command line>", 0, "updates", "need 1 <= min_updates <= max_updates");
   if (poses < 1) throw InputError("<command line>", 0, "poses", "must be positive");
+  global_model.ValidateOrThrow();
 }
 
 MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams& p,
@@ -70,38 +98,62 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
     const auto g = map->GroundHeights(x, y);
     if (g.empty()) continue;
     truths.push_back(MakePose(x, y, g.front(), 0, 0, uyaw(rng)));
-    scans.push_back(CastScan(*map, truths.back(), p.T_base_laser, p.beams, p.max_range_m));
+    scans.push_back(CastScan(*map, truths.back(), p.T_base_laser, p.scan_beams, p.max_range_m));
   }
   if (truths.empty()) throw InputError("", 0, "map", "the map has no drivable cell to benchmark on");
+  // The global region clipped to the map (the whole map when they do not overlap); the global cases' scans are
+  // taken inside it (all poses when none is).
+  MapBounds region{std::max(p.global_region.min_x_m, b.min_x_m), std::max(p.global_region.min_y_m, b.min_y_m),
+                   std::min(p.global_region.max_x_m, b.max_x_m), std::min(p.global_region.max_y_m, b.max_y_m)};
+  if (!(region.max_x_m > region.min_x_m && region.max_y_m > region.min_y_m)) region = b;
+  std::vector<std::size_t> global_truths;
+  for (std::size_t k = 0; k < truths.size(); ++k)
+    if (Inside(region, truths[k])) global_truths.push_back(k);
+  const bool any_inside = !global_truths.empty();
+  if (!any_inside)
+    for (std::size_t k = 0; k < truths.size(); ++k) global_truths.push_back(k);
 
   MclBenchResult result;
   result.poses = static_cast<int>(truths.size());
-  for (int n : p.particles) {
+  result.global_poses = any_inside ? static_cast<int>(global_truths.size()) : 0;
+  const ImuAttitude imu{true, 0.0, 0.0};
+
+  auto run_case = [&](const std::string& cloud, int n) {
+    const bool global = cloud == "global";
     ParticleFilterParams fp;
     fp.num_particles = n;
     fp.seed = 7;
     fp.terrain.use_imu_attitude = true;
-    BeamModelParams bp;
-    bp.max_beams = p.beams;
+    if (global) fp.anneal = {true, 0.1, 10.0, 0.3};  // campus_global's annealing
+    BeamModelParams bp = global ? p.global_model : BeamModelParams{};
+    if (!global) bp.max_beams = p.beams;
+    bp.max_range_m = p.max_range_m;
     bp.threads = p.threads;
     const BeamModel model(map, bp);
     ParticleFilter filter(map, fp);
-    const ImuAttitude imu{true, 0.0, 0.0};
-    double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_ms = 0;
-    std::vector<double> wall_ms;
-    int updates = 0;
+    double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_total_ms = 0;
+    std::vector<double> wall_ms, cpu_ms;
+    int updates = 0, beams_used = 0;
     const auto bench_start = std::chrono::steady_clock::now();
     auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count(); };
     while (updates < p.min_updates || (elapsed_s() < p.seconds_per_size && updates < p.max_updates)) {
-      const std::size_t k = static_cast<std::size_t>(updates) % truths.size();
-      if (updates % 10 == 0 || k == 0) filter.InitGaussian(truths[k], 0.5, DegToRad(10), imu);
-      const std::clock_t c0 = std::clock();
+      // The cloud of this update's scan, drawn afresh (untimed): a corrected and resampled cloud kept for the
+      // next scan would be weighed against a scan taken elsewhere.
+      const std::size_t k = global ? global_truths[static_cast<std::size_t>(updates) % global_truths.size()]
+                                   : static_cast<std::size_t>(updates) % truths.size();
+      if (global) filter.InitUniform(region, imu);
+      else filter.InitGaussian(truths[k], p.tracking_sigma_xy_m, p.tracking_sigma_yaw_rad, imu);
+      const BeamSet beams = model.SelectBeams(std::span<const LaserScan>(&scans[k], 1));
+      beams_used = static_cast<int>(beams.size());
+      const double c0 = ProcessCpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       filter.Predict(OdometryIncrement{0.0, 0.0, 0.0}, imu);
       const auto t1 = std::chrono::steady_clock::now();
-      filter.Correct(model, scans[k]);
+      filter.Correct(model, beams);
       const auto t2 = std::chrono::steady_clock::now();
-      cpu_ms += 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+      const double cpu = 1000.0 * (ProcessCpuSeconds() - c0);
+      cpu_total_ms += cpu;
+      cpu_ms.push_back(cpu);
       const double ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
       total_ms += ms;
       wall_ms.push_back(ms);
@@ -110,22 +162,28 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
       ++updates;
     }
     MclBenchCase c;
+    c.cloud = cloud;
     c.particles = n;
+    c.beams = beams_used;
     c.updates = updates;
     c.mean_ms = total_ms / updates;
     c.median_ms = Median(wall_ms);
     c.max_ms = max_ms;
-    c.cpu_ms = cpu_ms / updates;
+    c.cpu_ms = cpu_total_ms / updates;
+    c.cpu_median_ms = Median(cpu_ms);
     c.predict_ms = predict_ms / updates;
-    const double rays = static_cast<double>(n) * p.beams;
-    c.correct_rays_per_s = rays / ((c.mean_ms - c.predict_ms) / 1000.0);
-    if (!result.cases.empty()) {
-      const MclBenchCase& first = result.cases.front();
-      c.time_per_particle_vs_first = (c.mean_ms / first.mean_ms) / (static_cast<double>(n) / first.particles);
-    }
+    const double rays = static_cast<double>(n) * beams_used;
+    c.correct_rays_per_s = c.mean_ms > c.predict_ms ? rays / ((c.mean_ms - c.predict_ms) / 1000.0) : 0.0;
+    for (const MclBenchCase& first : result.cases)
+      if (first.cloud == cloud) {
+        c.time_per_particle_vs_first = (c.mean_ms / first.mean_ms) / (static_cast<double>(n) / first.particles);
+        break;
+      }
     result.cases.push_back(c);
     if (on_case) on_case(c);
-  }
+  };
+  for (int n : p.particles) run_case("tracking", n);
+  for (int n : p.global_particles) run_case("global", n);
   result.load = meter.Finish();
   return result;
 }

@@ -1,48 +1,70 @@
-// MCL update speed: milliseconds per update (motion + beam-model weighting + resampling + clustered
-// estimate) on a map, per particle count. The particle cloud is Gaussian (0.5 m, 10 deg) around random
-// drivable poses (fixed seed) and each scan is cast in the same map from its true pose with the robot's laser
-// mount, so the work matches tracking. For `simloc bench mcl`; the figures are measured, never asserted.
+// MCL update speed: milliseconds per update (motion + terrain + measurement weighting + resampling + clustered
+// estimate) on a map, per particle count, wall clock and process CPU time. Every update weighs a cloud against
+// a scan that belongs to it: before each update the cloud is drawn afresh for that update's scan (fixed seed),
+// either as a tracking cloud (Gaussian around the scan's true pose, about the spread of a converged closed-loop
+// cloud) or as a global cloud (uniform over a region with the global scenarios' model and beam budget). The
+// scans are cast in the same map from random drivable true poses with the robot's laser mount. For
+// `simloc bench mcl`; the figures are measured, never asserted.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "localizer/map/map.h"
+#include "localizer/models/beam_model.h"
 #include "sim/bench/machine_load.h"
 
 namespace simloc::sim {
 
 struct MclBenchParams {
-  std::vector<int> particles = {1000, 100000, 500000};  // each > 0
-  int beams = 181;                                      // per scan, over 180 deg; > 0
-  int threads = 1;                                      // of the beam model; > 0
+  std::vector<int> particles = {1000};  // tracking clouds; each > 0
+  int beams = 181;                      // beam budget of a tracking update (the beam model's max_beams); > 0
+  int scan_beams = 181;                 // beams per scan, over 180 deg; >= 1
+  // Spread of the tracking cloud around the scan's true pose: what campus_tracking's cloud keeps after it has
+  // converged (docs/benchmarks.md).
+  double tracking_sigma_xy_m = 0.1;
+  double tracking_sigma_yaw_rad = 0.026;  // 1.5 deg
+  // Global clouds: uniform over global_region (clipped to the map), weighed with global_model (the campus_global
+  // scenario's tempered model and 40-beam budget, annealed like it).
+  std::vector<int> global_particles = {100000, 500000};
+  MapBounds global_region{-60, -40, 60, 40};
+  BeamModelParams global_model = DefaultGlobalModel();
+  int threads = 1;                                                 // of the beam model; > 0
   Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();  // the robot's laser at tilt 0
   double max_range_m = 40.0;
-  double seconds_per_size = 2.0;  // time budget per particle count, between min_updates and max_updates
+  double seconds_per_size = 2.0;  // time budget per case, between min_updates and max_updates
   int min_updates = 3;
   int max_updates = 200;
   int poses = 16;  // random true poses; every update uses the next one
   uint64_t seed = 20240601;
   void ValidateOrThrow() const;  // InputError naming the option
+
+  // campus_global's beam model: sigma 0.5 m, log-likelihood x 0.1, 40 beams.
+  static BeamModelParams DefaultGlobalModel();
 };
 
 struct MclBenchCase {
+  std::string cloud;  // "tracking" or "global"
   int particles = 0;
+  int beams = 0;  // beams weighed per update (the budget, or fewer when the scan has fewer)
   int updates = 0;
   double median_ms = 0.0;  // per update, wall clock: a shared machine's stalls move the mean, not the median
   double mean_ms = 0.0, max_ms = 0.0;
-  double cpu_ms = 0.0;      // process CPU time per update (all threads)
-  double predict_ms = 0.0;  // motion + terrain part of the mean
-  double correct_rays_per_s = 0.0;
-  double time_per_particle_vs_first = 1.0;  // 1.0: time grows exactly in proportion to the particles
+  double cpu_ms = 0.0;         // process CPU time per update (all threads), mean
+  double cpu_median_ms = 0.0;  // the same, median
+  double predict_ms = 0.0;     // motion + terrain part of the mean
+  double correct_rays_per_s = 0.0;  // particles x beams / (mean - predict), wall clock
+  double time_per_particle_vs_first = 1.0;  // of the first case of the same cloud; 1.0: proportional
 };
 
 struct MclBenchResult {
-  int poses = 0;  // drivable true poses found
-  std::vector<MclBenchCase> cases;  // in the order of params.particles
+  int poses = 0;         // drivable true poses found
+  int global_poses = 0;  // of them inside the global region (the global cases' truths)
+  std::vector<MclBenchCase> cases;  // tracking cases in the order of params.particles, then the global ones
   MachineLoad load;
 };
 
@@ -50,5 +72,8 @@ struct MclBenchResult {
 // so a caller can print progress.
 MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams& params,
                            const std::function<void(const MclBenchCase&)>& on_case = {});
+
+// CPU seconds of the whole process (all threads) [s].
+double ProcessCpuSeconds();
 
 }  // namespace simloc::sim

@@ -294,7 +294,50 @@ struct RaycastOptions {
   int fans = 2000;
   uint64_t seed = 1;
   double min_seconds = 1.0;
+  bool compare_walks = false;
+  int jump_block_cells = 4;
+  double jump_slab_m = 0.25;
 };
+
+// bench raycast --compare-walks: the same rays through the same MLS map with the empty-space jumps on
+// (MlsMapParams::clearance_skip, with the given block and slab) and off (the pyramid walk alone, the default),
+// alternating in one process so that the machine's load hits both alike; rays per CPU second, their ratio, and
+// whether the ranges agree bit for bit.
+nlohmann::json CompareMlsWalks(const MlsMap& loaded, const std::vector<Ray>& rays, const sim::RaycastBenchParams& params,
+                               const std::vector<float>& ranges, int block_cells, double slab_m, bool print) {
+  MlsMapParams on = loaded.params(), off = loaded.params();
+  on.clearance_skip = true;
+  on.clearance_block_cells = block_cells;
+  on.clearance_slab_m = slab_m;
+  off.clearance_skip = false;
+  const MlsMap map(loaded.grid(), on, loaded.cell_offsets(), loaded.patches());
+  const MlsMap pyramid_only(loaded.grid(), off, loaded.cell_offsets(), loaded.patches());
+  nlohmann::json rounds = nlohmann::json::array();
+  bool identical = true;
+  std::vector<double> ratios;
+  for (int round = 0; round < 2; ++round) {
+    const sim::RaycastBenchResult now = sim::RunRaycastBench(map, rays, params);
+    const sim::RaycastBenchResult before = sim::RunRaycastBench(pyramid_only, rays, params);
+    identical = identical && before.ranges_m == ranges && now.ranges_m == ranges;
+    for (std::size_t k = 0; k < now.runs.size(); ++k) {
+      const double ratio = now.runs[k].rays_per_cpu_s / std::max(1.0, before.runs[k].rays_per_cpu_s);
+      ratios.push_back(ratio);
+      rounds.push_back({{"round", round}, {"threads", now.runs[k].threads},
+                        {"pyramid_rays_per_cpu_s", before.runs[k].rays_per_cpu_s},
+                        {"clearance_rays_per_cpu_s", now.runs[k].rays_per_cpu_s}, {"ratio", ratio}});
+      if (print)
+        std::printf("compare %d, threads %d: pyramid walk %.2f M rays per CPU second, with empty-space jumps %.2f M: "
+                    "x%.2f\n",
+                    round, now.runs[k].threads, before.runs[k].rays_per_cpu_s / 1e6, now.runs[k].rays_per_cpu_s / 1e6,
+                    ratio);
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  if (print) std::printf("empty-space jumps: x%.2f rays per CPU second (median), ranges identical: %s\n", median,
+                         identical ? "yes" : "NO");
+  return {{"rounds", rounds}, {"median_ratio", median}, {"identical_ranges", identical}};
+}
 
 void BenchRaycast(const RaycastOptions& o) {
   if (o.fans < 1) BadOption("--fans", "must be >= 1");
@@ -313,6 +356,14 @@ void BenchRaycast(const RaycastOptions& o) {
   params.max_range_m = sim::kFanRangeM;
   params.min_seconds = o.min_seconds;
   const sim::RaycastBenchResult r = sim::RunRaycastBench(*map, rays, params);
+  nlohmann::json compare;
+  if (o.compare_walks) {
+    const auto* mls = dynamic_cast<const MlsMap*>(map.get());
+    if (!mls) BadOption("--compare-walks", "needs an MLS map");
+    if (o.jump_block_cells < 1) BadOption("--jump-block", "must be >= 1");
+    if (!(o.jump_slab_m > 0)) BadOption("--jump-slab", "must be > 0");
+    compare = CompareMlsWalks(*mls, rays, params, r.ranges_m, o.jump_block_cells, o.jump_slab_m, !o.json);
+  }
 
   if (!o.dump.empty()) {
     std::ofstream out(o.dump);
@@ -346,6 +397,7 @@ void BenchRaycast(const RaycastOptions& o) {
                       {"hit_fraction", double(r.hits) / rays.size()},
                       {"identical_across_threads", r.identical_across_threads},
                       {"runs", runs}};
+  if (!compare.is_null()) j["compare_walks"] = compare;
   AddMachineLoadJson(j, r.load);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -500,6 +552,10 @@ void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& /*ctx*/) {
   br->add_option("--fans", rc->fans, "Number of random poses (default 2000)");
   br->add_option("--seed", rc->seed, "Seed of the random poses");
   br->add_option("--min-seconds", rc->min_seconds, "Minimum timing per thread count (default 1 s)");
+  br->add_flag("--compare-walks", rc->compare_walks,
+               "MLS: time the walk with and without empty-space jumps on the same rays, alternating, and compare");
+  br->add_option("--jump-block", rc->jump_block_cells, "--compare-walks: jump block side [cells] (default 4)");
+  br->add_option("--jump-slab", rc->jump_slab_m, "--compare-walks: jump slab height [m] (default 0.25)");
   br->callback([rc] { BenchRaycast(*rc); });
 
   auto ag = std::make_shared<AgreementOptions>();

@@ -1,6 +1,6 @@
-// simloc bench mcl: milliseconds per MCL update (sim/bench/mcl_bench.h) on the campus MLS map at 0.1 m
-// (loaded, or built once into the map cache), for 1,000 particles and the scaling to 100,000 and 500,000, with
-// the laser mounted as the robot file says. This file parses the options, loads the map and the robot, runs
+// simloc bench mcl: milliseconds per MCL update (sim/bench/mcl_bench.h), wall clock and CPU, on the campus MLS
+// map at 0.1 m (loaded, or built once into the map cache): a 1,000-particle tracking cloud and 100,000- and
+// 500,000-particle global clouds, each weighed against its own scan, with the laser mounted as the robot file says. This file parses the options, loads the map and the robot, runs
 // the engine and prints.
 #include <omp.h>
 
@@ -31,8 +31,14 @@ struct BenchMclOptions {
   std::string world = "campus";
   std::string robot = "pioneer2at";
   double cell_m = 0.1;
-  std::vector<int> particles = {1000, 100000, 500000};
+  std::vector<int> particles = {1000};
+  std::vector<int> global_particles = {100000, 500000};
   int beams = 181;
+  int scan_beams = 181;
+  int global_beams = 40;
+  double tracking_sigma_m = 0.1;
+  double tracking_sigma_yaw_deg = 1.5;
+  std::vector<double> global_region = {-60, -40, 60, 40};
   int threads = 0;
   double seconds_per_size = 2.0;
   bool json = false;
@@ -43,7 +49,15 @@ void BenchMcl(const BenchMclOptions& o) {
   const sim::RobotDescription robot = sim::LoadRobot(sim::ResolveDataFile(o.robot, "robots", cwd));
   sim::MclBenchParams params;
   params.particles = o.particles;
+  params.global_particles = o.global_particles;
+  if (params.global_particles == std::vector<int>{0}) params.global_particles.clear();
   params.beams = o.beams;
+  params.scan_beams = o.scan_beams;
+  params.global_model.max_beams = o.global_beams;
+  params.tracking_sigma_xy_m = o.tracking_sigma_m;
+  params.tracking_sigma_yaw_rad = o.tracking_sigma_yaw_deg * 3.14159265358979323846 / 180.0;
+  if (o.global_region.size() != 4) throw InputError("<command line>", 0, "--global-region", "give min_x min_y max_x max_y");
+  params.global_region = {o.global_region[0], o.global_region[1], o.global_region[2], o.global_region[3]};
   params.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   params.seconds_per_size = o.seconds_per_size;
   params.T_base_laser = sim::LaserPoseInBase(robot.pan_tilt, 0.0, 0.0);
@@ -71,20 +85,28 @@ void BenchMcl(const BenchMclOptions& o) {
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
 
   if (!o.json)
-    std::printf("bench mcl: %s (loaded/built in %.2f s), %d beams per scan, %d threads, laser of %s\n",
-                map_name.c_str(), load_s, o.beams, params.threads, robot.name.c_str());
+    std::printf("bench mcl: %s (loaded/built in %.2f s), %d-beam scans, %d threads, laser of %s; a fresh cloud for "
+                "each update's scan: tracking %.2f m / %.1f deg around its true pose, global uniform over "
+                "[%g, %g] x [%g, %g] m (sigma %.2f m, log-likelihood x %.2f, annealed)\n",
+                map_name.c_str(), load_s, o.scan_beams, params.threads, robot.name.c_str(), o.tracking_sigma_m,
+                o.tracking_sigma_yaw_deg, params.global_region.min_x_m, params.global_region.max_x_m,
+                params.global_region.min_y_m, params.global_region.max_y_m, params.global_model.sigma_m,
+                params.global_model.log_likelihood_scale);
   auto print_case = [&](const sim::MclBenchCase& c) {
     if (o.json) return;
     // CPU time / threads is what the update would take with the cores to itself (the machine is shared).
-    const double idle_ms = c.cpu_ms / params.threads;
-    std::printf("  %7d particles x %d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
-                "%.2f), %9.2f ms CPU (%.2f ms on %d idle cores), %6.2f M rays/s in the correction, time per "
-                "particle x%.2f of the first, %d updates%s\n",
-                c.particles, o.beams, c.median_ms, c.mean_ms, c.max_ms, c.predict_ms, c.cpu_ms, idle_ms,
-                params.threads, c.correct_rays_per_s / 1e6, c.time_per_particle_vs_first, c.updates,
-                c.particles == 1000
-                    ? (c.median_ms <= 15.0 ? "  [target <= 15 ms (median): met]" : "  [target <= 15 ms (median): MISSED]")
-                    : "");
+    const double idle_ms = c.cpu_median_ms / params.threads;
+    const char* verdict = "";
+    if (c.cloud == "tracking" && c.particles == 1000 && c.beams == 181)
+      verdict = idle_ms <= 7.0 ? "  [target <= 7 ms: met on idle cores]" : "  [target <= 7 ms: MISSED on idle cores]";
+    if (c.cloud == "global" && c.particles == 500000)
+      verdict = idle_ms <= 1000.0 ? "  [target <= 1 s: met on idle cores]" : "  [target <= 1 s: MISSED on idle cores]";
+    std::printf("  %-8s %7d particles x %3d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
+                "%.2f), CPU median %9.2f ms (mean %.2f; %.2f ms on %d idle cores), %6.2f M rays/s in the correction, "
+                "time per particle x%.2f of the first, %d updates%s\n",
+                c.cloud.c_str(), c.particles, c.beams, c.median_ms, c.mean_ms, c.max_ms, c.predict_ms, c.cpu_median_ms,
+                c.cpu_ms, idle_ms, params.threads, c.correct_rays_per_s / 1e6, c.time_per_particle_vs_first, c.updates,
+                verdict);
     std::fflush(stdout);
   };
   const sim::MclBenchResult r = sim::RunMclBench(map, params, print_case);
@@ -94,14 +116,17 @@ void BenchMcl(const BenchMclOptions& o) {
   }
   nlohmann::json results = nlohmann::json::array();
   for (const sim::MclBenchCase& c : r.cases)
-    results.push_back({{"particles", c.particles}, {"beams", o.beams}, {"updates", c.updates},
+    results.push_back({{"cloud", c.cloud}, {"particles", c.particles}, {"beams", c.beams}, {"updates", c.updates},
                        {"median_ms_per_update", c.median_ms}, {"ms_per_update", c.mean_ms},
                        {"max_ms_per_update", c.max_ms}, {"cpu_ms_per_update", c.cpu_ms},
-                       {"idle_machine_estimate_ms", c.cpu_ms / params.threads}, {"predict_ms", c.predict_ms},
+                       {"cpu_median_ms_per_update", c.cpu_median_ms},
+                       {"idle_machine_estimate_ms", c.cpu_median_ms / params.threads}, {"predict_ms", c.predict_ms},
                        {"correct_rays_per_s", c.correct_rays_per_s},
                        {"time_per_particle_vs_first", c.time_per_particle_vs_first}});
   nlohmann::json j = {{"map", map_name},       {"map_load_or_build_s", load_s}, {"threads", params.threads},
-                      {"beams", o.beams},      {"robot", robot.name},           {"results", results}};
+                      {"scan_beams", o.scan_beams}, {"robot", robot.name},
+                      {"tracking_sigma_m", o.tracking_sigma_m}, {"tracking_sigma_yaw_deg", o.tracking_sigma_yaw_deg},
+                      {"global_region", o.global_region},           {"results", results}};
   AddMachineLoadJson(j, r.load);
   std::cout << j.dump(2) << "\n";
 }
@@ -110,13 +135,24 @@ void BenchMcl(const BenchMclOptions& o) {
 
 void RegisterMclCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ctx*/) {
   auto opts = std::make_shared<BenchMclOptions>();
-  CLI::App* cmd = bench.add_subcommand("mcl", "ms per MCL update on the campus MLS map (1,000 to 500,000 particles)");
+  CLI::App* cmd = bench.add_subcommand("mcl", "ms per MCL update (wall and CPU) on the campus MLS map: tracking and global clouds, each with its own scan");
   cmd->add_option("--map", opts->map_file, "map file (default: campus MLS from geometry, built once into the cache)");
   cmd->add_option("--world", opts->world, "world to build the map of when --map is not given")->capture_default_str();
   cmd->add_option("--robot", opts->robot, "robot whose laser mount the scans use")->capture_default_str();
   cmd->add_option("--cell", opts->cell_m, "cell size of the built map [m]")->capture_default_str();
-  cmd->add_option("--particles", opts->particles, "particle counts to time")->capture_default_str();
-  cmd->add_option("--beams", opts->beams, "beams per scan")->capture_default_str();
+  cmd->add_option("--particles", opts->particles, "tracking-cloud particle counts to time")->capture_default_str();
+  cmd->add_option("--global-particles", opts->global_particles, "global-cloud particle counts to time (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--beams", opts->beams, "beams weighed per tracking update")->capture_default_str();
+  cmd->add_option("--scan-beams", opts->scan_beams, "beams per scan")->capture_default_str();
+  cmd->add_option("--global-beams", opts->global_beams, "beams weighed per global update (campus_global: 40)")
+      ->capture_default_str();
+  cmd->add_option("--tracking-sigma", opts->tracking_sigma_m, "x-y spread of the tracking cloud [m]")->capture_default_str();
+  cmd->add_option("--tracking-sigma-yaw", opts->tracking_sigma_yaw_deg, "yaw spread of the tracking cloud [deg]")
+      ->capture_default_str();
+  cmd->add_option("--global-region", opts->global_region, "region of the global cloud: min_x min_y max_x max_y [m]")
+      ->expected(4)
+      ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--seconds", opts->seconds_per_size, "time budget per particle count [s]")->capture_default_str();
   cmd->add_flag("--json", opts->json, "machine-readable output");

@@ -111,6 +111,26 @@ std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beam
                                  {"updates", m.num_updates},
                                  {"particles", particles},
                                  {"beams_per_update", beams_per_update}};
+  // Wall clock and process CPU time per update (a loaded machine stretches the wall time, not the CPU time),
+  // with medians beside the means.
+  if (diagnostics && !diagnostics->empty()) {
+    std::vector<double> wall, cpu;
+    for (const UpdateDiagnostics& d : *diagnostics) {
+      wall.push_back(d.wall_time_ms);
+      cpu.push_back(d.cpu_time_ms);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t mid = v.size() / 2;
+      return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+    };
+    double cpu_sum = 0.0;
+    for (double c : cpu) cpu_sum += c;
+    timing["update_wall_time_median_ms"] = median(wall);
+    timing["update_cpu_time_mean_ms"] = cpu_sum / static_cast<double>(cpu.size());
+    timing["update_cpu_time_median_ms"] = median(cpu);
+    timing["update_cpu_time_max_ms"] = *std::max_element(cpu.begin(), cpu.end());
+  }
   // Active sensing: the wall time of each decision (not in metrics.json, which must be byte-identical).
   std::vector<double> decision_ms;
   if (diagnostics)

@@ -67,3 +67,74 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
 }
 
 }  // namespace simloc::internal
+
+namespace simloc::internal {
+
+ClearanceGrid BuildClearanceGrid(const MapGrid& grid, const std::vector<uint32_t>& offsets,
+                                 const std::vector<float>& bottom_m, const std::vector<float>& top_m,
+                                 int block_cells, double slab_m, double z_lo_m, double z_hi_m, int max_slabs) {
+  ClearanceGrid cg;
+  if (!(z_hi_m >= z_lo_m) || !std::isfinite(z_lo_m) || !std::isfinite(z_hi_m) || grid.NumCells() == 0 ||
+      !(slab_m > 0.0) || max_slabs < 1)
+    return cg;
+  block_cells = std::max(1, block_cells);
+  const double pad = 2.0 * kSkipSlackM;
+  z_lo_m -= 2.0 * pad;
+  z_hi_m += 2.0 * pad;
+  int slabs = static_cast<int>(std::ceil((z_hi_m - z_lo_m) / slab_m));
+  if (slabs > max_slabs) {
+    slab_m = (z_hi_m - z_lo_m) / max_slabs;
+    slabs = max_slabs;
+  }
+  slabs = std::max(1, slabs);
+  cg.cols = (grid.cols + block_cells - 1) / block_cells;
+  cg.rows = (grid.rows + block_cells - 1) / block_cells;
+  cg.slabs = slabs;
+  cg.block_m = grid.cell_m * block_cells;
+  cg.inv_block_m = 1.0 / cg.block_m;
+  cg.slab_m = slab_m;
+  cg.inv_slab_m = 1.0 / slab_m;
+  cg.z_base_m = z_lo_m;
+  const std::size_t plane = static_cast<std::size_t>(cg.cols) * cg.rows;
+  constexpr uint8_t kFar = 255;
+  cg.clearance.assign(plane * slabs, kFar);
+  // Occupied voxels: every slab a padded interval reaches into (rounded outwards).
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.cols; ++i) {
+      const std::size_t c = grid.Index(i, j);
+      const std::size_t v = static_cast<std::size_t>(j / block_cells) * cg.cols + static_cast<std::size_t>(i / block_cells);
+      for (uint32_t p = offsets[c]; p < offsets[c + 1]; ++p) {
+        const int k0 = std::clamp(static_cast<int>(std::floor((bottom_m[p] - pad - z_lo_m) * cg.inv_slab_m)), 0, slabs - 1);
+        const int k1 = std::clamp(static_cast<int>(std::floor((top_m[p] + pad - z_lo_m) * cg.inv_slab_m)), 0, slabs - 1);
+        for (int k = k0; k <= k1; ++k) cg.clearance[k * plane + v] = 0;
+      }
+    }
+  // Chessboard distance transform per slab (two raster passes over the 8-neighbourhood are exact for it).
+  const int cols = cg.cols, rows = cg.rows;
+  for (int k = 0; k < slabs; ++k) {
+    uint8_t* d = cg.clearance.data() + k * plane;
+    auto relax = [&](int i, int j, int ni, int nj) {
+      if (ni < 0 || nj < 0 || ni >= cols || nj >= rows) return;
+      const int n = d[static_cast<std::size_t>(nj) * cols + ni];
+      uint8_t& here = d[static_cast<std::size_t>(j) * cols + i];
+      if (n + 1 < here) here = static_cast<uint8_t>(n + 1);
+    };
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < cols; ++i) {
+        relax(i, j, i - 1, j);
+        relax(i, j, i - 1, j - 1);
+        relax(i, j, i, j - 1);
+        relax(i, j, i + 1, j - 1);
+      }
+    for (int j = rows - 1; j >= 0; --j)
+      for (int i = cols - 1; i >= 0; --i) {
+        relax(i, j, i + 1, j);
+        relax(i, j, i + 1, j + 1);
+        relax(i, j, i, j + 1);
+        relax(i, j, i - 1, j + 1);
+      }
+  }
+  return cg;
+}
+
+}  // namespace simloc::internal

@@ -109,6 +109,34 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
                                  const std::vector<float>& max_top_m, int factor, int num_levels,
                                  const std::vector<float>& band_lo_m = {}, const std::vector<float>& band_hi_m = {});
 
+// Empty-space skipping in large steps: the grid's cells grouped into square blocks (block_cells per side) and
+// the height into slabs; per (block, slab) the Chebyshev radius, in blocks and within the same slab, of the
+// empty square around it: clearance c > 0 says that every block within c - 1 blocks of it holds no occupied
+// interval reaching into the slab (padded by 2 x kSkipSlackM), 0 that the block itself does. A ray inside such a
+// box can jump to where it leaves the box or the slab without testing a cell (WalkGridWithClearance). Capped
+// at 255.
+struct ClearanceGrid {
+  int cols = 0, rows = 0, slabs = 0;
+  double block_m = 0.0, inv_block_m = 0.0;
+  double slab_m = 0.0, inv_slab_m = 0.0;
+  double z_base_m = 0.0;  // bottom of slab 0
+  std::vector<uint8_t> clearance;  // index (k * rows + j) * cols + i
+  bool empty() const { return clearance.empty(); }
+  uint8_t At(int i, int j, int k) const {
+    return clearance[(static_cast<std::size_t>(k) * static_cast<std::size_t>(rows) + static_cast<std::size_t>(j)) *
+                         static_cast<std::size_t>(cols) +
+                     static_cast<std::size_t>(i)];
+  }
+  std::size_t MemoryBytes() const { return clearance.size(); }
+};
+
+// Builds the clearance grid from the occupied intervals [bottom_m[p], top_m[p]] of each cell c (grid order),
+// p in [offsets[c], offsets[c + 1]). Slabs of slab_m over [z_lo_m, z_hi_m] (thicker when that would need more
+// than max_slabs). Returns an empty grid when there is nothing occupied.
+ClearanceGrid BuildClearanceGrid(const MapGrid& grid, const std::vector<uint32_t>& offsets,
+                                 const std::vector<float>& bottom_m, const std::vector<float>& top_m,
+                                 int block_cells, double slab_m, double z_lo_m, double z_hi_m, int max_slabs = 512);
+
 // A ray prepared for traversal, clipped to the grid box and to the map's height range.
 struct GridRay {
   double ox, oy, oz, dx, dy, dz;
@@ -301,19 +329,99 @@ template <typename CellHit>
   return WalkBlocks<0>(grid, pyramid, r, level, i_lo, i_hi, j_lo, j_hi, ta, tb, cell_hit);
 }
 
-// Casts through the whole grid, from the top pyramid level (use_pyramid) or cell by cell.
+// Walks the cells the ray touches between parameters [ta, tb] (the cell holding the ray at ta up to the one it
+// leaves at or after tb), from the top pyramid level (use_pyramid) or cell by cell.
 template <typename CellHit>
-double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, bool use_pyramid,
-                const CellHit& cell_hit) {
+[[gnu::always_inline]] inline double WalkSegment(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
+                                                 bool use_pyramid, double ta, double tb, const CellHit& cell_hit) {
   const int level = use_pyramid ? static_cast<int>(pyramid.levels.size()) : 0;
   const int cols = level > 0 ? pyramid.levels[level - 1].cols : grid.cols;
   const int rows = level > 0 ? pyramid.levels[level - 1].rows : grid.rows;
   switch (level) {
-    case 0: return WalkCells(grid, r, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
-    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
-    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
-    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
-    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, r.t_lo, r.t_hi, cell_hit);
+    case 0: return WalkCells(grid, r, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+  }
+}
+
+// Casts through the whole grid, from the top pyramid level (use_pyramid) or cell by cell.
+template <typename CellHit>
+double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, bool use_pyramid,
+                const CellHit& cell_hit) {
+  return WalkSegment(grid, pyramid, r, use_pyramid, r.t_lo, r.t_hi, cell_hit);
+}
+
+// The parameter interval [t_in, t_out] of the ray inside the box [x_lo, x_hi] x [y_lo, y_hi] x [z_lo, z_hi]
+// (t_in > t_out when it never is); inv_dz = 1 / dz (unused when dz == 0).
+inline void BoxInterval(const GridRay& r, double inv_dz, double x_lo, double x_hi, double y_lo, double y_hi,
+                        double z_lo, double z_hi, double& t_in, double& t_out) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  t_in = -kInf;
+  t_out = kInf;
+  auto axis = [&](double o, double d, double inv, double lo, double hi) {
+    if (d == 0.0) {
+      if (o < lo || o > hi) t_in = kInf, t_out = -kInf;
+      return;
+    }
+    double a = (lo - o) * inv, b = (hi - o) * inv;
+    if (a > b) std::swap(a, b);
+    t_in = std::max(t_in, a);
+    t_out = std::min(t_out, b);
+  };
+  axis(r.ox, r.dx, r.inv_dx, x_lo, x_hi);
+  axis(r.oy, r.dy, r.inv_dy, y_lo, y_hi);
+  axis(r.oz, r.dz, inv_dz, z_lo, z_hi);
+}
+
+// WalkGrid with empty-space jumps: where the clearance grid says the ray is inside an empty box of blocks within
+// one slab, it jumps to the box's exit (shrunk by kJumpMarginM, far above rounding, so every point it jumps over
+// lies strictly inside the box); elsewhere it walks the cells of the (block, slab) it is in with WalkSegment.
+// Every cell the ray touches is either tested by a walk with its own full interval, exactly as WalkGrid tests it,
+// or lies in an empty box where the ray cannot hit it, so the ranges equal WalkGrid's bit for bit.
+template <typename CellHit>
+double WalkGridWithClearance(const MapGrid& grid, const ZRangePyramid& pyramid, const ClearanceGrid& cg,
+                             const GridRay& r, const CellHit& cell_hit) {
+  constexpr double kJumpMarginM = 1e-6;
+  const double inv_dz = r.dz != 0.0 ? 1.0 / r.dz : 0.0;
+  const double gx = grid.origin_x_m, gy = grid.origin_y_m, bm = cg.block_m, sm = cg.slab_m;
+  double t = r.t_lo, t_probe = r.t_lo;
+  for (;;) {
+    const double xp = r.ox + r.dx * t_probe, yp = r.oy + r.dy * t_probe, zp = r.oz + r.dz * t_probe;
+    const int bi = ClampedFloor((xp - gx) * cg.inv_block_m, 0, cg.cols - 1);
+    const int bj = ClampedFloor((yp - gy) * cg.inv_block_m, 0, cg.rows - 1);
+    const int k = ClampedFloor((zp - cg.z_base_m) * cg.inv_slab_m, 0, cg.slabs - 1);
+    const int c = cg.At(bi, bj, k);
+    const double x0 = gx + bi * bm, y0 = gy + bj * bm, z0 = cg.z_base_m + k * sm;
+    double t_in, t_out;
+    if (c > 0) {
+      const double ext = (c - 1) * bm;
+      BoxInterval(r, inv_dz, x0 - ext + kJumpMarginM, x0 + bm + ext - kJumpMarginM, y0 - ext + kJumpMarginM,
+                  y0 + bm + ext - kJumpMarginM, z0 + kJumpMarginM, z0 + sm - kJumpMarginM, t_in, t_out);
+      if (t_in <= t && t_out > t) {
+        if (t_out >= r.t_hi) return -1.0;
+        // Probe next just past the unshrunk box's exit, where the next block or slab begins.
+        double t_in_u, t_out_u;
+        BoxInterval(r, inv_dz, x0 - ext, x0 + bm + ext, y0 - ext, y0 + bm + ext, z0, z0 + sm, t_in_u, t_out_u);
+        t = t_out;
+        t_probe = std::max(t_out_u, t) + kJumpMarginM;
+        continue;
+      }
+    }
+    // Walk the cells up to where the ray leaves this (block, slab); at least a little further than t.
+    BoxInterval(r, inv_dz, x0, x0 + bm, y0, y0 + bm, z0, z0 + sm, t_in, t_out);
+    const double tb = std::min(std::max(t_out, t) + 2.0 * kJumpMarginM, r.t_hi);
+    // One block of the clearance grid is about one block of the pyramid's first level: start the walk there.
+    const double hit =
+        pyramid.levels.empty()
+            ? WalkCells(grid, r, 0, grid.cols - 1, 0, grid.rows - 1, t, tb, cell_hit)
+            : WalkBlocks<1>(grid, pyramid, r, 1, 0, pyramid.levels[0].cols - 1, 0, pyramid.levels[0].rows - 1, t, tb,
+                            cell_hit);
+    if (hit >= 0.0) return hit;
+    if (tb >= r.t_hi) return -1.0;
+    t = tb;
+    t_probe = tb;
   }
 }
 

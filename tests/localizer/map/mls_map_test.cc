@@ -100,6 +100,65 @@ TEST(MlsMapTest, PyramidWalkEqualsPlainWalkExactly) {
   EXPECT_GT(hits, 5000);
 }
 
+// Sparse scenery over flat ground (posts, boxes, canopies, a high roof) where the empty-space jumps take long
+// steps: the default walk (jumps), the pyramid walk alone and the plain cell walk give the same ranges bit for
+// bit, also for rays along block and slab boundaries and axis-parallel rays.
+TEST(MlsMapTest, ClearanceJumpsEqualPlainWalkExactly) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const MapGrid grid{0.1, -3.0, 1.6, 320, 240};
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.cols; ++i) {
+      auto& cell = cells[grid.Index(i, j)];
+      const float r = u(rng);
+      const float ground = 0.05f * std::sin(0.01f * i);
+      if (r < 0.004f) {
+        cell.push_back({ground + 0.5f + 3.0f * u(rng), 0.5f + 3.0f * u(rng), 0.0f});  // post or box
+      } else if (r < 0.006f) {
+        cell.push_back({ground, 0.0f, 0.0f});
+        cell.push_back({ground + 2.0f + 2.0f * u(rng), 0.2f, 0.0f});  // canopy
+      } else if (r < 0.0065f) {
+        cell.push_back({ground, 0.0f, 0.0f});
+        cell.push_back({12.0f, 0.0f, 0.0f});  // a high roof: many empty slabs between
+      } else {
+        cell.push_back({ground, 0.0f, 0.0f});
+      }
+    }
+  MlsMapParams on;
+  on.clearance_skip = true;
+  const MlsMap map = MlsMap::FromCells(grid, on, cells);
+  const MlsMap pyramid_only = MlsMap::FromCells(grid, MlsMapParams{}, cells);
+  ASSERT_GT(map.MemoryBytes(), pyramid_only.MemoryBytes());  // the jumps have their grid
+  const MapBounds b = map.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uz(0.1, 4.0);
+  std::uniform_int_distribution<int> ui(0, 79), uk(0, 15);
+  int hits = 0, long_hits = 0;
+  for (int k = 0; k < 30000; ++k) {
+    Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+    Eigen::Vector3d d = RandomDirection(rng, 0.6);
+    if (k % 5 == 1) o.x() = grid.origin_x_m + 0.4 * ui(rng);  // on a block boundary
+    if (k % 5 == 2) o.y() = grid.origin_y_m + 0.4 * ui(rng);
+    if (k % 7 == 3) d = Eigen::Vector3d(k % 2 ? 1.0 : -1.0, 0.0, 0.0);  // along x
+    if (k % 7 == 4) d = Eigen::Vector3d(0.0, k % 2 ? 1.0 : -1.0, 0.0);
+    if (k % 11 == 5) d = Eigen::Vector3d(0.0, 0.0, 1.0);  // straight up, into the roof or the sky
+    if (k % 13 == 6) o.z() = 0.05 + 0.25 * uk(rng);       // at a slab boundary of the default 0.25 m (about)
+    const auto plain = map.CastPlain(o, d, 30.0);
+    const auto pyramid = pyramid_only.Cast(o, d, 30.0);
+    const auto jumps = map.Cast(o, d, 30.0);
+    ASSERT_EQ(plain.has_value(), jumps.has_value()) << "ray " << k;
+    ASSERT_EQ(pyramid.has_value(), jumps.has_value()) << "ray " << k;
+    if (plain) {
+      ASSERT_EQ(*plain, *jumps) << "ray " << k;
+      ASSERT_EQ(*pyramid, *jumps) << "ray " << k;
+      ++hits;
+      long_hits += *plain > 5.0;
+    }
+  }
+  EXPECT_GT(hits, 5000);  // 8,641 of the 30,000
+  EXPECT_GT(long_hits, 1000);
+}
+
 TEST(MlsMapTest, RayPassesUnderADeckAndHitsThePillarBeyond) {
   MapGrid grid{1.0, 0.0, 0.0, 10, 1};
   std::vector<std::vector<MlsPatch>> cells(10);

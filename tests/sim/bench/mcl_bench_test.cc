@@ -1,5 +1,6 @@
-// The MCL bench engine on a tiny room: one case per particle count with its own updates, the first case the
-// scaling reference, progress per case, and bad params refused. Timings are not asserted.
+// The MCL bench engine on a tiny room: one case per cloud and particle count with its own updates (tracking
+// cases first, then global ones), the first case of each cloud the scaling reference, progress per case, and bad
+// params refused. Timings are not asserted.
 #include "sim/bench/mcl_bench.h"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,9 @@ namespace {
 MclBenchParams TinyParams() {
   MclBenchParams p;
   p.particles = {20, 40};
+  p.global_particles = {30};
   p.beams = 11;
+  p.scan_beams = 31;
   p.threads = 1;
   p.T_base_laser = MakePose(0.17, 0, 0.49, 0, 0, 0);
   p.seconds_per_size = 0.0;  // exactly min_updates per case
@@ -30,15 +33,22 @@ TEST(MclBenchTest, OneCasePerParticleCountWithItsUpdates) {
   std::vector<int> seen;
   const MclBenchResult r = RunMclBench(map, TinyParams(), [&](const MclBenchCase& c) { seen.push_back(c.particles); });
   EXPECT_EQ(r.poses, 3);
-  ASSERT_EQ(r.cases.size(), 2u);
-  EXPECT_EQ(seen, (std::vector<int>{20, 40}));
+  ASSERT_EQ(r.cases.size(), 3u);
+  EXPECT_EQ(seen, (std::vector<int>{20, 40, 30}));
   for (const MclBenchCase& c : r.cases) {
     EXPECT_EQ(c.updates, 2);
     EXPECT_GT(c.mean_ms, 0.0);
     EXPECT_LE(c.median_ms, c.max_ms);
     EXPECT_GE(c.cpu_ms, 0.0);
+    EXPECT_GE(c.cpu_median_ms, 0.0);
   }
+  EXPECT_EQ(r.cases[0].cloud, "tracking");
+  EXPECT_EQ(r.cases[2].cloud, "global");
+  // The tracking budget of 11 of the 31-beam scan; the global model's 40 is more than the scan has.
+  EXPECT_EQ(r.cases[0].beams, 11);
+  EXPECT_EQ(r.cases[2].beams, 31);
   EXPECT_DOUBLE_EQ(r.cases[0].time_per_particle_vs_first, 1.0);
+  EXPECT_DOUBLE_EQ(r.cases[2].time_per_particle_vs_first, 1.0);
   EXPECT_GE(r.load.load_average_1min, 0.0);
 }
 
@@ -51,7 +61,14 @@ TEST(MclBenchTest, BadParamsAreRefused) {
   p.beams = 0;
   EXPECT_THROW(RunMclBench(map, p), InputError);
   p = TinyParams();
+  p.global_particles = {-1};
+  EXPECT_THROW(RunMclBench(map, p), InputError);
+  p = TinyParams();
+  p.global_region = {5, 0, 1, 1};
+  EXPECT_THROW(RunMclBench(map, p), InputError);
+  p = TinyParams();
   p.particles.clear();
+  p.global_particles.clear();
   EXPECT_THROW(p.ValidateOrThrow(), InputError);
 }
 

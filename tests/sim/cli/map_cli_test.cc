@@ -73,10 +73,11 @@ TEST_F(MapCliTest, BuildInfoRenderAndBenchSucceed) {
 
 TEST_F(MapCliTest, BenchMclReportsEveryParticleCountAndRejectsBadOnes) {
   ASSERT_EQ(RunSimloc("map build " + P("w.yaml") + " --kind mls --source geometry --cell 0.1 --out " + P("m.slmap")).exit_code, 0);
-  Result r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 50 100 --beams 31 --seconds 0.01 --json");
+  Result r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 50 100 --beams 31 --global-particles 60 --seconds 0.01 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* key : {"\"particles\": 50", "\"particles\": 100", "\"beams\": 31", "\"ms_per_update\"", "\"median_ms_per_update\"",
-                          "\"time_per_particle_vs_first\"", "\"correct_rays_per_s\""})
+                          "\"time_per_particle_vs_first\"", "\"correct_rays_per_s\"", "\"cloud\": \"tracking\"",
+                          "\"cloud\": \"global\"", "\"particles\": 60", "\"cpu_median_ms_per_update\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
   r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 0 --seconds 0.01");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -54,6 +54,22 @@ TEST(MetricsJsonTest, RoundsAndRecordsTheSetupAndExpectations) {
   const nlohmann::json t = nlohmann::json::parse(TimingJsonText(m, 100, 60));
   EXPECT_DOUBLE_EQ(t["update_wall_time_mean_ms"].get<double>(), 3.5);
   EXPECT_EQ(t["beams_per_update"].get<int>(), 60);
+  EXPECT_FALSE(t.contains("update_cpu_time_mean_ms"));  // no diagnostics given
+}
+
+TEST(MetricsJsonTest, TimingCarriesWallAndCpuTimePerUpdate) {
+  LocalizationMetrics m;
+  std::vector<UpdateDiagnostics> diagnostics(3);
+  const double wall[] = {4.0, 2.0, 9.0}, cpu[] = {7.0, 3.0, 5.0};
+  for (int k = 0; k < 3; ++k) diagnostics[k].wall_time_ms = wall[k], diagnostics[k].cpu_time_ms = cpu[k];
+  const nlohmann::json t = nlohmann::json::parse(TimingJsonText(m, 100, 60, &diagnostics));
+  EXPECT_DOUBLE_EQ(t["update_wall_time_median_ms"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(t["update_cpu_time_mean_ms"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(t["update_cpu_time_median_ms"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(t["update_cpu_time_max_ms"].get<double>(), 7.0);
+  // CPU times stay out of metrics.json, which must be byte-identical for a seed.
+  MetricsRunInfo info;
+  EXPECT_EQ(MetricsJsonText(m, diagnostics, info, {}).find("cpu_time"), std::string::npos);
 }
 
 }  // namespace
