@@ -2,10 +2,13 @@
 // RGBA8 colour target and an R32F target that receives the optical-frame z of each fragment (exact metric
 // depth, no depth-buffer linearisation round trip), a sky pass, and a sun shadow map covering the whole scene
 // that is rendered once per sun direction (the scene is static), so shadows cost one lookup per fragment.
+// Each frame: a depth-only pre-pass, then one shading pass in which every pixel is shaded once, each draw with
+// only the lamps that can reach it (see docs/benchmarks.md for what each step saved).
 #include "render/renderer.h"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -61,7 +64,7 @@ using internal::GlApi;
 // Lighting is evaluated per pixel: the sun (diffuse, Blinn-Phong highlight, shadow-map lookup), a hemisphere
 // ambient, and up to kMaxPointLights local lamps, each with an inverse-square falloff windowed to its range, a
 // cosine lobe and a box it is confined to (its room). Only the haze is interpolated from the vertices. On
-// llvmpipe the fragment shader dominates the frame time; the loop runs over the frame's lamps only.
+// llvmpipe the fragment shader dominates the frame time; the loop runs over the draw's lamps only.
 constexpr const char* kSceneVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -76,6 +79,7 @@ out float v_depth;
 out vec3 v_world;
 out vec3 v_normal;
 out float v_haze;
+invariant gl_Position;
 void main() {
   vec4 p = vec4(a_position, 1.0);
   gl_Position = u_clip_from_world * p;
@@ -88,7 +92,12 @@ void main() {
 }
 )";
 
-constexpr const char* kSceneFragmentShader = R"(#version 330 core
+// Compiled per (SPECULAR, NUM_LIGHTS) on first use. SPECULAR 0 for materials without highlights (specular 0 or
+// roughness 1: carpet, fabric, window views): llvmpipe runs both sides of a branch under a mask, so a skipped
+// branch still costs. NUM_LIGHTS is the draw's lamp count (AssignLamps): a constant trip count lets the loop
+// be unrolled with constant array indices, where a uniform count made llvmpipe fetch each lamp's uniforms
+// lane by lane.
+constexpr const char* kSceneFragmentShader = R"(
 #define MAX_LIGHTS 16
 in vec2 v_uv;
 in float v_depth;
@@ -112,7 +121,6 @@ uniform vec3 u_haze_color;
 uniform vec3 u_camera_world;
 uniform int u_orthographic;
 uniform vec3 u_view_dir_world;
-uniform int u_num_lights;
 uniform vec3 u_light_pos[MAX_LIGHTS];
 uniform vec3 u_light_color[MAX_LIGHTS];
 uniform vec3 u_light_dir[MAX_LIGHTS];
@@ -122,6 +130,13 @@ uniform vec3 u_light_box_min[MAX_LIGHTS];
 uniform vec3 u_light_box_max[MAX_LIGHTS];
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
+// max(c, 0)^s, the Blinn-Phong lobe, as exp(s ln c) with ln c ~ 2 (c - 1) / (c + 1) (relative error in ln c
+// under 0.4 % for c >= 0.7, where the lobe still shows; at most 1 grey level off in the images), which saves
+// llvmpipe's log2 polynomial.
+float SpecPow(float c, float s) {
+  c = max(c, 0.0);
+  return exp2(s * 2.88539008 * (c - 1.0) / (c + 1.0));
+}
 void main() {
   vec3 albedo = u_base_color;
   if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
@@ -142,26 +157,27 @@ void main() {
       lit = texture(u_shadow_map, s);
     }
     diffuse += u_sun_color * (ndl * lit);
-    if (spec_k > 0.0) {
-      highlight += u_sun_color * (lit * spec_k * pow(max(dot(n, normalize(u_to_sun + to_eye)), 0.0), shininess));
-    }
+#if SPECULAR
+    highlight += u_sun_color * (lit * spec_k * SpecPow(dot(n, normalize(u_to_sun + to_eye)), shininess));
+#endif
   }
   // Lamps.
-  for (int i = 0; i < u_num_lights; ++i) {
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 d = u_light_pos[i] - v_world;
     float d2 = max(dot(d, d), 0.04);
-    vec3 l = d * inversesqrt(d2);
+    float inv_d = inversesqrt(d2);
+    vec3 l = d * inv_d;
     float nl = dot(n, l);
     vec3 inside = step(u_light_box_min[i], v_world) * step(v_world, u_light_box_max[i]);
     float x = d2 * u_light_inv_range2[i];
     float window = clamp(1.0 - x * x, 0.0, 1.0);
     float lobe = mix(1.0, max(-dot(l, u_light_dir[i]), 0.0), u_light_spread[i]);
-    float k = inside.x * inside.y * inside.z * window * window * lobe / d2;
+    float k = inside.x * inside.y * inside.z * window * window * lobe * (inv_d * inv_d);
     if (nl > 0.0 && k > 0.0) {
       diffuse += u_light_color[i] * (k * nl);
-      if (spec_k > 0.0) {
-        highlight += u_light_color[i] * (k * spec_k * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess));
-      }
+#if SPECULAR
+      highlight += u_light_color[i] * (k * spec_k * SpecPow(dot(n, normalize(l + to_eye)), shininess));
+#endif
     }
   }
   vec3 color = albedo * (diffuse + u_emissive) + highlight;  // a glowing surface shows its texture
@@ -213,6 +229,18 @@ constexpr const char* kShadowFragmentShader = R"(#version 330 core
 void main() {}
 )";
 
+// The depth pre-pass: the scene's own vertex transform (invariant, so the depths match the shading pass
+// bit for bit) and no fragment work.
+constexpr const char* kDepthVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_clip_from_world;
+invariant gl_Position;
+void main() {
+  vec4 p = vec4(a_position, 1.0);
+  gl_Position = u_clip_from_world * p;
+}
+)";
+
 Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
 struct LodRange {
@@ -225,6 +253,7 @@ struct DrawRange {
   int material = 0;
   bool double_sided = false;
   bool decal = false;
+  int specular = 0;  // 1: the material has highlights (the scene program with SPECULAR)
   GLsizei index_count = 0;
   std::size_t index_offset_bytes = 0;
   std::vector<LodRange> lods;
@@ -235,9 +264,12 @@ class OsmesaRenderer final : public Renderer {
  public:
   explicit OsmesaRenderer(const RendererParams& params)
       : params_(params), context_(params.threads), gl_(internal::LoadGlApi()) {
-    scene_program_ = LinkProgram(kSceneVertexShader, kSceneFragmentShader);
+    scene_programs_.assign(2 * (kMaxPointLights + 1), 0);
+    program_frame_.assign(scene_programs_.size(), 0);
+    program_lamps_.assign(scene_programs_.size(), ~0u);
     sky_program_ = LinkProgram(kSkyVertexShader, kSkyFragmentShader);
     shadow_program_ = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
+    depth_program_ = LinkProgram(kDepthVertexShader, kShadowFragmentShader);
     gl_.GenVertexArrays(1, &empty_vao_);
     gl_.GenVertexArrays(1, &scene_vao_);
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -254,9 +286,12 @@ class OsmesaRenderer final : public Renderer {
     if (shadow_fbo_ != 0) gl_.DeleteFramebuffers(1, &shadow_fbo_);
     gl_.DeleteVertexArrays(1, &empty_vao_);
     gl_.DeleteVertexArrays(1, &scene_vao_);
-    gl_.DeleteProgram(scene_program_);
+    for (GLuint p : scene_programs_) {
+      if (p != 0) gl_.DeleteProgram(p);
+    }
     gl_.DeleteProgram(sky_program_);
     gl_.DeleteProgram(shadow_program_);
+    gl_.DeleteProgram(depth_program_);
   }
 
   std::string Description() const override {
@@ -303,6 +338,10 @@ class OsmesaRenderer final : public Renderer {
       range.material = m.material;
       range.double_sided = m.double_sided;
       range.decal = m.decal;
+      {
+        const RenderMaterial& mat = scene.materials[m.material];
+        range.specular = std::max(mat.specular, 0.0f) * (1.0f - std::clamp(mat.roughness, 0.0f, 1.0f)) > 0.0f ? 1 : 0;
+      }
       range.index_offset_bytes = indices.size() * sizeof(uint32_t);
       range.index_count = static_cast<GLsizei>(m.indices.size());
       range.bounds_world.setEmpty();
@@ -349,9 +388,15 @@ class OsmesaRenderer final : public Renderer {
     for (std::size_t t = 0; t < scene.textures.size(); ++t) {
       const TextureImage& img = scene.textures[t];
       gl_.BindTexture(GL_TEXTURE_2D, textures_[t]);
-      // sRGB storage: sampling returns linear values, so lighting is computed in linear light.
-      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, img.width_px, img.height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                     img.rgb.data());
+      // sRGB storage: sampling returns linear values, so lighting is computed in linear light. Stored with an
+      // (opaque) alpha: llvmpipe fetches 4-byte texels on its fast path, 3-byte ones through a generic one.
+      rgba_scratch_.resize(img.rgb.size() / 3 * 4);
+      for (std::size_t i = 0, n = img.rgb.size() / 3; i < n; ++i) {
+        std::memcpy(&rgba_scratch_[4 * i], &img.rgb[3 * i], 3);
+        rgba_scratch_[4 * i + 3] = 255;
+      }
+      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, img.width_px, img.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     rgba_scratch_.data());
       gl_.GenerateMipmap(GL_TEXTURE_2D);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -363,7 +408,10 @@ class OsmesaRenderer final : public Renderer {
       gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, &lod_bias);
     }
     gl_.BindTexture(GL_TEXTURE_2D, 0);
+    rgba_scratch_.clear();
+    rgba_scratch_.shrink_to_fit();
     shadow_valid_ = false;
+    lamps_dirty_ = true;
     CheckGl("scene upload");
   }
 
@@ -371,6 +419,8 @@ class OsmesaRenderer final : public Renderer {
     const bool sun_moved = !(lighting.sun_direction_world == lighting_.sun_direction_world);
     if (sun_moved || lighting.shadows != lighting_.shadows) shadow_valid_ = false;
     lighting_ = lighting;
+    lamps_dirty_ = true;
+    std::fill(program_lamps_.begin(), program_lamps_.end(), ~0u);
   }
 
   RenderOutput Render(const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,
@@ -406,40 +456,6 @@ class OsmesaRenderer final : public Renderer {
     // World-CCW triangles come out clockwise in the window because image rows run down GL's y axis.
     gl_.FrontFace(GL_CW);
     gl_.CullFace(GL_BACK);
-    gl_.UseProgram(scene_program_);
-    const Eigen::Matrix4f clip_from_world_f = ToFloat(clip_from_world);
-    const Eigen::Matrix4f camera_from_world_f = ToFloat(T_camera_world.matrix());
-    gl_.UniformMatrix4fv(Loc(scene_program_, "u_clip_from_world"), 1, GL_FALSE, clip_from_world_f.data());
-    gl_.UniformMatrix4fv(Loc(scene_program_, "u_camera_from_world"), 1, GL_FALSE, camera_from_world_f.data());
-    gl_.UniformMatrix4fv(Loc(scene_program_, "u_shadow_from_world"), 1, GL_FALSE, shadow_from_world_.data());
-    gl_.Uniform1i(Loc(scene_program_, "u_texture"), 0);
-    gl_.Uniform1i(Loc(scene_program_, "u_shadow_map"), 1);
-    gl_.Uniform1i(Loc(scene_program_, "u_has_shadow"), shadows ? 1 : 0);
-    gl_.Uniform1f(Loc(scene_program_, "u_shadow_normal_offset_m"), shadow_normal_offset_m_);
-    SetVec3(scene_program_, "u_to_sun", to_sun);
-    SetVec3(scene_program_, "u_sun_color", lighting_.sun_color);
-    SetVec3(scene_program_, "u_ambient", lighting_.ambient);
-    // Haze fades towards the horizon colour in linear light.
-    const Eigen::Vector3f haze_linear = lighting_.sky_horizon.array().max(0.0f).square().matrix();
-    SetVec3(scene_program_, "u_haze_color", haze_linear);
-    gl_.Uniform1f(Loc(scene_program_, "u_haze_per_m"), ortho ? 0.0f : lighting_.haze_per_m);
-    SetVec3(scene_program_, "u_camera_world", T_world_camera.translation().cast<float>());
-    gl_.Uniform1i(Loc(scene_program_, "u_orthographic"), ortho ? 1 : 0);
-    SetVec3(scene_program_, "u_view_dir_world", T_world_camera.linear().col(2).cast<float>());
-    UploadLights();
-    const GLint loc_emissive = Loc(scene_program_, "u_emissive");
-    const GLint loc_has_texture = Loc(scene_program_, "u_has_texture");
-    const GLint loc_base_color = Loc(scene_program_, "u_base_color");
-    const GLint loc_roughness = Loc(scene_program_, "u_roughness");
-    const GLint loc_specular = Loc(scene_program_, "u_specular");
-    gl_.ActiveTexture(GL_TEXTURE1);
-    gl_.BindTexture(GL_TEXTURE_2D, shadows ? shadow_texture_ : 0);
-    gl_.ActiveTexture(GL_TEXTURE0);
-    gl_.BindVertexArray(scene_vao_);
-
-    int bound_material = -1;
-    int cull_state = -1;
-    int decal_state = -1;
     // Visible draws front to back, so early depth rejection skips most hidden fragments.
     visible_.clear();
     const Eigen::Vector3d eye = T_world_camera.translation();
@@ -451,47 +467,106 @@ class OsmesaRenderer final : public Renderer {
       visible_.emplace_back(dist, static_cast<int>(i));
     }
     std::sort(visible_.begin(), visible_.end());
+    const Eigen::Matrix4f clip_from_world_f = ToFloat(clip_from_world);
+    int cull_state = -1;
+    int decal_state = -1;
+    gl_.BindVertexArray(scene_vao_);
+    // Depth pre-pass: lay down the nearest depth everywhere first, so that the shading pass (depth test
+    // LEQUAL, no depth writes) shades each pixel once; on llvmpipe the fragment shader is nearly all of the
+    // frame time, and sorting alone still shades what a later, nearer draw covers.
+    {
+      gl_.UseProgram(depth_program_);
+      gl_.UniformMatrix4fv(Loc(depth_program_, "u_clip_from_world"), 1, GL_FALSE, clip_from_world_f.data());
+      gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      for (const auto& [dist, index] : visible_) {
+        if (!draws_[index].decal) Draw(draws_[index], dist, ortho, cull_state, decal_state);
+      }
+      gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl_.DepthFunc(GL_LEQUAL);
+      gl_.DepthMask(GL_FALSE);
+    }
+    const Eigen::Matrix4f camera_from_world_f = ToFloat(T_camera_world.matrix());
+    // Haze fades towards the horizon colour in linear light.
+    const Eigen::Vector3f haze_linear = lighting_.sky_horizon.array().max(0.0f).square().matrix();
+    ++frame_;
+    auto set_frame_uniforms = [&](GLuint prog) {
+      gl_.UniformMatrix4fv(Loc(prog, "u_clip_from_world"), 1, GL_FALSE, clip_from_world_f.data());
+      gl_.UniformMatrix4fv(Loc(prog, "u_camera_from_world"), 1, GL_FALSE, camera_from_world_f.data());
+      gl_.UniformMatrix4fv(Loc(prog, "u_shadow_from_world"), 1, GL_FALSE, shadow_from_world_.data());
+      gl_.Uniform1i(Loc(prog, "u_texture"), 0);
+      gl_.Uniform1i(Loc(prog, "u_shadow_map"), 1);
+      gl_.Uniform1i(Loc(prog, "u_has_shadow"), shadows ? 1 : 0);
+      gl_.Uniform1f(Loc(prog, "u_shadow_normal_offset_m"), shadow_normal_offset_m_);
+      SetVec3(prog, "u_to_sun", to_sun);
+      SetVec3(prog, "u_sun_color", lighting_.sun_color);
+      SetVec3(prog, "u_ambient", lighting_.ambient);
+      SetVec3(prog, "u_haze_color", haze_linear);
+      gl_.Uniform1f(Loc(prog, "u_haze_per_m"), ortho ? 0.0f : lighting_.haze_per_m);
+      SetVec3(prog, "u_camera_world", T_world_camera.translation().cast<float>());
+      gl_.Uniform1i(Loc(prog, "u_orthographic"), ortho ? 1 : 0);
+      SetVec3(prog, "u_view_dir_world", T_world_camera.linear().col(2).cast<float>());
+    };
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.BindTexture(GL_TEXTURE_2D, shadows ? shadow_texture_ : 0);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    if (lamps_dirty_) AssignLamps();
+
+    // Shading pass. After the pre-pass the order no longer decides what is shaded, so the draws go grouped
+    // by program, then material (the order of draws_), which keeps program and uniform changes few. Decals
+    // are left out of the pre-pass and come last, front to back, with depth test LESS and depth writes as
+    // without it: where a decal's triangles overlap each other the first one drawn must win, as before.
+    {
+      std::stable_sort(visible_.begin(), visible_.end(), [&](const auto& a, const auto& b) {
+        const DrawRange& da = draws_[a.second];
+        const DrawRange& db = draws_[b.second];
+        if (da.decal != db.decal) return !da.decal;
+        if (da.decal) return false;  // decals keep their front-to-back order
+        const int pa = ProgramIndex(da.specular, draw_lamps_[a.second]);
+        const int pb = ProgramIndex(db.specular, draw_lamps_[b.second]);
+        return pa != pb ? pa < pb : a.second < b.second;
+      });
+    }
+    bool decal_depth_state = false;
+    int bound_program = -1;
+    int bound_material = -1;
     for (const auto& [dist, index] : visible_) {
       const DrawRange& d = draws_[index];
+      const uint32_t lamps = draw_lamps_[index];
+      const int pi = ProgramIndex(d.specular, lamps);
+      const GLuint prog = SceneProgram(pi);
+      if (pi != bound_program) {
+        gl_.UseProgram(prog);
+        if (program_frame_[pi] != frame_) {
+          set_frame_uniforms(prog);
+          program_frame_[pi] = frame_;
+        }
+        bound_program = pi;
+        bound_material = -1;
+      }
       if (d.material != bound_material) {
         const RenderMaterial& m = materials_[d.material];
         const bool textured = m.texture >= 0;
-        gl_.Uniform1i(loc_has_texture, textured ? 1 : 0);
+        gl_.Uniform1i(Loc(prog, "u_has_texture"), textured ? 1 : 0);
         gl_.BindTexture(GL_TEXTURE_2D, textured ? textures_[m.texture] : 0);
-        gl_.Uniform3f(loc_base_color, m.base_color.x(), m.base_color.y(), m.base_color.z());
-        gl_.Uniform1f(loc_roughness, std::clamp(m.roughness, 0.0f, 1.0f));
-        gl_.Uniform1f(loc_specular, std::max(m.specular, 0.0f));
+        gl_.Uniform3f(Loc(prog, "u_base_color"), m.base_color.x(), m.base_color.y(), m.base_color.z());
+        gl_.Uniform1f(Loc(prog, "u_roughness"), std::clamp(m.roughness, 0.0f, 1.0f));
+        gl_.Uniform1f(Loc(prog, "u_specular"), std::max(m.specular, 0.0f));
         const Eigen::Vector3f emissive =
             m.emissive_daylight ? Eigen::Vector3f(m.emissive.cwiseProduct(lighting_.sun_color))
                                 : Eigen::Vector3f(m.emissive * std::max(lighting_.lamp_emission, 0.0f));
-        gl_.Uniform3f(loc_emissive, emissive.x(), emissive.y(), emissive.z());
+        gl_.Uniform3f(Loc(prog, "u_emissive"), emissive.x(), emissive.y(), emissive.z());
         bound_material = d.material;
       }
-      const int want_cull = d.double_sided ? 0 : 1;
-      if (want_cull != cull_state) {
-        want_cull ? gl_.Enable(GL_CULL_FACE) : gl_.Disable(GL_CULL_FACE);
-        cull_state = want_cull;
+      if (lamps != program_lamps_[pi]) {
+        UploadLights(prog, lamps);
+        program_lamps_[pi] = lamps;
       }
-      const int want_decal = d.decal ? 1 : 0;
-      if (want_decal != decal_state) {
-        if (want_decal) {
-          gl_.Enable(GL_POLYGON_OFFSET_FILL);
-          gl_.PolygonOffset(-2.0f, -4.0f);
-        } else {
-          gl_.Disable(GL_POLYGON_OFFSET_FILL);
-        }
-        decal_state = want_decal;
+      if (d.decal && !decal_depth_state) {
+        gl_.DepthFunc(GL_LESS);
+        gl_.DepthMask(GL_TRUE);
+        decal_depth_state = true;
       }
-      GLsizei count = d.index_count;
-      std::size_t offset = d.index_offset_bytes;
-      if (!ortho) {
-        for (const LodRange& lod : d.lods) {
-          if (dist < lod.min_distance_m * lod.min_distance_m) break;
-          count = lod.index_count;
-          offset = lod.index_offset_bytes;
-        }
-      }
-      gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
+      Draw(d, dist, ortho, cull_state, decal_state);
     }
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
     gl_.BindVertexArray(0);
@@ -559,14 +634,89 @@ class OsmesaRenderer final : public Renderer {
     gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
   }
 
-  // The first kMaxPointLights lamps of the lighting, as the scene shader's uniform arrays.
-  void UploadLights() const {
-    constexpr float kBoxSlackM = 0.05f;
+  // Sets the draw's face culling and decal offset (cached in cull_state / decal_state) and draws its
+  // triangles, or its coarser LOD when the camera is far enough (squared distance dist2, perspective only).
+  void Draw(const DrawRange& d, double dist2, bool ortho, int& cull_state, int& decal_state) const {
+    const int want_cull = d.double_sided ? 0 : 1;
+    if (want_cull != cull_state) {
+      want_cull ? gl_.Enable(GL_CULL_FACE) : gl_.Disable(GL_CULL_FACE);
+      cull_state = want_cull;
+    }
+    const int want_decal = d.decal ? 1 : 0;
+    if (want_decal != decal_state) {
+      if (want_decal) {
+        gl_.Enable(GL_POLYGON_OFFSET_FILL);
+        gl_.PolygonOffset(-2.0f, -4.0f);
+      } else {
+        gl_.Disable(GL_POLYGON_OFFSET_FILL);
+      }
+      decal_state = want_decal;
+    }
+    GLsizei count = d.index_count;
+    std::size_t offset = d.index_offset_bytes;
+    if (!ortho) {
+      for (const LodRange& lod : d.lods) {
+        if (dist2 < lod.min_distance_m * lod.min_distance_m) break;
+        count = lod.index_count;
+        offset = lod.index_offset_bytes;
+      }
+    }
+    gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
+  }
+
+  static int ProgramIndex(int specular, uint32_t lamps) {
+    return specular * (kMaxPointLights + 1) + std::popcount(lamps);
+  }
+
+  GLuint SceneProgram(int index) {
+    if (scene_programs_[index] == 0) {
+      const int specular = index / (kMaxPointLights + 1), lamps = index % (kMaxPointLights + 1);
+      const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) +
+                             "\n#define NUM_LIGHTS " + std::to_string(lamps) + kSceneFragmentShader;
+      scene_programs_[index] = LinkProgram(kSceneVertexShader, fs.c_str());
+    }
+    return scene_programs_[index];
+  }
+
+  // Which of the first kMaxPointLights lamps can light each draw (bit i: lamp i): those whose box (its room)
+  // overlaps the draw's bounds and whose range reaches them. The others add exactly zero there (outside the
+  // box or the range the shader's weight is 0), so leaving them out changes no pixel and saves their cost.
+  void AssignLamps() {
+    constexpr float kBoxSlackM = 0.05f;  // as in the shader's box test
     const int n = std::min<int>(static_cast<int>(lighting_.lights.size()), kMaxPointLights);
+    draw_lamps_.assign(draws_.size(), 0u);
+    for (std::size_t di = 0; di < draws_.size(); ++di) {
+      Eigen::AlignedBox3d box = draws_[di].bounds_world;
+      for (int i = 0; i < n; ++i) {
+        const PointLight& l = lighting_.lights[i];
+        Eigen::AlignedBox3d lit = box;
+        if (!l.bounds_world.isEmpty()) {
+          const Eigen::AlignedBox3d room(l.bounds_world.min().cast<double>() - Eigen::Vector3d::Constant(kBoxSlackM),
+                                         l.bounds_world.max().cast<double>() + Eigen::Vector3d::Constant(kBoxSlackM));
+          lit = lit.intersection(room);
+          if (lit.isEmpty()) continue;
+        }
+        const double range = std::max(static_cast<double>(l.range_m), 1e-3);
+        // 1 mm of slack over the range: float rounding in the shader must not light what is culled here.
+        if (lit.squaredExteriorDistance(l.position_world_m.cast<double>()) > (range + 1e-3) * (range + 1e-3)) continue;
+        draw_lamps_[di] |= 1u << i;
+      }
+    }
+    lamps_dirty_ = false;
+  }
+
+  // The lamps of `mask` (bits of the first kMaxPointLights lamps), in their order, as the uniform arrays of
+  // scene program `program`.
+  void UploadLights(GLuint program, uint32_t mask) const {
+    constexpr float kBoxSlackM = 0.05f;
     std::array<float, 3 * kMaxPointLights> pos{}, color{}, dir{}, box_min{}, box_max{};
     std::array<float, kMaxPointLights> spread{}, inv_range2{};
-    for (int i = 0; i < n; ++i) {
-      const PointLight& l = lighting_.lights[i];
+    int n = 0;
+    const int count = std::min<int>(static_cast<int>(lighting_.lights.size()), kMaxPointLights);
+    for (int li = 0; li < count; ++li) {
+      if ((mask & (1u << li)) == 0) continue;
+      const int i = n++;
+      const PointLight& l = lighting_.lights[li];
       const Eigen::Vector3f d = l.direction_world.norm() > 1e-6f ? l.direction_world.normalized()
                                                                  : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
       const bool bounded = !l.bounds_world.isEmpty();
@@ -581,15 +731,14 @@ class OsmesaRenderer final : public Renderer {
       spread[i] = std::clamp(l.spread, 0.0f, 1.0f);
       inv_range2[i] = 1.0f / std::max(l.range_m * l.range_m, 1e-6f);
     }
-    gl_.Uniform1i(Loc(scene_program_, "u_num_lights"), n);
     if (n == 0) return;
-    gl_.Uniform3fv(Loc(scene_program_, "u_light_pos"), n, pos.data());
-    gl_.Uniform3fv(Loc(scene_program_, "u_light_color"), n, color.data());
-    gl_.Uniform3fv(Loc(scene_program_, "u_light_dir"), n, dir.data());
-    gl_.Uniform3fv(Loc(scene_program_, "u_light_box_min"), n, box_min.data());
-    gl_.Uniform3fv(Loc(scene_program_, "u_light_box_max"), n, box_max.data());
-    gl_.Uniform1fv(Loc(scene_program_, "u_light_spread"), n, spread.data());
-    gl_.Uniform1fv(Loc(scene_program_, "u_light_inv_range2"), n, inv_range2.data());
+    gl_.Uniform3fv(Loc(program, "u_light_pos"), n, pos.data());
+    gl_.Uniform3fv(Loc(program, "u_light_color"), n, color.data());
+    gl_.Uniform3fv(Loc(program, "u_light_dir"), n, dir.data());
+    gl_.Uniform3fv(Loc(program, "u_light_box_min"), n, box_min.data());
+    gl_.Uniform3fv(Loc(program, "u_light_box_max"), n, box_max.data());
+    gl_.Uniform1fv(Loc(program, "u_light_spread"), n, spread.data());
+    gl_.Uniform1fv(Loc(program, "u_light_inv_range2"), n, inv_range2.data());
   }
 
   void CheckGl(const char* what) const {
@@ -806,7 +955,13 @@ class OsmesaRenderer final : public Renderer {
   RendererParams params_;
   internal::OsmesaContext context_;
   GlApi gl_;
-  GLuint scene_program_ = 0, sky_program_ = 0, shadow_program_ = 0;
+  // Scene programs by specular * (kMaxPointLights + 1) + lamp count, linked on first use (0: not yet); the frame
+  // whose uniforms each holds and the lamp set uploaded to it.
+  std::vector<GLuint> scene_programs_;
+  std::vector<uint64_t> program_frame_;
+  std::vector<uint32_t> program_lamps_;
+  uint64_t frame_ = 0;
+  GLuint sky_program_ = 0, shadow_program_ = 0, depth_program_ = 0;
   GLuint empty_vao_ = 0, scene_vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLuint fbo_ = 0;
   std::array<GLuint, 3> renderbuffers_{};
@@ -818,6 +973,8 @@ class OsmesaRenderer final : public Renderer {
   std::vector<GLuint> textures_;
   std::vector<RenderMaterial> materials_;
   std::vector<DrawRange> draws_;
+  std::vector<uint32_t> draw_lamps_;  // per draw: the lamps that can light it (AssignLamps)
+  bool lamps_dirty_ = true;
   Eigen::AlignedBox3d scene_bounds_;
   Lighting lighting_;
   std::vector<uint8_t> rgba_scratch_;

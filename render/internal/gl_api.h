@@ -17,6 +17,7 @@ namespace simloc::render::internal {
   X(PFNGLFRONTFACEPROC, FrontFace)                                                         \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                         \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                                         \
+  X(PFNGLCOLORMASKPROC, ColorMask)                                                         \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                                 \
   X(PFNGLCLEARPROC, Clear)                                                                 \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                                       \

@@ -273,7 +273,7 @@ void RunDataset(const DatasetOptions& o) {
             << " Hz over " << stats.sim_time_s << " s simulated, " << wall << " s wall) to " << o.out << "\n";
 }
 
-void RunBench(bool json, int frames) {
+void RunBench(bool json, int frames, const std::string& only_world) {
   struct Case {
     std::string world;
     sim::RenderBenchResult r;
@@ -281,6 +281,7 @@ void RunBench(bool json, int frames) {
   std::vector<Case> results;
   const sim::MachineLoadMeter meter;
   for (const auto& [world_name, path] : {std::pair<std::string, std::string>{"campus", "main_loop"}, {"office", "office_tour"}}) {
+    if (!only_world.empty() && only_world != world_name) continue;
     const WorldDescription world = LoadWorldArgument(world_name);
     for (const auto& [w, h] : {std::pair<int, int>{720, 576}, {640, 480}}) {
       sim::RenderBenchParams params;
@@ -468,11 +469,14 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
 
   auto bench_json = std::make_shared<bool>(false);
   auto bench_frames = std::make_shared<int>(60);
+  auto bench_world = std::make_shared<std::string>();
   CLI::App* bench_render = bench.add_subcommand("render", "Off-screen rendering fps (campus and office views)");
   bench_render->add_flag("--json", *bench_json, "Machine-readable output");
   bench_render->add_option("--frames", *bench_frames, "Timed frames per case")->check(CLI::Range(1, 10000));
+  bench_render->add_option("--world", *bench_world, "Only this world (campus or office)")
+      ->check(CLI::IsMember({"campus", "office"}));
   bench_render->callback([=, &ctx] {
-    RunBench(*bench_json, *bench_frames);
+    RunBench(*bench_json, *bench_frames, *bench_world);
     ctx.exit_code = 0;
   });
 
