@@ -21,5 +21,6 @@ void RegisterCoagCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     
 void RegisterSweepCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // sweep, sweep merge
 void RegisterActiveCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // bench active
 void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // place ..., bench place
+void RegisterFeatureCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench features
 
 }  // namespace simloc::cli

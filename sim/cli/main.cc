@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterSweepCommands(app, *bench, ctx);
   simloc::cli::RegisterActiveCommands(app, *bench, ctx);
   simloc::cli::RegisterPlaceCommands(app, *bench, ctx);
+  simloc::cli::RegisterFeatureCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);
