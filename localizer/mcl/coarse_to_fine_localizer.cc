@@ -45,7 +45,9 @@ void CoarseToFineLocalizer::OnUpdate(const UpdateDiagnostics& d, const ParticleS
   const bool entropy_jump = params_.trigger.entropy_change_nats > 0 && last_entropy_ &&
                             std::abs(d.weight_entropy - *last_entropy_) > params_.trigger.entropy_change_nats;
   last_entropy_ = d.weight_entropy;
-  if ((low_ess || entropy_jump) && !awaiting_image_ && !pending_ &&
+  const bool lost = d.status == EstimateStatus::kLost;
+  const bool gated = !params_.trigger.while_tracking && d.status == EstimateStatus::kTracking;
+  if ((low_ess || entropy_jump || lost) && !gated && !awaiting_image_ && !pending_ &&
       d.update_index - last_request_update_ >= params_.trigger.min_updates_between) {
     policy_->Arm();  // the MclLocalizer decides right after this observer
     last_request_update_ = d.update_index;

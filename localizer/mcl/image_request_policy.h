@@ -16,6 +16,12 @@ struct ImageTriggerParams {
   double ess_fraction = 0.5;        // ESS < this * N (0 disables)
   double entropy_change_nats = 0.7; // |H_k - H_(k-1)| > this (0 disables)
   int min_updates_between = 3;      // at least this many updates between two image requests
+  // The health signal (PoseEstimate::status, estimate_health.h) gates both tests: while it says `tracking`
+  // (the beams fit the map at the estimate and the particles agree) no image is asked for, because the
+  // converged (tracking) model's full-strength likelihood keeps the ESS below 1 % of N in good tracking, so an
+  // ESS test alone fires at the cooldown rate (docs/place_recognition.md, "Trigger"). `lost` always asks.
+  // true: the paper's tests alone.
+  bool while_tracking = false;
   void ValidateOrThrow() const;
 };
 
