@@ -20,6 +20,7 @@ FeatureType ParseFeatureType(const std::string& name) {
 void FeatureParams::ValidateOrThrow() const {
   if (max_features < 10 || max_features > 100000)
     throw InputError("", 0, "max_features", "must be in [10, 100000]");
+  if (!(image_scale > 0.1 && image_scale <= 1.0)) throw InputError("", 0, "image_scale", "must be in (0.1, 1]");
 }
 
 cv::Mat GreyFromImage(const Image& image) {
@@ -41,7 +42,26 @@ ImageFeatures ExtractFeatures(const cv::Mat& grey, const FeatureParams& params) 
   else
     detector = cv::ORB::create(params.max_features);
   ImageFeatures f;
-  detector->detectAndCompute(grey, cv::noArray(), f.keypoints, f.descriptors);
+  cv::Mat input = grey;
+  if (params.equalize) {
+    const cv::Ptr<cv::CLAHE> clahe = cv::createCLAHE(2.0, cv::Size(8, 8));
+    clahe->apply(grey, input);
+  }
+  const double s = params.image_scale;
+  if (s < 1.0) {
+    cv::Mat small;
+    cv::resize(input, small, cv::Size(), s, s, cv::INTER_AREA);
+    detector->detectAndCompute(small, cv::noArray(), f.keypoints, f.descriptors);
+    // Pixel centres: x_full + 0.5 = (x_small + 0.5) / s.
+    const float inv = static_cast<float>(1.0 / s);
+    for (cv::KeyPoint& kp : f.keypoints) {
+      kp.pt.x = (kp.pt.x + 0.5f) * inv - 0.5f;
+      kp.pt.y = (kp.pt.y + 0.5f) * inv - 0.5f;
+      kp.size *= inv;
+    }
+  } else {
+    detector->detectAndCompute(input, cv::noArray(), f.keypoints, f.descriptors);
+  }
   if (f.descriptors.empty()) {
     f.keypoints.clear();
     f.descriptors = cv::Mat(0, params.type == FeatureType::kSift ? 128 : 32,

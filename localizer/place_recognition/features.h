@@ -20,6 +20,14 @@ FeatureType ParseFeatureType(const std::string& name);
 struct FeatureParams {
   FeatureType type = FeatureType::kSift;
   int max_features = 1000;  // SIFT: nfeatures (strongest kept); ORB: nfeatures
+  // The detector runs on the grey image resized by this factor (area interpolation); keypoints are mapped back
+  // to full-resolution pixels (pt, size), so depth look-ups and the relative pose are unchanged. OpenCV's SIFT
+  // doubles its input first (first octave -1, fixed in 4.6), so 0.5 makes it work on the camera's own
+  // resolution: about 4x fewer pixels (docs/place_recognition.md, "Speed"). Stored in the database file.
+  double image_scale = 1.0;  // (0.1, 1]
+  // Local contrast equalisation (CLAHE, clip 2, 8 x 8 tiles) of the grey image before detection, so a dimly lit
+  // query gives features that SIFT's absolute contrast threshold would drop. Stored in the database file.
+  bool equalize = false;
   void ValidateOrThrow() const;
 };
 

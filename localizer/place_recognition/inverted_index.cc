@@ -58,6 +58,15 @@ InvertedIndex::InvertedIndex(int vocabulary_size, const std::vector<std::vector<
       postings_[t.word].push_back({j, v});
     }
   }
+  l1_.assign(n_images, 0.0);
+  l2_.assign(n_images, 0.0);
+  for (int j = 0; j < n_images; ++j) {
+    for (const WordWeight& t : vectors_[j]) {
+      l1_[j] += t.weight;
+      l2_[j] += t.weight * t.weight;
+    }
+    l2_[j] = std::sqrt(l2_[j]);
+  }
 }
 
 std::vector<WordWeight> InvertedIndex::ModelVector(const std::vector<int>& words) const {
@@ -70,12 +79,27 @@ std::vector<WordWeight> InvertedIndex::ModelVector(const std::vector<int>& words
   return v;
 }
 
-std::vector<ScoredImage> InvertedIndex::Score(const std::vector<WordWeight>& query, SimilarityScore score) const {
+std::vector<ScoredImage> InvertedIndex::Score(const std::vector<WordWeight>& query, SimilarityScore score,
+                                              bool normalize) const {
+  const bool inner = score == SimilarityScore::kInnerProduct;
+  double q_norm = 1.0;
+  if (normalize) {
+    double l1 = 0.0, l2 = 0.0;
+    for (const WordWeight& q : query) {
+      l1 += q.weight;
+      l2 += q.weight * q.weight;
+    }
+    q_norm = inner ? std::sqrt(l2) : l1;
+    if (!(q_norm > 0.0)) return {};
+  }
   std::vector<double> acc(vectors_.size(), 0.0);
   for (const WordWeight& q : query) {
     if (q.word < 0 || q.word >= vocabulary_size()) throw std::invalid_argument("InvertedIndex::Score: bad word");
-    for (const Posting& p : postings_[q.word])
-      acc[p.image] += score == SimilarityScore::kInnerProduct ? q.weight * p.weight : std::min(q.weight, p.weight);
+    const double qw = q.weight / q_norm;
+    for (const Posting& p : postings_[q.word]) {
+      const double pw = normalize ? p.weight / (inner ? l2_[p.image] : l1_[p.image]) : p.weight;
+      acc[p.image] += inner ? qw * pw : std::min(qw, pw);
+    }
   }
   std::vector<ScoredImage> out;
   for (int j = 0; j < static_cast<int>(acc.size()); ++j)

@@ -34,8 +34,12 @@ class InvertedIndex {
   // The model vector (Eq. 3) of an image with these words, sorted by word; words with idf 0 (in every image)
   // or in no database image drop out.
   std::vector<WordWeight> ModelVector(const std::vector<int>& words) const;
-  // Every database image with a positive score, best first (ties: lower index first).
-  std::vector<ScoredImage> Score(const std::vector<WordWeight>& query, SimilarityScore score) const;
+  // Every database image with a positive score, best first (ties: lower index first). normalize: both model
+  // vectors are scaled to unit length first, L2 for Eq. 5 (the cosine) and L1 for Eq. 6 (histogram
+  // intersection), so an image with many strong words does not outscore a better match by its length alone;
+  // false: the paper's raw sums.
+  std::vector<ScoredImage> Score(const std::vector<WordWeight>& query, SimilarityScore score,
+                                 bool normalize = false) const;
 
   double Idf(int word) const { return idf_.at(word); }
   const std::vector<WordWeight>& ImageVector(int image) const { return vectors_.at(image); }
@@ -49,6 +53,7 @@ class InvertedIndex {
   };
   std::vector<double> idf_;
   std::vector<std::vector<WordWeight>> vectors_;
+  std::vector<double> l1_, l2_;  // norms of vectors_
   std::vector<std::vector<Posting>> postings_;
 };
 

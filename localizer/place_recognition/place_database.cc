@@ -16,7 +16,7 @@ namespace simloc {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'P', 'L', 'A', 'C', 'E', '\0'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2 added the feature image scale; version 1 files (scale 1) still load
 constexpr std::size_t kHeaderBytes = 32;  // magic 8, version u32, reserved u32, payload bytes u64, crc32 u32, pad u32
 
 class Writer {
@@ -162,6 +162,8 @@ void SavePlaceDatabase(const PlaceDatabase& db, const std::filesystem::path& pat
   const PlaceDatabaseParams& p = db.params;
   w.Put<int32_t>(static_cast<int32_t>(p.features.type));
   w.Put<int32_t>(p.features.max_features);
+  w.Put<double>(p.features.image_scale);
+  w.Put<int32_t>(p.features.equalize ? 1 : 0);
   w.Put<int32_t>(p.vocabulary.words);
   w.Put<int32_t>(p.vocabulary.max_train_descriptors);
   w.Put<int32_t>(p.vocabulary.iterations);
@@ -219,8 +221,8 @@ PlaceDatabase LoadPlaceDatabase(const std::filesystem::path& path, const std::st
   std::memcpy(&version, data.data() + 8, 4);
   std::memcpy(&payload_bytes, data.data() + 16, 8);
   std::memcpy(&crc, data.data() + 24, 4);
-  if (version != kVersion)
-    fail("unsupported place database version " + std::to_string(version) + " (this build reads " +
+  if (version != kVersion && version != 1)
+    fail("unsupported place database version " + std::to_string(version) + " (this build reads 1 and " +
          std::to_string(kVersion) + ")");
   if (payload_bytes != data.size() - kHeaderBytes) fail("payload size does not match the header (truncated?)");
   const char* payload = data.data() + kHeaderBytes;
@@ -235,6 +237,12 @@ PlaceDatabase LoadPlaceDatabase(const std::filesystem::path& path, const std::st
   if (type != 0 && type != 1) r.Fail("unknown feature type");
   p.features.type = static_cast<FeatureType>(type);
   p.features.max_features = r.Get<int32_t>("params");
+  p.features.image_scale = version >= 2 ? r.Get<double>("params") : 1.0;
+  if (version >= 2) {
+    const int32_t eq = r.Get<int32_t>("params");
+    if (eq != 0 && eq != 1) r.Fail("bad stored params: equalize must be 0 or 1");
+    p.features.equalize = eq == 1;
+  }
   p.vocabulary.words = r.Get<int32_t>("params");
   p.vocabulary.max_train_descriptors = r.Get<int32_t>("params");
   p.vocabulary.iterations = r.Get<int32_t>("params");

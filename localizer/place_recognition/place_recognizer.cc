@@ -50,7 +50,7 @@ PlaceQueryResult QueryPlace(const PlaceDatabase& db, const cv::Mat& grey, const 
   result.timings.assign_ms = MsSince(t0);
 
   t0 = Clock::now();
-  const std::vector<ScoredImage> scored = db.index->Score(db.index->ModelVector(words), params.score);
+  const std::vector<ScoredImage> scored = db.index->Score(db.index->ModelVector(words), params.score, params.normalize);
   result.timings.score_ms = MsSince(t0);
 
   t0 = Clock::now();

@@ -16,6 +16,7 @@ namespace simloc {
 
 struct PlaceQueryParams {
   SimilarityScore score = SimilarityScore::kInnerProduct;
+  bool normalize = false;   // unit-length model vectors before scoring (InvertedIndex::Score)
   bool rerank = true;       // orientation re-ranking of the shortlist; false: the top by score
   int shortlist = 10;       // images re-ranked (and matched)
   int top = 3;

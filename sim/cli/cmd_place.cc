@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +34,8 @@ using Clock = std::chrono::steady_clock;
 struct BuildOptions {
   std::string dataset, out, features = "sift";
   int words = 2048, max_features = 1000, iterations = 12;
+  double image_scale = 1.0;
+  bool equalize = false;
   uint64_t seed = 1;
   bool json = false;
 };
@@ -39,7 +43,9 @@ struct BuildOptions {
 struct QueryOptions {
   std::string score = "inner_product";
   bool no_rerank = false;
+  bool normalize = false;
   int shortlist = 10;
+  int cv_threads = -1;  // bench only: cv::setNumThreads (-1: OpenCV's default)
   bool json = false;
 };
 
@@ -48,6 +54,7 @@ PlaceQueryParams QueryParamsFrom(const QueryOptions& o) {
   q.score = ParseSimilarityScore(o.score);
   q.rerank = !o.no_rerank;
   q.shortlist = o.shortlist;
+  q.normalize = o.normalize;
   return q;
 }
 
@@ -64,6 +71,8 @@ void RunBuild(const BuildOptions& o) {
     throw InputError("<command line>", 0, "--features", e.reason());
   }
   p.features.max_features = o.max_features;
+  p.features.image_scale = o.image_scale;
+  p.features.equalize = o.equalize;
   p.vocabulary.words = o.words;
   p.vocabulary.iterations = o.iterations;
   p.vocabulary.seed = o.seed;
@@ -152,6 +161,8 @@ void RunQuery(const std::string& file, const std::string& png, const QueryOption
 struct EvalOptions {
   std::string db_dataset, queries, out_json;
   int stride_px = 16;
+  int shortlist = 10;
+  bool normalize = false;
   bool json = false;
 };
 
@@ -185,7 +196,10 @@ void RunEval(const std::string& file, const EvalOptions& o) {
   const std::vector<std::pair<std::string, const std::vector<std::vector<char>>*>> kinds = {
       {"pose_1m_30deg", &truth_1}, {"pose_1.5m_45deg", &truth_15}, {"covisible", &truth_cov}};
   nlohmann::json j = {{"database", file}, {"queries", o.queries}, {"query_images", nq}, {"database_images", nd},
-                      {"features", FeatureTypeName(db.params.features.type)}, {"words", db.vocabulary->size()}};
+                      {"features", FeatureTypeName(db.params.features.type)}, {"words", db.vocabulary->size()},
+                      {"image_scale", db.params.features.image_scale},
+                      {"equalize", db.params.features.equalize}, {"shortlist", o.shortlist},
+                      {"normalize", o.normalize}};
   for (const auto& [name, t] : kinds) {
     int n = 0;
     for (int q = 0; q < nq; ++q) n += any((*t)[q]);
@@ -198,7 +212,10 @@ void RunEval(const std::string& file, const EvalOptions& o) {
       PlaceQueryParams p;
       p.score = score;
       p.rerank = rerank;
-      nlohmann::json row = {{"score", SimilarityScoreName(score)}, {"rerank", rerank}};
+      p.shortlist = o.shortlist;
+      p.normalize = o.normalize;
+      nlohmann::json row = {{"score", SimilarityScoreName(score)}, {"rerank", rerank},
+                            {"shortlist", o.shortlist}, {"normalize", o.normalize}};
       std::vector<int> top1(kinds.size(), 0), top3(kinds.size(), 0);
       std::vector<double> pos_err, yaw_err;
       double total_ms = 0;
@@ -258,10 +275,14 @@ void RunBench(const std::string& file, const std::string& queries, const QueryOp
   for (std::size_t i = 0; i < qs.frames.size(); ++i) images.push_back(sim::LoadDatasetImage(qs, i));
   if (images.empty()) throw InputError(queries, 0, "queries", "the dataset has no images");
   const PlaceQueryParams p = QueryParamsFrom(o);
-  std::vector<double> ex, as, sc, rr, po, tot;
+  if (o.cv_threads >= 0) cv::setNumThreads(o.cv_threads);
+  std::vector<double> ex, as, sc, rr, po, tot, cpu;
   sim::MachineLoadMeter meter;
   for (const Image& im : images) {
+    // Process CPU time (all threads) of the whole query: unlike the wall times, it hardly depends on the load.
+    const std::clock_t c0 = std::clock();
     const PlaceQueryResult r = QueryPlace(db, im, p);
+    cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     ex.push_back(r.timings.extract_ms);
     as.push_back(r.timings.assign_ms);
     sc.push_back(r.timings.score_ms);
@@ -283,19 +304,24 @@ void RunBench(const std::string& file, const std::string& queries, const QueryOp
                       {"words", db.vocabulary->size()},
                       {"score", o.score},
                       {"rerank", p.rerank},
+                      {"image_scale", db.params.features.image_scale},
+                      {"equalize", db.params.features.equalize},
+                      {"cv_threads", cv::getNumThreads()},
                       {"median_ms",
                        {{"extract", median(ex)}, {"assign", median(as)}, {"score", median(sc)},
                         {"rerank", median(rr)}, {"pose", median(po)}, {"total", median(tot)}}},
-                      {"max_total_ms", *std::max_element(tot.begin(), tot.end())}};
+                      {"max_total_ms", *std::max_element(tot.begin(), tot.end())},
+                      {"median_cpu_ms_total", median(cpu)}};
   AddMachineLoadJson(j, load);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::printf("%s: %zu queries on %zu images (%s, %d words)\n", file.c_str(), images.size(), db.images.size(),
-              FeatureTypeName(db.params.features.type), db.vocabulary->size());
-  std::printf("median ms: extract %.1f  assign %.1f  score %.2f  rerank %.1f  pose %.1f  total %.1f\n", median(ex),
-              median(as), median(sc), median(rr), median(po), median(tot));
+  std::printf("%s: %zu queries on %zu images (%s, %d words, image scale %.2f, %d OpenCV threads)\n", file.c_str(),
+              images.size(), db.images.size(), FeatureTypeName(db.params.features.type), db.vocabulary->size(),
+              db.params.features.image_scale, cv::getNumThreads());
+  std::printf("median ms: extract %.1f  assign %.1f  score %.2f  rerank %.1f  pose %.1f  total %.1f (CPU %.1f)\n",
+              median(ex), median(as), median(sc), median(rr), median(po), median(tot), median(cpu));
   std::printf("%s\n", MachineLoadLine(load).c_str());
 }
 
@@ -303,6 +329,7 @@ void AddQueryOptions(CLI::App* c, QueryOptions& o) {
   c->add_option("--score", o.score, "inner_product (Eq. 5) or min_frequency (Eq. 6)")
       ->check(CLI::IsMember({"inner_product", "min_frequency"}));
   c->add_flag("--no-rerank", o.no_rerank, "Rank by score only (no orientation re-ranking)");
+  c->add_flag("--normalize", o.normalize, "Unit-length model vectors before scoring (L2 for Eq. 5, L1 for Eq. 6)");
   c->add_option("--shortlist", o.shortlist, "Images re-ranked")->check(CLI::Range(3, 1000));
   c->add_flag("--json", o.json, "Machine-readable output");
 }
@@ -320,6 +347,9 @@ void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   build->add_option("--features", bo->features, "sift (default) or orb")->check(CLI::IsMember({"sift", "orb"}));
   build->add_option("--words", bo->words, "Vocabulary size (default 2048)");
   build->add_option("--max-features", bo->max_features, "Features per image (default 1000)");
+  build->add_option("--image-scale", bo->image_scale,
+                    "Detector input scale in (0.1, 1] (default 1; SIFT doubles its input, so 0.5 works on the camera's resolution)");
+  build->add_flag("--equalize", bo->equalize, "Local contrast equalisation (CLAHE) before detection");
   build->add_option("--iterations", bo->iterations, "k-means / k-majority iterations (default 12)");
   build->add_option("--seed", bo->seed, "Vocabulary seed (default 1)");
   build->add_flag("--json", bo->json, "Machine-readable summary");
@@ -348,6 +378,8 @@ void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   eval->add_option("--db-dataset", eo->db_dataset, "The dataset the database was built from (for its depth)")->required();
   eval->add_option("--queries", eo->queries, "Query dataset folder")->required();
   eval->add_option("--stride", eo->stride_px, "Co-visibility: query depth sampled every N px")->check(CLI::Range(1, 256));
+  eval->add_option("--shortlist", eo->shortlist, "Images re-ranked (default 10)")->check(CLI::Range(3, 1000));
+  eval->add_flag("--normalize", eo->normalize, "Unit-length model vectors before scoring (L2 for Eq. 5, L1 for Eq. 6)");
   eval->add_flag("--json", eo->json, "Machine-readable output");
   eval->callback([=, &ctx] {
     RunEval(*efile, *eo);
@@ -360,6 +392,8 @@ void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   bp->add_option("database", *bfile, "Place database file")->required();
   bp->add_option("queries", *bq, "Query dataset folder")->required();
   AddQueryOptions(bp, *bopt);
+  bp->add_option("--cv-threads", bopt->cv_threads, "OpenCV threads (cv::setNumThreads; 0 or 1: none, default: OpenCV's)")
+      ->check(CLI::Range(0, 64));
   bp->callback([=, &ctx] {
     RunBench(*bfile, *bq, *bopt);
     ctx.exit_code = 0;

@@ -84,6 +84,8 @@ void ParseC2f(const YamlReader& r, CoarseToFineParams& c) {
                       ? SimilarityScore::kInnerProduct
                       : SimilarityScore::kMinFrequency;
   c.query.rerank = r.Get<bool>("rerank", c.query.rerank);
+  c.query.normalize = r.Get<bool>("normalize", c.query.normalize);
+  c.query.shortlist = r.Get<int>("shortlist", c.query.shortlist);
   c.min_inliers = r.Get<int>("min_inliers", c.min_inliers);
   c.latency_s = r.GetNonNegative("latency_s", c.latency_s);
   c.min_injected = r.Get<int>("min_injected", c.min_injected);
@@ -91,6 +93,7 @@ void ParseC2f(const YamlReader& r, CoarseToFineParams& c) {
     c.trigger.ess_fraction = t->GetInRange("ess_fraction", 0.0, 1.0, c.trigger.ess_fraction);
     c.trigger.entropy_change_nats = t->GetNonNegative("entropy_change_nats", c.trigger.entropy_change_nats);
     c.trigger.min_updates_between = t->Get<int>("min_updates_between", c.trigger.min_updates_between);
+    c.trigger.while_tracking = t->Get<bool>("while_tracking", c.trigger.while_tracking);
     t->Finish();
   }
   if (auto p = r.OptionalChild("pointed")) {

@@ -71,6 +71,32 @@ TEST(InvertedIndexTest, TheTwoScoresCanRankDifferently) {
   EXPECT_EQ(index.Score(q, SimilarityScore::kMinFrequency).front().image, 1);
 }
 
+TEST(InvertedIndexTest, NormalizedScoresAreTheCosineAndTheHistogramIntersection) {
+  const InvertedIndex index = Corpus();
+  const std::vector<WordWeight> q = index.ModelVector({0, 1, 1});
+  const auto norm2 = [](const std::vector<WordWeight>& v) {
+    double s = 0;
+    for (const WordWeight& w : v) s += w.weight * w.weight;
+    return std::sqrt(s);
+  };
+  const std::vector<ScoredImage> raw = index.Score(q, SimilarityScore::kInnerProduct);
+  const std::vector<ScoredImage> cos = index.Score(q, SimilarityScore::kInnerProduct, true);
+  ASSERT_EQ(cos.size(), raw.size());
+  for (const ScoredImage& c : cos) {
+    double r = 0;
+    for (const ScoredImage& x : raw)
+      if (x.image == c.image) r = x.score;
+    EXPECT_NEAR(c.score, r / (norm2(q) * norm2(index.ImageVector(c.image))), kTol);
+    EXPECT_LE(c.score, 1.0 + kTol);
+  }
+  // The query's own vector scores 1 against itself with both.
+  const InvertedIndex self(4, {{0, 0, 1}, {1, 2}, {2, 3, 3, 3}});
+  const std::vector<WordWeight> v2 = self.ModelVector({2, 3, 3, 3});
+  EXPECT_NEAR(self.Score(v2, SimilarityScore::kInnerProduct, true).front().score, 1.0, kTol);
+  EXPECT_NEAR(self.Score(v2, SimilarityScore::kMinFrequency, true).front().score, 1.0, kTol);
+  EXPECT_EQ(self.Score(v2, SimilarityScore::kMinFrequency, true).front().image, 2);
+}
+
 TEST(InvertedIndexTest, AWordInEveryImageCarriesNoWeight) {
   const InvertedIndex index(2, {{0, 1}, {0}});
   EXPECT_NEAR(index.Idf(0), 0.0, kTol);

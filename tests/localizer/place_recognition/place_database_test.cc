@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -96,6 +97,46 @@ TEST_P(PlaceDatabaseTest, FileRoundTripKeepsEverything) {
     EXPECT_EQ(a.top[i].image, b.top[i].image);
     EXPECT_DOUBLE_EQ(a.top[i].score, b.top[i].score);
   }
+}
+
+TEST_P(PlaceDatabaseTest, AHalfScaleEqualizedDatabaseRetrievesAndKeepsItsParamsInTheFile) {
+  PlaceDatabaseParams p;
+  p.features.type = GetParam();
+  p.features.max_features = 300;
+  p.features.image_scale = 0.5;
+  p.features.equalize = true;
+  p.vocabulary.words = 64;
+  p.vocabulary.max_train_descriptors = 5000;
+  PlaceDatabaseBuilder b(p);
+  for (int i = 0; i < 6; ++i) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(i, 0, 1);
+    b.Add(Picture(i), T);
+  }
+  const PlaceDatabase db = b.Finish();
+  // Keypoints are in full-resolution pixels: some lie beyond the half-size image.
+  float max_x = 0;
+  for (const PlaceImage& im : db.images)
+    for (const cv::KeyPoint& k : im.keypoints) {
+      EXPECT_GE(k.pt.x, -0.5f);
+      EXPECT_LT(k.pt.x, kW - 0.5f);
+      EXPECT_LT(k.pt.y, kH - 0.5f);
+      max_x = std::max(max_x, k.pt.x);
+    }
+  EXPECT_GT(max_x, kW / 2.0f + 20.0f);
+  const PlaceQueryResult r = QueryPlace(db, Picture(3), PlaceQueryParams{});
+  ASSERT_FALSE(r.top.empty());
+  EXPECT_EQ(r.top[0].image, 3);
+  ASSERT_EQ(r.top[0].source, PoseSource::kPnp);
+  EXPECT_LT((r.top[0].T_world_camera.translation() - Eigen::Vector3d(3, 0, 1)).norm(), 0.05);
+  test_support::ScopedTempDir dir;
+  SavePlaceDatabase(db, dir / "db.simplace");
+  const PlaceDatabase back = LoadPlaceDatabase(dir / "db.simplace");
+  EXPECT_EQ(back.params.features.image_scale, 0.5);
+  EXPECT_TRUE(back.params.features.equalize);
+  FeatureParams bad;
+  bad.image_scale = 0.05;
+  EXPECT_THROW(bad.ValidateOrThrow(), InputError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Features, PlaceDatabaseTest, ::testing::Values(FeatureType::kSift, FeatureType::kOrb),
