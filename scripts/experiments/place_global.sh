@@ -4,12 +4,14 @@
 # then place_summary.py: iterations until the estimate stays within 0.5 m, mean error and its standard deviation
 # afterwards, success rate (Wilson interval), a permutation test against the PF, and the error-vs-time figure
 # (mean and band over the seeds, global.png).
-# Usage: scripts/experiments/place_global.sh [--seeds 1-20] [--fast] [--out DIR] [--methods pf,mixture,c2f]
+# Usage: scripts/experiments/place_global.sh [--seeds 1-20] [--fast] [--out DIR] [--methods pf,mixture,c2f] [--jobs N]
 # Full size (the docs' headline): --seeds 1-20 (tuning was done on seeds 101-103, never on these).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 S=${SIMLOC:-build/release/simloc}
 SEEDS=1-20
+JOBS=1
+NICE=${NICE:-10}
 VARIANT=
 OUT=build/experiments/place_global
 METHODS=pf,mixture,c2f
@@ -18,22 +20,28 @@ while [ $# -gt 0 ]; do
     --seeds) SEEDS=$2; shift 2 ;;
     --fast) VARIANT=_fast; shift ;;
     --out) OUT=$2; shift 2 ;;
+    --jobs) JOBS=$2; shift 2 ;;
     --methods) METHODS=$2; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
 from=${SEEDS%-*}; to=${SEEDS#*-}
+# One run per (method, seed), JOBS at a time; every run's command goes to DIR/command.
+run_one() {
+  m=$1 s=$2
+  d="$OUT/$m/seed_$s"
+  mkdir -p "$d"
+  cmd=(nice -n "$NICE" "$S" run "scenarios/office_${m}_global$VARIANT.yaml" --seed "$s" --out "$d" --quiet)
+  echo "${cmd[*]}" > "$d/command"
+  "${cmd[@]}"
+  echo $? > "$d/exit_code"
+  echo "$m seed $s: exit $(cat "$d/exit_code")"
+}
+export -f run_one
+export S OUT NICE VARIANT
 for m in ${METHODS//,/ }; do
-  for s in $(seq "$from" "$to"); do
-    d="$OUT/$m/seed_$s"
-    mkdir -p "$d"
-    set +e
-    nice -n 10 "$S" run "scenarios/office_${m}_global$VARIANT.yaml" --seed "$s" --out "$d" --quiet
-    echo $? > "$d/exit_code"
-    set -e
-    echo "$m seed $s: exit $(cat "$d/exit_code")"
-  done
-done
+  for s in $(seq "$from" "$to"); do echo "$m $s"; done
+done | xargs -P "$JOBS" -L 1 bash -c 'run_one $0 $1'
 python3 scripts/experiments/place_summary.py "$OUT" --methods "$METHODS" | tee "$OUT/summary.md"
 gnuplot -e "set terminal pngcairo size 900,500; set output '$OUT/global.png'; set xlabel 'time [s]'; \
   set ylabel 'position error [m] (mean and 1 sd over seeds)'; set yrange [0:*]; \

@@ -89,7 +89,13 @@ def main():
             si = stay_index(errs, ups, t0)
             injected = sum(u.get("injected", 0) for u in ups)
             injections = sum(1 for u in ups if u.get("injected", 0) > 0)
-            r = {"seed": seed, "exit": code, "updates": len(ups), "injected": injected, "injections": injections}
+            requests = 0
+            try:  # images the localizer asked for (run.json, stats of the scenario runner)
+                requests = int(json.load(open(os.path.join(run, "run.json"))).get("stats", {}).get("requested_images", 0))
+            except (OSError, ValueError):
+                pass
+            r = {"seed": seed, "exit": code, "updates": len(ups), "injected": injected, "injections": injections,
+                 "image_requests": requests}
             if si is None:
                 r.update(converged=False)
             else:
@@ -119,10 +125,12 @@ def main():
         p = perm_test(its, cens["pf"]) if m != "pf" and "pf" in cens and its and cens["pf"] else float("nan")
         print(f"| {m} | {n} | {len(ok)}/{n} | {lo:.2f}-{hi:.2f} | {med}, {sum(its)/max(1,len(its)):.1f} | {tm:.1f} | {ma:.3f} | {sa:.3f} | {p:.4f} |")
     print()
-    print("Per seed (iterations to stay < 0.5 m or '-' when never; injections: events, particles):")
+    print("Per seed (iterations to stay < 0.5 m or '-' when never; img: images requested; inj: injection events / particles):")
     for m, rows in res.items():
         print(f"- {m}: " + ", ".join(
-            f"{r['seed']}:{r['iterations'] if r.get('converged') else '-'}" + (f"(inj {r['injections']}/{r['injected']})" if r.get('injections') else "")
+            f"{r['seed']}:{r['iterations'] if r.get('converged') else '-'}"
+            + (f"(img {r['image_requests']}, inj {r['injections']}/{r['injected']})" if r.get('image_requests')
+               else f"(inj {r['injections']}/{r['injected']})" if r.get('injections') else "")
             + ("" if r.get("exit") in ("0", "1") else f"[exit {r.get('exit')}]") for r in rows))
     # Error-vs-time series on a 1 s grid: mean and sd over seeds.
     with open(os.path.join(out, "series.dat"), "w") as f:

@@ -1,22 +1,26 @@
 #!/usr/bin/env bash
 # The trajectory figure like the paper's Fig. 6: one coarse-to-fine global run (office_c2f_global, seed 1 by
 # default), the estimate against the ground truth in the x-y plane, the poses where pointed particles were
-# injected marked. Usage: scripts/experiments/place_trajectory.sh [--seed N] [--out DIR]
+# injected marked. --fast: the 40 s variant office_c2f_global_fast.
+# Usage: scripts/experiments/place_trajectory.sh [--seed N] [--out DIR] [--fast]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 S=${SIMLOC:-build/release/simloc}
 SEED=1
 OUT=build/experiments/place_trajectory
+VARIANT=
 while [ $# -gt 0 ]; do
   case $1 in
     --seed) SEED=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
+    --fast) VARIANT=_fast; shift ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$OUT"
 set +e
-nice -n 10 "$S" run scenarios/office_c2f_global.yaml --seed "$SEED" --out "$OUT" --quiet
+echo "nice -n 10 $S run scenarios/office_c2f_global$VARIANT.yaml --seed $SEED --out $OUT --quiet" > "$OUT/command"
+nice -n 10 "$S" run "scenarios/office_c2f_global$VARIANT.yaml" --seed "$SEED" --out "$OUT" --quiet
 set -e
 # Injection times from metrics.json -> the estimate's pose at those times.
 python3 - "$OUT" <<'PY'
