@@ -17,7 +17,7 @@ S=${SIMLOC:-build/release/simloc}
 OUT=${SIMLOC_PLACE_CACHE:-build/place_cache}
 WORDS=2048
 KINDS="sift orb"
-SCALE=1
+SCALE=0.5
 CACHED=0
 while [ $# -gt 0 ]; do
   case $1 in

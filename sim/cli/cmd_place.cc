@@ -34,7 +34,7 @@ using Clock = std::chrono::steady_clock;
 struct BuildOptions {
   std::string dataset, out, features = "sift";
   int words = 2048, max_features = 1000, iterations = 12;
-  double image_scale = 1.0;
+  double image_scale = 0.5;  // the CLI default (docs/place_recognition.md, "Speed"); FeatureParams keeps 1
   bool equalize = false;
   uint64_t seed = 1;
   bool json = false;
@@ -348,7 +348,7 @@ void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   build->add_option("--words", bo->words, "Vocabulary size (default 2048)");
   build->add_option("--max-features", bo->max_features, "Features per image (default 1000)");
   build->add_option("--image-scale", bo->image_scale,
-                    "Detector input scale in (0.1, 1] (default 1; SIFT doubles its input, so 0.5 works on the camera's resolution)");
+                    "Detector input scale in (0.1, 1] (default 0.5: SIFT doubles its input, so 0.5 works on the camera's resolution)");
   build->add_flag("--equalize", bo->equalize, "Local contrast equalisation (CLAHE) before detection");
   build->add_option("--iterations", bo->iterations, "k-means / k-majority iterations (default 12)");
   build->add_option("--seed", bo->seed, "Vocabulary seed (default 1)");
