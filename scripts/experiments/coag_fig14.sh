@@ -19,7 +19,7 @@ for method in coag unclassified; do
     variant "$scenario" "$yaml" "$n" "$MAP"
     for (( s = S0; s <= ${S1:-$S0}; ++s )); do
       run="$OUT/$method/$MAP/n$n/seed$s"
-      nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$run" --quiet > /dev/null 2>&1 || true
+      nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$run" --quiet --force > /dev/null 2>&1 || true
     done
   done
 done

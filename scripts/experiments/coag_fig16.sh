@@ -16,7 +16,7 @@ for method in coag unclassified; do
   yaml="$OUT/${scenario}_$MAP.yaml"
   variant "$scenario" "$yaml" "" "$MAP"
   for (( s = S0; s <= ${S1:-$S0}; ++s )); do
-    nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$OUT/$method/$MAP/seed$s" --quiet > /dev/null 2>&1 || true
+    nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$OUT/$method/$MAP/seed$s" --quiet --force > /dev/null 2>&1 || true
   done
 done
 python3 - "$OUT" "$MAP" "$S0" "${S1:-$S0}" <<'PY'

@@ -31,7 +31,7 @@ run_one() {
   m=$1 s=$2
   d="$OUT/$m/seed_$s"
   mkdir -p "$d"
-  cmd=(nice -n "$NICE" "$S" run "scenarios/office_${m}_global$VARIANT.yaml" --seed "$s" --out "$d" --quiet)
+  cmd=(nice -n "$NICE" "$S" run "scenarios/office_${m}_global$VARIANT.yaml" --seed "$s" --out "$d" --quiet --force)
   echo "${cmd[*]}" > "$d/command"
   "${cmd[@]}"
   echo $? > "$d/exit_code"

@@ -20,7 +20,7 @@ done
 mkdir -p "$OUT"
 set +e
 echo "nice -n 10 $S run scenarios/office_c2f_global$VARIANT.yaml --seed $SEED --out $OUT --quiet" > "$OUT/command"
-nice -n 10 "$S" run "scenarios/office_c2f_global$VARIANT.yaml" --seed "$SEED" --out "$OUT" --quiet
+nice -n 10 "$S" run "scenarios/office_c2f_global$VARIANT.yaml" --seed "$SEED" --out "$OUT" --quiet --force
 set -e
 # Injection times from metrics.json -> the estimate's pose at those times.
 python3 - "$OUT" <<'PY'
