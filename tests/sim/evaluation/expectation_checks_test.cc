@@ -8,6 +8,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "sim/scenario/localizer_config.h"
+#include "sim/scenario/scenario.h"
 
 namespace simloc::sim {
 namespace {
@@ -49,7 +50,10 @@ TEST(ExpectationChecksTest, EveryKnownMetricHasAValueAndStatusNeverIsInfinitelyL
                                    {0.5, 1, EstimateStatus::kTracking},
                                    {1.0, 2, EstimateStatus::kLost}},
                                   {0.8});
-  for (const auto& [name, is_bool] : KnownExpectationMetrics()) EXPECT_NO_THROW(ExpectationMetricValue(name, m)) << name;
+  for (const auto& [name, is_bool] : KnownExpectationMetrics()) {
+    if (name == "route_completed") continue;  // a fact of the run, not a metric: RouteCompletedCheck judges it
+    EXPECT_NO_THROW(ExpectationMetricValue(name, m)) << name;
+  }
   EXPECT_EQ(ExpectationMetricValue("lost_after_event_updates", m), 1.0);
   EXPECT_DOUBLE_EQ(ExpectationMetricValue("lost_after_event_s", m), 0.2);
   EXPECT_EQ(ExpectationMetricValue("lost_within_updates", m), 2.0);
@@ -62,6 +66,28 @@ TEST(ExpectationChecksTest, EveryKnownMetricHasAValueAndStatusNeverIsInfinitelyL
   const LocalizationMetrics none;
   EXPECT_EQ(ExpectationMetricValue("final_status_uncertain", none), 0.0);
   EXPECT_EQ(ExpectationMetricValue("first_tracking_s", none), std::numeric_limits<double>::infinity());
+}
+
+TEST(ExpectationChecksTest, ARouteThatEndsMustBeDrivenToItsEnd) {
+  Scenario s;  // no expect section: the default for a route that ends applies
+  s.controller.kind = ControllerSpec::Kind::kWaypoints;
+  s.controller.route.loop = false;
+  const auto unfinished = RouteCompletedCheck(s, false, 12.5);
+  ASSERT_TRUE(unfinished.has_value());
+  EXPECT_FALSE(unfinished->ok);
+  EXPECT_NE(unfinished->message.find("duration_s ended first"), std::string::npos) << unfinished->message;
+  const auto finished = RouteCompletedCheck(s, true, 40.0);
+  ASSERT_TRUE(finished.has_value());
+  EXPECT_TRUE(finished->ok);
+}
+
+TEST(ExpectationChecksTest, ALoopOrAScriptNeedsNoRouteCheckByDefault) {
+  Scenario s;
+  s.controller.kind = ControllerSpec::Kind::kWaypoints;
+  s.controller.route.loop = true;
+  EXPECT_FALSE(RouteCompletedCheck(s, false, 3.0).has_value());
+  s.controller.kind = ControllerSpec::Kind::kVelocityScript;
+  EXPECT_FALSE(RouteCompletedCheck(s, false, 3.0).has_value());
 }
 
 }  // namespace
