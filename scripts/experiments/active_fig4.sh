@@ -10,12 +10,6 @@ set -uo pipefail
 cd "$(dirname "$0")/../.."
 sweep="${1:-scenarios/sweeps/active_fig4_fast.yaml}"
 out="${2:-runs/sweeps/$(basename "$sweep" .yaml)}"
-# The passive sweep and its _active twin (a --set cannot swap the algorithm mapping, so they are two sweeps).
-for part in passive active; do
-  file="$sweep"
-  [[ $part == active ]] && file="${sweep%.yaml}_active.yaml"
-  nice -n 10 "${SIMLOC:-build/release/simloc}" sweep "$file" --out "$out/$part" --jobs "${JOBS:-2}"
-  rc=$?
-  [[ $rc -eq 2 || $rc -eq 130 ]] && exit $rc  # bad input, or stopped (rerun the same command to resume)
-done
+source scripts/experiments/active_sweeps.sh
+run_active_sweeps "$sweep" "$out"
 /usr/bin/python3 scripts/experiments/active_summary.py fig4 "$out" --map "${MAP_LABEL:-exact geometry MLS}"

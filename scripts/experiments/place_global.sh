@@ -26,22 +26,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 from=${SEEDS%-*}; to=${SEEDS#*-}
-# One run per (method, seed), JOBS at a time; every run's command goes to DIR/command.
-run_one() {
-  m=$1 s=$2
-  d="$OUT/$m/seed_$s"
-  mkdir -p "$d"
-  cmd=(nice -n "$NICE" "$S" run "scenarios/office_${m}_global$VARIANT.yaml" --seed "$s" --out "$d" --quiet --force)
-  echo "${cmd[*]}" > "$d/command"
-  "${cmd[@]}"
-  echo $? > "$d/exit_code"
-  echo "$m seed $s: exit $(cat "$d/exit_code")"
-}
-export -f run_one
-export S OUT NICE VARIANT
-for m in ${METHODS//,/ }; do
-  for s in $(seq "$from" "$to"); do echo "$m $s"; done
-done | xargs -P "$JOBS" -L 1 bash -c 'run_one $0 $1'
+source scripts/experiments/place_runs.sh
+run_place_seeds "global$VARIANT"
 python3 scripts/experiments/place_summary.py "$OUT" --methods "$METHODS" | tee "$OUT/summary.md"
 gnuplot -e "set terminal pngcairo size 900,500; set output '$OUT/global.png'; set xlabel 'time [s]'; \
   set ylabel 'position error [m] (mean and 1 sd over seeds)'; set yrange [0:*]; \
