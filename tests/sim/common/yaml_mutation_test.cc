@@ -6,9 +6,9 @@
 
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "localizer/common/input_error.h"
@@ -18,6 +18,38 @@
 
 namespace simloc::sim {
 namespace {
+
+// Spans of -?[0-9]+(\.[0-9]+)?(e-?[0-9]+)?, leftmost first. Scanned by hand: std::regex trips GCC 12's
+// -Wmaybe-uninitialized inside <functional> under the sanitizer preset's -O2.
+std::vector<std::pair<std::size_t, std::size_t>> NumberSpans(const std::string& s) {
+  const auto digit = [&](std::size_t k) { return k < s.size() && s[k] >= '0' && s[k] <= '9'; };
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    std::size_t j = i;
+    if (s[j] == '-' && digit(j + 1)) ++j;
+    if (!digit(j)) {
+      ++i;
+      continue;
+    }
+    while (digit(j)) ++j;
+    if (j < s.size() && s[j] == '.' && digit(j + 1)) {
+      ++j;
+      while (digit(j)) ++j;
+    }
+    if (j < s.size() && s[j] == 'e') {
+      std::size_t k = j + 1;
+      if (k < s.size() && s[k] == '-') ++k;
+      if (digit(k)) {
+        j = k;
+        while (digit(j)) ++j;
+      }
+    }
+    spans.emplace_back(i, j - i);
+    i = j;
+  }
+  return spans;
+}
 
 const std::filesystem::path kData(SIMLOC_DATA_DIR);
 
@@ -65,10 +97,7 @@ std::string Mutate(const std::string& text, std::mt19937_64& rng) {
         break;
       }
       case 3: {  // a number becomes an extreme value or a YAML token
-        static const std::regex kNumber("-?[0-9]+(\\.[0-9]+)?(e-?[0-9]+)?");
-        std::vector<std::pair<std::size_t, std::size_t>> spans;
-        for (auto it = std::sregex_iterator(s.begin(), s.end(), kNumber); it != std::sregex_iterator(); ++it)
-          spans.emplace_back(it->position(), it->length());
+        const std::vector<std::pair<std::size_t, std::size_t>> spans = NumberSpans(s);
         if (spans.empty()) break;
         const auto [at, len] = spans[pick(spans.size())];
         s.replace(at, len, kValues[pick(kValues.size())]);
