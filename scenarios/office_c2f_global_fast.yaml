@@ -23,3 +23,9 @@ localizer:
   converged: {max_spread_m: 0.5}
 expect:
   updates: {min: 10}
+  # seed 1 (scale-0.5 database): converged after update 1, 0.042 m mean error once converged; 20 of 20 seeds
+  # converge (docs/place_recognition.md, Fig. 5)
+  global_success: {equals: true}
+  converged_within_updates: {max: 5}
+  position_error_mean_converged_m: {max: 0.15}
+  position_error_final_m: {max: 0.3}

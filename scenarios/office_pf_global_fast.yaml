@@ -22,4 +22,7 @@ localizer:
   anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   converged: {max_spread_m: 0.5}
 expect:
+  # The plain particle filter is the baseline that fails: it settles on a wrong place of the office on 9 of 20
+  # seeds, seed 1 among them (docs/place_recognition.md, Fig. 5), so it gets no accuracy bound here; the
+  # sweep over seeds (scripts/experiments/place_global.sh) is where its success rate is judged.
   updates: {min: 10}
