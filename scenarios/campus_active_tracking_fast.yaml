@@ -1,6 +1,7 @@
 # CI variant of campus_active_tracking: campus_tracking_fast (first ~50 m, 500 particles, 40 beams per update)
 # with the active tilt policy (docs/active.md). Expectations are those of the passive run; seed 1 measured
-# 0.049 m mean error with active against 0.042 m passive at level tilt (docs/active.md).
+# 0.036 m mean error with active (attitude: shared; 0.043 m with attitude: particles) against 0.042 m passive
+# at level tilt (docs/active.md).
 name: campus_active_tracking_fast
 world: campus
 robot: pioneer2at

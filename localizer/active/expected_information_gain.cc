@@ -395,4 +395,16 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
   return result;
 }
 
+ParticleSet WithSharedAttitude(const ParticleSet& particles, std::span<const double> weights) {
+  if (weights.size() != particles.size())
+    throw std::invalid_argument("WithSharedAttitude: one weight per particle needed");
+  std::vector<uint32_t> all(particles.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<uint32_t>(i);
+  const PoseMoments m = ComputePoseMoments(particles, weights, all);
+  ParticleSet out = particles;
+  std::fill(out.roll_rad.begin(), out.roll_rad.end(), m.mean[3]);
+  std::fill(out.pitch_rad.begin(), out.pitch_rad.end(), m.mean[4]);
+  return out;
+}
+
 }  // namespace simloc

@@ -101,4 +101,11 @@ Particle ClusterCentrePose(const ParticleSet& particles, std::span<const double>
 // Index of the largest gain (the first on ties, so equal gains pick the first action of the list).
 int ArgMaxGain(std::span<const ActionGain> actions);
 
+// A copy of `particles` whose roll and pitch are all the weighted circular means of the set. For a filter that
+// takes roll and pitch from the IMU (TerrainFollowParams::use_imu_attitude) the per-particle attitude is fresh
+// noise at every update, not a state: a downward fan's ground returns tell these noisy pitches apart sharply
+// (a 0.3 deg pitch change moves a ground hit 7 m out by ~0.5 m), so the gain would reward learning noise that the
+// next update redraws. Evaluating the gain on the shared attitude leaves only what x, y, z and yaw explain.
+ParticleSet WithSharedAttitude(const ParticleSet& particles, std::span<const double> weights);
+
 }  // namespace simloc

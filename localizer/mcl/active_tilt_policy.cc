@@ -34,8 +34,14 @@ SensingRequest ActiveTiltPolicy::Choose(const SensingContext& context) {
     return r;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  last_ = ExpectedInformationGains(context.particles, context.weights, context.clusters, context.map, *context.model,
-                                   params_.laser, params_.tilts_rad, params_.gain);
+  if (params_.shared_attitude) {
+    const ParticleSet shared = WithSharedAttitude(context.particles, context.weights);
+    last_ = ExpectedInformationGains(shared, context.weights, context.clusters, context.map, *context.model,
+                                     params_.laser, params_.tilts_rad, params_.gain);
+  } else {
+    last_ = ExpectedInformationGains(context.particles, context.weights, context.clusters, context.map,
+                                     *context.model, params_.laser, params_.tilts_rad, params_.gain);
+  }
   last_choice_ = ArgMaxGain(last_.actions);
   last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.tilt_rad = params_.tilts_rad[last_choice_];

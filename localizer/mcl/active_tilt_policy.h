@@ -19,6 +19,10 @@ struct ActiveTiltParams {
   double initial_tilt_rad = 0.0;
   LaserGeometry laser;
   InformationGainParams gain;
+  // Evaluate the gains with every particle at the cloud's mean roll and pitch (WithSharedAttitude). Right when
+  // the filter takes roll and pitch from the IMU with fresh per-particle noise each update (the default terrain
+  // follower): otherwise the gain rewards downward tilts for telling that noise apart (docs/active.md).
+  bool shared_attitude = true;
   static std::vector<double> DefaultTilts();
   void ValidateOrThrow() const;
 };

@@ -10,6 +10,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "localizer/filter/clustering.h"
+#include "localizer/filter/motion_model.h"
 
 namespace simloc::sim {
 namespace {
@@ -44,6 +45,12 @@ void ActiveBenchParams::ValidateOrThrow() const {
   for (int n : particles)
     if (n <= 0) throw InputError("<command line>", 0, "--particles", "must be positive");
   if (poses < 1) throw InputError("<command line>", 0, "--poses", "must be positive");
+  if (!(cloud_sigma_xy_m >= 0.0 && cloud_sigma_xy_m <= 10.0))
+    throw InputError("<command line>", 0, "--cloud-sigma-xy", "must be in [0, 10] m");
+  if (!(cloud_sigma_yaw_rad >= 0.0 && cloud_sigma_yaw_rad <= 3.2))
+    throw InputError("<command line>", 0, "--cloud-sigma-yaw-deg", "must be in [0, 180] deg");
+  if (!(attitude_sigma_rad >= 0.0 && attitude_sigma_rad <= 0.2))
+    throw InputError("<command line>", 0, "--attitude-sigma-deg", "must be in [0, 11] deg");
   laser.ValidateOrThrow();
   gain.ValidateOrThrow();
   beam.ValidateOrThrow();
@@ -56,6 +63,8 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
   const std::vector<double> tilts = p.tilts_rad.empty() ? DefaultTilts() : p.tilts_rad;
   const BeamModel model(map, p.beam);
   std::mt19937_64 rng(p.seed);
+  // The attitude noise has its own stream, so clouds with and without it stand at the same poses.
+  std::mt19937_64 attitude_rng(p.seed ^ 0x9e3779b97f4a7c15ULL);
   const MapBounds b = map->Bounds();
   std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uyaw(-M_PI, M_PI);
   auto drivable = [&](double& x, double& y, double& z) {
@@ -92,7 +101,10 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       double x0, y0, z0;
       drivable(x0, y0, z0);
       const double yaw0 = uyaw(rng);
-      std::normal_distribution<double> nxy(0.0, 0.3), nyaw(0.0, 5.0 * M_PI / 180.0);
+      const Eigen::Vector2d rp0 =
+          p.level_attitude ? Eigen::Vector2d::Zero() : TerrainRollPitch(*map, x0, y0, z0, yaw0, 0.25);
+      std::normal_distribution<double> nxy(0.0, std::max(p.cloud_sigma_xy_m, 1e-9)),
+          nyaw(0.0, std::max(p.cloud_sigma_yaw_rad, 1e-9)), natt(0.0, std::max(p.attitude_sigma_rad, 1e-12));
       for (int i = 0; i < n; ++i) {
         double x, y, z, yaw;
         if (c.global) {
@@ -105,9 +117,15 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
           z = g.empty() ? z0 : g.front();
           yaw = yaw0 + nyaw(rng);
         }
-        s.Set(i, Particle{x, y, z, 0, 0, yaw, 0});
+        double roll = 0.0, pitch = 0.0;
+        if (!c.global && !p.level_attitude) {
+          roll = rp0[0] + (p.attitude_sigma_rad > 0.0 ? natt(attitude_rng) : 0.0);
+          pitch = rp0[1] + (p.attitude_sigma_rad > 0.0 ? natt(attitude_rng) : 0.0);
+        }
+        s.Set(i, Particle{x, y, z, roll, pitch, yaw, 0});
       }
       const std::vector<double> w(n, 1.0 / n);
+      if (p.shared_attitude) s = WithSharedAttitude(s, w);
       auto t0 = Clock::now();
       const auto clusters = ClusterParticles(s, w, ClusteringParams{});
       clustering.push_back(MsSince(t0));
@@ -124,7 +142,7 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       ++c.fast_choices[ArgMaxGain(rf.actions)];
       if (!c.global) {
         // What each action's beams see from the cloud's true pose: returns, and returns from the ground.
-        const Eigen::Isometry3d T_world_base = MakePose(x0, y0, z0, 0, 0, yaw0);
+        const Eigen::Isometry3d T_world_base = MakePose(x0, y0, z0, rp0[0], rp0[1], yaw0);
         const double z_max = std::min(p.beam.max_range_m, p.laser.max_range_m);
         for (std::size_t a = 0; a < A; ++a) {
           const BeamSet beams = ActionBeams(p.laser, tilts[a], p.gain.beams_per_action);

@@ -28,6 +28,17 @@ struct ActiveBenchParams {
   int exact_max_particles = 1000;  // exact mode (and the agreement) only up to this size
   int poses = 8;                   // random drivable poses; each case repeats over them
   double ground_tolerance_m = 0.15;
+  // Tracking clouds: Gaussian spread around the pose. Roll and pitch follow the terrain under the pose (the map's
+  // surface normal, as the robot would stand) plus per-particle Gaussian noise of attitude_sigma_rad, the same
+  // noise the filter's terrain follower adds to the IMU's angles (TerrainFollowParams::attitude_sigma_rad).
+  // level_attitude keeps the old bench: roll = pitch = 0 for every particle and the true pose.
+  double cloud_sigma_xy_m = 0.3;
+  double cloud_sigma_yaw_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  double attitude_sigma_rad = 0.0;
+  bool level_attitude = true;
+  // Evaluate the gains on the cloud with every particle's roll and pitch replaced by the cloud's weighted mean
+  // (WithSharedAttitude): what the active policy does with attitude: shared.
+  bool shared_attitude = false;
   uint64_t seed = 20240611;
   void ValidateOrThrow() const;    // InputError naming the option
 };

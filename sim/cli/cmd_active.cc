@@ -40,6 +40,11 @@ struct BenchActiveOptions {
   int refine_max = InformationGainParams{}.refine_max_particles;
   int exact_max = 1000;
   int threads = 0;
+  double cloud_sigma_xy_m = 0.3;
+  double cloud_sigma_yaw_deg = 5.0;
+  double attitude_sigma_deg = 0.0;
+  bool terrain_attitude = false;
+  bool shared_attitude = false;
   bool json = false;
 };
 
@@ -56,6 +61,11 @@ void BenchActive(const BenchActiveOptions& o) {
   params.gain.particle_casts = o.particle_casts;
   params.gain.refine_mass = o.refine_mass;
   params.gain.refine_max_particles = o.refine_max;
+  params.cloud_sigma_xy_m = o.cloud_sigma_xy_m;
+  params.cloud_sigma_yaw_rad = o.cloud_sigma_yaw_deg * M_PI / 180.0;
+  params.attitude_sigma_rad = o.attitude_sigma_deg * M_PI / 180.0;
+  params.level_attitude = !o.terrain_attitude;
+  params.shared_attitude = o.shared_attitude;
   params.beam.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   params.laser.T_base_pantilt = robot.pan_tilt.T_base_pantilt;
   params.laser.T_pantilt_laser = robot.pan_tilt.T_pantilt_laser;
@@ -181,8 +191,21 @@ void RegisterActiveCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ct
   cmd->add_option("--exact-max", opts->exact_max, "run the exact mode (and the agreement) up to this many particles")
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads (0: all)")->capture_default_str();
+  cmd->add_option("--cloud-sigma-xy", opts->cloud_sigma_xy_m, "tracking clouds: x-y spread [m]")->capture_default_str();
+  cmd->add_option("--cloud-sigma-yaw-deg", opts->cloud_sigma_yaw_deg, "tracking clouds: heading spread [deg]")
+      ->capture_default_str();
+  cmd->add_flag("--terrain-attitude", opts->terrain_attitude,
+                "tracking clouds: roll and pitch from the map's surface normal (default: level)");
+  cmd->add_option("--attitude-sigma-deg", opts->attitude_sigma_deg,
+                  "tracking clouds: per-particle roll and pitch noise, as the filter's terrain follower adds [deg] "
+                  "(needs --terrain-attitude)")
+      ->capture_default_str();
+  cmd->add_flag("--shared-attitude", opts->shared_attitude,
+                "evaluate the gains with every particle at the cloud's mean roll and pitch (the policy's attitude: shared)");
   cmd->add_flag("--json", opts->json, "machine-readable output");
   cmd->callback([opts] {
+    if (opts->attitude_sigma_deg > 0.0 && !opts->terrain_attitude)
+      throw InputError("--attitude-sigma-deg", 0, "", "needs --terrain-attitude");
     if (!(opts->cell_m > 0)) throw InputError("--cell", 0, "", "must be positive");
     BenchActive(*opts);
   });

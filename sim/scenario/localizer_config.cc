@@ -154,6 +154,7 @@ void ParseActive(const YamlReader& r, const Scenario& scenario, LocalizerConfig&
   a.gain.particle_casts = r.Get<int>("particle_casts", a.gain.particle_casts);
   a.gain.refine_mass = r.Get<double>("refine_mass", a.gain.refine_mass);
   a.gain.refine_max_particles = r.Get<int>("refine_max_particles", a.gain.refine_max_particles);
+  a.shared_attitude = r.GetEnum("attitude", {"shared", "particles"}, "shared") == "shared";
   a.laser.T_base_pantilt = scenario.robot.pan_tilt.T_base_pantilt;
   a.laser.T_pantilt_laser = scenario.robot.pan_tilt.T_pantilt_laser;
   a.laser.beams = scenario.robot.laser.beams;

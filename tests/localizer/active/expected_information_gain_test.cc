@@ -231,6 +231,42 @@ TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
   }
 }
 
+// Particles that differ only in their (IMU-noise) roll and pitch: a downward fan's floor returns tell them apart,
+// so the gain of looking down is positive and larger than looking up; on the shared attitude every particle is
+// the same pose and every gain is zero. This is the bias the active policy's `attitude: shared` removes.
+TEST(ExpectedInformationGainTest, SharedAttitudeRemovesTheGainOfTellingAttitudeNoiseApart) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.005);  // TerrainFollowParams::attitude_sigma_rad
+  std::vector<Particle> ps;
+  for (int i = 0; i < 200; ++i) ps.push_back(Particle{6.0, 7.0, 0, noise(rng), noise(rng), 0.3, 0});
+  const ParticleSet s = MakeSet(ps);
+  const std::vector<double> w(200, 1.0 / 200);
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+  InformationGainParams gp;
+  gp.mode = InformationGainParams::Mode::kExact;
+  const std::vector<double> tilts = {-20 * kDeg, 10 * kDeg};
+  const auto noisy = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), tilts, gp);
+  EXPECT_GT(noisy.actions[1].expected_gain_nats, 0.5);
+  EXPECT_GT(noisy.actions[1].expected_gain_nats, noisy.actions[0].expected_gain_nats + 0.5);
+
+  const ParticleSet shared = WithSharedAttitude(s, w);
+  double mean_roll = 0.0, mean_pitch = 0.0;
+  for (const Particle& p : ps) mean_roll += p.roll_rad / ps.size(), mean_pitch += p.pitch_rad / ps.size();
+  for (std::size_t i = 0; i < shared.size(); ++i) {
+    EXPECT_NEAR(shared.roll_rad[i], mean_roll, 1e-7);  // circular against arithmetic mean
+    EXPECT_NEAR(shared.pitch_rad[i], mean_pitch, 1e-7);
+    EXPECT_EQ(shared.x_m[i], s.x_m[i]);
+    EXPECT_EQ(shared.yaw_rad[i], s.yaw_rad[i]);
+  }
+  const auto r = ExpectedInformationGains(shared, w, clusters, *map, model, PioneerLaser(), tilts, gp);
+  for (const ActionGain& g : r.actions) EXPECT_NEAR(g.expected_gain_nats, 0.0, 1e-9);
+  EXPECT_THROW(WithSharedAttitude(s, std::vector<double>(3, 1.0 / 3)), std::invalid_argument);
+}
+
 TEST(ExpectedInformationGainTest, LogSpaceKeepsGainsFiniteForManyParticlesAndBeams) {
   // 100,000 spread particles, 181 beams per action, the sharp tracking model: the likelihoods are e^-thousands.
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());

@@ -110,6 +110,11 @@ init: {tracking: {}}
   EXPECT_EQ(passive.algorithm, "mcl");
   EXPECT_EQ(Parse("map: {build: {kind: mls}}\nalgorithm: {kind: active}\ninit: {tracking: {}}\n").active.tilts_rad.size(),
             11u);
+  EXPECT_TRUE(c.active.shared_attitude);  // the default
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\nalgorithm: {kind: active, attitude: particles}\ninit: {tracking: {}}\n")
+                   .active.shared_attitude);
+  EXPECT_THROW(Parse("map: {build: {kind: mls}}\nalgorithm: {kind: active, attitude: mean}\ninit: {tracking: {}}\n"),
+               InputError);
 }
 
 // `update.trigger: sweep` updates once per half-sweep and then takes all of its scans unless max_scans says less.
