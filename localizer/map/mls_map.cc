@@ -2,6 +2,7 @@
 #include "localizer/map/mls_map.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -38,6 +39,13 @@ std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, dou
     k = m;
   }
   return patches;
+}
+
+MlsMap::CastCell MlsMap::MultiPatchCell(uint32_t first_patch, uint32_t count) {
+  if (count > kCountMask)
+    throw InputError("", 0, "offsets", "an MLS cell holds " + std::to_string(count) + " patches (at most " +
+                                           std::to_string(kCountMask) + ")");
+  return {std::bit_cast<float>(first_patch), std::bit_cast<float>(0x7fc00000u | count)};
 }
 
 MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
@@ -115,7 +123,7 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     const uint32_t count = offsets_[k + 1] - offsets_[k];
     if (count == 0) cast_cells_[k] = {-std::numeric_limits<float>::infinity(), 0.0f};
     else if (count == 1) cast_cells_[k] = {patches_[offsets_[k]].z_m, patches_[offsets_[k]].depth_m};
-    else cast_cells_[k] = {0.0f, std::numeric_limits<float>::quiet_NaN()};
+    else cast_cells_[k] = MultiPatchCell(offsets_[k], count);
   }
 }
 
@@ -160,14 +168,13 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
                                         double(pyramid_.global_min_bottom_m) - internal::kSkipSlackM,
                                         double(pyramid_.global_max_top_m) + internal::kSkipSlackM);
   if (!ray) return -1.0;
-  const uint32_t* offsets = offsets_.data();
   const MlsPatch* patches = patches_.data();
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
   const CastCell* cast_cells = cast_cells_.data();
   // Where the ray, inside the cell over [t0, t1] at heights [z_lo, z_hi], enters [bottom, top]; +inf if never.
   auto interval_hit = [oz, dz, inv_dz](double bottom, double top, double t0, double t1, double z_lo, double z_hi,
-                                       bool origin_in_cell) -> double {
+                                       bool origin_in_cell) __attribute__((always_inline)) -> double {
     if (z_hi < bottom || z_lo > top) return std::numeric_limits<double>::infinity();
     // Starting inside a solid is not entering it.
     if (origin_in_cell && bottom < oz && oz < top) return std::numeric_limits<double>::infinity();
@@ -176,7 +183,8 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
     else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
     return std::min(t, t1);
   };
-  auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) -> double {
+  // Inlined into the walk: a call would spill the walk's state (x86-64 saves no floating-point registers).
+  auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) __attribute__((always_inline)) -> double {
     const std::size_t c = Slot(i, j);
     const CastCell cell = cast_cells[c];
     const double z0 = oz + dz * t0, z1 = oz + dz * t1;
@@ -186,7 +194,10 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
       const double top = cell.top_m;
       best = interval_hit(top - double(cell.depth_m), top, t0, t1, z_lo, z_hi, origin_in_cell);
     } else {
-      for (uint32_t p = offsets[c]; p < offsets[c + 1]; ++p) {
+      // The cell record itself says where its patches are: no dependent load of the offsets.
+      const uint32_t first = std::bit_cast<uint32_t>(cell.top_m);
+      const uint32_t end = first + (std::bit_cast<uint32_t>(cell.depth_m) & kCountMask);
+      for (uint32_t p = first; p < end; ++p) {
         const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
         best = std::min(best, interval_hit(bottom, top, t0, t1, z_lo, z_hi, origin_in_cell));
       }

@@ -114,10 +114,13 @@ class MlsMap final : public Map {
   std::vector<uint32_t> offsets_;  // per slot, NumSlots + 1
   std::vector<MlsPatch> patches_;  // in slot order
   // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
-  // -inf for empty cells, or depth NaN for cells with several patches (then the CSR is walked).
+  // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
+  // count and top the bits of the index of the first patch (so the walk reads no offsets).
   struct CastCell {
     float top_m, depth_m;
   };
+  static constexpr uint32_t kCountMask = (1u << 22) - 1;  // the payload bits of a quiet float NaN
+  static CastCell MultiPatchCell(uint32_t first_patch, uint32_t count);
   std::vector<CastCell> cast_cells_;
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied

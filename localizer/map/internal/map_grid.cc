@@ -26,13 +26,14 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     if (child_cols <= 1 && child_rows <= 1) break;
     ZRangePyramid::Level level;
     const int f = pyramid.factor;
+    level.child_cols = child_cols;
+    level.child_rows = child_rows;
     level.cols = (child_cols + f - 1) / f;
     level.rows = (child_rows + f - 1) / f;
     block_m *= f;
     level.block_m = block_m;
     level.inv_block_m = 1.0 / block_m;
-    level.tiles_x = static_cast<std::size_t>((level.cols + 3) / 4);
-    level.blocks.assign(level.tiles_x * static_cast<std::size_t>((level.rows + 3) / 4) * 16, {kInf, -kInf, -kInf, kInf});
+    level.blocks.assign(static_cast<std::size_t>(level.cols) * static_cast<std::size_t>(level.rows), {kInf, -kInf, -kInf, kInf});
     for (int cj = 0; cj < child_rows; ++cj) {
       for (int ci = 0; ci < child_cols; ++ci) {
         const ZRangePyramid::Block& c =

@@ -76,20 +76,20 @@ struct ZRangePyramid {
   // band_lo_m >= band_hi_m): a ray between the ground and an overhang (under a canopy or a deck) skips the block
   // although it is inside its height range. Packed, so a block costs one cache line fetch. The stored bounds
   // already include kSkipSlackM, rounded outwards to float, so the walk compares the ray's heights directly.
+  // Held as doubles (the same float values): the test then needs no float-to-double conversion per step
+  // (-3.5 % instructions per ray on the campus map, docs/benchmarks.md), at 32 bytes per block.
   struct Block {
-    float min_bottom_m, max_top_m, band_lo_m, band_hi_m;
+    double min_bottom_m, max_top_m, band_lo_m, band_hi_m;
   };
-  // Blocks are stored in 4 x 4 tiles, so that a ray's neighbouring blocks in any direction share cache lines.
+  // Blocks are stored row-major, so that a step of the walk moves the block index by +-1 or +-cols instead of
+  // recomputing it (4 x 4 tiles measured slower: the index cost more than the cache lines saved).
   struct Level {
     int cols = 0, rows = 0;
-    std::size_t tiles_x = 0;
+    int child_cols = 0, child_rows = 0;  // of the level below (the grid's cells under level 1)
     double block_m = 0.0;
     double inv_block_m = 0.0;  // the walk's start-block floor multiplies: a division per descent cost ~6 %
     std::vector<Block> blocks;
-    std::size_t Index(int i, int j) const {
-      return ((static_cast<std::size_t>(j >> 2) * tiles_x + static_cast<std::size_t>(i >> 2)) << 4) +
-             static_cast<std::size_t>(((j & 3) << 2) | (i & 3));
-    }
+    std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(cols) + i; }
   };
   int factor = 4;
   std::vector<Level> levels;  // levels[0] is level 1
@@ -189,11 +189,12 @@ inline std::optional<GridRay> PrepareRay(const MapGrid& grid, double ox, double 
 }
 
 // floor(v) clamped to [lo, hi], without a libm call (baseline x86-64 has no rounding instruction).
+// Branch-free (maxsd, minsd): the walk's start cells are unpredictable, a mispredicted branch costs more.
 inline int ClampedFloor(double v, int lo, int hi) {
-  if (!(v > lo)) return lo;  // also NaN
-  if (v >= hi) return hi;
-  const int k = static_cast<int>(v);  // truncation == floor for v > lo >= 0
-  return k;
+  const double lo_d = lo, hi_d = hi;
+  v = v > lo_d ? v : lo_d;  // also NaN -> lo
+  v = v < hi_d ? v : hi_d;
+  return static_cast<int>(v);  // truncation == floor for v >= lo >= 0
 }
 
 #ifdef SIMLOC_MAP_STATS
@@ -278,17 +279,18 @@ template <int kLevel, typename CellHit>
   double tx = sx != 0 ? LineT(gx, i + x_next, s, r.ox, r.inv_dx) : kInf;
   double ty = sy != 0 ? LineT(gy, j + y_next, s, r.oy, r.inv_dy) : kInf;
   const int f = pyramid.factor;
-  const int child_cols = level > 1 ? pyramid.levels[level - 2].cols : grid.cols;
-  const int child_rows = level > 1 ? pyramid.levels[level - 2].rows : grid.rows;
+  const int child_cols = blocks.child_cols, child_rows = blocks.child_rows;
   double t_cur = ta;
   double za = r.oz + r.dz * t_cur;  // ray height at t_cur, carried from the previous block's exit
+  const ZRangePyramid::Block* block_ptr = block_data + blocks.Index(i, j);
+  const std::ptrdiff_t row_step = static_cast<std::ptrdiff_t>(sy) * blocks.cols;
   for (;;) {
 #ifdef SIMLOC_MAP_STATS
     ++g_walk_steps[level];
 #endif
     const double t_exit = std::min(tx, ty);
     const double t_end = std::min(t_exit, tb);
-    const ZRangePyramid::Block& block = block_data[blocks.Index(i, j)];
+    const ZRangePyramid::Block& block = *block_ptr;
     const double zb = r.oz + r.dz * t_end;
     const double z_lo = std::min(za, zb), z_hi = std::max(za, zb);
     const bool touches = z_hi >= block.min_bottom_m && z_lo <= block.max_top_m &&
@@ -313,10 +315,12 @@ template <int kLevel, typename CellHit>
     if (tx <= ty) {
       i += sx;
       if (i < i_lo || i > i_hi) return -1.0;
+      block_ptr += sx;
       tx = LineT(gx, i + x_next, s, r.ox, r.inv_dx);
     } else {
       j += sy;
       if (j < j_lo || j > j_hi) return -1.0;
+      block_ptr += row_step;
       ty = LineT(gy, j + y_next, s, r.oy, r.inv_dy);
     }
   }

@@ -276,5 +276,34 @@ TEST(MlsMapTest, RejectsInconsistentStorage) {
   EXPECT_THROW(MlsMap(MapGrid{-0.1, 0, 0, 2, 1}, {}, {0, 0, 0}, {}), InputError);
 }
 
+// The cast record of a multi-patch cell holds its first patch and count (a NaN payload of 22 bits): a cell with
+// more patches than that is refused, not silently truncated.
+TEST(MlsMapTest, RejectsACellWithMorePatchesThanTheCastRecordHolds) {
+  const MapGrid grid{0.1, 0, 0, 1, 1};
+  std::vector<MlsPatch> patches(std::size_t{1} << 22, MlsPatch{0.0f, 0.0f, 0.0f});  // 2^22: one too many
+  EXPECT_THROW(MlsMap(grid, {}, {0, static_cast<uint32_t>(patches.size())}, patches), InputError);
+}
+
+// Many patches in one cell, behind cells of one and two patches: the cast record's first patch and count
+// select this cell's patches (not a neighbour's), and the ray finds the first one it enters.
+TEST(MlsMapTest, ManyPatchCellIsCastThroughItsOwnPatches) {
+  const MapGrid grid{0.1, 0, 0, 3, 1};
+  std::vector<std::vector<MlsPatch>> cells(3);
+  cells[0] = {{-1.0f, 0.0f, 0.0f}};
+  cells[1] = {{-1.0f, 0.0f, 0.0f}, {5.0f, 0.5f, 0.0f}};
+  for (int k = 0; k < 40; ++k) cells[2].push_back({0.1f * k + 0.05f, 0.01f, 0.0f});  // shelves every 0.1 m
+  const MlsMap map = MlsMap::FromCells(grid, MlsMapParams{}, cells);
+  // Horizontal at 1.045 m: passes over cells 0 and 1, enters cell 2 at x = 0.2 inside the shelf [1.04, 1.05].
+  const auto hit = map.Cast({0.05, 0.05, 1.045}, {1, 0, 0}, 10.0);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(*hit, 0.15, kTolerance);
+  // At 1.02 m it passes between two shelves of cell 2 and leaves the map.
+  EXPECT_FALSE(map.Cast({0.05, 0.05, 1.02}, {1, 0, 0}, 10.0).has_value());
+  // Straight down in cell 2 from 10 m: the top shelf at 3.95 m.
+  const auto down = map.Cast({0.25, 0.05, 10.0}, {0, 0, -1}, 20.0);
+  ASSERT_TRUE(down.has_value());
+  EXPECT_NEAR(*down, 10.0 - 3.95, 1e-6);
+}
+
 }  // namespace
 }  // namespace simloc
