@@ -258,6 +258,16 @@ struct DrawRange {
   std::size_t index_offset_bytes = 0;
   std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
+  int node = -1;  // RenderMesh::node: a movable draw, left out of the (static) shadow map
+};
+
+// A movable mesh's vertices in its node's frame, and where they sit in the vertex buffer.
+struct NodeMesh {
+  int draw = 0;
+  int node = 0;
+  std::size_t first_float = 0;  // into the interleaved vertex buffer (8 floats per vertex)
+  std::vector<Eigen::Vector3f> positions_node_m, normals_node;
+  std::vector<Eigen::Vector2f> uvs;
 };
 
 class OsmesaRenderer final : public Renderer {
@@ -307,6 +317,8 @@ class OsmesaRenderer final : public Renderer {
     ValidateScene(scene);
     ReleaseScene();
     materials_ = scene.materials;
+    node_poses_ = scene.node_poses_world;
+    nodes_dirty_ = false;
 
     std::vector<float> vertices;
     std::vector<uint32_t> indices;
@@ -345,9 +357,24 @@ class OsmesaRenderer final : public Renderer {
       range.index_offset_bytes = indices.size() * sizeof(uint32_t);
       range.index_count = static_cast<GLsizei>(m.indices.size());
       range.bounds_world.setEmpty();
+      range.node = m.node;
+      Eigen::Isometry3f T_world_node = Eigen::Isometry3f::Identity();
+      if (m.node >= 0) {
+        NodeMesh nm;
+        nm.draw = static_cast<int>(draws_.size());
+        nm.node = m.node;
+        nm.first_float = vertices.size();
+        nm.positions_node_m = m.positions_world_m;
+        nm.normals_node = m.normals_world;
+        nm.normals_node.resize(m.positions_world_m.size(), Eigen::Vector3f::UnitZ());
+        nm.uvs = m.uvs;
+        nm.uvs.resize(m.positions_world_m.size(), Eigen::Vector2f::Zero());
+        node_meshes_.push_back(std::move(nm));
+        T_world_node = scene.node_poses_world[m.node].cast<float>();
+      }
       for (std::size_t v = 0; v < m.positions_world_m.size(); ++v) {
-        const Eigen::Vector3f& p = m.positions_world_m[v];
-        const Eigen::Vector3f n = m.normals_world.empty() ? Eigen::Vector3f::UnitZ() : m.normals_world[v];
+        const Eigen::Vector3f p = T_world_node * m.positions_world_m[v];
+        const Eigen::Vector3f n = T_world_node.linear() * (m.normals_world.empty() ? Eigen::Vector3f::UnitZ() : m.normals_world[v]);
         const Eigen::Vector2f uv = m.uvs.empty() ? Eigen::Vector2f::Zero() : m.uvs[v];
         vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
         range.bounds_world.extend(p.cast<double>());
@@ -361,7 +388,7 @@ class OsmesaRenderer final : public Renderer {
         for (uint32_t idx : lod.indices) indices.push_back(base + idx);
         range.lods.push_back(lr);
       }
-      scene_bounds_.extend(range.bounds_world);
+      if (range.node < 0) scene_bounds_.extend(range.bounds_world);  // the shadow map's extent: static draws
       draws_.push_back(range);
     }
 
@@ -415,6 +442,18 @@ class OsmesaRenderer final : public Renderer {
     CheckGl("scene upload");
   }
 
+  void SetNodePoses(const std::vector<Eigen::Isometry3d>& T_world_node) override {
+    if (T_world_node.size() != node_poses_.size()) {
+      throw std::invalid_argument("SetNodePoses: " + std::to_string(T_world_node.size()) + " poses for " +
+                                  std::to_string(node_poses_.size()) + " nodes");
+    }
+    for (const Eigen::Isometry3d& T : T_world_node) {
+      if (!T.matrix().allFinite()) throw std::invalid_argument("SetNodePoses: pose not finite");
+    }
+    node_poses_ = T_world_node;
+    nodes_dirty_ = !node_meshes_.empty();
+  }
+
   void SetLighting(const Lighting& lighting) override {
     const bool sun_moved = !(lighting.sun_direction_world == lighting_.sun_direction_world);
     if (sun_moved || lighting.shadows != lighting_.shadows) shadow_valid_ = false;
@@ -427,6 +466,7 @@ class OsmesaRenderer final : public Renderer {
                       const RenderOptions& options) override {
     ValidateCamera(camera);
     context_.MakeCurrent();
+    if (nodes_dirty_) UploadNodeMeshes();
     const bool shadows = lighting_.shadows && params_.shadow_map_px > 0 && !draws_.empty();
     if (shadows && !shadow_valid_) RenderShadowMap();
     EnsureFramebuffer(camera.width_px, camera.height_px);
@@ -741,6 +781,34 @@ class OsmesaRenderer final : public Renderer {
     gl_.Uniform1fv(Loc(program, "u_light_inv_range2"), n, inv_range2.data());
   }
 
+  // The movable meshes' vertices at the current node poses, into the vertex buffer; their draws' bounds follow,
+  // and the lamps are re-assigned to them.
+  void UploadNodeMeshes() {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+    std::vector<float> scratch;
+    for (const NodeMesh& nm : node_meshes_) {
+      const Eigen::Isometry3f T = node_poses_[nm.node].cast<float>();
+      scratch.resize(nm.positions_node_m.size() * 8);
+      Eigen::AlignedBox3d& bounds = draws_[nm.draw].bounds_world;
+      bounds.setEmpty();
+      for (std::size_t v = 0; v < nm.positions_node_m.size(); ++v) {
+        const Eigen::Vector3f p = T * nm.positions_node_m[v];
+        const Eigen::Vector3f n = T.linear() * nm.normals_node[v];
+        const Eigen::Vector2f& uv = nm.uvs[v];
+        float* out = &scratch[8 * v];
+        out[0] = p.x(), out[1] = p.y(), out[2] = p.z(), out[3] = n.x(), out[4] = n.y(), out[5] = n.z();
+        out[6] = uv.x(), out[7] = uv.y();
+        bounds.extend(p.cast<double>());
+      }
+      gl_.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(nm.first_float * sizeof(float)),
+                        static_cast<GLsizeiptr>(scratch.size() * sizeof(float)), scratch.data());
+    }
+    gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
+    nodes_dirty_ = false;
+    lamps_dirty_ = true;
+    CheckGl("node mesh upload");
+  }
+
   void CheckGl(const char* what) const {
     const GLenum err = gl_.GetError();
     if (err != GL_NO_ERROR) {
@@ -767,6 +835,9 @@ class OsmesaRenderer final : public Renderer {
       const std::string name = "mesh " + std::to_string(i);
       if (m.material < 0 || m.material >= static_cast<int>(scene.materials.size())) {
         throw std::invalid_argument(name + ": material index out of range");
+      }
+      if (m.node < -1 || m.node >= static_cast<int>(scene.node_poses_world.size())) {
+        throw std::invalid_argument(name + ": node index out of range");
       }
       const std::size_t n = m.positions_world_m.size();
       if ((!m.normals_world.empty() && m.normals_world.size() != n) || (!m.uvs.empty() && m.uvs.size() != n)) {
@@ -871,6 +942,7 @@ class OsmesaRenderer final : public Renderer {
     gl_.BindVertexArray(scene_vao_);
     for (const DrawRange& d : draws_) {
       if (d.decal) continue;  // decals lie on other surfaces and must not shadow them
+      if (d.node >= 0) continue;  // movable: the map is drawn once per sun direction
       if (!materials_[d.material].casts_shadow) continue;
       gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                        reinterpret_cast<const void*>(d.index_offset_bytes));
@@ -918,6 +990,7 @@ class OsmesaRenderer final : public Renderer {
     textures_.clear();
     draws_.clear();
     materials_.clear();
+    node_meshes_.clear();
   }
 
   GLuint LinkProgram(const char* vertex_src, const char* fragment_src) {
@@ -975,6 +1048,9 @@ class OsmesaRenderer final : public Renderer {
   std::vector<DrawRange> draws_;
   std::vector<uint32_t> draw_lamps_;  // per draw: the lamps that can light it (AssignLamps)
   bool lamps_dirty_ = true;
+  std::vector<NodeMesh> node_meshes_;           // the movable draws (RenderMesh::node >= 0)
+  std::vector<Eigen::Isometry3d> node_poses_;   // T_world_node
+  bool nodes_dirty_ = false;                    // node_poses_ changed since the last upload
   Eigen::AlignedBox3d scene_bounds_;
   Lighting lighting_;
   std::vector<uint8_t> rgba_scratch_;

@@ -66,12 +66,17 @@ struct RenderMesh {
   int material = 0;
   bool double_sided = false;  // false: back faces are culled
   bool decal = false;         // drawn with a depth offset so it wins over coplanar geometry (paths on terrain)
+  // -1: static, positions and normals in the world frame. >= 0: a movable mesh whose positions and normals are
+  // in the frame of node `node` (Scene::node_poses_world, Renderer::SetNodePoses), e.g. a walking person's leg.
+  // Movable meshes are drawn like the others but cast no sun shadow (the shadow map is static).
+  int node = -1;
 };
 
 struct Scene {
   std::vector<TextureImage> textures;
   std::vector<RenderMaterial> materials;
   std::vector<RenderMesh> meshes;
+  std::vector<Eigen::Isometry3d> node_poses_world;  // T_world_node of every node the meshes refer to, at upload
 };
 
 // A local light (a ceiling lamp): radiance `color` at 1 m, falling off with the inverse square of the distance
@@ -144,6 +149,10 @@ class Renderer {
   // Uploads the scene (vertex buffers, mip-mapped textures), replacing any previous one.
   // Throws std::invalid_argument for inconsistent meshes (index out of range, array sizes, bad material).
   virtual void SetScene(const Scene& scene) = 0;
+  // Moves the scene's nodes (RenderMesh::node) for later Render() calls: one pose per node, T_world_node, as
+  // many as Scene::node_poses_world. Cheap: only the movable meshes' vertices are transformed and re-uploaded.
+  // Throws std::invalid_argument for a wrong count or a non-finite pose.
+  virtual void SetNodePoses(const std::vector<Eigen::Isometry3d>& T_world_node) = 0;
   // Sun, ambient and sky used by later Render() calls; the shadow map is rebuilt lazily when the sun moves.
   virtual void SetLighting(const Lighting& lighting) = 0;
   // T_world_camera: pose of the optical frame (z forward, x right, y down) in the world frame.

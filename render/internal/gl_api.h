@@ -33,6 +33,7 @@ namespace simloc::render::internal {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                                 \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                                       \
   X(PFNGLBUFFERDATAPROC, BufferData)                                                       \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                                 \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                             \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                       \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                             \

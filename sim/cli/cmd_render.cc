@@ -136,6 +136,7 @@ struct RenderOptions {
   double hfov_deg = 60.0;
   std::string light = "normal";
   bool no_shadows = false;
+  double time_s = 0.0;  // walking people where they are at this sim time
 };
 
 void RunRender(const RenderOptions& o) {
@@ -151,6 +152,10 @@ void RunRender(const RenderOptions& o) {
   cp.hfov_rad = DegToRad(o.hfov_deg);
   const CameraIntrinsics k = sim::CameraIntrinsicsFromParams(cp, "<command line>");
   auto renderer = MakeWorldRenderer(world, o.width, o.height, PickLighting(world, o.light, !o.no_shadows));
+  if (!(o.time_s >= 0 && o.time_s <= sim::kMaxScenarioDurationS)) {
+    throw InputError("<command line>", 0, "--time", "must be in [0, 1e6] s");
+  }
+  if (!world.people.empty()) renderer->SetNodePoses(sim::PeopleNodePoses(world, o.time_s));  // walking people
   const render::RenderOutput out =
       renderer->Render(sim::CameraModelFromIntrinsics(k), T_world_body * sim::T_body_optical());
   sim::WriteRgbPng(o.out, out.width_px, out.height_px, out.rgb);
@@ -346,6 +351,7 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   render->add_option("--light", render_opts->light, "normal | bad (low, dim, strongly directional)")
       ->check(CLI::IsMember({"normal", "bad"}));
   render->add_flag("--no-shadows", render_opts->no_shadows, "Disable sun shadows");
+  render->add_option("--time", render_opts->time_s, "Sim time [s] at which the world's walking people are shown (default 0)");
   render->callback([render_opts, &ctx] {
     RunRender(*render_opts);
     ctx.exit_code = 0;

@@ -172,7 +172,8 @@ nlohmann::json StatsJson(const sim::RunStats& st) {
             {"other", st.other_wall_s()}}},
           {"route_progress_m", st.route_progress_m},
           {"route_done", st.route_done},
-          {"obstacle_contact_steps", st.obstacle_contact_steps}};
+          {"obstacle_contact_steps", st.obstacle_contact_steps},
+          {"person_contact_steps", st.person_contact_steps}};
 }
 
 nlohmann::json VersionsJson() {

@@ -22,5 +22,6 @@ void RegisterSweepCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    
 void RegisterActiveCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // bench active
 void RegisterPlaceCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);     // place ..., bench place
 void RegisterFeatureCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);   // bench features
+void RegisterPeopleCommands(CLI::App& app, CLI::App& bench, CliContext& ctx);    // bench people
 
 }  // namespace simloc::cli

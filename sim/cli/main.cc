@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   simloc::cli::RegisterActiveCommands(app, *bench, ctx);
   simloc::cli::RegisterPlaceCommands(app, *bench, ctx);
   simloc::cli::RegisterFeatureCommands(app, *bench, ctx);
+  simloc::cli::RegisterPeopleCommands(app, *bench, ctx);
 
   try {
     app.parse(argc, argv);

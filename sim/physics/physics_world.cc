@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "sim/physics/internal/physics_terrain.h"
+#include "sim/world/walking_people.h"
 
 namespace simloc::sim {
 namespace {
@@ -34,6 +35,7 @@ constexpr double kGravityMps2 = 9.81;
 constexpr int kGroupTerrain = 1 << 6;
 constexpr int kGroupObstacle = 1 << 7;
 constexpr int kGroupRobot = 1 << 8;
+constexpr int kGroupPerson = 1 << 9;  // walking people: kinematic, bump the chassis; the wheel rays do not see them
 
 constexpr double kTyreStaticDeflectionM = 0.003;  // tyre compression under the static load
 constexpr double kTyreDampingRatio = 0.8;
@@ -106,6 +108,12 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::unique_ptr<btRigidBody> chassis;
+  // Walking people (WorldDescription::people): one kinematic capsule each, moved to their pose every step.
+  std::vector<WalkingPerson> people;
+  Heightfield people_terrain;  // a copy, only when there are people
+  std::vector<std::unique_ptr<btRigidBody>> person_bodies;
+  std::vector<double> person_capsule_z_m;  // capsule centre above the feet
+  bool person_contact = false;
 
   // Robot model constants derived from the description.
   double mass_kg = 0.0;
@@ -130,6 +138,7 @@ struct PhysicsWorld::Impl {
   void ApplyWheelForces();
   void StepOnce();
   void UpdateObstacleContact();
+  void PlacePeople(double t_s);
 
   Eigen::Isometry3d T_world_chassis() const { return ToEigen(chassis->getWorldTransform()); }
   Eigen::Vector3d BaseVelocity() const {
@@ -186,6 +195,43 @@ void PhysicsWorld::Impl::BuildWorld(const WorldDescription& wd) {
     }
     AddStatic(std::move(shape), ToBt(s.T_world_shape), kObstacleFriction, kGroupObstacle);
   }
+
+  // People: a capsule about each body (a quarter of the height across, from the ankles to the top of the head),
+  // kinematic, so it pushes the robot and is never pushed; placed at t = 0 here and before every step after.
+  if (!wd.people.empty()) {
+    people = wd.people;
+    people_terrain = wd.terrain;
+  }
+  for (const WalkingPerson& p : people) {
+    const double radius = 0.125 * p.height_m, bottom = 0.05 * p.height_m;
+    const double straight = std::max(0.0, p.height_m - bottom - 2.0 * radius);
+    auto shape = std::make_unique<btCapsuleShapeZ>(radius, straight);
+    person_capsule_z_m.push_back(bottom + radius + 0.5 * straight);
+    auto motion = std::make_unique<btDefaultMotionState>(btTransform::getIdentity());
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, motion.get(), shape.get(), btVector3(0, 0, 0));
+    info.m_friction = kObstacleFriction;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    world->addRigidBody(body.get(), kGroupPerson, kGroupRobot);
+    shapes.push_back(std::move(shape));
+    motion_states.push_back(std::move(motion));
+    person_bodies.push_back(std::move(body));
+  }
+  PlacePeople(0.0);
+}
+
+void PhysicsWorld::Impl::PlacePeople(double t_s) {
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    Eigen::Isometry3d T = PersonStateAt(people[i], people_terrain, t_s).T_world_person;
+    T.translation().z() += person_capsule_z_m[i];
+    const btTransform pose = ToBt(T);
+    person_bodies[i]->getMotionState()->setWorldTransform(pose);
+    if (t_s == 0.0) {
+      person_bodies[i]->setWorldTransform(pose);
+      person_bodies[i]->setInterpolationWorldTransform(pose);
+    }
+  }
 }
 
 void PhysicsWorld::Impl::BuildRobot(const Eigen::Isometry3d& T_world_base_start) {
@@ -230,7 +276,7 @@ void PhysicsWorld::Impl::BuildRobot(const Eigen::Isometry3d& T_world_base_start)
   info.m_angularDamping = 0.0;
   chassis = std::make_unique<btRigidBody>(info);
   chassis->setActivationState(DISABLE_DEACTIVATION);
-  world->addRigidBody(chassis.get(), kGroupRobot, kGroupTerrain | kGroupObstacle);
+  world->addRigidBody(chassis.get(), kGroupRobot, kGroupTerrain | kGroupObstacle | kGroupPerson);
   shapes.push_back(std::move(box));
   motion_states.push_back(std::move(motion));
 }
@@ -423,17 +469,20 @@ void PhysicsWorld::Impl::ApplyWheelForces() {
 
 void PhysicsWorld::Impl::UpdateObstacleContact() {
   obstacle_contact = false;
+  person_contact = false;
   const int n = dispatcher->getNumManifolds();
-  for (int i = 0; i < n && !obstacle_contact; ++i) {
+  for (int i = 0; i < n; ++i) {
     const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
     const btCollisionObject* a = m->getBody0();
     const btCollisionObject* b = m->getBody1();
     const btCollisionObject* other = a == chassis.get() ? b : (b == chassis.get() ? a : nullptr);
     if (other == nullptr || other->getBroadphaseHandle() == nullptr) continue;
-    if (!(other->getBroadphaseHandle()->m_collisionFilterGroup & kGroupObstacle)) continue;
+    const int group = other->getBroadphaseHandle()->m_collisionFilterGroup;
+    bool* flag = (group & kGroupObstacle) ? &obstacle_contact : (group & kGroupPerson) ? &person_contact : nullptr;
+    if (flag == nullptr || *flag) continue;
     for (int k = 0; k < m->getNumContacts(); ++k) {
       if (m->getContactPoint(k).getDistance() < kObstacleContactDistanceM) {
-        obstacle_contact = true;
+        *flag = true;
         break;
       }
     }
@@ -486,6 +535,7 @@ PhysicsWorld::~PhysicsWorld() {
   if (impl_ && impl_->world) {
     if (impl_->chassis) impl_->world->removeRigidBody(impl_->chassis.get());
     for (auto& b : impl_->static_bodies) impl_->world->removeRigidBody(b.get());
+    for (auto& b : impl_->person_bodies) impl_->world->removeRigidBody(b.get());
   }
 }
 
@@ -542,6 +592,8 @@ void PhysicsWorld::Teleport(const Eigen::Isometry3d& T_world_base_target) {
 }
 
 void PhysicsWorld::Step() {
+  // The people where they are at the end of this step; Bullet takes their velocity from the move.
+  if (!impl_->people.empty()) impl_->PlacePeople(static_cast<double>(impl_->steps + 1) * impl_->step_s);
   impl_->StepOnce();
   ++impl_->steps;
   impl_->time_s = static_cast<double>(impl_->steps) * impl_->step_s;
@@ -570,6 +622,7 @@ double PhysicsWorld::wheel_angle_rad(int wheel) const {
 }
 
 bool PhysicsWorld::in_contact_with_obstacle() const { return impl_->obstacle_contact; }
+bool PhysicsWorld::in_contact_with_person() const { return impl_->person_contact; }
 
 const RobotDescription& PhysicsWorld::robot() const { return impl_->robot; }
 

@@ -60,6 +60,9 @@ class PhysicsWorld {
   // True when the chassis touched a non-terrain shape in the last step (wheels standing on a shape, e.g. a ramp,
   // do not count; the chassis box covers the wheels in plan view, so running into something is a chassis contact).
   bool in_contact_with_obstacle() const;
+  // True when the chassis touched a walking person (WorldDescription::people) in the last step. People are
+  // kinematic capsules that follow their routes whatever is in the way: they push the robot aside.
+  bool in_contact_with_person() const;
 
   const RobotDescription& robot() const;
 

@@ -18,6 +18,7 @@
 #include "sim/physics/physics_world.h"
 #include "sim/scenario/tick_schedule.h"
 #include "sim/sensors/wheel_odometry.h"
+#include "sim/world/walking_people.h"
 #include "sim/world/world_raycaster.h"
 
 namespace simloc::sim {
@@ -114,6 +115,7 @@ struct ScenarioRunner::Impl {
     // The true velocity, for motion blur (used only when the camera has it on).
     const CameraMotion motion = CameraMotionFromBase(T_world_base, T_base_camera, physics.linear_velocity_world_mps(),
                                                      physics.angular_velocity_world_rps());
+    camera->SetTime(TickTime(tick));  // the walking people where they are now
     Image image = camera->sensor().Capture(TickTime(tick), T_world_base, T_base_camera, request_id, motion);
     ApplyCameraFaults(TickTime(tick), image);
     stats.camera_wall_s += Seconds(Clock::now() - t0);
@@ -207,7 +209,14 @@ struct ScenarioRunner::Impl {
       pose.request_id = pan_tilt.request_id();
       pose.sweep_index = pan_tilt.sweep_index();
       const Clock::time_point t0 = Clock::now();
-      LaserScan scan = laser.Scan(raycaster, t, pose);
+      // The walking people at the scan time, cast beside the static world.
+      std::optional<DynamicShapes> people;
+      if (!scenario.world.people.empty()) {
+        std::vector<int> person_of_shape;
+        const std::vector<Shape> shapes = PeopleShapesAt(scenario.world, t, &person_of_shape);
+        people.emplace(shapes, person_of_shape);
+      }
+      LaserScan scan = laser.Scan(raycaster, t, pose, people ? &*people : nullptr);
       stats.laser_wall_s += Seconds(Clock::now() - t0);
       stats.rays = laser.rays_cast();
       // A silent outage delivers nothing (the laser's own noise stream still advanced, so the scans after the
@@ -392,6 +401,7 @@ bool ScenarioRunner::Step() {
   ++m.tick;
   ++stats_.steps;
   if (m.physics.in_contact_with_obstacle()) ++stats_.obstacle_contact_steps;
+  if (m.physics.in_contact_with_person()) ++stats_.person_contact_steps;
   m.Sense(stats_);
 
   stats_.sim_time_s = m.TickTime(m.tick);

@@ -55,6 +55,7 @@ struct RunStats {
   int64_t odometry_samples = 0;
   int64_t rays = 0;
   int64_t obstacle_contact_steps = 0;
+  int64_t person_contact_steps = 0;  // steps in which the chassis touched a walking person
   int64_t images = 0;                  // camera images delivered (periodic and requested)
   int64_t requested_images = 0;        // of which taken for a localizer request (capture_image)
   int64_t ignored_image_requests = 0;  // image requests (one per request id) while the robot's camera is disabled

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "sim/common/ply.h"
+#include "sim/world/walking_people.h"
 
 namespace simloc::sim {
 namespace {
@@ -462,7 +463,41 @@ render::Scene BuildRenderScene(const WorldDescription& world, const RenderSceneP
     AddPath(mesh, p, world.terrain, materials[m], params);
     if (!mesh.indices.empty()) scene.meshes.push_back(std::move(mesh));
   }
+
+  // Walking people: one node per limb of each person (kPersonNodes), its parts tessellated in the person frame
+  // at rest, one mesh per material; PeopleNodePoses moves them.
+  for (std::size_t i = 0; i < world.people.size(); ++i) {
+    const WalkingPerson& person = world.people[i];
+    std::map<std::pair<int, int>, RenderMesh> parts;  // (limb, material)
+    for (const WalkingPerson::Part& part : person.body) {
+      const int m = material_of(part.shape.material);
+      const int node = static_cast<int>(i) * kPersonNodes + static_cast<int>(part.limb);
+      RenderMesh& mesh = parts[{node, m}];
+      mesh.material = material_map[m];
+      mesh.node = node;
+      if (part.shape.kind == ShapeKind::kBox) {
+        AddBox(mesh, part.shape, materials[m]);
+      } else {
+        AddRound(mesh, part.shape, materials[m], std::max(6, params.round_segments / 2));
+      }
+    }
+    for (auto& [key, mesh] : parts) scene.meshes.push_back(std::move(mesh));
+  }
+  scene.node_poses_world = PeopleNodePoses(world, 0.0);
   return scene;
+}
+
+std::vector<Eigen::Isometry3d> PeopleNodePoses(const WorldDescription& world, double t_s) {
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(world.people.size() * kPersonNodes);
+  for (const WalkingPerson& person : world.people) {
+    const PersonState state = PersonStateAt(person, world.terrain, t_s);
+    for (int limb = 0; limb < kPersonNodes; ++limb) {
+      poses.push_back(state.T_world_person *
+                      T_person_limb(person, static_cast<WalkingPerson::Limb>(limb), state.gait_phase_rad));
+    }
+  }
+  return poses;
 }
 
 render::Lighting RenderLightingFromWorld(const Lighting& l) {
@@ -530,6 +565,7 @@ void ExportScenePly(const render::Scene& scene, const std::filesystem::path& fil
   mesh.with_faces = true;
   uint32_t base = 0;
   for (const RenderMesh& m : scene.meshes) {
+    if (m.node >= 0) continue;  // movable (walking people): not part of the world's fixed mesh
     const auto& c = colors.at(m.material);
     mesh.vertices_m.insert(mesh.vertices_m.end(), m.positions_world_m.begin(), m.positions_world_m.end());
     mesh.colors.insert(mesh.colors.end(), m.positions_world_m.size(), c);

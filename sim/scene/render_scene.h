@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "render/renderer.h"
 #include "render/texture_generator.h"
@@ -32,7 +33,13 @@ struct RenderSceneParams {
   double path_sample_m = 0.5;    // longest step along a path before re-sampling the terrain
 };
 
+// The world's walking people are movable meshes (render::RenderMesh::node), kPersonNodes nodes per person
+// (body, legs, arms: WalkingPerson::Limb), placed as at t = 0; the renderer moves them with PeopleNodePoses.
 render::Scene BuildRenderScene(const WorldDescription& world, const RenderSceneParams& params = {});
+
+inline constexpr int kPersonNodes = 5;
+// T_world_node of every node of BuildRenderScene(world) at sim time t_s (for render::Renderer::SetNodePoses).
+std::vector<Eigen::Isometry3d> PeopleNodePoses(const WorldDescription& world, double t_s);
 
 // The world's light for the renderer.
 render::Lighting RenderLightingFromWorld(const Lighting& lighting);
@@ -41,7 +48,7 @@ render::Lighting BadRenderLighting(const Lighting& lighting);
 
 render::TextureKind RenderTextureKind(TextureKind kind);  // kNone is not a texture; do not pass it
 
-// Binary little-endian PLY of every triangle of the scene in the world frame, with a per-vertex colour (the
+// Binary little-endian PLY of every static triangle of the scene (movable meshes, the walking people, are left out) in the world frame, with a per-vertex colour (the
 // material's mean colour, sRGB). Written to a temporary name and renamed. Throws InputError when the file
 // cannot be written.
 void ExportScenePly(const render::Scene& scene, const std::filesystem::path& file);

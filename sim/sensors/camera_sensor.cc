@@ -198,7 +198,8 @@ Image CameraSensor::Capture(double stamp_s, const Eigen::Isometry3d& T_world_bas
 }
 
 WorldCamera::WorldCamera(const WorldDescription& world, const CameraParams& params, uint64_t seed,
-                         const std::string& source) {
+                         const std::string& source)
+    : world_(world) {
   const CameraIntrinsics k = CameraIntrinsicsFromParams(params, source);  // validate before the heavy work
   renderer_ = render::MakeOsmesaRenderer({k.width_px, k.height_px, 2, 4096});
   renderer_->SetScene(BuildRenderScene(world));
@@ -207,5 +208,9 @@ WorldCamera::WorldCamera(const WorldDescription& world, const CameraParams& para
 }
 
 WorldCamera::~WorldCamera() = default;
+
+void WorldCamera::SetTime(double t_s) {
+  if (!world_.people.empty()) renderer_->SetNodePoses(PeopleNodePoses(world_, t_s));
+}
 
 }  // namespace simloc::sim

@@ -75,7 +75,7 @@ class CameraSensor {
 };
 
 // A camera with its own off-screen renderer holding the world's scene and light: everything a scenario runner
-// needs to take pictures (construct once per run; scene upload takes ~0.5 s on the campus).
+// needs to take pictures (`world` must outlive it) (construct once per run; scene upload takes ~0.5 s on the campus).
 class WorldCamera {
  public:
   WorldCamera(const WorldDescription& world, const CameraParams& params, uint64_t seed,
@@ -86,8 +86,11 @@ class WorldCamera {
 
   CameraSensor& sensor() { return *sensor_; }
   render::Renderer& renderer() { return *renderer_; }
+  // Puts the world's walking people where they are at sim time t_s for the next captures (no-op without people).
+  void SetTime(double t_s);
 
  private:
+  const WorldDescription& world_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<CameraSensor> sensor_;
 };

@@ -20,8 +20,8 @@ LaserScanner::LaserScanner(const LaserParams& params, uint64_t seed, int threads
   dropout_.resize(n);
 }
 
-std::vector<double> LaserScanner::TrueRanges(const WorldRaycaster& world,
-                                             const Eigen::Isometry3d& T_world_laser) const {
+std::vector<double> LaserScanner::TrueRanges(const WorldRaycaster& world, const Eigen::Isometry3d& T_world_laser,
+                                             const DynamicShapes* people) const {
   const int n = static_cast<int>(directions_laser_.size());
   std::vector<double> ranges(n);
   const Eigen::Vector3d origin = T_world_laser.translation();
@@ -29,13 +29,14 @@ std::vector<double> LaserScanner::TrueRanges(const WorldRaycaster& world,
   const double max_range = params_.max_range_m;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < n; ++i) {
-    const std::optional<RayHit> hit = world.CastFirst(origin, R * directions_laser_[i], max_range);
+    const std::optional<RayHit> hit = world.CastFirst(origin, R * directions_laser_[i], max_range, people);
     ranges[i] = hit ? hit->range_m : max_range;
   }
   return ranges;
 }
 
-LaserScan LaserScanner::Scan(const WorldRaycaster& world, double stamp_s, const LaserPoseAtScan& pose) {
+LaserScan LaserScanner::Scan(const WorldRaycaster& world, double stamp_s, const LaserPoseAtScan& pose,
+                             const DynamicShapes* people) {
   const int n = static_cast<int>(directions_laser_.size());
   // Every beam draws the same numbers whether or not it drops out, so one beam's fate never shifts another's.
   for (int i = 0; i < n; ++i) {
@@ -43,7 +44,7 @@ LaserScan LaserScanner::Scan(const WorldRaycaster& world, double stamp_s, const 
     noise_m_[i] = params_.range_noise_m * unit_normal_(rng_);
   }
   const Eigen::Isometry3d T_world_laser = pose.T_world_base * pose.T_base_laser_true;
-  const std::vector<double> true_ranges = TrueRanges(world, T_world_laser);
+  const std::vector<double> true_ranges = TrueRanges(world, T_world_laser, people);
   rays_cast_ += n;
 
   LaserScan scan;

@@ -36,10 +36,13 @@ class LaserScanner {
   // Beam i angle = -fov/2 + i * fov / (beams - 1): right to left.
   const std::vector<float>& beam_angles_rad() const { return angles_rad_; }
 
-  LaserScan Scan(const WorldRaycaster& world, double stamp_s, const LaserPoseAtScan& pose);
+  // people: the world's walking people at the scan time (null: none), seen beside the static world.
+  LaserScan Scan(const WorldRaycaster& world, double stamp_s, const LaserPoseAtScan& pose,
+                 const DynamicShapes* people = nullptr);
 
   // Noise-free ranges [m] of every beam (max_range_m when no hit) from a world-frame laser pose.
-  std::vector<double> TrueRanges(const WorldRaycaster& world, const Eigen::Isometry3d& T_world_laser) const;
+  std::vector<double> TrueRanges(const WorldRaycaster& world, const Eigen::Isometry3d& T_world_laser,
+                                 const DynamicShapes* people = nullptr) const;
 
   const LaserParams& params() const { return params_; }
   int64_t rays_cast() const { return rays_cast_; }

@@ -116,6 +116,30 @@ struct Lighting {
   double lamp_level = 1.0;  // 0..1 scales every lamp and lamp panel (0: all lights off)
 };
 
+// A person who walks along a route (`people:` in the world file, docs/formats.md). People move, so they are not
+// in `shapes`: nothing static sees them (the maps, the static ray-cast grid, the static render meshes, the static
+// Bullet bodies). The laser, the camera and Bullet place them every tick where sim/world/walking_people.h says
+// they are at that sim time, a pure function of the time (no random numbers), so runs stay reproducible.
+struct WalkingPerson {
+  enum class Mode { kLoop, kPingPong };
+  enum class Limb { kBody, kLeftLeg, kRightLeg, kLeftArm, kRightArm };
+  struct Part {
+    Shape shape;  // T_world_shape is T_person_shape here: standing still, facing local +x, feet at z = 0
+    Limb limb = Limb::kBody;
+  };
+  std::string name;
+  std::vector<Eigen::Vector2d> route_m;  // >= 2 points, world frame (x, y); the feet stand on the terrain
+  bool closed = false;                   // loop mode: the route joins its last point to its first
+  Mode mode = Mode::kLoop;
+  double speed_mps = 1.2;        // along the route, -3..3 (< 0: against its direction; 0: stands at start_offset_m)
+  double start_offset_m = 0.0;   // arclength along the route at t = 0
+  double height_m = 1.75;
+  double stride_m = 0.7;         // one step; the legs swing once per two strides
+  double leg_swing_rad = 0.35;   // amplitude of the legs' swing about the hips while walking
+  double arm_swing_rad = 0.3;    // amplitude of the arms' swing about the shoulders (opposite the legs)
+  std::vector<Part> body;        // the person's primitives, built by the loader (PersonBody)
+};
+
 struct WorldDescription {
   std::string name;
   std::filesystem::path source;  // the YAML it came from (empty when built in code)
@@ -129,6 +153,7 @@ struct WorldDescription {
   std::vector<WorldObject> objects;
   std::vector<WorldPath> paths;
   Lighting lighting;
+  std::vector<WalkingPerson> people;  // moving: not in shapes, objects or Bounds() (see WalkingPerson)
 
   int FindMaterial(const std::string& name) const;  // -1 when absent
   const WorldPath* FindPath(const std::string& name) const;  // nullptr when absent

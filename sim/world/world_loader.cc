@@ -11,6 +11,7 @@
 #include <set>
 
 #include "sim/world/internal/world_terrain.h"
+#include "sim/world/walking_people.h"
 #include "sim/common/yaml_reader.h"
 
 namespace simloc::sim {
@@ -177,6 +178,7 @@ class Loader {
       const std::vector<YamlReader> items = s->Items();
       for (std::size_t i = 0; i < items.size(); ++i) ParseScatter(items[i], static_cast<int>(i));
     }
+    if (auto p = root_.OptionalChild("people")) ParsePeople(*p);
     root_.Finish();
     return std::move(world_);
   }
@@ -1012,6 +1014,62 @@ class Loader {
       start = o.end;
     }
     segment(start, length);
+  }
+
+  // ---- people (walking; not shapes: see WalkingPerson) ----
+  void ParsePeople(const YamlReader& list) {
+    if (!list.IsSequence()) list.FailHere("expected a list of people ({path: NAME, material: M} or {waypoints: [[x, y], ...], ...})");
+    constexpr std::size_t kMaxPeople = 256;  // every laser beam tests each person's bounding box
+    for (const YamlReader& r : list.Items()) {
+      if (world_.people.size() >= kMaxPeople) r.FailHere("more than " + std::to_string(kMaxPeople) + " people");
+      WalkingPerson p;
+      p.name = r.Get<std::string>("name", "person_" + std::to_string(world_.people.size()));
+      for (const WalkingPerson& other : world_.people) {
+        if (other.name == p.name) r.Fail("name", "duplicate person '" + p.name + "'");
+      }
+      if (r.Has("path") == r.Has("waypoints")) r.FailHere("give the route as exactly one of 'path' or 'waypoints'");
+      std::string route_key = "waypoints";
+      if (r.Has("path")) {
+        route_key = "path";
+        const std::string name = r.Get<std::string>("path");
+        const WorldPath* path = world_.FindPath(name);
+        if (!path) r.Fail("path", "unknown path '" + name + "'");
+        if (r.Has("closed")) r.Fail("closed", "a path route is as closed as its path; 'closed' goes with 'waypoints'");
+        p.route_m = path->points_m;
+        p.closed = path->closed;
+      } else {
+        p.route_m = GetPoints2(r, "waypoints", 2);
+        p.closed = r.Get<bool>("closed", false);
+        if (p.closed && p.route_m.size() < 3) r.Fail("closed", "a closed route needs at least 3 waypoints");
+      }
+      const double offset = r.GetInRange("lateral_offset_m", -10.0, 10.0, 0.0);
+      p.route_m = OffsetRoute(p.route_m, p.closed, offset);
+      if (p.route_m.size() < 2 || RouteLengthM(p) < 0.1) r.Fail(route_key, "the route must be at least 0.1 m long");
+      const Heightfield& t = world_.terrain;
+      for (const Eigen::Vector2d& q : p.route_m) {
+        if (!(q.x() >= t.origin_x_m && q.x() <= t.max_x_m() && q.y() >= t.origin_y_m && q.y() <= t.max_y_m())) {
+          char msg[200];
+          std::snprintf(msg, sizeof(msg), "route point (%.6g, %.6g) is off the terrain (x [%.6g, %.6g], y [%.6g, %.6g]): people walk on it",
+                        q.x(), q.y(), t.origin_x_m, t.max_x_m(), t.origin_y_m, t.max_y_m());
+          r.Fail(route_key, msg);
+        }
+      }
+      const std::string mode = r.GetEnum("mode", {"loop", "ping_pong"}, p.closed ? "loop" : "ping_pong");
+      p.mode = mode == "loop" ? WalkingPerson::Mode::kLoop : WalkingPerson::Mode::kPingPong;
+      if (p.mode == WalkingPerson::Mode::kLoop && !p.closed)
+        r.Fail("mode", "an open route cannot loop: use ping_pong, or a closed route");
+      p.speed_mps = r.GetInRange("speed_mps", -3.0, 3.0, p.speed_mps);
+      p.start_offset_m = r.GetInRange("start_offset_m", 0.0, kMaxCoordinateM, 0.0);
+      p.height_m = r.GetInRange("height_m", 0.5, 2.5, p.height_m);
+      p.stride_m = r.GetInRange("stride_m", 0.2, 2.0, p.stride_m);
+      p.leg_swing_rad = r.GetInRange("leg_swing_deg", 0.0, 60.0, 20.0) * kDegToRad;
+      p.arm_swing_rad = r.GetInRange("arm_swing_deg", 0.0, 60.0, 17.0) * kDegToRad;
+      const int material = MaterialIndex(r, "material");
+      p.body = PersonBody(p.height_m, material, MaterialIndex(r, "legs_material", material),
+                          MaterialIndex(r, "skin_material", material));
+      r.Finish();
+      world_.people.push_back(std::move(p));
+    }
   }
 
   // ---- scatter ----

@@ -564,4 +564,114 @@ std::vector<RayCrossing> WorldRaycaster::CastAll(const Eigen::Vector3d& origin_w
   return out;
 }
 
+// ---- DynamicShapes ----
+
+struct DynamicShapes::Data {
+  struct Prim {
+    ShapeKind kind;
+    Eigen::Matrix3d R_shape_world;
+    Eigen::Matrix3d R_world_shape;
+    Eigen::Vector3d p_world;
+    Eigen::Vector3d half;
+    double radius;
+    double half_height;
+  };
+  struct Group {
+    int id = 0;
+    Eigen::Vector3d lo, hi;
+    std::vector<Prim> prims;
+  };
+  std::vector<Group> groups;
+};
+
+DynamicShapes::DynamicShapes() = default;
+DynamicShapes::~DynamicShapes() = default;
+DynamicShapes::DynamicShapes(DynamicShapes&&) noexcept = default;
+DynamicShapes& DynamicShapes::operator=(DynamicShapes&&) noexcept = default;
+
+DynamicShapes::DynamicShapes(const std::vector<Shape>& shapes, const std::vector<int>& group_of_shape)
+    : data_(std::make_unique<Data>()) {
+  for (std::size_t k = 0; k < shapes.size() && k < group_of_shape.size(); ++k) {
+    const Shape& s = shapes[k];
+    const int id = group_of_shape[k];
+    auto it = std::find_if(data_->groups.begin(), data_->groups.end(), [&](const Data::Group& g) { return g.id == id; });
+    if (it == data_->groups.end()) {
+      Data::Group g;
+      g.id = id;
+      g.lo = Eigen::Vector3d::Constant(kInf);
+      g.hi = Eigen::Vector3d::Constant(-kInf);
+      data_->groups.push_back(g);
+      it = data_->groups.end() - 1;
+    }
+    const Eigen::AlignedBox3d b = ShapeBounds(s);
+    it->lo = it->lo.cwiseMin(b.min() - Eigen::Vector3d::Constant(1e-6));
+    it->hi = it->hi.cwiseMax(b.max() + Eigen::Vector3d::Constant(1e-6));
+    Data::Prim p;
+    p.kind = s.kind;
+    p.R_world_shape = s.T_world_shape.linear();
+    p.R_shape_world = p.R_world_shape.transpose();
+    p.p_world = s.T_world_shape.translation();
+    p.half = s.half_extents_m;
+    p.radius = s.radius_m;
+    p.half_height = s.half_height_m;
+    it->prims.push_back(p);
+  }
+}
+
+bool DynamicShapes::empty() const { return !data_ || data_->groups.empty(); }
+
+std::optional<RayHit> DynamicShapes::CastFirst(const Eigen::Vector3d& o_world, const Eigen::Vector3d& d_world,
+                                               double max_range_m) const {
+  if (empty() || !(max_range_m > 0)) return std::nullopt;
+  RayHit best;
+  best.range_m = kInf;
+  for (const Data::Group& g : data_->groups) {
+    double t0 = 0.0, t1 = std::min(max_range_m, best.range_m);
+    if (!ClipToBox(o_world, d_world, g.lo, g.hi, &t0, &t1)) continue;
+    for (const Data::Prim& p : g.prims) {
+      const Eigen::Vector3d o = p.R_shape_world * (o_world - p.p_world);
+      const Eigen::Vector3d d = p.R_shape_world * d_world;
+      Interval iv;
+      bool hit = false;
+      switch (p.kind) {
+        case ShapeKind::kBox: hit = BoxInterval(o, d, p.half, &iv); break;
+        case ShapeKind::kSphere: hit = SphereInterval(o, d, p.radius, &iv); break;
+        case ShapeKind::kCylinder: hit = CylinderInterval(o, d, p.radius, p.half_height, true, &iv); break;
+        case ShapeKind::kCapsule: hit = CapsuleInterval(o, d, p.radius, p.half_height, &iv); break;
+      }
+      if (!hit) continue;
+      double t;
+      Eigen::Vector3d n;
+      if (iv.t_in >= 0) {
+        t = iv.t_in;
+        n = iv.n_in;
+      } else if (iv.t_out >= 0) {
+        t = iv.t_out;
+        n = iv.n_out;
+      } else {
+        continue;
+      }
+      if (t < best.range_m && t <= max_range_m) {
+        best.range_m = t;
+        best.normal_world = p.R_world_shape * n;
+        best.shape = -1;
+        best.dynamic_group = g.id;
+      }
+    }
+  }
+  if (!(best.range_m <= max_range_m)) return std::nullopt;
+  if (best.normal_world.dot(d_world) > 0) best.normal_world = -best.normal_world;
+  return best;
+}
+
+std::optional<RayHit> WorldRaycaster::CastFirst(const Eigen::Vector3d& origin_world, const Eigen::Vector3d& direction_world,
+                                                double max_range_m, const DynamicShapes* dynamic) const {
+  if (dynamic == nullptr || dynamic->empty()) return CastFirst(origin_world, direction_world, max_range_m);
+  const std::optional<RayHit> moving = dynamic->CastFirst(origin_world, direction_world, max_range_m);
+  // The static cast only needs to look as far as the moving hit.
+  const std::optional<RayHit> fixed = CastFirst(origin_world, direction_world, moving ? moving->range_m : max_range_m);
+  if (fixed && (!moving || fixed->range_m <= moving->range_m)) return fixed;
+  return moving;
+}
+
 }  // namespace simloc::sim

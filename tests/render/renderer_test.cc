@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace simloc::render {
 namespace {
@@ -372,6 +373,45 @@ TEST(RendererShadowTest, MaterialsThatCastNoShadowLetTheSunThrough) {
   const double shaded = shoot(true), lit = shoot(false);
   EXPECT_LT(shaded, 80.0);
   EXPECT_GT(lit, 150.0);
+}
+
+// Movable meshes (RenderMesh::node): drawn at their node's pose, moved by SetNodePoses without a new scene; a
+// static mesh behind them is seen where they were.
+TEST_F(RendererTest, NodeMeshesMoveWithTheirPoses) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 0.9f, 0.1f});
+  scene.materials.push_back({Eigen::Vector3f(1.0f, 0.0f, 0.0f), -1, 1.0f, 0.0f});
+  scene.meshes.push_back(MakeBox({10.5f, 0.0f, 1.0f}, {0.5f, 50.0f, 50.0f}, 0));  // a wall 10 m ahead
+  RenderMesh mover = MakeBox({0.0f, 0.0f, 0.0f}, {0.25f, 0.25f, 0.25f}, 1);        // in its node's frame
+  mover.node = 0;
+  scene.meshes.push_back(mover);
+  Eigen::Isometry3d T_world_node = Eigen::Isometry3d::Identity();
+  T_world_node.translation() = Eigen::Vector3d(5.0, 0.0, 1.0);  // on the optical axis
+  scene.node_poses_world = {T_world_node};
+  renderer_->SetScene(scene);
+  Lighting light;
+  light.shadows = false;
+  light.haze_per_m = 0.0f;
+  renderer_->SetLighting(light);
+  const CameraModel cam = TestCamera();
+  const Eigen::Isometry3d T_world_camera = CameraLookingAlongX({0, 0, 1});
+  const int centre = 60 * kWidth + 80;
+  const RenderOutput before = renderer_->Render(cam, T_world_camera);
+  EXPECT_NEAR(before.depth_m[centre], 5.0 - 0.25, 1e-3);
+  EXPECT_GT(before.rgb[3 * centre], 60);
+  EXPECT_LT(before.rgb[3 * centre + 1], 30);
+  // Moved 2 m to the side (world +y: left in the image): the centre shows the wall, the box its new place.
+  T_world_node.translation() = Eigen::Vector3d(5.0, 2.0, 1.0);
+  renderer_->SetNodePoses({T_world_node});
+  const RenderOutput after = renderer_->Render(cam, T_world_camera);
+  EXPECT_NEAR(after.depth_m[centre], 10.0, 1e-3);
+  const int left = 60 * kWidth + static_cast<int>(std::lround(79.5 - 100.0 * 2.0 / 4.75));
+  EXPECT_NEAR(after.depth_m[left], 4.75, 1e-3);
+  // Back where it was: the first image again, exactly.
+  T_world_node.translation() = Eigen::Vector3d(5.0, 0.0, 1.0);
+  renderer_->SetNodePoses({T_world_node});
+  EXPECT_EQ(renderer_->Render(cam, T_world_camera).rgb, before.rgb);
+  EXPECT_THROW(renderer_->SetNodePoses({}), std::invalid_argument);
 }
 
 }  // namespace

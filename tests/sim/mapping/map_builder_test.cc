@@ -14,7 +14,9 @@
 
 #include "localizer/common/pose.h"
 #include "localizer/common/input_error.h"
+#include "localizer/map/map_io.h"
 #include "sim/mapping/map_cache.h"
+#include "sim/world/walking_people.h"
 #include "sim/world/world_loader.h"
 #include "sim/world/world_raycaster.h"
 #include "tests/test_support/temp_dir.h"
@@ -359,6 +361,38 @@ TEST(MapCacheTest, BuildsOnceSharesAndRebuildsDamagedFiles) {
 
 TEST(MapBuilderWorldsTest, BridgeCellsHoldRoadAndDeck) { CheckElevatedShapes("bridge"); }
 TEST(MapBuilderWorldsTest, OverhangCellsHoldFloorAndRoof) { CheckElevatedShapes("overhang"); }
+
+// Walking people (`people:`) are never in a map: the map files of a world with people and of the same world
+// without are byte-identical, for the geometry MLS and both elevation maps.
+TEST(MapBuilderPeopleTest, MapsOfAWorldWithPeopleEqualTheMapsWithout) {
+  const std::string people = R"(
+  - {name: a, waypoints: [[-8, 0], [8, 0]], speed_mps: 1.0, material: concrete}
+  - {name: b, waypoints: [[0, -7], [0, 7], [5, 7]], speed_mps: 0.5, start_offset_m: 4, material: concrete}
+)";
+  const WorldDescription without = LoadWorldFromString(kWorldYaml, "builder_test.yaml");
+  const WorldDescription with = LoadWorldFromString(std::string(kWorldYaml) + "people:" + people, "builder_test.yaml");
+  ASSERT_EQ(with.people.size(), 2u);
+  const WorldRaycaster caster_without(without), caster_with(with);
+  const test_support::ScopedTempDir dir;
+  auto bytes = [&](const Map& map, const std::string& name) {
+    const std::filesystem::path file = dir.path() / name;
+    SaveMap(map, file);
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  GeometryMlsParams mls;
+  mls.cell_m = 0.2;
+  EXPECT_EQ(bytes(BuildMlsFromGeometry(caster_with, mls), "with.slmap"),
+            bytes(BuildMlsFromGeometry(caster_without, mls), "without.slmap"));
+  EXPECT_EQ(bytes(BuildAerialElevationMap(caster_with, AerialSurveyParams{}), "with_aerial.slmap"),
+            bytes(BuildAerialElevationMap(caster_without, AerialSurveyParams{}), "without_aerial.slmap"));
+  // ... while the people are really there for the laser (a beam along their route meets the first one).
+  std::vector<int> owner;
+  const DynamicShapes walkers(PeopleShapesAt(with, 0.0, &owner), owner);
+  const auto hit = caster_with.CastFirst(Eigen::Vector3d(-9.5, 0, 1.2), Eigen::Vector3d::UnitX(), 1.5, &walkers);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->dynamic_group, 0);
+}
 
 }  // namespace
 }  // namespace simloc::sim

@@ -10,6 +10,7 @@
 
 #include "localizer/common/pose.h"
 #include "sim/physics/internal/physics_terrain.h"
+#include "sim/world/walking_people.h"
 
 namespace simloc::sim {
 namespace {
@@ -388,6 +389,43 @@ TEST(PhysicsWorldTest, RejectsTooLowStepRate) {
   EXPECT_THROW(PhysicsWorld(w, RobotDescription{}, Eigen::Isometry3d::Identity(), 100.0), std::invalid_argument);
   PhysicsWorld fast(w, RobotDescription{}, Eigen::Isometry3d::Identity(), 480.0);
   EXPECT_DOUBLE_EQ(fast.step_s(), 1.0 / 480.0);
+}
+
+// A walking person is a kinematic body: walking into the parked robot it pushes it along its route and is
+// never stopped; a person who passes beside the robot does not touch it; without people nothing moves.
+TEST(PhysicsWorldTest, WalkingPersonBumpsTheRobotAside) {
+  WorldDescription world = FlatWorld();
+  WalkingPerson walker;
+  walker.name = "walker";
+  walker.route_m = {{3.0, 0.0}, {-6.0, 0.0}};  // straight through the robot at the origin, westwards
+  walker.speed_mps = 0.5;
+  walker.body = PersonBody(1.75, 0, 0, 0);
+  world.people.push_back(walker);
+  PhysicsWorld physics(world, Pioneer(), MakePose(0, 0, 0, 0, 0, 0));
+  bool touched = false;
+  for (int i = 0; i < static_cast<int>(8.0 / physics.step_s()); ++i) {
+    physics.SetVelocityCommand(0.0, 0.0);
+    physics.Step();
+    touched = touched || physics.in_contact_with_person();
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_FALSE(physics.in_contact_with_obstacle());
+  // At t = 8 s the person is at x = -1: the robot was shoved west ahead of it (or aside, after a while).
+  EXPECT_LT(physics.T_world_base().translation().x(), -0.3);
+
+  WorldDescription beside = FlatWorld();
+  walker.route_m = {{3.0, 1.5}, {-6.0, 1.5}};
+  beside.people.push_back(walker);
+  PhysicsWorld quiet(beside, Pioneer(), MakePose(0, 0, 0, 0, 0, 0));
+  const Eigen::Vector3d start = quiet.T_world_base().translation();
+  bool quiet_touched = false;
+  for (int i = 0; i < static_cast<int>(8.0 / quiet.step_s()); ++i) {
+    quiet.SetVelocityCommand(0.0, 0.0);
+    quiet.Step();
+    quiet_touched = quiet_touched || quiet.in_contact_with_person();
+  }
+  EXPECT_FALSE(quiet_touched);
+  EXPECT_LT((quiet.T_world_base().translation() - start).norm(), 1e-3);
 }
 
 }  // namespace

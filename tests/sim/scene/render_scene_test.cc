@@ -21,6 +21,7 @@
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
 #include "sim/sensors/camera_sensor.h"
+#include "sim/world/walking_people.h"
 #include "sim/world/world_raycaster.h"
 #include "tests/test_support/temp_dir.h"
 
@@ -160,6 +161,63 @@ TEST(RenderSceneTest, RenderedDepthAgreesWithRayCasterPerPixel) {
   EXPECT_LT(p50, 0.001);  // typical pixels agree to a millimetre (tessellation only affects round shapes)
   EXPECT_LT(hits_render_only, static_cast<int>(errors.size() / 1000));
   EXPECT_EQ(hits_caster_only, 0);
+}
+
+// Walking people: the camera sees a person where the laser does at that time. A person crosses the view from
+// left to right; at t = 2 s it stands on the optical axis (rendered depth = the caster's range to its torso), at
+// t = 6 s it has walked on and the same pixel shows what is behind it. The static PLY export leaves people out.
+TEST(RenderSceneTest, WalkingPersonIsSeenWhereTheCasterSeesItAndMovesOn) {
+  WorldDescription world = TestWorld();
+  world.paths.clear();
+  WalkingPerson person;
+  person.name = "walker";
+  person.route_m = {{6.0, 2.0}, {6.0, -6.0}};  // walks south (camera's left to right) across the axis y = 0
+  person.speed_mps = 1.0;
+  person.body = PersonBody(1.75, 1, 1, 1);
+  world.people.push_back(person);
+  const render::Scene scene = BuildRenderScene(world);
+  ASSERT_EQ(scene.node_poses_world.size(), static_cast<std::size_t>(kPersonNodes));
+  auto renderer = render::MakeOsmesaRenderer({kWidth, kHeight, 2, 1024});
+  renderer->SetScene(scene);
+  renderer->SetLighting(RenderLightingFromWorld(world.lighting));
+  const WorldRaycaster caster(world);
+  CameraParams cp;
+  cp.width_px = kWidth;
+  cp.height_px = kHeight;
+  cp.hfov_rad = 70.0 * std::numbers::pi / 180.0;
+  const CameraIntrinsics k = CameraIntrinsicsFromParams(cp);
+  const render::CameraModel cam = CameraModelFromIntrinsics(k);
+  // Level camera at the torso's height over the terrain at the person's feet, looking along +x.
+  const double ground = world.terrain.HeightAt(6.0, 0.0);
+  const Eigen::Isometry3d T_world_camera = MakePose(0, 0, ground + 1.2, 0, 0, 0) * T_body_optical();
+  const int c = static_cast<int>(std::lround(k.cx_px)), r = static_cast<int>(std::lround(k.cy_px));
+  const Eigen::Vector3d ray_cam((c - k.cx_px) / k.fx_px, (r - k.cy_px) / k.fy_px, 1.0);
+  const Eigen::Vector3d dir = (T_world_camera.linear() * ray_cam).normalized();
+  auto laser = [&](double t_s) {
+    std::vector<int> owner;
+    const DynamicShapes people(PeopleShapesAt(world, t_s, &owner), owner);
+    return caster.CastFirst(T_world_camera.translation(), dir, 100.0, &people);
+  };
+  renderer->SetNodePoses(PeopleNodePoses(world, 2.0));
+  const render::RenderOutput at2 = renderer->Render(cam, T_world_camera);
+  const auto hit2 = laser(2.0);
+  ASSERT_TRUE(hit2);
+  EXPECT_EQ(hit2->dynamic_group, 0);
+  EXPECT_NEAR(hit2->range_m, 5.8, 0.15);  // the arm or torso nearest the camera
+  EXPECT_NEAR(at2.depth_m[r * kWidth + c], hit2->range_m / ray_cam.norm(), 0.01);
+  renderer->SetNodePoses(PeopleNodePoses(world, 6.0));
+  const render::RenderOutput at6 = renderer->Render(cam, T_world_camera);
+  const auto hit6 = laser(6.0);
+  EXPECT_TRUE(!hit6 || hit6->dynamic_group < 0);
+  EXPECT_GT(at6.depth_m[r * kWidth + c] == 0.0f ? 1e9 : at6.depth_m[r * kWidth + c], 6.5);  // behind it, or sky
+  if (hit6) EXPECT_NEAR(at6.depth_m[r * kWidth + c], hit6->range_m / ray_cam.norm(), 0.01);
+  // The world mesh export is static: the same with and without the person.
+  const test_support::ScopedTempDir dir;
+  WorldDescription without = world;
+  without.people.clear();
+  ExportScenePly(scene, dir.path() / "with.ply");
+  ExportScenePly(BuildRenderScene(without), dir.path() / "without.ply");
+  EXPECT_EQ(std::filesystem::file_size(dir.path() / "with.ply"), std::filesystem::file_size(dir.path() / "without.ply"));
 }
 
 TEST(RenderSceneTest, TerrainMeshIsTheHeightfieldAndPathsDrapeOverIt) {
