@@ -210,14 +210,16 @@ TEST(RenderSceneTest, WalkingPersonIsSeenWhereTheCasterSeesItAndMovesOn) {
   const auto hit6 = laser(6.0);
   EXPECT_TRUE(!hit6 || hit6->dynamic_group < 0);
   EXPECT_GT(at6.depth_m[r * kWidth + c] == 0.0f ? 1e9 : at6.depth_m[r * kWidth + c], 6.5);  // behind it, or sky
-  if (hit6) EXPECT_NEAR(at6.depth_m[r * kWidth + c], hit6->range_m / ray_cam.norm(), 0.01);
+  if (hit6) {
+    EXPECT_NEAR(at6.depth_m[r * kWidth + c], hit6->range_m / ray_cam.norm(), 0.01);
+  }
   // The world mesh export is static: the same with and without the person.
-  const test_support::ScopedTempDir dir;
+  const test_support::ScopedTempDir tmp;
   WorldDescription without = world;
   without.people.clear();
-  ExportScenePly(scene, dir.path() / "with.ply");
-  ExportScenePly(BuildRenderScene(without), dir.path() / "without.ply");
-  EXPECT_EQ(std::filesystem::file_size(dir.path() / "with.ply"), std::filesystem::file_size(dir.path() / "without.ply"));
+  ExportScenePly(scene, tmp.path() / "with.ply");
+  ExportScenePly(BuildRenderScene(without), tmp.path() / "without.ply");
+  EXPECT_EQ(std::filesystem::file_size(tmp.path() / "with.ply"), std::filesystem::file_size(tmp.path() / "without.ply"));
 }
 
 TEST(RenderSceneTest, TerrainMeshIsTheHeightfieldAndPathsDrapeOverIt) {

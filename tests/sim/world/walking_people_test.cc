@@ -67,10 +67,11 @@ TEST(WalkingPeopleTest, LoopsAClosedPathEitherWay) {
   EXPECT_NEAR(Yaw(s.T_world_person), kPi / 2, kTolM);
   // One lap (12 s) later it is back in the same place.
   EXPECT_TRUE(PersonStateAt(looper, w.terrain, 14.0).T_world_person.isApprox(s.T_world_person, 1e-9));
-  // A negative speed walks the loop backwards: 1 m/s x 2 s from (0, 0) is (0, 2) on the west side, facing south.
+  // A negative speed walks the loop backwards: 1 m/s x 2 s from (0, 0), back along the closing side (0, 6) ->
+  // (0, 0), is (0, 2), facing north.
   const PersonState b = PersonStateAt(w.people[2], w.terrain, 2.0);
   EXPECT_TRUE(b.T_world_person.translation().head<2>().isApprox(Eigen::Vector2d(0, 2), kTolM));
-  EXPECT_NEAR(Yaw(b.T_world_person), -kPi / 2, kTolM);
+  EXPECT_NEAR(Yaw(b.T_world_person), kPi / 2, kTolM);
 }
 
 TEST(WalkingPeopleTest, AStandingPersonStaysAndDoesNotSwing) {
@@ -139,19 +140,20 @@ TEST(WalkingPeopleTest, RayHitsTheWalkingPersonOnlyWhileItIsThere) {
     std::vector<int> owner;
     const std::vector<Shape> shapes = PeopleShapesAt(w, t_s, &owner);
     const DynamicShapes people(shapes, owner);
-    // From 5 m south of (3, 0), 1.2 m above the ground (z 0.5), looking north: the torso capsule (r 0.17 m).
-    return caster.CastFirst(Eigen::Vector3d(3, -5, 1.7), Eigen::Vector3d::UnitY(), 30.0, &people);
+    // From 5 m south of (3, 0), at the head's centre 1.65 m above the ground (z 0.5), looking north: the head
+    // sphere (r 0.1 m; the arms swing below it).
+    return caster.CastFirst(Eigen::Vector3d(3, -5, 2.15), Eigen::Vector3d::UnitY(), 30.0, &people);
   };
   const std::optional<RayHit> at3 = cast(3.0);
   ASSERT_TRUE(at3);
-  EXPECT_NEAR(at3->range_m, 5.0 - 0.17, 1e-9);
+  EXPECT_NEAR(at3->range_m, 5.0 - 0.1, 1e-9);
   EXPECT_EQ(at3->dynamic_group, 0);
   EXPECT_EQ(at3->shape, -1);
   EXPECT_TRUE(at3->normal_world.isApprox(-Eigen::Vector3d::UnitY(), 1e-9));
   EXPECT_FALSE(cast(8.0));  // the crosser is at x = 8 by then; nothing else in the way
   // Without the dynamic shapes the beam sees the static world only (empty here).
-  EXPECT_FALSE(caster.CastFirst(Eigen::Vector3d(3, -5, 1.7), Eigen::Vector3d::UnitY(), 30.0));
-  EXPECT_FALSE(caster.CastFirst(Eigen::Vector3d(3, -5, 1.7), Eigen::Vector3d::UnitY(), 30.0, nullptr));
+  EXPECT_FALSE(caster.CastFirst(Eigen::Vector3d(3, -5, 2.15), Eigen::Vector3d::UnitY(), 30.0));
+  EXPECT_FALSE(caster.CastFirst(Eigen::Vector3d(3, -5, 2.15), Eigen::Vector3d::UnitY(), 30.0, nullptr));
 }
 
 // A static wall in front of the person hides it; a person in front of the wall hides the wall.
@@ -164,11 +166,11 @@ TEST(WalkingPeopleTest, NearerOfStaticAndMovingWins) {
   std::vector<int> owner;
   const std::vector<Shape> shapes = PeopleShapesAt(w, 3.0, &owner);
   const DynamicShapes people(shapes, owner);
-  const auto in_front = caster.CastFirst(Eigen::Vector3d(3, -5, 1.7), Eigen::Vector3d::UnitY(), 30.0, &people);
+  const auto in_front = caster.CastFirst(Eigen::Vector3d(3, -5, 2.15), Eigen::Vector3d::UnitY(), 30.0, &people);
   ASSERT_TRUE(in_front);
-  EXPECT_NEAR(in_front->range_m, 4.83, 1e-9);
+  EXPECT_NEAR(in_front->range_m, 4.9, 1e-9);
   EXPECT_EQ(in_front->dynamic_group, 0);
-  const auto behind = caster.CastFirst(Eigen::Vector3d(3, 5, 1.7), -Eigen::Vector3d::UnitY(), 30.0, &people);
+  const auto behind = caster.CastFirst(Eigen::Vector3d(3, 5, 2.15), -Eigen::Vector3d::UnitY(), 30.0, &people);
   ASSERT_TRUE(behind);
   EXPECT_NEAR(behind->range_m, 5.0 - 2.1, 1e-9);  // the wall's north face at y = 2.1
   EXPECT_EQ(behind->dynamic_group, -1);
