@@ -75,7 +75,7 @@ class CameraSensor {
 };
 
 // A camera with its own off-screen renderer holding the world's scene and light: everything a scenario runner
-// needs to take pictures (`world` must outlive it) (construct once per run; scene upload takes ~0.5 s on the campus).
+// needs to take pictures (construct once per run; scene upload takes ~0.5 s on the campus). `world` must outlive it.
 class WorldCamera {
  public:
   WorldCamera(const WorldDescription& world, const CameraParams& params, uint64_t seed,
