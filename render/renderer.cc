@@ -3,7 +3,9 @@
 // depth, no depth-buffer linearisation round trip), a sky pass, and a sun shadow map covering the whole scene
 // that is rendered once per sun direction (the scene is static), so shadows cost one lookup per fragment.
 // Each frame: a depth-only pre-pass, then one shading pass in which every pixel is shaded once, each draw with
-// only the lamps that can reach it (see docs/benchmarks.md for what each step saved).
+// only the lamps that can reach it. The lamps' diffuse light is baked once per lamp setup into a lightmap
+// (internal/lightmap.h), so per pixel only the sun, its shadow lookup and glossy highlights remain (see
+// docs/benchmarks.md for what each step saved).
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "render/internal/gl_api.h"
+#include "render/internal/lightmap.h"
 #include "render/internal/osmesa_context.h"
 
 namespace simloc::render {
@@ -61,20 +64,32 @@ namespace {
 
 using internal::GlApi;
 
+// Lamp highlights are shaded per pixel only on materials with specular * (1 - roughness) at least this (glossy:
+// steel, screens, whiteboards, plastic, painted frames). On rougher ones (walls 0.04, wood and desks 0.08-0.1)
+// a lamp's highlight peaks at a few per cent of its diffuse light, and shading it would cost nearly the whole
+// per-pixel lamp loop that the lightmap saves; the sun's highlight stays on every specular material.
+constexpr float kLampHighlightMin = 0.11f;
+// Lightmap density: texels per metre (the lamp light varies over metres; 16 keeps the bilinear error of the
+// inverse-square falloff under about 0.5 % at 1 m from a lamp).
+constexpr float kLightmapTexelsPerM = 16.0f;
+
 // Lighting is evaluated per pixel: the sun (diffuse, Blinn-Phong highlight, shadow-map lookup), a hemisphere
 // ambient, and up to kMaxPointLights local lamps, each with an inverse-square falloff windowed to its range, a
 // cosine lobe and a box it is confined to (its room). Only the haze is interpolated from the vertices. On
-// llvmpipe the fragment shader dominates the frame time; the loop runs over the draw's lamps only.
+// llvmpipe the fragment shader dominates the frame time; the loop runs over the draw's lamps only, and for
+// lightmapped draws (BAKED) adds only the highlights of glossy materials.
 constexpr const char* kSceneVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec2 a_lightmap_uv;
 uniform mat4 u_clip_from_world;
 uniform mat4 u_camera_from_world;
 uniform float u_haze_per_m;
 uniform vec3 u_camera_world;
 uniform int u_orthographic;
 out vec2 v_uv;
+out vec2 v_lightmap_uv;
 out float v_depth;
 out vec3 v_world;
 out vec3 v_normal;
@@ -84,6 +99,7 @@ void main() {
   vec4 p = vec4(a_position, 1.0);
   gl_Position = u_clip_from_world * p;
   v_uv = a_uv;
+  v_lightmap_uv = a_lightmap_uv;
   v_depth = (u_camera_from_world * p).z;
   v_world = a_position;
   v_normal = a_normal;
@@ -96,10 +112,16 @@ void main() {
 // roughness 1: carpet, fabric, window views): llvmpipe runs both sides of a branch under a mask, so a skipped
 // branch still costs. NUM_LIGHTS is the draw's lamp count (AssignLamps): a constant trip count lets the loop
 // be unrolled with constant array indices, where a uniform count made llvmpipe fetch each lamp's uniforms
-// lane by lane.
+// lane by lane. BAKED 1 for draws whose lamp diffuse light is in the lightmap (internal/lightmap.h): the loop
+// then adds only highlights, and runs only for glossy materials (kLampHighlightMin).
 constexpr const char* kSceneFragmentShader = R"(
 #define MAX_LIGHTS 16
 in vec2 v_uv;
+#if BAKED
+in vec2 v_lightmap_uv;
+uniform sampler2D u_lightmap;
+uniform float u_lightmap_scale;
+#endif
 in float v_depth;
 in vec3 v_world;
 in vec3 v_normal;
@@ -161,7 +183,10 @@ void main() {
     highlight += u_sun_color * (lit * spec_k * SpecPow(dot(n, normalize(u_to_sun + to_eye)), shininess));
 #endif
   }
-  // Lamps.
+  // Lamps: their diffuse light from the lightmap (BAKED), or per pixel; highlights per pixel.
+#if BAKED
+  diffuse += texture(u_lightmap, v_lightmap_uv).rgb * u_lightmap_scale;
+#endif
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 d = u_light_pos[i] - v_world;
     float d2 = max(dot(d, d), 0.04);
@@ -174,7 +199,9 @@ void main() {
     float lobe = mix(1.0, max(-dot(l, u_light_dir[i]), 0.0), u_light_spread[i]);
     float k = inside.x * inside.y * inside.z * window * window * lobe * (inv_d * inv_d);
     if (nl > 0.0 && k > 0.0) {
+#if !BAKED
       diffuse += u_light_color[i] * (k * nl);
+#endif
 #if SPECULAR
       highlight += u_light_color[i] * (k * spec_k * SpecPow(dot(n, normalize(l + to_eye)), shininess));
 #endif
@@ -254,8 +281,12 @@ struct DrawRange {
   bool double_sided = false;
   bool decal = false;
   int specular = 0;  // 1: the material has highlights (the scene program with SPECULAR)
+  bool glossy = false;  // highlights strong enough that lamps' highlights are shaded too (kLampHighlightMin)
   GLsizei index_count = 0;
   std::size_t index_offset_bytes = 0;
+  // Drawn from the lightmapped buffer (baked_vao_) at baked_offset_bytes (its LODs at the same distance from it).
+  bool baked = false;
+  std::size_t baked_offset_bytes = 0;
   std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
 };
@@ -264,7 +295,7 @@ class OsmesaRenderer final : public Renderer {
  public:
   explicit OsmesaRenderer(const RendererParams& params)
       : params_(params), context_(params.threads), gl_(internal::LoadGlApi()) {
-    scene_programs_.assign(2 * (kMaxPointLights + 1), 0);
+    scene_programs_.assign(4 * (kMaxPointLights + 1), 0);
     program_frame_.assign(scene_programs_.size(), 0);
     program_lamps_.assign(scene_programs_.size(), ~0u);
     sky_program_ = LinkProgram(kSkyVertexShader, kSkyFragmentShader);
@@ -340,7 +371,9 @@ class OsmesaRenderer final : public Renderer {
       range.decal = m.decal;
       {
         const RenderMaterial& mat = scene.materials[m.material];
-        range.specular = std::max(mat.specular, 0.0f) * (1.0f - std::clamp(mat.roughness, 0.0f, 1.0f)) > 0.0f ? 1 : 0;
+        const float spec_k = std::max(mat.specular, 0.0f) * (1.0f - std::clamp(mat.roughness, 0.0f, 1.0f));
+        range.specular = spec_k > 0.0f ? 1 : 0;
+        range.glossy = spec_k >= kLampHighlightMin;
       }
       range.index_offset_bytes = indices.size() * sizeof(uint32_t);
       range.index_count = static_cast<GLsizei>(m.indices.size());
@@ -365,7 +398,7 @@ class OsmesaRenderer final : public Renderer {
       draws_.push_back(range);
     }
 
-    gl_.BindVertexArray(scene_vao_);
+    BindVao(scene_vao_);
     gl_.GenBuffers(1, &vbo_);
     gl_.GenBuffers(1, &ibo_);
     gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -381,7 +414,10 @@ class OsmesaRenderer final : public Renderer {
     gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(3 * sizeof(float)));
     gl_.EnableVertexAttribArray(2);
     gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(6 * sizeof(float)));
-    gl_.BindVertexArray(0);
+    BindVao(0);
+    // Kept for the lamp lightmap, which re-charts the lamp-lit draws when the lamps change (BakeLamps).
+    cpu_vertices_ = std::move(vertices);
+    cpu_indices_ = std::move(indices);
 
     textures_.resize(scene.textures.size(), 0);
     if (!textures_.empty()) gl_.GenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
@@ -412,6 +448,7 @@ class OsmesaRenderer final : public Renderer {
     rgba_scratch_.shrink_to_fit();
     shadow_valid_ = false;
     lamps_dirty_ = true;
+    baked_lights_valid_ = false;
     CheckGl("scene upload");
   }
 
@@ -470,7 +507,9 @@ class OsmesaRenderer final : public Renderer {
     const Eigen::Matrix4f clip_from_world_f = ToFloat(clip_from_world);
     int cull_state = -1;
     int decal_state = -1;
-    gl_.BindVertexArray(scene_vao_);
+    if (lamps_dirty_) AssignLamps();
+    bound_vao_ = ~0u;  // whatever is bound, bind again
+    BindVao(scene_vao_);
     // Depth pre-pass: lay down the nearest depth everywhere first, so that the shading pass (depth test
     // LEQUAL, no depth writes) shades each pixel once; on llvmpipe the fragment shader is nearly all of the
     // frame time, and sorting alone still shades what a later, nearer draw covers.
@@ -495,6 +534,8 @@ class OsmesaRenderer final : public Renderer {
       gl_.UniformMatrix4fv(Loc(prog, "u_shadow_from_world"), 1, GL_FALSE, shadow_from_world_.data());
       gl_.Uniform1i(Loc(prog, "u_texture"), 0);
       gl_.Uniform1i(Loc(prog, "u_shadow_map"), 1);
+      gl_.Uniform1i(Loc(prog, "u_lightmap"), 2);
+      gl_.Uniform1f(Loc(prog, "u_lightmap_scale"), lightmap_scale_);
       gl_.Uniform1i(Loc(prog, "u_has_shadow"), shadows ? 1 : 0);
       gl_.Uniform1f(Loc(prog, "u_shadow_normal_offset_m"), shadow_normal_offset_m_);
       SetVec3(prog, "u_to_sun", to_sun);
@@ -508,8 +549,9 @@ class OsmesaRenderer final : public Renderer {
     };
     gl_.ActiveTexture(GL_TEXTURE1);
     gl_.BindTexture(GL_TEXTURE_2D, shadows ? shadow_texture_ : 0);
+    gl_.ActiveTexture(GL_TEXTURE2);
+    gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
     gl_.ActiveTexture(GL_TEXTURE0);
-    if (lamps_dirty_) AssignLamps();
 
     // Shading pass. After the pre-pass the order no longer decides what is shaded, so the draws go grouped
     // by program, then material (the order of draws_), which keeps program and uniform changes few. Decals
@@ -521,8 +563,8 @@ class OsmesaRenderer final : public Renderer {
         const DrawRange& db = draws_[b.second];
         if (da.decal != db.decal) return !da.decal;
         if (da.decal) return false;  // decals keep their front-to-back order
-        const int pa = ProgramIndex(da.specular, draw_lamps_[a.second]);
-        const int pb = ProgramIndex(db.specular, draw_lamps_[b.second]);
+        const int pa = ProgramIndex(da.specular, ShadedLamps(a.second), da.baked);
+        const int pb = ProgramIndex(db.specular, ShadedLamps(b.second), db.baked);
         return pa != pb ? pa < pb : a.second < b.second;
       });
     }
@@ -531,8 +573,8 @@ class OsmesaRenderer final : public Renderer {
     int bound_material = -1;
     for (const auto& [dist, index] : visible_) {
       const DrawRange& d = draws_[index];
-      const uint32_t lamps = draw_lamps_[index];
-      const int pi = ProgramIndex(d.specular, lamps);
+      const uint32_t lamps = ShadedLamps(index);
+      const int pi = ProgramIndex(d.specular, lamps, d.baked);
       const GLuint prog = SceneProgram(pi);
       if (pi != bound_program) {
         gl_.UseProgram(prog);
@@ -569,7 +611,7 @@ class OsmesaRenderer final : public Renderer {
       Draw(d, dist, ortho, cull_state, decal_state);
     }
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
-    gl_.BindVertexArray(0);
+    BindVao(0);
 
     // Sky (perspective only; an overview looks at the ground).
     // After the scene, on the far plane with depth test LEQUAL: early depth rejection skips every pixel the
@@ -591,11 +633,11 @@ class OsmesaRenderer final : public Renderer {
       SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
       SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
       SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
-      gl_.BindVertexArray(empty_vao_);
+      BindVao(empty_vao_);
       gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     }
 
-    gl_.BindVertexArray(0);
+    BindVao(0);
     gl_.DepthMask(GL_TRUE);
 
     RenderOutput out;
@@ -661,18 +703,31 @@ class OsmesaRenderer final : public Renderer {
         offset = lod.index_offset_bytes;
       }
     }
+    // The lightmapped buffer holds the draw's index lists in the same layout, from baked_offset_bytes.
+    BindVao(d.baked ? baked_vao_ : scene_vao_);
+    if (d.baked) offset = d.baked_offset_bytes + (offset - d.index_offset_bytes);
     gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
   }
 
-  static int ProgramIndex(int specular, uint32_t lamps) {
-    return specular * (kMaxPointLights + 1) + std::popcount(lamps);
+  static int ProgramIndex(int specular, uint32_t lamps, bool baked = false) {
+    return ((baked ? 2 : 0) + specular) * (kMaxPointLights + 1) + std::popcount(lamps);
+  }
+
+  // The lamps whose per-pixel terms draw `index` shades: all its lamps, or for a baked draw only those of a
+  // glossy one (highlights; the diffuse light is in the lightmap).
+  uint32_t ShadedLamps(int index) const {
+    const DrawRange& d = draws_[index];
+    if (!d.baked) return draw_lamps_[index];
+    return d.specular != 0 && d.glossy ? draw_lamps_[index] : 0u;
   }
 
   GLuint SceneProgram(int index) {
     if (scene_programs_[index] == 0) {
-      const int specular = index / (kMaxPointLights + 1), lamps = index % (kMaxPointLights + 1);
-      const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) +
-                             "\n#define NUM_LIGHTS " + std::to_string(lamps) + kSceneFragmentShader;
+      const int lamps = index % (kMaxPointLights + 1), variant = index / (kMaxPointLights + 1);
+      const int specular = variant % 2, baked = variant / 2;
+      const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) + "\n#define BAKED " +
+                             std::to_string(baked) + "\n#define NUM_LIGHTS " + std::to_string(lamps) +
+                             kSceneFragmentShader;
       scene_programs_[index] = LinkProgram(kSceneVertexShader, fs.c_str());
     }
     return scene_programs_[index];
@@ -703,6 +758,108 @@ class OsmesaRenderer final : public Renderer {
       }
     }
     lamps_dirty_ = false;
+    BakeLamps();
+  }
+
+  static bool SameLamps(const std::vector<PointLight>& a, const std::vector<PointLight>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const PointLight& x = a[i];
+      const PointLight& y = b[i];
+      const bool boxes = x.bounds_world.isEmpty() == y.bounds_world.isEmpty() &&
+                         (x.bounds_world.isEmpty() || (x.bounds_world.min() == y.bounds_world.min() &&
+                                                       x.bounds_world.max() == y.bounds_world.max()));
+      if (!(x.position_world_m == y.position_world_m && x.color == y.color && x.range_m == y.range_m &&
+            x.direction_world == y.direction_world && x.spread == y.spread && boxes)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Bakes the diffuse light of each draw's lamps (draw_lamps_) into the lightmap and uploads the lightmapped
+  // copies of those draws (internal/lightmap.h), unless the lamps are those of the last bake. Double-sided
+  // draws stay shaded per pixel (the lightmap holds one side's light).
+  void BakeLamps() {
+    if (baked_lights_valid_ && SameLamps(baked_lights_, lighting_.lights)) return;
+    ReleaseBake();
+    baked_lights_ = lighting_.lights;
+    baked_lights_valid_ = true;
+    if (!params_.bake_lamp_light) return;
+    std::vector<internal::LightmapMeshInput> meshes;
+    std::vector<int> baked_draws;
+    for (std::size_t di = 0; di < draws_.size(); ++di) {
+      const DrawRange& d = draws_[di];
+      if (draw_lamps_[di] == 0 || d.double_sided) continue;
+      internal::LightmapMeshInput m;
+      m.lamp_mask = draw_lamps_[di];
+      std::size_t count = static_cast<std::size_t>(d.index_count);
+      for (const LodRange& lod : d.lods) count += static_cast<std::size_t>(lod.index_count);
+      const std::size_t first = d.index_offset_bytes / sizeof(uint32_t);
+      m.indices.assign(cpu_indices_.begin() + static_cast<std::ptrdiff_t>(first),
+                       cpu_indices_.begin() + static_cast<std::ptrdiff_t>(first + count));
+      meshes.push_back(std::move(m));
+      baked_draws.push_back(static_cast<int>(di));
+    }
+    if (meshes.empty()) return;
+    const internal::LightmapBake bake =
+        internal::BakeLampLightmap(cpu_vertices_, meshes, lighting_.lights, kLightmapTexelsPerM);
+    std::vector<uint32_t> indices;
+    for (std::size_t k = 0; k < baked_draws.size(); ++k) {
+      DrawRange& d = draws_[baked_draws[k]];
+      d.baked = true;
+      d.baked_offset_bytes = indices.size() * sizeof(uint32_t);
+      indices.insert(indices.end(), bake.indices[k].begin(), bake.indices[k].end());
+    }
+    lightmap_scale_ = bake.scale;
+    gl_.GenVertexArrays(1, &baked_vao_);
+    BindVao(baked_vao_);
+    gl_.GenBuffers(1, &baked_vbo_);
+    gl_.GenBuffers(1, &baked_ibo_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, baked_vbo_);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bake.vertices.size() * sizeof(float)),
+                   bake.vertices.data(), GL_STATIC_DRAW);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, baked_ibo_);
+    gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+                   indices.data(), GL_STATIC_DRAW);
+    constexpr GLsizei kStride = internal::LightmapBake::kFloatsPerVertex * sizeof(float);
+    for (GLuint a = 0; a < 4; ++a) {
+      static constexpr int kOffset[4] = {0, 3, 6, 8};
+      static constexpr int kSize[4] = {3, 3, 2, 2};
+      gl_.EnableVertexAttribArray(a);
+      gl_.VertexAttribPointer(a, kSize[a], GL_FLOAT, GL_FALSE, kStride,
+                              reinterpret_cast<const void*>(kOffset[a] * sizeof(float)));
+    }
+    BindVao(0);
+    gl_.GenTextures(1, &lightmap_texture_);
+    gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, bake.width_px, bake.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   bake.rgba.data());
+    // No mipmaps: a coarser level would mix neighbouring charts. The light varies slowly, so minifying
+    // without them shows no aliasing.
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    CheckGl("lamp lightmap");
+  }
+
+  void ReleaseBake() {
+    if (baked_vbo_ != 0) gl_.DeleteBuffers(1, &baked_vbo_);
+    if (baked_ibo_ != 0) gl_.DeleteBuffers(1, &baked_ibo_);
+    if (baked_vao_ != 0) gl_.DeleteVertexArrays(1, &baked_vao_);
+    if (lightmap_texture_ != 0) gl_.DeleteTextures(1, &lightmap_texture_);
+    baked_vbo_ = baked_ibo_ = baked_vao_ = lightmap_texture_ = 0;
+    bound_vao_ = ~0u;
+    for (DrawRange& d : draws_) d.baked = false;
+  }
+
+  // glBindVertexArray, skipped when `vao` is bound already (the passes switch between the two buffers).
+  void BindVao(GLuint vao) const {
+    if (vao == bound_vao_) return;
+    gl_.BindVertexArray(vao);
+    bound_vao_ = vao;
   }
 
   // The lamps of `mask` (bits of the first kMaxPointLights lamps), in their order, as the uniform arrays of
@@ -868,14 +1025,14 @@ class OsmesaRenderer final : public Renderer {
     gl_.UseProgram(shadow_program_);
     const Eigen::Matrix4f clip_f = ToFloat(clip_from_world);
     gl_.UniformMatrix4fv(Loc(shadow_program_, "u_clip_from_world"), 1, GL_FALSE, clip_f.data());
-    gl_.BindVertexArray(scene_vao_);
+    BindVao(scene_vao_);
     for (const DrawRange& d : draws_) {
       if (d.decal) continue;  // decals lie on other surfaces and must not shadow them
       if (!materials_[d.material].casts_shadow) continue;
       gl_.DrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                        reinterpret_cast<const void*>(d.index_offset_bytes));
     }
-    gl_.BindVertexArray(0);
+    BindVao(0);
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     CheckGl("shadow map");
@@ -911,6 +1068,8 @@ class OsmesaRenderer final : public Renderer {
   }
 
   void ReleaseScene() {
+    ReleaseBake();
+    baked_lights_valid_ = false;
     if (vbo_ != 0) gl_.DeleteBuffers(1, &vbo_);
     if (ibo_ != 0) gl_.DeleteBuffers(1, &ibo_);
     vbo_ = ibo_ = 0;
@@ -974,6 +1133,15 @@ class OsmesaRenderer final : public Renderer {
   std::vector<RenderMaterial> materials_;
   std::vector<DrawRange> draws_;
   std::vector<uint32_t> draw_lamps_;  // per draw: the lamps that can light it (AssignLamps)
+  // The scene's vertex (8 floats each) and index arrays as uploaded, for BakeLamps.
+  std::vector<float> cpu_vertices_;
+  std::vector<uint32_t> cpu_indices_;
+  // The lamp lightmap: the lamps it was baked for, the lightmapped copies of the lit draws, the atlas.
+  std::vector<PointLight> baked_lights_;
+  bool baked_lights_valid_ = false;
+  GLuint baked_vao_ = 0, baked_vbo_ = 0, baked_ibo_ = 0, lightmap_texture_ = 0;
+  float lightmap_scale_ = 1.0f;
+  mutable GLuint bound_vao_ = ~0u;
   bool lamps_dirty_ = true;
   Eigen::AlignedBox3d scene_bounds_;
   Lighting lighting_;

@@ -26,6 +26,9 @@ struct RendererParams {
   // created; an LP_NUM_THREADS already in the environment wins.
   int threads = 2;
   int shadow_map_px = 4096;  // edge of the sun's shadow map; 0 disables shadows
+  // Bake the lamps' diffuse light into a lightmap when the lamps change (false: shade it per pixel, as a
+  // reference for tests and benchmarks; the images differ by the lightmap's interpolation only).
+  bool bake_lamp_light = true;
 };
 
 // An RGB8 image, row-major, top row first.
@@ -98,7 +101,10 @@ struct Lighting {
   Eigen::Vector3f sky_horizon{0.8f, 0.87f, 0.95f};
   bool shadows = true;
   float haze_per_m = 0.002f;  // aerial perspective: fraction of the horizon colour mixed in per metre
-  std::vector<PointLight> lights;  // shaded per pixel, no shadows (see PointLight)
+  // No shadows (see PointLight). Their diffuse light is baked into a lightmap per lamp setup (exact at its
+  // texels, bilinear between them at 1/16 m; RendererParams::bake_lamp_light), highlights on glossy materials
+  // (specular * (1 - roughness) >= 0.11) are shaded per pixel.
+  std::vector<PointLight> lights;
   float lamp_emission = 1.0f;      // scales the lamp materials' emissive colour (0: the lamps are off)
 };
 
@@ -144,7 +150,8 @@ class Renderer {
   // Uploads the scene (vertex buffers, mip-mapped textures), replacing any previous one.
   // Throws std::invalid_argument for inconsistent meshes (index out of range, array sizes, bad material).
   virtual void SetScene(const Scene& scene) = 0;
-  // Sun, ambient and sky used by later Render() calls; the shadow map is rebuilt lazily when the sun moves.
+  // Sun, ambient and sky used by later Render() calls; the shadow map is rebuilt lazily when the sun moves, the
+  // lamp lightmap when the lamps change (about 1 s for the office's 32k triangles on one core).
   virtual void SetLighting(const Lighting& lighting) = 0;
   // T_world_camera: pose of the optical frame (z forward, x right, y down) in the world frame.
   virtual RenderOutput Render(const CameraModel& camera, const Eigen::Isometry3d& T_world_camera,

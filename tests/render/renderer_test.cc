@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace simloc::render {
 namespace {
@@ -372,6 +373,75 @@ TEST(RendererShadowTest, MaterialsThatCastNoShadowLetTheSunThrough) {
   const double shaded = shoot(true), lit = shoot(false);
   EXPECT_LT(shaded, 80.0);
   EXPECT_GT(lit, 150.0);
+}
+
+// A box room (floor, a block, a smooth tilted strip) under two boxed lamps and the sun: with the lamps' diffuse
+// light baked into the lightmap, the colour matches per-pixel lamp shading within the lightmap's interpolation,
+// and the depth is the same to the bit.
+TEST(RendererLightmapTest, BakedLampLightMatchesPerPixelShadingAndKeepsDepth) {
+  RendererParams per_pixel_params{kWidth, kHeight, 2, 1024};
+  per_pixel_params.bake_lamp_light = false;
+  auto baked = MakeOsmesaRenderer({kWidth, kHeight, 2, 1024});
+  auto per_pixel = MakeOsmesaRenderer(per_pixel_params);
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.6f, 0.6f, 0.6f), -1, 1.0f, 0.0f});  // matte
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.4f, 0.3f), -1, 0.8f, 0.2f});  // rough: no lamp highlight
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {6.0f, 6.0f, 0.5f}, 0));
+  scene.meshes.push_back(MakeBox({2.0f, 0.5f, 0.4f}, {0.4f, 0.6f, 0.4f}, 1));
+  RenderMesh strip;  // smooth normals: one chart per triangle
+  strip.material = 0;
+  for (int i = 0; i <= 8; ++i) {
+    const float a = -0.8f + 0.2f * static_cast<float>(i);
+    for (float y : {-1.5f, -0.5f}) {
+      strip.positions_world_m.emplace_back(3.0f + 0.5f * std::sin(a), y, 0.6f + 0.5f * std::cos(a));
+      strip.normals_world.emplace_back(std::sin(a), 0.0f, std::cos(a));
+      strip.uvs.emplace_back(0.0f, 0.0f);
+    }
+    if (i > 0) {
+      const uint32_t b = static_cast<uint32_t>(2 * i);
+      for (uint32_t k : {b - 2, b, b + 1, b - 2, b + 1, b - 1}) strip.indices.push_back(k);
+    }
+  }
+  scene.meshes.push_back(strip);
+  Lighting l;
+  l.sun_direction_world = {-0.3f, 0.2f, -0.9f};
+  l.ambient = {0.1f, 0.1f, 0.1f};
+  l.haze_per_m = 0.0f;
+  for (const Eigen::Vector3f& p : {Eigen::Vector3f(1.5f, 0.0f, 2.5f), Eigen::Vector3f(3.5f, -1.0f, 2.5f)}) {
+    PointLight lamp;
+    lamp.position_world_m = p;
+    lamp.color = {0.9f, 0.85f, 0.8f};
+    lamp.range_m = 6.0f;
+    lamp.bounds_world = Eigen::AlignedBox3f(Eigen::Vector3f(-5, -5, -1), Eigen::Vector3f(5, 5, 3));
+    l.lights.push_back(lamp);
+  }
+  Eigen::Isometry3d T = CameraLookingAlongX({-1.0, 0.0, 1.5});
+  T.linear() = T.linear() * Eigen::AngleAxisd(-0.35, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  RenderOutput a, b;
+  for (Renderer* r : {baked.get(), per_pixel.get()}) {
+    r->SetScene(scene);
+    r->SetLighting(l);
+    (r == baked.get() ? a : b) = r->Render(TestCamera(), T);
+  }
+  ASSERT_EQ(a.depth_m.size(), b.depth_m.size());
+  EXPECT_EQ(0, std::memcmp(a.depth_m.data(), b.depth_m.data(), a.depth_m.size() * sizeof(float)));
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  double sum = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    const int d = std::abs(static_cast<int>(a.rgb[i]) - static_cast<int>(b.rgb[i]));
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  EXPECT_LT(sum / static_cast<double>(a.rgb.size()), 0.5);  // grey levels
+  EXPECT_LE(worst, 6);
+  // The lamps do light the scene: without them it is darker.
+  l.lights.clear();
+  baked->SetLighting(l);
+  const RenderOutput dark = baked->Render(TestCamera(), T);
+  double lit_minus_dark = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) lit_minus_dark += a.rgb[i] - dark.rgb[i];
+  EXPECT_GT(lit_minus_dark / static_cast<double>(a.rgb.size()), 3.0);
 }
 
 }  // namespace

@@ -1,0 +1,57 @@
+// Lamp lightmap: the lamps' diffuse light (PointLight) is the same from every viewpoint, so it is baked once per
+// lighting setup into a texture atlas that the scene shader samples once per pixel, instead of looping over the
+// lamps for every pixel of every frame (on llvmpipe that loop was about half of the office frame).
+//
+// Charting: the triangles of each mesh that share vertices, a plane and flat vertex normals (the faces of
+// boxes) form one chart; every other triangle (smooth, curved surfaces) is a chart of its own. Each chart is
+// mapped orthographically onto its plane at a texel spacing of at most 1 / texels_per_m, with texel centres on
+// the chart's bounding rectangle (edges sample texel centres, so bilinear filtering stays inside the chart) and
+// a one-texel border of extrapolated values. Vertices shared by two charts are duplicated: positions are copied
+// bit for bit, so depth and coverage stay exactly those of the unbaked mesh.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "render/renderer.h"
+
+namespace simloc::render::internal {
+
+// The diffuse irradiance (linear RGB, to be multiplied by the albedo) that the lamps in `mask` (bit i: lights[i])
+// give a surface point p with unit normal n: what the scene shader adds per lamp, i.e. colour times the
+// inverse-square falloff (distance clamped to >= 0.2 m) times the range window (1 - (d^2/range^2)^2)^2 times the
+// lobe, inside the lamp's box (5 cm of slack), times max(n.l, 0).
+Eigen::Vector3f LampIrradiance(const std::vector<PointLight>& lights, uint32_t mask, const Eigen::Vector3f& p_world_m,
+                               const Eigen::Vector3f& n_world);
+
+// One mesh to bake: its triangles as indices into the shared vertex array, lit by the lamps of lamp_mask.
+struct LightmapMeshInput {
+  std::vector<uint32_t> indices;
+  uint32_t lamp_mask = 0;
+};
+
+struct LightmapBake {
+  // kFloatsPerVertex floats per vertex: the 8 of the source vertex (position, normal, uv), then the lightmap uv.
+  static constexpr int kFloatsPerVertex = 10;
+  std::vector<float> vertices;
+  std::vector<std::vector<uint32_t>> indices;  // per input mesh, same triangles in the same order
+  int width_px = 0, height_px = 0;
+  // Irradiance / scale, sRGB-encoded (the texture is GL_SRGB8_ALPHA8, so sampling decodes it to linear and
+  // filtering happens in linear light); alpha 255.
+  std::vector<uint8_t> rgba;
+  float scale = 1.0f;  // irradiance = sampled value * scale; irradiance above it is clipped
+  int charts = 0;
+  float texels_per_m = 0.0f;  // the density used (lowered when the atlas would exceed max_texels)
+};
+
+// vertices8: 8 floats per vertex (position, normal, uv) as in the renderer's vertex buffer.
+// Throws std::invalid_argument for an index out of range.
+LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::vector<LightmapMeshInput>& meshes,
+                              const std::vector<PointLight>& lights, float texels_per_m = 16.0f,
+                              std::size_t max_texels = std::size_t{4096} * 4096);
+
+// The irradiance the bake stores for a texel value (the inverse of the encoding, as GL decodes sRGB8).
+float DecodeLightmapTexel(uint8_t value, float scale);
+
+}  // namespace simloc::render::internal
