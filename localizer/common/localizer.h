@@ -48,6 +48,7 @@ struct UpdateDiagnostics {
   std::vector<double> action_gains_nats;
   std::optional<double> prior_entropy_nats;
   std::optional<double> decision_ms;
+  std::optional<bool> recovery_search;  // MCL with `recovery`: a re-initialisation search is on after this update
   std::optional<int> particles_injected;            // Mixture-MCL / place recognition proposals this update
   std::map<int, int> beams_per_class;               // COAG: scored beams per BeamSet label (empty: unlabelled)
 };

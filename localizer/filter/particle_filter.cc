@@ -97,13 +97,18 @@ void ParticleFilter::InitGaussian(const Eigen::Isometry3d& T_world_base, double 
 }
 
 void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu) {
+  particles_ = DrawUniform(region, static_cast<std::size_t>(params_.num_particles));
+  FollowTerrainOnly(imu);
+}
+
+ParticleSet ParticleFilter::DrawUniform(const MapBounds& region, std::size_t n) {
   const MapBounds mb = map_->Bounds();
   const double x0 = std::max(region.min_x_m, mb.min_x_m), x1 = std::min(region.max_x_m, mb.max_x_m);
   const double y0 = std::max(region.min_y_m, mb.min_y_m), y1 = std::min(region.max_y_m, mb.max_y_m);
   if (!(x1 > x0 && y1 > y0))
     throw InputError("", 0, "init.region", "the region does not overlap the map bounds");
-  const std::size_t n = static_cast<std::size_t>(params_.num_particles);
-  particles_.Resize(n);
+  ParticleSet drawn;
+  drawn.Resize(n);
   std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1), uyaw(-std::numbers::pi, std::numbers::pi);
   const double log_w = -std::log(static_cast<double>(n));
   const long long max_attempts = static_cast<long long>(params_.max_init_attempts_per_particle) * n;
@@ -124,10 +129,33 @@ void ParticleFilter::InitUniform(const MapBounds& region, const ImuAttitude& imu
     p.z_m = levels[pick(rng_)];
     p.yaw_rad = uyaw(rng_);
     p.log_weight = log_w;
-    particles_.Set(i, p);
+    drawn.Set(i, p);
     ++i;
   }
-  FollowTerrainOnly(imu);
+  return drawn;
+}
+
+void ParticleFilter::AddUniform(const MapBounds& region, std::size_t count) {
+  if (count == 0) return;
+  ParticleSet added = DrawUniform(region, count);
+  pending_off_surface_ += FollowTerrain(*map_, params_.terrain, last_imu_, added, rng_);
+  const std::size_t old = particles_.size();
+  particles_.Resize(old + count);
+  for (std::size_t k = 0; k < count; ++k) particles_.Set(old + k, added.Get(k));
+  // Every particle as likely as any other: the old set has just been judged wrong, so it keeps no head start.
+  const double log_w = -std::log(static_cast<double>(particles_.size()));
+  std::fill(particles_.log_weight.begin(), particles_.log_weight.end(), log_w);
+}
+
+void ParticleFilter::ResampleTo(std::size_t count) {
+  if (count == 0 || particles_.empty()) return;
+  const std::vector<std::size_t> indices = LowVarianceResampleIndices(Weights(), count, rng_);
+  ApplyResampling(particles_, indices);
+}
+
+void ParticleFilter::SetMaxParticles(int num_particles) {
+  if (num_particles <= 0) throw InputError("", 0, "particles", "must be > 0");
+  params_.num_particles = num_particles;
 }
 
 int ParticleFilter::FollowTerrainOnly(const ImuAttitude& imu) {

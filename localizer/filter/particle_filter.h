@@ -76,6 +76,15 @@ class ParticleFilter {
   // heading; a cell with several drivable levels gets each level with equal probability. Throws InputError when the region holds no
   // drivable surface.
   void InitUniform(const MapBounds& region, const ImuAttitude& imu);
+  // Kidnap recovery (MclLocalizer's `recovery`): appends `count` particles drawn as InitUniform draws them (over
+  // the drivable ground of region, any heading), snapped to the terrain with the last IMU attitude, and makes
+  // every weight of the grown set equal. Throws InputError as InitUniform.
+  void AddUniform(const MapBounds& region, std::size_t count);
+  // Low-variance resampling to exactly `count` particles (the recovery's shrink back), weights equal after it.
+  void ResampleTo(std::size_t count);
+  // The largest set KLD resampling may keep (params.num_particles) from now on; the recovery raises it while the
+  // grown set searches.
+  void SetMaxParticles(int num_particles);
 
   void Predict(const OdometryIncrement& increment, const ImuAttitude& imu);
   // Re-snaps z and attitude without moving (first scan, attitude changes).
@@ -108,6 +117,9 @@ class ParticleFilter {
   const ParticleFilterParams& params() const { return params_; }
 
  private:
+  // `n` particles uniform over region's drivable ground (not yet terrain-snapped); the draws of InitUniform.
+  ParticleSet DrawUniform(const MapBounds& region, std::size_t n);
+
   std::shared_ptr<const Map> map_;
   ParticleFilterParams params_;
   ParticleSet particles_;

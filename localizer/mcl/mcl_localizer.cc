@@ -29,8 +29,24 @@ void ConvergedSwitch::ValidateOrThrow() const {
     throw InputError("", 0, "converged.max_spread_m", "must be a finite number > 0");
 }
 
+void KidnapRecovery::ValidateOrThrow() const {
+  auto fail = [](const char* key, const char* why) { throw InputError("", 0, key, why); };
+  if (particles < 1 || particles > 5'000'000) fail("recovery.particles", "must be in [1, 5000000]");
+  if (region && !(region->max_x_m > region->min_x_m && region->max_y_m > region->min_y_m))
+    fail("recovery.region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+  if (region && radius_m) fail("recovery.radius_m", "give either region or radius_m, not both");
+  if (radius_m && !(*radius_m > 0.0 && *radius_m <= 1e4)) fail("recovery.radius_m", "must be in (0, 10000] m");
+  if (beam) beam->ValidateOrThrow();
+  anneal.ValidateOrThrow();
+  if (!(max_spread_m > 0.0) || !std::isfinite(max_spread_m)) fail("recovery.max_spread_m", "must be a finite number > 0");
+  if (max_updates < 1 || max_updates > 100000) fail("recovery.max_updates", "must be in [1, 100000]");
+  if (retry_after_updates < 0 || retry_after_updates > 100000)
+    fail("recovery.retry_after_updates", "must be in [0, 100000]");
+}
+
 void MclParams::ValidateOrThrow() const {
   filter.ValidateOrThrow();
+  if (recovery) recovery->ValidateOrThrow();
   beam.ValidateOrThrow();
   if (converged) converged->ValidateOrThrow();
   health.ValidateOrThrow();
@@ -113,11 +129,48 @@ void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) 
 }
 
 void MclLocalizer::MaybeSwitchToConvergedModel(double spread_m) {
-  if (!params_.converged || converged_model_ || !own_model_) return;
+  if (!params_.converged || converged_model_ || !own_model_ || recovering_) return;
   if (!(spread_m < params_.converged->max_spread_m)) return;
   model_ = std::make_unique<BeamModel>(map_, params_.converged->beam);
   filter_.SetAnneal(AnnealParams{});
   converged_model_ = true;
+}
+
+bool MclLocalizer::StepRecovery(EstimateStatus status, double spread_m, int hypotheses) {
+  if (!params_.recovery) return false;
+  const KidnapRecovery& r = *params_.recovery;
+  if (recovering_) {
+    ++recovery_updates_;
+    const bool agree = spread_m <= r.max_spread_m && hypotheses <= 1;
+    if (!agree && recovery_updates_ < r.max_updates) return false;
+    // Back to tracking: the old size, the tracking model and schedule.
+    filter_.ResampleTo(size_before_recovery_);
+    filter_.SetMaxParticles(static_cast<int>(size_before_recovery_));
+    filter_.SetAnneal(anneal_before_recovery_);
+    if (own_model_ && r.beam)
+      model_ = std::make_unique<BeamModel>(map_, converged_model_ ? params_.converged->beam : params_.beam);
+    recovering_ = false;
+    updates_since_recovery_ = 0;
+    return true;
+  }
+  ++updates_since_recovery_;
+  if (status != EstimateStatus::kLost || updates_since_recovery_ <= r.retry_after_updates) return false;
+  // Lost: add the global part and search with the global start's schedule.
+  size_before_recovery_ = filter_.particles().size();
+  anneal_before_recovery_ = filter_.params().anneal;
+  MapBounds region = r.region ? *r.region : params_.global_region.value_or(map_->Bounds());
+  if (r.radius_m) {
+    const Eigen::Vector3d c = estimate_at_update_.T_world_base.translation();
+    region = MapBounds{c.x() - *r.radius_m, c.y() - *r.radius_m, c.x() + *r.radius_m, c.y() + *r.radius_m};
+  }
+  filter_.AddUniform(region, static_cast<std::size_t>(r.particles));
+  filter_.SetMaxParticles(static_cast<int>(filter_.particles().size()));
+  filter_.SetAnneal(r.anneal);
+  if (own_model_ && r.beam) model_ = std::make_unique<BeamModel>(map_, *r.beam);
+  recovering_ = true;
+  recovery_updates_ = 0;
+  ++recoveries_started_;
+  return true;
 }
 
 void MclLocalizer::OnOdometry(const Odometry& odometry) { latest_odometry_ = odometry; }
@@ -207,8 +260,8 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   estimate_at_update_ = result.estimate;
   // The health signal, from the particles after resampling and the beams at the estimate; the estimate itself
   // is left as the filter made it.
-  const std::vector<double> w = filter_.Weights();
-  const std::vector<ParticleCluster> clusters = ClusterParticles(filter_.particles(), w, params_.filter.clustering);
+  std::vector<double> w = filter_.Weights();
+  std::vector<ParticleCluster> clusters = ClusterParticles(filter_.particles(), w, params_.filter.clustering);
   HealthInput health;
   health.fit = FitAtEstimate(beams);
   health.spread_m = PlanarSpread(filter_.particles(), w);
@@ -236,6 +289,11 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
   // Decided after the update, with the model the next update uses; the decision (an active policy's gains)
   // goes into this update's diagnostics.
   MaybeSwitchToConvergedModel(health.spread_m);
+  if (StepRecovery(estimate_at_update_.status, health.spread_m, health.hypotheses)) {
+    w = filter_.Weights();
+    clusters = ClusterParticles(filter_.particles(), w, params_.filter.clustering);
+  }
+  if (params_.recovery) d.recovery_search = recovering_;
   DecideSensing(w, clusters);
   policy_->AddDiagnostics(d);
   diagnostics_.push_back(d);

@@ -32,6 +32,28 @@ struct ConvergedSwitch {
   void ValidateOrThrow() const;
 };
 
+// Kidnap recovery by global re-initialisation of part of the set (docs/localizer.md, "Kidnap recovery"): when
+// the health signal says `lost` (EstimateHealth), `particles` more particles are drawn uniformly over the
+// drivable ground of `region` and added to the lost set, every weight made equal, and the filter searches with
+// the annealed, tempered model of a global start (`anneal`, `beam`). Once the grown set agrees again (spread at
+// most max_spread_m, one hypothesis) or after max_updates updates, it is resampled back to its old size and the
+// tracking model and schedule return. While the health says `lost` after that, a new search starts after
+// retry_after_updates updates. Nothing changes while the health never says `lost`, so tracking runs are
+// unaffected.
+struct KidnapRecovery {
+  int particles = 5000;                // added for the search
+  std::optional<MapBounds> region;     // nullopt: the global init region, else the whole map
+  // Instead of region: the square of this half-width around the estimate at the moment it was judged lost (a
+  // kidnap within a bounded distance; the whole 195 x 146 m campus would need ~1M particles).
+  std::optional<double> radius_m;
+  std::optional<BeamModelParams> beam;  // the model of the search; nullopt: the tracking model
+  AnnealParams anneal{true, 0.1, 10.0, 0.3};  // the search's annealing schedule (enabled)
+  double max_spread_m = 0.5;
+  int max_updates = 40;
+  int retry_after_updates = 10;
+  void ValidateOrThrow() const;
+};
+
 struct MclParams {
   ParticleFilterParams filter;
   BeamModelParams beam;
@@ -48,6 +70,8 @@ struct MclParams {
 
   std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
   HealthParams health;  // PoseEstimate::status (estimate_health.h); an output only, never changes the estimate
+                        // unless `recovery` acts on it
+  std::optional<KidnapRecovery> recovery;  // nullopt (default): no re-initialisation
 
   // kMotion: update when the odometry moved far enough (update_min_*), and on the first scan. kSweep: update
   // when a half-sweep of the tilt is complete (the first scan of the next one, or of no sweep, arrives), with
@@ -93,6 +117,8 @@ class MclLocalizer final : public Localizer {
   int InjectParticles(std::span<const Particle> proposals) { return filter_.Inject(proposals); }
   const ParticleSet& particles() const { return filter_.particles(); }
   int update_count() const { return update_index_; }
+  int recoveries_started() const { return recoveries_started_; }  // KidnapRecovery searches begun
+  bool recovering() const { return recovering_; }
 
  private:
   std::shared_ptr<const Map> map_;
@@ -105,6 +131,8 @@ class MclLocalizer final : public Localizer {
   BeamFit FitAtEstimate(const BeamSet& beams) const;
   int CountHypotheses(std::span<const ParticleCluster> clusters) const;
   void MaybeSwitchToConvergedModel(double spread_m);
+  // Kidnap recovery after the health decision of an update (KidnapRecovery); true when the set changed.
+  bool StepRecovery(EstimateStatus status, double spread_m, int hypotheses);
 
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
@@ -133,6 +161,12 @@ class MclLocalizer final : public Localizer {
   bool converged_model_ = false;  // the ConvergedSwitch happened
   int update_index_ = 0;
   std::vector<UpdateDiagnostics> diagnostics_;
+  bool recovering_ = false;          // a KidnapRecovery search is on
+  int recovery_updates_ = 0;         // updates since the search started
+  int updates_since_recovery_ = 1 << 30;  // since the last search ended
+  int recoveries_started_ = 0;
+  std::size_t size_before_recovery_ = 0;
+  AnnealParams anneal_before_recovery_;
 };
 
 }  // namespace simloc

@@ -1,43 +1,66 @@
 #!/usr/bin/env python3
-"""The docs/reliability.md fault table from run folders of scenarios/faults/*_fast.yaml.
+"""The docs/reliability.md fault table: one row per event of every scenarios/faults/*_fast.yaml run.
 
-Usage: fault_table.py RUNS_DIR   (RUNS_DIR/NAME holds `simloc run scenarios/faults/NAME_fast.yaml --out RUNS_DIR/NAME`)
-Per fault: mean position error of the estimate and of the odometry during the fault window and after it."""
-import bisect, json, math, sys, yaml
+Usage:
+  fault_table.py RUNS_DIR                      table from RUNS_DIR/NAME (made by `simloc run scenarios/faults/NAME.yaml --out RUNS_DIR/NAME`)
+  fault_table.py RUNS_DIR --run SIMLOC [--seed N] [--only GLOB]
+                                               first runs every scenarios/faults/*_fast.yaml (nice -n 10, --force), then the table
+
+Generic over the folder: every *_fast.yaml there is a row group (people_*, kidnap_*, new fault kinds alike);
+the soak is not a _fast file. Per event it reads metrics.json "events" (docs/reliability.md, "Per-event
+metrics"): the mean position error of the estimate and of the odometry alone during the event (an instant
+event: the 5 s after it) and after it (to the next event or the end), when the localizer first said `lost`
+after it, and when the estimate was back within 1 m to stay and the status back to `tracking` to stay."""
+import argparse, fnmatch, json, os, subprocess, sys
 from pathlib import Path
 
-def tum(path):
-    rows = []
-    for line in open(path):
-        if line.startswith('#') or not line.strip():
+ROOT = Path(__file__).resolve().parents[2]
+FAULTS = ROOT / 'scenarios' / 'faults'
+
+
+def fmt(v, nd=3):
+    if v is None:
+        return '-'
+    if isinstance(v, (int, float)) and v < 0:
+        return 'never'
+    return f'{v:.{nd}f}'
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('runs_dir')
+    ap.add_argument('--run', metavar='SIMLOC', help='run the scenarios first with this simloc binary')
+    ap.add_argument('--seed', type=int, help='--seed for every run (default: each file\'s own)')
+    ap.add_argument('--only', default='*', help='glob over scenario names (default all)')
+    a = ap.parse_args()
+    runs = Path(a.runs_dir)
+    names = sorted(p.name[:-len('.yaml')] for p in FAULTS.glob('*_fast.yaml')
+                   if fnmatch.fnmatch(p.name[:-len('.yaml')], a.only))
+    if a.run:
+        for n in names:
+            cmd = ['nice', '-n', '10', a.run, 'run', str(FAULTS / f'{n}.yaml'), '--out', str(runs / n), '--force', '--quiet']
+            if a.seed is not None:
+                cmd += ['--seed', str(a.seed)]
+            rc = subprocess.call(cmd)
+            print(f'{n}: exit {rc}', file=sys.stderr)
+    print('| scenario | event | window [s] | estimate during / after [m] | odometry during / after [m] '
+          '| lost after [s] | within 1 m after [s] | tracking after [s] | expectations |')
+    print('|---|---|---|---|---|---|---|---|---|')
+    for n in names:
+        f = runs / n / 'metrics.json'
+        if not f.exists():
+            print(f'| {n} | (no run) | | | | | | | |')
             continue
-        v = [float(x) for x in line.split()]
-        rows.append((v[0], v[1], v[2]))
-    return rows
+        m = json.load(open(f))
+        ok = all(e['ok'] for e in m.get('expectations', []))
+        for e in m.get('events', []):
+            w = e['during_s']
+            print(f"| {n[:-5]} | {e['kind']} | {w[0]:g}-{w[1]:g} "
+                  f"| {fmt(e['position_error_during_mean_m'])} / {fmt(e['position_error_after_mean_m'])} "
+                  f"| {fmt(e['odometry_error_during_mean_m'])} / {fmt(e['odometry_error_after_mean_m'])} "
+                  f"| {fmt(e['lost_after_s'], 2)} | {fmt(e['recovered_after_s'], 2)} | {fmt(e['tracking_after_s'], 2)} "
+                  f"| {'pass' if ok else 'FAIL'} |")
 
-def at(truth, t):
-    i = bisect.bisect_left([r[0] for r in truth], t)
-    i = min(max(i, 0), len(truth) - 1)
-    return truth[i]
 
-def mean_err(track, truth, lo, hi):
-    e = [math.hypot(x - at(truth, t)[1], y - at(truth, t)[2]) for t, x, y in track if lo <= t < hi]
-    return sum(e) / len(e) if e else float('nan')
-
-root = Path(sys.argv[1])
-print('| fault (scenario) | window [s] | estimate during / after [m] | odometry during / after [m] | recovered_within_s |')
-print('|---|---|---|---|---|')
-for name in ['laser_dead', 'laser_silent', 'laser_spurious', 'camera_faults', 'imu_bias', 'wheel_slip', 'odometry_jump']:
-    d = root / name
-    sc = yaml.safe_load(open(Path(__file__).resolve().parents[2] / 'scenarios' / 'faults' / f'{name}_fast.yaml'))
-    ev = sc['events']
-    lo = ev[0]['at_s']
-    hi = max(e['at_s'] + e.get('duration_s', 0) for e in ev)
-    end = sc['duration_s']
-    truth, est, odo = tum(d / 'groundtruth.tum'), tum(d / 'estimate.tum'), tum(d / 'odometry.tum')
-    if hi == lo:  # an instant event: "during" is the 5 s after it
-        hi = lo + 5
-    rec = next((e['message'].split()[1] for e in json.load(open(d / 'run.json'))['expectations']
-                if e['name'].startswith('recovered_within_s')), '-')
-    print(f'| {name} | {lo:g}-{hi:g} | {mean_err(est, truth, lo, hi):.3f} / {mean_err(est, truth, hi, end):.3f} '
-          f'| {mean_err(odo, truth, lo, hi):.3f} / {mean_err(odo, truth, hi, end):.3f} | {rec} |')
+if __name__ == '__main__':
+    main()

@@ -1,6 +1,7 @@
 // simloc sweep FILE --out DIR: many seeds and configurations of scenarios, each run its own `simloc run`
 // process, with statistics and a report (sim/sweep/); --shard and --slurm for clusters; simloc sweep merge.
 // Format and outputs: docs/sweeps.md.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@ struct SweepOptions {
   int jobs = 1;
   std::optional<double> timeout_s;
   bool quiet = false;
+  bool force = false;  // --force: clear a used --out folder first instead of resuming or refusing it
   bool slurm = false, submit = false;
   int array_size = 0;
   std::string partition, time;
@@ -37,10 +39,24 @@ std::string CommandLine(const SweepOptions& o) {
   return c;
 }
 
+// --force: empties DIR (a used folder of anything, another sweep's, or an earlier run of this one), so the sweep
+// starts from nothing, as `simloc run --force` does.
+void ClearFolder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) return;
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir.string(), 0, "--out", "exists and is not a folder");
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    std::filesystem::remove_all(entry.path(), ec);
+    if (ec) throw InputError(dir.string(), 0, "--out", "cannot clear '" + entry.path().string() + "': " + ec.message());
+  }
+  if (ec) throw InputError(dir.string(), 0, "--out", "cannot list the folder: " + ec.message());
+}
+
 void SweepCommand(const SweepOptions& o, CliContext& ctx) {
   if (o.file.empty()) throw InputError("sweep", 0, "", "needs a sweep FILE (or `merge DIR...`); see --help");
   if (o.out.empty()) throw InputError("sweep", 0, "--out", "--out DIR is required");
   if (o.submit && !o.slurm) throw InputError("--submit", 0, "", "only with --slurm");
+  if (o.force) ClearFolder(o.out);
   if (o.slurm) {
     if (!o.shard.empty()) throw InputError("--shard", 0, "", "not with --slurm (each array task is a shard)");
     const sim::SweepSpec spec = sim::LoadSweep(o.file);
@@ -84,7 +100,9 @@ void RegisterSweepCommands(CLI::App& app, CLI::App& /*bench*/, CliContext& ctx) 
       "Run every (configuration, seed) of a sweep file as its own `simloc run`, in parallel; resumable; writes "
       "results.csv, summary.json (statistics, tests) and report.md with plots (docs/sweeps.md)");
   cmd->add_option("file", o->file, "Sweep YAML file (scenarios/sweeps/*.yaml)");
-  cmd->add_option("--out", o->out, "Output folder; rerunning into it resumes (a folder of another sweep is refused)");
+  cmd->add_option("--out", o->out,
+                  "Output folder; rerunning into it resumes (a used folder that is not this sweep's is refused)");
+  cmd->add_flag("--force", o->force, "Clear the --out folder first: start again instead of resuming or refusing");
   cmd->add_option("--jobs", o->jobs, "Runs at once (default 1)")->check(CLI::Range(1, 256));
   cmd->add_option("--shard", o->shard, "Run only shard I of N (I/N, 0 <= I < N; run k belongs to shard k mod N)");
   cmd->add_option("--timeout", o->timeout_s, "Per-run timeout [s] over the file's timeout_s");

@@ -2,6 +2,7 @@
 // pictures and the expectation checks.
 #include "sim/evaluation/closed_loop_evaluation.h"
 
+#include <algorithm>
 #include <ostream>
 #include <utility>
 
@@ -40,7 +41,17 @@ ClosedLoopEvaluation::ClosedLoopEvaluation(const Scenario& scenario, EvaluationS
   });
 }
 
+std::size_t ClosedLoopEvaluation::RecordedBytes() const {
+  const RunTrajectories& t = trajectories_;
+  std::size_t bytes = (t.ground_truth.size() + t.estimates.size() + t.odometry.size()) * sizeof(StampedPose) +
+                      t.statuses.size() * sizeof(StatusSample) + diagnostics_.size() * sizeof(UpdateDiagnostics) +
+                      snapshots_.snapshots().size() * sizeof(ParticleSnapshot) +
+                      snapshots_.stored_points() * sizeof(Eigen::Vector3f);
+  return bytes;
+}
+
 void ClosedLoopEvaluation::OnGroundTruth(double stamp_s, const Eigen::Isometry3d& T_world_base) {
+  if (memory_.Due(stamp_s)) memory_.Add({stamp_s, ResidentSetBytes(), RecordedBytes()});
   std::vector<StampedPose>& truth = trajectories_.ground_truth;
   if (!truth.empty() && stamp_s <= truth.back().stamp_s) {
     truth.back().T_world_base = T_world_base;  // the same instant logged twice (rate and scan time)
@@ -54,6 +65,9 @@ void ClosedLoopEvaluation::OnOdometry(const Odometry& odometry, const Eigen::Iso
 }
 
 void ClosedLoopEvaluation::OnEstimate(const PoseEstimate& estimate) {
+  // Diagnostics arrive through the observer: drain the localizer's own queue so that it does not grow.
+  localizer_->TakeDiagnostics();
+  if (!estimate.T_world_base.matrix().allFinite()) ++nonfinite_estimates_;
   if (!estimate.valid) return;
   std::vector<StampedPose>& estimates = trajectories_.estimates;
   if (!estimates.empty() && estimate.stamp_s <= estimates.back().stamp_s) {
@@ -66,6 +80,9 @@ void ClosedLoopEvaluation::OnEstimate(const PoseEstimate& estimate) {
 std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesystem::path& out_dir, std::ostream* log) {
   // Diagnostics also arrive through the observer; drain the localizer's queue so it does not grow.
   localizer_->TakeDiagnostics();
+  // The last memory sample before the metrics allocate anything.
+  const double end_s = trajectories_.ground_truth.empty() ? 0.0 : trajectories_.ground_truth.back().stamp_s;
+  memory_.Add({end_s, ResidentSetBytes(), RecordedBytes()});
   metrics_ = ComputeMetrics(trajectories_.ground_truth, trajectories_.estimates, snapshots_.snapshots(), diagnostics_);
   std::vector<double> event_stamps_s;
   for (const ScenarioEvent& e : scenario_.events) event_stamps_s.push_back(e.at_s);
@@ -74,9 +91,20 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   const LocalizerConfig& config = sections_.localizer;
   RunFacts facts;
   facts.last_event_end_s = LastEventEndS(scenario_);
-  if (!trajectories_.odometry.empty())
-    facts.odometry_position_error_mean_m = ComputeMetrics(trajectories_.ground_truth, trajectories_.odometry, {}, {})
-                                               .position_error_mean_m;
+  const LocalizationMetrics odometry_metrics =
+      ComputeMetrics(trajectories_.ground_truth, trajectories_.odometry, {}, {});
+  if (!trajectories_.odometry.empty()) facts.odometry_position_error_mean_m = odometry_metrics.position_error_mean_m;
+  facts.nonfinite_estimates = nonfinite_estimates_;
+  facts.memory_growth_second_half_mb = memory_.UnexplainedGrowthSecondHalfMb();
+  std::vector<EventSpan> events;
+  for (const ScenarioEvent& e : scenario_.events) events.push_back({ScenarioEventKindName(e.kind), e.at_s, e.duration_s});
+  const std::vector<EventMetrics> event_metrics =
+      ComputeEventMetrics(events, metrics_, odometry_metrics, trajectories_.statuses, end_s);
+  for (const EventMetrics& e : event_metrics) {
+    if (!(e.next_s > e.end_s) || facts.event_recovered_after_s_max < 0) continue;
+    facts.event_recovered_after_s_max =
+        e.recovered_after_s < 0 ? -1.0 : std::max(facts.event_recovered_after_s_max, e.recovered_after_s);
+  }
   std::vector<ExpectationResult> results = EvaluateExpectations(sections_.expectations, metrics_, facts);
 
   MetricsRunInfo info;
@@ -85,9 +113,12 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   info.particles = config.mcl.filter.num_particles;
   info.global_init = config.mcl.init == MclParams::InitMode::kGlobal;
   info.convergence_rate_from_subsampled_snapshots = snapshots_.any_subsampled();
+  info.events = event_metrics;
+  info.nonfinite_estimates = nonfinite_estimates_;
   WriteFileAtomically(out_dir / "metrics.json", MetricsJsonText(metrics_, diagnostics_, info, results));
   WriteFileAtomically(out_dir / "timing.json",
-                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams, &diagnostics_));
+                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams, &diagnostics_,
+                                     &memory_));
   if (params_.plots) {
     try {
       WriteTrajectoryPng(out_dir / "trajectory.png", *map_, trajectories_);

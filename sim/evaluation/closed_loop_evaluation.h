@@ -16,6 +16,7 @@
 #include "localizer/map/map.h"
 #include "sim/evaluation/evaluation_sections.h"
 #include "sim/evaluation/expectations.h"
+#include "sim/evaluation/memory_samples.h"
 #include "sim/evaluation/particle_snapshots.h"
 #include "sim/evaluation/plots.h"
 #include "sim/scenario/scenario.h"
@@ -63,6 +64,9 @@ class ClosedLoopEvaluation final : public RunSink {
   ParticleSnapshots snapshots_;
   std::vector<UpdateDiagnostics> diagnostics_;
   LocalizationMetrics metrics_;
+  MemorySamples memory_;  // RSS every 60 s of simulated time (timing.json "memory", the soak's check)
+  int nonfinite_estimates_ = 0;
+  std::size_t RecordedBytes() const;
 };
 
 }  // namespace simloc::sim

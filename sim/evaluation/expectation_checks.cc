@@ -99,6 +99,11 @@ double ExpectationMetricValue(const std::string& metric, const LocalizationMetri
     if (!(facts.odometry_position_error_mean_m > 0)) return std::numeric_limits<double>::infinity();
     return m.position_error_mean_m / facts.odometry_position_error_mean_m;
   }
+  if (metric == "nonfinite_estimates") return facts.nonfinite_estimates;
+  if (metric == "memory_growth_second_half_mb")
+    return std::isnan(facts.memory_growth_second_half_mb) ? std::numeric_limits<double>::infinity()
+                                                           : facts.memory_growth_second_half_mb;
+  if (metric == "event_recovered_within_s") return never_is_inf(facts.event_recovered_after_s_max);
   throw InputError("", 0, metric, "unknown metric");
 }
 

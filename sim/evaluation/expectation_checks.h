@@ -2,6 +2,7 @@
 // ExpectationResult each, whose message says the measured value and by how much it missed.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,13 @@ namespace simloc::sim {
 struct RunFacts {
   double last_event_end_s = 0.0;  // end of the last event (a kidnap's time, a fault window's end); 0: none
   double odometry_position_error_mean_m = -1.0;  // dead reckoning against the truth; -1: not measured
+  int nonfinite_estimates = 0;  // estimates with a NaN or infinite pose
+  // Soak (memory_samples.h): RSS growth of the second half not explained by the run's recording [MB]; NaN: not
+  // measured (an expectation on it then fails).
+  double memory_growth_second_half_mb = std::numeric_limits<double>::quiet_NaN();
+  // Largest per-event recovered_after_s (event_metrics.h) over the events with a stretch after them; -1: one
+  // never recovered; 0 without such events.
+  double event_recovered_after_s_max = 0.0;
 };
 
 // Seconds from `after_s` to the first estimate (at or after it) from which every later estimate is within

@@ -27,6 +27,32 @@ nlohmann::json StatusJson(const StatusMetrics& st) {
           {"tracking_from_update", st.tracking_from_update}};
 }
 
+// -1 (never) and NaN (no samples) stay as they are in text: -1 and null.
+nlohmann::json Seconds(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(Round(v)); }
+
+// Per event (issue 14): lost / recovery times and errors during and after it (docs/reliability.md).
+nlohmann::json EventsJson(const std::vector<EventMetrics>& events) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const EventMetrics& e : events) {
+    const bool after = e.next_s > e.end_s;  // a stretch after the event to recover in
+    out.push_back({{"kind", e.kind},
+                   {"at_s", Round(e.at_s)},
+                   {"end_s", Round(e.end_s)},
+                   {"during_s", {Round(e.at_s), Round(e.during_end_s)}},
+                   {"after_s", {Round(e.during_end_s), Round(e.next_s)}},
+                   {"lost_after_s", Round(e.lost_after_s)},
+                   {"recovered_after_s", after ? nlohmann::json(Round(e.recovered_after_s)) : nlohmann::json(nullptr)},
+                   {"tracking_after_s", after ? nlohmann::json(Round(e.tracking_after_s)) : nlohmann::json(nullptr)},
+                   {"position_error_during_mean_m", Seconds(e.error_during_mean_m)},
+                   {"position_error_after_mean_m", Seconds(e.error_after_mean_m)},
+                   {"odometry_error_during_mean_m", Seconds(e.odometry_error_during_mean_m)},
+                   {"odometry_error_after_mean_m", Seconds(e.odometry_error_after_mean_m)},
+                   {"estimates_during", e.estimates_during},
+                   {"estimates_after", e.estimates_after}});
+  }
+  return out;
+}
+
 nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<UpdateDiagnostics>& diagnostics) {
   nlohmann::json per_update = nlohmann::json::array();
   for (std::size_t i = 0; i < diagnostics.size(); ++i) {
@@ -39,6 +65,7 @@ nlohmann::json PerUpdateJson(const LocalizationMetrics& m, const std::vector<Upd
                         {"resampled", d.resampled},
                         {"converged_model", d.converged_model}};
     if (d.particles_injected) u["injected"] = *d.particles_injected;  // Mixture MCL / place recognition
+    if (d.recovery_search && *d.recovery_search) u["recovery_search"] = true;  // MCL `recovery`
     if (i < m.convergence_rate.size()) u["convergence_rate"] = Round(m.convergence_rate[i]);
     if (i < m.status.per_update.size()) u["status"] = EstimateStatusName(m.status.per_update[i]);
     if (d.tilt_chosen_rad) {  // active sensing: the tilt asked for next and every action's gain
@@ -90,6 +117,8 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
         j["active"]["chosen_counts"][a] = j["active"]["chosen_counts"][a].get<int>() + 1;
   }
   j["convergence_rate_from_subsampled_snapshots"] = info.convergence_rate_from_subsampled_snapshots;
+  if (!info.events.empty()) j["events"] = EventsJson(info.events);
+  if (info.nonfinite_estimates > 0) j["nonfinite_estimates"] = info.nonfinite_estimates;
   j["map"] = {{"kind", info.map_kind},
               {"file", info.map.file.string()},
               {"build_kind", info.map.kind},
@@ -105,7 +134,7 @@ std::string MetricsJsonText(const LocalizationMetrics& m, const std::vector<Upda
 }
 
 std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beams_per_update,
-                           const std::vector<UpdateDiagnostics>* diagnostics) {
+                           const std::vector<UpdateDiagnostics>* diagnostics, const MemorySamples* memory) {
   nlohmann::json timing = {{"update_wall_time_mean_ms", m.wall_time_mean_ms},
                                  {"update_wall_time_max_ms", m.wall_time_max_ms},
                                  {"updates", m.num_updates},
@@ -142,6 +171,16 @@ std::string TimingJsonText(const LocalizationMetrics& m, int particles, int beam
     timing["active_decisions"] = decision_ms.size();
     timing["active_decision_ms_median"] = sorted[sorted.size() / 2];
     timing["active_decision_ms_max"] = sorted.back();
+  }
+  if (memory && !memory->samples().empty()) {
+    nlohmann::json samples = nlohmann::json::array();
+    for (const MemorySample& m : memory->samples())
+      samples.push_back({Round(m.stamp_s), Round(m.rss_bytes / 1e6), Round(m.recorded_bytes / 1e6)});
+    auto number = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(Round(v)); };
+    timing["memory"] = {{"samples_columns", {"sim_time_s", "rss_mb", "recorded_mb"}},
+                        {"samples", samples},
+                        {"rss_growth_second_half_mb", number(memory->RssGrowthSecondHalfMb())},
+                        {"unexplained_growth_second_half_mb", number(memory->UnexplainedGrowthSecondHalfMb())}};
   }
   return timing.dump(2) + "\n";
 }

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "localizer/common/localizer.h"
+#include "localizer/evaluation/event_metrics.h"
 #include "localizer/evaluation/metrics.h"
 #include "sim/evaluation/expectations.h"
+#include "sim/evaluation/memory_samples.h"
 #include "sim/scenario/localizer_config.h"
 
 namespace simloc::sim {
@@ -20,6 +22,8 @@ struct MetricsRunInfo {
   int particles = 0;
   bool global_init = false;  // "init": "global", else "tracking"
   bool convergence_rate_from_subsampled_snapshots = false;
+  std::vector<EventMetrics> events;  // the scenario's events, in order ("events" only when there are any)
+  int nonfinite_estimates = 0;       // estimates with a NaN or infinite pose ("nonfinite_estimates" when > 0)
 };
 
 // The text of metrics.json (2-space indented, ending in a newline).
@@ -27,8 +31,11 @@ std::string MetricsJsonText(const LocalizationMetrics& metrics, const std::vecto
                             const MetricsRunInfo& info, const std::vector<ExpectationResult>& expectations);
 
 // The text of timing.json: update wall times, updates, particles and beams per update.
-// diagnostics (optional): adds the active policy's decision times when there are any.
+// diagnostics (optional): adds the active policy's decision times when there are any. memory (optional): adds
+// "memory": the RSS samples and the second half's growth (memory_samples.h; not deterministic, so not in
+// metrics.json).
 std::string TimingJsonText(const LocalizationMetrics& metrics, int particles, int beams_per_update,
-                           const std::vector<UpdateDiagnostics>* diagnostics = nullptr);
+                           const std::vector<UpdateDiagnostics>* diagnostics = nullptr,
+                           const MemorySamples* memory = nullptr);
 
 }  // namespace simloc::sim

@@ -255,6 +255,47 @@ void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
   r.Finish();
 }
 
+// `recovery:` (KidnapRecovery, docs/formats.md): on unless `enabled: false`.
+void ParseRecovery(const YamlReader& r, MclParams& p) {
+  const bool enabled = r.Get<bool>("enabled", true);
+  KidnapRecovery k;
+  k.particles = r.Get<int>("particles", k.particles);
+  if (k.particles < 1 || k.particles > 5'000'000)
+    r.Fail("particles", "must be an integer in [1, 5000000], got " + std::to_string(k.particles));
+  if (auto region = r.OptionalVector("region", 4)) {
+    const Eigen::VectorXd& v = *region;
+    if (!(v[2] > v[0] && v[3] > v[1])) r.Fail("region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+    k.region = MapBounds{v[0], v[1], v[2], v[3]};
+  }
+  if (r.Has("radius_m")) {
+    if (k.region) r.Fail("radius_m", "give either `region` or `radius_m`, not both");
+    k.radius_m = r.GetInRange("radius_m", 1e-3, 1e4, 10.0);
+  }
+  if (auto b = r.OptionalChild("beam")) {
+    BeamModelParams beam = p.beam;
+    std::string preset;
+    ParseBeam(*b, beam, preset);
+    k.beam = beam;
+  }
+  if (auto a = r.OptionalChild("anneal")) {
+    k.anneal.min_gain = a->GetPositive("min_gain", k.anneal.min_gain);
+    k.anneal.max_gain = a->GetPositive("max_gain", k.anneal.max_gain);
+    k.anneal.ess_fraction = a->GetPositive("ess_fraction", k.anneal.ess_fraction);
+    ValidateAt(*a, [&] { k.anneal.ValidateOrThrow(); });
+    a->Finish();
+  }
+  k.max_spread_m = r.GetPositive("max_spread_m", k.max_spread_m);
+  k.max_updates = r.Get<int>("max_updates", k.max_updates);
+  if (k.max_updates < 1 || k.max_updates > 100000)
+    r.Fail("max_updates", "must be an integer in [1, 100000], got " + std::to_string(k.max_updates));
+  k.retry_after_updates = r.Get<int>("retry_after_updates", k.retry_after_updates);
+  if (k.retry_after_updates < 0 || k.retry_after_updates > 100000)
+    r.Fail("retry_after_updates", "must be an integer in [0, 100000], got " + std::to_string(k.retry_after_updates));
+  ValidateAt(r, [&] { k.ValidateOrThrow(); });
+  r.Finish();
+  if (enabled) p.recovery = k;
+}
+
 }  // namespace
 
 std::filesystem::path DefaultPlaceCacheDir() {
@@ -333,8 +374,10 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     cv->Finish();
     p.converged = sw;
   }
+  if (auto rc = section.OptionalChild("recovery")) ParseRecovery(*rc, p);
   p.beam.threads = section.Get<int>("threads", 0);
   if (p.converged) p.converged->beam.threads = p.beam.threads;
+  if (p.recovery && p.recovery->beam) p.recovery->beam->threads = p.beam.threads;
   section.Finish();
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");
@@ -366,7 +409,11 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics() {
       // seconds from the end of the last event to the estimate staying within 1 m of the truth.
       {"route_completed", true},               {"recovered_within_s", false},
       // Graceful degradation: the wheel odometry's own mean position error, and the estimate's over it.
-      {"odometry_position_error_mean_m", false}, {"position_error_mean_over_odometry", false}};
+      {"odometry_position_error_mean_m", false}, {"position_error_mean_over_odometry", false},
+      // Per event and soak (issue 14): the slowest event's recovery (metrics.json "events"), estimates with a
+      // NaN or infinite pose, and the second half's RSS growth beyond the recording (timing.json "memory").
+      {"event_recovered_within_s", false},     {"nonfinite_estimates", false},
+      {"memory_growth_second_half_mb", false}};
   return metrics;
 }
 

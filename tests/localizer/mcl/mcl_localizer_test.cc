@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 #include <numbers>
@@ -513,6 +514,78 @@ TEST(MclLocalizerHealthTest, AGlobalStartInAnAsymmetricRoomEndsTracking) {
   const DriveResult r = Drive(mcl, *map, 150, MakePose(3, 2, 0, 0, 0, 0));  // as GlobalLocalizationInTheRoom
   ASSERT_FALSE(r.diagnostics.empty());
   EXPECT_EQ(r.diagnostics.back().status, EstimateStatus::kTracking);
+}
+
+// Kidnap recovery (KidnapRecovery): the kidnap of AKidnappedRobotIsLost, with the recovery on. On `lost` 8,000
+// particles over the whole room join the 300; the set then finds the robot again, shrinks back to 300, and
+// the health returns to tracking.
+TEST(MclLocalizerRecoveryTest, AKidnappedRobotIsFoundAgainAndTheSetShrinksBack) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(6, 1, 0, 0, 0, 0);
+  MclParams p = TrackingParams(start);
+  KidnapRecovery k;
+  k.particles = 8000;
+  p.recovery = k;
+  MclLocalizer mcl(map, p);
+  DriveOptions o;
+  o.kidnap_at = 45;
+  o.kidnap_to = MakePose(15, 6, 0, 0, 0, 2.0);
+  const DriveResult r = Drive(mcl, *map, 240, start, o);
+  const int lost = FirstUpdateWith(r.diagnostics, EstimateStatus::kLost);
+  ASSERT_GE(lost, 15);
+  EXPECT_LE(lost, 15 + 4);
+  EXPECT_GE(mcl.recoveries_started(), 1);
+  // The search ran (the grown set is seen after the update that started it) and ended.
+  bool searched = false;
+  for (const UpdateDiagnostics& d : r.diagnostics) searched |= d.recovery_search.value_or(false);
+  EXPECT_TRUE(searched);
+  EXPECT_FALSE(mcl.recovering());
+  EXPECT_EQ(r.particles.size(), 300u);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).head<2>().norm(), 0.5);
+  EXPECT_EQ(r.estimate.status, EstimateStatus::kTracking);
+  // Tracking again for the last 20 updates.
+  for (std::size_t i = r.diagnostics.size() - 20; i < r.diagnostics.size(); ++i)
+    EXPECT_EQ(r.diagnostics[i].status, EstimateStatus::kTracking) << "update " << i;
+}
+
+// Without the kidnap the health never says lost, so the recovery never acts: the run is the same to the bit.
+TEST(MclLocalizerRecoveryTest, ATrackingRunIsUnchangedByTheRecovery) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d start = MakePose(6, 1, 0, 0, 0, 0);
+  MclParams p = TrackingParams(start);
+  MclLocalizer plain(map, p);
+  p.recovery = KidnapRecovery{};
+  MclLocalizer with(map, p);
+  const DriveResult a = Drive(plain, *map, 150, start), b = Drive(with, *map, 150, start);
+  EXPECT_EQ(with.recoveries_started(), 0);
+  EXPECT_EQ(a.particles.x_m, b.particles.x_m);
+  EXPECT_EQ(a.particles.yaw_rad, b.particles.yaw_rad);
+  EXPECT_EQ(a.particles.log_weight, b.particles.log_weight);
+}
+
+TEST(MclLocalizerRecoveryTest, BadParametersAreInputErrors) {
+  auto bad = [](auto change) {
+    MclParams p;
+    KidnapRecovery k;
+    change(k);
+    p.recovery = k;
+    EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  };
+  bad([](KidnapRecovery& k) { k.particles = 0; });
+  bad([](KidnapRecovery& k) { k.max_spread_m = 0; });
+  bad([](KidnapRecovery& k) { k.max_spread_m = std::numeric_limits<double>::infinity(); });
+  bad([](KidnapRecovery& k) { k.max_updates = 0; });
+  bad([](KidnapRecovery& k) { k.retry_after_updates = -1; });
+  bad([](KidnapRecovery& k) { k.region = MapBounds{1, 0, 0, 1}; });
+  bad([](KidnapRecovery& k) { k.radius_m = -1.0; });
+  bad([](KidnapRecovery& k) {
+    k.region = MapBounds{0, 0, 1, 1};
+    k.radius_m = 3.0;
+  });
+  bad([](KidnapRecovery& k) { k.anneal.min_gain = 0; });
+  MclParams ok;
+  ok.recovery = KidnapRecovery{};
+  EXPECT_NO_THROW(ok.ValidateOrThrow());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "localizer/common/pose.h"
@@ -55,6 +56,56 @@ TEST(MetricsJsonTest, RoundsAndRecordsTheSetupAndExpectations) {
   EXPECT_DOUBLE_EQ(t["update_wall_time_mean_ms"].get<double>(), 3.5);
   EXPECT_EQ(t["beams_per_update"].get<int>(), 60);
   EXPECT_FALSE(t.contains("update_cpu_time_mean_ms"));  // no diagnostics given
+}
+
+TEST(MetricsJsonTest, EventsAndNonFiniteEstimatesOnlyWhenThereAreAny) {
+  LocalizationMetrics m;
+  MetricsRunInfo info;
+  const nlohmann::json none = nlohmann::json::parse(MetricsJsonText(m, {}, info, {}));
+  EXPECT_FALSE(none.contains("events"));
+  EXPECT_FALSE(none.contains("nonfinite_estimates"));
+  EventMetrics kidnap;
+  kidnap.kind = "teleport";
+  kidnap.at_s = 20;
+  kidnap.end_s = 20;
+  kidnap.during_end_s = 25;
+  kidnap.next_s = 80;
+  kidnap.lost_after_s = 1.2345678;
+  kidnap.recovered_after_s = 14.5;
+  kidnap.tracking_after_s = -1;
+  kidnap.error_during_mean_m = 5.5;
+  kidnap.error_after_mean_m = std::numeric_limits<double>::quiet_NaN();
+  EventMetrics outage = kidnap;  // a window that lasts to the run's end: nothing after it to recover in
+  outage.kind = "laser_outage";
+  outage.end_s = 80;
+  info.events = {kidnap, outage};
+  info.nonfinite_estimates = 3;
+  const nlohmann::json j = nlohmann::json::parse(MetricsJsonText(m, {}, info, {}));
+  ASSERT_EQ(j["events"].size(), 2u);
+  const nlohmann::json& e = j["events"][0];
+  EXPECT_EQ(e["kind"], "teleport");
+  EXPECT_DOUBLE_EQ(e["lost_after_s"].get<double>(), 1.234568);
+  EXPECT_DOUBLE_EQ(e["recovered_after_s"].get<double>(), 14.5);
+  EXPECT_DOUBLE_EQ(e["tracking_after_s"].get<double>(), -1.0);
+  EXPECT_DOUBLE_EQ(e["during_s"][1].get<double>(), 25.0);
+  EXPECT_DOUBLE_EQ(e["position_error_during_mean_m"].get<double>(), 5.5);
+  EXPECT_TRUE(e["position_error_after_mean_m"].is_null());
+  EXPECT_TRUE(j["events"][1]["recovered_after_s"].is_null());
+  EXPECT_EQ(j["nonfinite_estimates"].get<int>(), 3);
+}
+
+TEST(MetricsJsonTest, TimingCarriesMemorySamples) {
+  LocalizationMetrics m;
+  MemorySamples memory(60.0);
+  memory.Add({0.0, 100'000'000, 0});
+  memory.Add({60.0, 110'000'000, 4'000'000});
+  memory.Add({120.0, 130'000'000, 8'000'000});
+  const nlohmann::json t = nlohmann::json::parse(TimingJsonText(m, 100, 60, nullptr, &memory));
+  ASSERT_EQ(t["memory"]["samples"].size(), 3u);
+  EXPECT_DOUBLE_EQ(t["memory"]["samples"][2][1].get<double>(), 130.0);
+  EXPECT_DOUBLE_EQ(t["memory"]["rss_growth_second_half_mb"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(t["memory"]["unexplained_growth_second_half_mb"].get<double>(), 16.0);
+  EXPECT_FALSE(nlohmann::json::parse(TimingJsonText(m, 100, 60)).contains("memory"));
 }
 
 TEST(MetricsJsonTest, TimingCarriesWallAndCpuTimePerUpdate) {

@@ -173,6 +173,46 @@ anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.25}
   EXPECT_THROW(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nanneal: {gain: 2}\n"), InputError);
 }
 
+TEST(LocalizerConfigTest, RecoverySection) {
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").mcl.recovery.has_value());
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\nrecovery: {enabled: false}\n").mcl.recovery);
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {tracking: {}}
+noise: {beam: {max_beams: 40}}
+recovery:
+  particles: 7000
+  radius_m: 20
+  beam: {sigma_m: 0.5, log_likelihood_scale: 0.1}
+  anneal: {min_gain: 0.2, max_gain: 5, ess_fraction: 0.4}
+  max_spread_m: 0.6
+  max_updates: 30
+  retry_after_updates: 4
+)");
+  ASSERT_TRUE(c.mcl.recovery.has_value());
+  const KidnapRecovery& k = *c.mcl.recovery;
+  EXPECT_EQ(k.particles, 7000);
+  EXPECT_FALSE(k.region.has_value());
+  EXPECT_DOUBLE_EQ(k.radius_m.value_or(0), 20.0);
+  ASSERT_TRUE(k.beam.has_value());
+  EXPECT_DOUBLE_EQ(k.beam->sigma_m, 0.5);
+  EXPECT_EQ(k.beam->max_beams, 40);  // starts from noise.beam
+  EXPECT_TRUE(k.anneal.enabled);
+  EXPECT_DOUBLE_EQ(k.anneal.min_gain, 0.2);
+  EXPECT_DOUBLE_EQ(k.max_spread_m, 0.6);
+  EXPECT_EQ(k.max_updates, 30);
+  EXPECT_EQ(k.retry_after_updates, 4);
+  const char* head = "map: {build: {kind: mls}}\ninit: {tracking: {}}\n";
+  for (const char* bad : {"recovery: {particles: 0}\n", "recovery: {particles: 1.5}\n", "recovery: {radius_m: -3}\n",
+                          "recovery: {region: [0, 0, 1, 1], radius_m: 3}\n", "recovery: {region: [5, 0, 1, 1]}\n",
+                          "recovery: {max_updates: 0}\n", "recovery: {retry_after_updates: -1}\n",
+                          "recovery: {max_spread_m: 0}\n", "recovery: {anneal: {min_gain: 2, max_gain: 1}}\n",
+                          "recovery: {particle: 10}\n", "recovery: {beam: {sigma_m: -1}}\n"}) {
+    const InputError e = ParseError(std::string(head) + bad);
+    EXPECT_EQ(e.line(), 3) << bad << ": " << e.what();
+  }
+}
+
 TEST(LocalizerConfigTest, MapOfAnotherWorld) {
   // A world name resolves in <data>/worlds/; without `world:` the map is the scenario's own world's.
   const LocalizerConfig c = Parse("map: {build: {kind: mls, world: sym_hall}}\ninit: {tracking: {}}\n");

@@ -18,3 +18,6 @@ add_test(NAME sweep.slurm
          COMMAND bash ${SIMLOC_SWEEP_TESTS}/slurm_test.sh $<TARGET_FILE:simloc>
                  ${SIMLOC_SOURCE_DIR}/tests/data/sweeps/resume_small.yaml ${SIMLOC_SOURCE_DIR})
 set_tests_properties(sweep.slurm PROPERTIES LABELS "long;slurm" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME sweep.force
+         COMMAND bash ${SIMLOC_SWEEP_TESTS}/sweep_force_test.sh $<TARGET_FILE:simloc>)
+set_tests_properties(sweep.force PROPERTIES LABELS "sweep" TIMEOUT 900)
