@@ -16,7 +16,7 @@ controller:
 pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 events:
-  # Kidnap on the first lap's south edge (the robot near x = 28 at 120 s): put back 20 m, same heading.
+  # Kidnap on the first lap's south edge (the robot near x = 30 at 120 s): put back 22 m, same heading.
   - {at_s: 120, teleport: {x: 8.0, y: -27.0, yaw_deg: 0}}
   - {at_s: 600, duration_s: 30, laser_outage: {mode: dropouts}}
   - {at_s: 1200, duration_s: 20, laser_spurious: {fraction: 0.25, max_range_m: 2.0}}

@@ -97,7 +97,9 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   facts.nonfinite_estimates = nonfinite_estimates_;
   facts.memory_growth_second_half_mb = memory_.UnexplainedGrowthSecondHalfMb();
   std::vector<EventSpan> events;
-  for (const ScenarioEvent& e : scenario_.events) events.push_back({ScenarioEventKindName(e.kind), e.at_s, e.duration_s});
+  // Events at or after the run's end (a --duration shorter than the file's) never happened.
+  for (const ScenarioEvent& e : scenario_.events)
+    if (e.at_s < scenario_.duration_s) events.push_back({ScenarioEventKindName(e.kind), e.at_s, e.duration_s});
   const std::vector<EventMetrics> event_metrics =
       ComputeEventMetrics(events, metrics_, odometry_metrics, trajectories_.statuses, end_s);
   for (const EventMetrics& e : event_metrics) {

@@ -31,7 +31,8 @@ double RecoveredWithinS(const LocalizationMetrics& m, double after_s, double rad
 
 double LastEventEndS(const Scenario& scenario) {
   double end_s = 0.0;
-  for (const ScenarioEvent& e : scenario.events) end_s = std::max(end_s, e.at_s + e.duration_s);
+  for (const ScenarioEvent& e : scenario.events)
+    if (e.at_s < scenario.duration_s) end_s = std::max(end_s, e.at_s + e.duration_s);  // not past a --duration
   return end_s;
 }
 

@@ -10,3 +10,4 @@ simloc_add_scenario_test(faults_kidnap_campus_fast faults/kidnap_campus_fast.yam
 simloc_add_sweep_test(kidnap_office LONG)
 simloc_add_sweep_test(kidnap_campus LONG)
 simloc_add_scenario_test(soak_campus faults/soak_campus.yaml LONG)
+set_tests_properties(scenario.soak_campus PROPERTIES TIMEOUT 14400)
