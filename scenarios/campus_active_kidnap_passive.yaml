@@ -2,7 +2,7 @@
 # Kidnapped robot on the campus loop with the active tilt policy (docs/active.md): tracking with 1,000
 # particles, then at 60 s the robot is put down 25 m further along the loop's south edge (same heading); the
 # localizer is not told. scripts/experiments/active_kidnap.sh runs it active and passive and measures the time
-# to `tracking` again. This MCL has no global re-injection, so neither policy is expected to recover; the
+# to `tracking` again. It has no `recovery:` (global re-initialisation, scenarios/faults/kidnap_campus.yaml), so neither policy is expected to recover; the
 # expectations check only that the localizer notices (it says `lost`).
 name: campus_active_kidnap_passive
 world: campus
