@@ -163,7 +163,13 @@ bool MclLocalizer::StepRecovery(EstimateStatus status, double spread_m, int hypo
     const Eigen::Vector3d c = estimate_at_update_.T_world_base.translation();
     region = MapBounds{c.x() - *r.radius_m, c.y() - *r.radius_m, c.x() + *r.radius_m, c.y() + *r.radius_m};
   }
-  filter_.AddUniform(region, static_cast<std::size_t>(r.particles));
+  try {
+    filter_.AddUniform(region, static_cast<std::size_t>(r.particles));
+  } catch (const InputError&) {
+    // No drivable ground in the search region (a radius square off the map): no search now, retry later.
+    updates_since_recovery_ = 0;
+    return false;
+  }
   filter_.SetMaxParticles(static_cast<int>(filter_.particles().size()));
   filter_.SetAnneal(r.anneal);
   if (own_model_ && r.beam) model_ = std::make_unique<BeamModel>(map_, *r.beam);
