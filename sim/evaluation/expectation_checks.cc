@@ -31,7 +31,8 @@ double RecoveredWithinS(const LocalizationMetrics& m, double after_s, double rad
 
 double LastEventEndS(const Scenario& scenario) {
   double end_s = 0.0;
-  for (const ScenarioEvent& e : scenario.events) end_s = std::max(end_s, e.at_s + e.duration_s);
+  for (const ScenarioEvent& e : scenario.events)
+    if (e.at_s < scenario.duration_s) end_s = std::max(end_s, e.at_s + e.duration_s);  // not past a --duration
   return end_s;
 }
 
@@ -99,6 +100,11 @@ double ExpectationMetricValue(const std::string& metric, const LocalizationMetri
     if (!(facts.odometry_position_error_mean_m > 0)) return std::numeric_limits<double>::infinity();
     return m.position_error_mean_m / facts.odometry_position_error_mean_m;
   }
+  if (metric == "nonfinite_estimates") return facts.nonfinite_estimates;
+  if (metric == "memory_growth_second_half_mb")
+    return std::isnan(facts.memory_growth_second_half_mb) ? std::numeric_limits<double>::infinity()
+                                                           : facts.memory_growth_second_half_mb;
+  if (metric == "event_recovered_within_s") return never_is_inf(facts.event_recovered_after_s_max);
   throw InputError("", 0, metric, "unknown metric");
 }
 
