@@ -5,9 +5,11 @@
 # memory stays flat: the RSS growth of the second half beyond what the run records for its metrics (trajectories,
 # statuses, diagnostics, particle snapshots) stays under 32 MB (sim/evaluation/memory_samples.h; the samples
 # are in timing.json "memory"). ctest scenario.soak_campus (label long); docs/reliability.md, "Soak".
-# Walking people (scenarios/faults/people_*) go in as a top-level `people:` block beside `events:`.
+# The world is campus_people: the campus with its five walking people (worlds/campus_people.yaml), seen by the
+# laser and the camera and absent from the map; when one meets the robot it pushes it aside (person_contact_steps
+# in run.json).
 name: soak_campus
-world: campus
+world: campus_people
 robot: pioneer2at
 seed: 1
 duration_s: 3600

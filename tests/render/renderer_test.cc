@@ -413,6 +413,45 @@ TEST_F(RendererTest, NodeMeshesMoveWithTheirPoses) {
   renderer_->SetNodePoses({T_world_node});
   EXPECT_EQ(renderer_->Render(cam, T_world_camera).rgb, before.rgb);
   EXPECT_THROW(renderer_->SetNodePoses({}), std::invalid_argument);
+}
+
+// A movable mesh under a lamp, with the lamp light baked (the default): it is drawn where SetNodePoses puts it,
+// lamp-lit per pixel (a baked copy would stay at its first pose), and it is brighter near the lamp.
+TEST_F(RendererTest, MovableMeshUnderABakedLampFollowsItsPose) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.5f, 0.5f), -1, 0.9f, 0.1f});
+  scene.materials.push_back({Eigen::Vector3f(0.8f, 0.8f, 0.8f), -1, 1.0f, 0.0f});
+  scene.meshes.push_back(MakeBox({10.5f, 0.0f, 1.0f}, {0.5f, 50.0f, 50.0f}, 0));  // a wall 10 m ahead
+  RenderMesh mover = MakeBox({0.0f, 0.0f, 0.0f}, {0.25f, 0.25f, 0.25f}, 1);
+  mover.node = 0;
+  scene.meshes.push_back(mover);
+  Eigen::Isometry3d T_world_node = Eigen::Isometry3d::Identity();
+  T_world_node.translation() = Eigen::Vector3d(5.0, 0.0, 1.0);
+  scene.node_poses_world = {T_world_node};
+  renderer_->SetScene(scene);
+  Lighting light;
+  light.shadows = false;
+  light.haze_per_m = 0.0f;
+  light.ambient = Eigen::Vector3f(0.05f, 0.05f, 0.05f);
+  light.sun_direction_world = {0.0f, 0.0f, 1.0f};  // from below: the sun lights nothing the camera sees
+  PointLight lamp;
+  lamp.position_world_m = {4.0f, 0.0f, 1.0f};  // 0.75 m in front of the box's near face
+  lamp.direction_world = {1.0f, 0.0f, 0.0f};   // towards the box
+  lamp.range_m = 3.0f;
+  light.lights.push_back(lamp);
+  renderer_->SetLighting(light);
+  const CameraModel cam = TestCamera();
+  const Eigen::Isometry3d T_world_camera = CameraLookingAlongX({0, 0, 1});
+  const int centre = 60 * kWidth + 80;
+  const RenderOutput near_lamp = renderer_->Render(cam, T_world_camera);
+  EXPECT_NEAR(near_lamp.depth_m[centre], 4.75, 1e-3);
+  T_world_node.translation() = Eigen::Vector3d(7.0, 0.0, 1.0);  // 2.75 m from the lamp: dimmer
+  renderer_->SetNodePoses({T_world_node});
+  const RenderOutput far_from_lamp = renderer_->Render(cam, T_world_camera);
+  EXPECT_NEAR(far_from_lamp.depth_m[centre], 6.75, 1e-3);
+  EXPECT_GT(static_cast<int>(near_lamp.rgb[3 * centre]), static_cast<int>(far_from_lamp.rgb[3 * centre]) + 10);
+}
+
 // A box room (floor, a block, a smooth tilted strip) under two boxed lamps and the sun: with the lamps' diffuse
 // light baked into the lightmap, the colour matches per-pixel lamp shading within the lightmap's interpolation,
 // and the depth is the same to the bit.
