@@ -29,10 +29,18 @@ void ConvergedSwitch::ValidateOrThrow() const {
     throw InputError("", 0, "converged.max_spread_m", "must be a finite number > 0");
 }
 
+void FieldStart::ValidateOrThrow() const {
+  model.ValidateOrThrow();
+  if (!(max_spread_m > 0.0) || !std::isfinite(max_spread_m))
+    throw InputError("", 0, "field_start.max_spread_m", "must be a finite number > 0");
+  if (max_updates < 1) throw InputError("", 0, "field_start.max_updates", "must be >= 1");
+}
+
 void MclParams::ValidateOrThrow() const {
   filter.ValidateOrThrow();
   beam.ValidateOrThrow();
   if (converged) converged->ValidateOrThrow();
+  if (field_start) field_start->ValidateOrThrow();
   health.ValidateOrThrow();
   if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
   if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
@@ -56,6 +64,11 @@ MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& para
       filter_(map_, params.filter),
       health_(params.health) {
   params_.ValidateOrThrow();
+  if (!model_ && params_.field_start && params_.init == MclParams::InitMode::kGlobal) {
+    model_ = std::make_unique<LikelihoodFieldModel>(map_, params_.field_start->model);
+    own_model_ = true;
+    field_start_ = true;
+  }
   if (!model_) {
     model_ = std::make_unique<BeamModel>(map_, params_.beam);
     own_model_ = true;
@@ -110,6 +123,14 @@ void MclLocalizer::SetMeasurementModel(std::unique_ptr<MeasurementModel> model) 
   if (!model) return;
   model_ = std::move(model);
   own_model_ = false;
+  field_start_ = false;
+}
+
+void MclLocalizer::MaybeLeaveFieldStart(double spread_m) {
+  if (!field_start_ || !own_model_) return;
+  if (!(spread_m < params_.field_start->max_spread_m) && update_index_ < params_.field_start->max_updates) return;
+  model_ = std::make_unique<BeamModel>(map_, params_.beam);
+  field_start_ = false;
 }
 
 void MclLocalizer::MaybeSwitchToConvergedModel(double spread_m) {
@@ -235,6 +256,7 @@ void MclLocalizer::Update(const Eigen::Isometry3d& T_odom_now, const LaserScan* 
     if (beams.label[j] != BeamSet::kNoLabel) ++d.beams_per_class[beams.label[j]];
   // Decided after the update, with the model the next update uses; the decision (an active policy's gains)
   // goes into this update's diagnostics.
+  MaybeLeaveFieldStart(health.spread_m);
   MaybeSwitchToConvergedModel(health.spread_m);
   DecideSensing(w, clusters);
   policy_->AddDiagnostics(d);

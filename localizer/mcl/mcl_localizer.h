@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "localizer/models/beam_model.h"
+#include "localizer/models/likelihood_field_model.h"
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
 #include "localizer/filter/particle_filter.h"
@@ -32,6 +33,17 @@ struct ConvergedSwitch {
   void ValidateOrThrow() const;
 };
 
+// A global start on the likelihood-field model (likelihood_field_model.h): the first, wide-open updates weigh
+// the particles by their beams' endpoints in a distance field (one lookup per beam instead of a ray walk), until
+// the weighted x-y spread of the particles is below max_spread_m or max_updates updates have used it; then the
+// localizer switches (once) to the model of MclParams::beam (and later, by `converged`, to the sharp one).
+struct FieldStart {
+  LikelihoodFieldModelParams model;
+  double max_spread_m = 2.0;
+  int max_updates = 10;  // >= 1
+  void ValidateOrThrow() const;
+};
+
 struct MclParams {
   ParticleFilterParams filter;
   BeamModelParams beam;
@@ -47,6 +59,7 @@ struct MclParams {
   SensingRequest sensing;
 
   std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
+  std::optional<FieldStart> field_start;      // nullopt: the model of `beam` from the first update
   HealthParams health;  // PoseEstimate::status (estimate_health.h); an output only, never changes the estimate
 
   // kMotion: update when the odometry moved far enough (update_min_*), and on the first scan. kSweep: update
@@ -105,6 +118,7 @@ class MclLocalizer final : public Localizer {
   BeamFit FitAtEstimate(const BeamSet& beams) const;
   int CountHypotheses(std::span<const ParticleCluster> clusters) const;
   void MaybeSwitchToConvergedModel(double spread_m);
+  void MaybeLeaveFieldStart(double spread_m);
 
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
@@ -131,6 +145,7 @@ class MclLocalizer final : public Localizer {
   bool updated_once_ = false;
   bool own_model_ = false;        // model_ is the BeamModel built from params (only that one is switched)
   bool converged_model_ = false;  // the ConvergedSwitch happened
+  bool field_start_ = false;      // model_ is the FieldStart's likelihood-field model
   int update_index_ = 0;
   std::vector<UpdateDiagnostics> diagnostics_;
 };

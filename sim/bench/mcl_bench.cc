@@ -60,6 +60,14 @@ BeamModelParams MclBenchParams::DefaultGlobalModel() {
   return p;
 }
 
+LikelihoodFieldModelParams MclBenchParams::DefaultFieldModel() {
+  LikelihoodFieldModelParams p;
+  p.max_beams = 40;
+  p.sigma_m = 0.5;
+  p.log_likelihood_scale = 0.1;
+  return p;
+}
+
 void MclBenchParams::ValidateOrThrow() const {
   if (particles.empty() && global_particles.empty())
     throw InputError("<command line>", 0, "--particles", "give at least one particle count");
@@ -81,6 +89,12 @@ void MclBenchParams::ValidateOrThrow() const {
     throw InputError("<command line>", 0, "updates", "need 1 <= min_updates <= max_updates");
   if (poses < 1) throw InputError("<command line>", 0, "poses", "must be positive");
   global_model.ValidateOrThrow();
+  for (const std::string& m : global_models)
+    if (m != "beam" && m != "likelihood_field")
+      throw InputError("<command line>", 0, "--global-models", "unknown model '" + m + "' (beam, likelihood_field)");
+  if (!global_particles.empty() && global_models.empty())
+    throw InputError("<command line>", 0, "--global-models", "give at least one model for the global clouds");
+  field_model.ValidateOrThrow();
 }
 
 MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams& p,
@@ -118,7 +132,20 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
   result.global_poses = any_inside ? static_cast<int>(global_truths.size()) : 0;
   const ImuAttitude imu{true, 0.0, 0.0};
 
-  auto run_case = [&](const std::string& cloud, int n) {
+  // The distance field, built once (timed) when a global case uses it.
+  std::shared_ptr<const DistanceField> field;
+  const bool any_field = !p.global_particles.empty() &&
+                         std::find(p.global_models.begin(), p.global_models.end(), "likelihood_field") != p.global_models.end();
+  if (any_field) {
+    const double c0 = ProcessCpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    field = std::make_shared<const DistanceField>(DistanceField::FromMap(*map, p.field_model.field, p.threads));
+    result.field_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.field_build_cpu_s = ProcessCpuSeconds() - c0;
+    result.field_bytes = field->MemoryBytes();
+  }
+
+  auto run_case = [&](const std::string& cloud, int n, const std::string& model_name) {
     const bool global = cloud == "global";
     ParticleFilterParams fp;
     fp.num_particles = n;
@@ -129,7 +156,16 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
     if (!global) bp.max_beams = p.beams;
     bp.max_range_m = p.max_range_m;
     bp.threads = p.threads;
-    const BeamModel model(map, bp);
+    std::unique_ptr<MeasurementModel> model_ptr;
+    if (model_name == "likelihood_field") {
+      LikelihoodFieldModelParams fm = p.field_model;
+      fm.max_range_m = p.max_range_m;
+      fm.threads = p.threads;
+      model_ptr = std::make_unique<LikelihoodFieldModel>(field, fm);
+    } else {
+      model_ptr = std::make_unique<BeamModel>(map, bp);
+    }
+    const MeasurementModel& model = *model_ptr;
     ParticleFilter filter(map, fp);
     double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_total_ms = 0;
     std::vector<double> wall_ms, cpu_ms;
@@ -163,6 +199,7 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
     }
     MclBenchCase c;
     c.cloud = cloud;
+    c.model = model_name;
     c.particles = n;
     c.beams = beams_used;
     c.updates = updates;
@@ -175,15 +212,16 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
     const double rays = static_cast<double>(n) * beams_used;
     c.correct_rays_per_s = c.mean_ms > c.predict_ms ? rays / ((c.mean_ms - c.predict_ms) / 1000.0) : 0.0;
     for (const MclBenchCase& first : result.cases)
-      if (first.cloud == cloud) {
+      if (first.cloud == cloud && first.model == model_name) {
         c.time_per_particle_vs_first = (c.mean_ms / first.mean_ms) / (static_cast<double>(n) / first.particles);
         break;
       }
     result.cases.push_back(c);
     if (on_case) on_case(c);
   };
-  for (int n : p.particles) run_case("tracking", n);
-  for (int n : p.global_particles) run_case("global", n);
+  for (int n : p.particles) run_case("tracking", n, "beam");
+  for (const std::string& m : p.global_models)
+    for (int n : p.global_particles) run_case("global", n, m);
   result.load = meter.Finish();
   return result;
 }

@@ -16,6 +16,7 @@
 
 #include "localizer/map/map.h"
 #include "localizer/models/beam_model.h"
+#include "localizer/models/likelihood_field_model.h"
 #include "sim/bench/machine_load.h"
 
 namespace simloc::sim {
@@ -33,7 +34,11 @@ struct MclBenchParams {
   std::vector<int> global_particles = {100000, 500000};
   MapBounds global_region{-60, -40, 60, 40};
   BeamModelParams global_model = DefaultGlobalModel();
-  int threads = 1;                                                 // of the beam model; > 0
+  // The models the global clouds are weighed with, each over every global_particles: "beam" (global_model) and
+  // "likelihood_field" (field_model: the endpoint model of a FieldStart, same sigma, scale and budget).
+  std::vector<std::string> global_models = {"beam", "likelihood_field"};
+  LikelihoodFieldModelParams field_model = DefaultFieldModel();
+  int threads = 1;                                                 // of the models; > 0
   Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();  // the robot's laser at tilt 0
   double max_range_m = 40.0;
   double seconds_per_size = 2.0;  // time budget per case, between min_updates and max_updates
@@ -45,10 +50,13 @@ struct MclBenchParams {
 
   // campus_global's beam model: sigma 0.5 m, log-likelihood x 0.1, 40 beams.
   static BeamModelParams DefaultGlobalModel();
+  // campus_global_field's start model: sigma 0.5 m, log-likelihood x 0.1, 40 beams, field 0.2 m / 2 m.
+  static LikelihoodFieldModelParams DefaultFieldModel();
 };
 
 struct MclBenchCase {
   std::string cloud;  // "tracking" or "global"
+  std::string model = "beam";  // "beam" or "likelihood_field"
   int particles = 0;
   int beams = 0;  // beams weighed per update (the budget, or fewer when the scan has fewer)
   int updates = 0;
@@ -65,6 +73,9 @@ struct MclBenchResult {
   int poses = 0;         // drivable true poses found
   int global_poses = 0;  // of them inside the global region (the global cases' truths)
   std::vector<MclBenchCase> cases;  // tracking cases in the order of params.particles, then the global ones
+  double field_build_s = 0.0;      // wall time of the distance field's build (0 when not used)
+  double field_build_cpu_s = 0.0;  // its process CPU time
+  std::size_t field_bytes = 0;     // its memory
   MachineLoad load;
 };
 

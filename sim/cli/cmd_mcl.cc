@@ -39,6 +39,7 @@ struct BenchMclOptions {
   double tracking_sigma_m = 0.1;
   double tracking_sigma_yaw_deg = 1.5;
   std::vector<double> global_region = {-60, -40, 60, 40};
+  std::vector<std::string> global_models = {"beam", "likelihood_field"};
   int threads = 0;
   double seconds_per_size = 2.0;
   bool json = false;
@@ -54,6 +55,8 @@ void BenchMcl(const BenchMclOptions& o) {
   params.beams = o.beams;
   params.scan_beams = o.scan_beams;
   params.global_model.max_beams = o.global_beams;
+  params.field_model.max_beams = o.global_beams;
+  params.global_models = o.global_models;
   params.tracking_sigma_xy_m = o.tracking_sigma_m;
   params.tracking_sigma_yaw_rad = o.tracking_sigma_yaw_deg * 3.14159265358979323846 / 180.0;
   if (o.global_region.size() != 4) throw InputError("<command line>", 0, "--global-region", "give min_x min_y max_x max_y");
@@ -101,22 +104,25 @@ void BenchMcl(const BenchMclOptions& o) {
       verdict = idle_ms <= 7.0 ? "  [target <= 7 ms: met on idle cores]" : "  [target <= 7 ms: MISSED on idle cores]";
     if (c.cloud == "global" && c.particles == 500000)
       verdict = idle_ms <= 1000.0 ? "  [target <= 1 s: met on idle cores]" : "  [target <= 1 s: MISSED on idle cores]";
-    std::printf("  %-8s %7d particles x %3d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
+    std::printf("  %-8s %-16s %7d particles x %3d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
                 "%.2f), CPU median %9.2f ms (mean %.2f; %.2f ms on %d idle cores), %6.2f M rays/s in the correction, "
                 "time per particle x%.2f of the first, %d updates%s\n",
-                c.cloud.c_str(), c.particles, c.beams, c.median_ms, c.mean_ms, c.max_ms, c.predict_ms, c.cpu_median_ms,
+                c.cloud.c_str(), c.model.c_str(), c.particles, c.beams, c.median_ms, c.mean_ms, c.max_ms, c.predict_ms, c.cpu_median_ms,
                 c.cpu_ms, idle_ms, params.threads, c.correct_rays_per_s / 1e6, c.time_per_particle_vs_first, c.updates,
                 verdict);
     std::fflush(stdout);
   };
   const sim::MclBenchResult r = sim::RunMclBench(map, params, print_case);
   if (!o.json) {
+    if (r.field_bytes > 0)
+      std::printf("  distance field of the likelihood-field model: built in %.2f s wall, %.2f s CPU, %.1f MB\n",
+                  r.field_build_s, r.field_build_cpu_s, r.field_bytes / 1e6);
     std::printf("%s\n", MachineLoadLine(r.load).c_str());
     return;
   }
   nlohmann::json results = nlohmann::json::array();
   for (const sim::MclBenchCase& c : r.cases)
-    results.push_back({{"cloud", c.cloud}, {"particles", c.particles}, {"beams", c.beams}, {"updates", c.updates},
+    results.push_back({{"cloud", c.cloud}, {"model", c.model}, {"particles", c.particles}, {"beams", c.beams}, {"updates", c.updates},
                        {"median_ms_per_update", c.median_ms}, {"ms_per_update", c.mean_ms},
                        {"max_ms_per_update", c.max_ms}, {"cpu_ms_per_update", c.cpu_ms},
                        {"cpu_median_ms_per_update", c.cpu_median_ms},
@@ -126,7 +132,9 @@ void BenchMcl(const BenchMclOptions& o) {
   nlohmann::json j = {{"map", map_name},       {"map_load_or_build_s", load_s}, {"threads", params.threads},
                       {"scan_beams", o.scan_beams}, {"robot", robot.name},
                       {"tracking_sigma_m", o.tracking_sigma_m}, {"tracking_sigma_yaw_deg", o.tracking_sigma_yaw_deg},
-                      {"global_region", o.global_region},           {"results", results}};
+                      {"global_region", o.global_region},           {"results", results},
+                      {"field_build_s", r.field_build_s}, {"field_build_cpu_s", r.field_build_cpu_s},
+                      {"field_bytes", r.field_bytes}};
   AddMachineLoadJson(j, r.load);
   std::cout << j.dump(2) << "\n";
 }
@@ -152,6 +160,9 @@ void RegisterMclCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ctx*/
       ->capture_default_str();
   cmd->add_option("--global-region", opts->global_region, "region of the global cloud: min_x min_y max_x max_y [m]")
       ->expected(4)
+      ->capture_default_str();
+  cmd->add_option("--global-models", opts->global_models,
+                  "models of the global clouds: beam (campus_global's), likelihood_field (campus_global_field's start)")
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--seconds", opts->seconds_per_size, "time budget per particle count [s]")->capture_default_str();

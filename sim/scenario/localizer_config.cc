@@ -333,8 +333,29 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     cv->Finish();
     p.converged = sw;
   }
+  if (auto fs = section.OptionalChild("field_start")) {
+    // The likelihood-field model for the first updates of a global start (MclParams::field_start).
+    if (p.init != MclParams::InitMode::kGlobal) fs->FailHere("field_start needs `init: {global: ...}`");
+    FieldStart f;
+    LikelihoodFieldModelParams& m = f.model;
+    f.max_spread_m = fs->GetPositive("max_spread_m", f.max_spread_m);
+    f.max_updates = fs->Get<int>("max_updates", f.max_updates);
+    m.sigma_m = fs->GetPositive("sigma_m", m.sigma_m);
+    m.alpha_hit = fs->GetNonNegative("alpha_hit", m.alpha_hit);
+    m.alpha_rand = fs->GetPositive("alpha_rand", m.alpha_rand);
+    m.max_beams = fs->Get<int>("max_beams", m.max_beams);
+    m.max_range_m = fs->GetPositive("max_range_m", m.max_range_m);
+    m.min_range_m = fs->GetNonNegative("min_range_m", m.min_range_m);
+    m.log_likelihood_scale = fs->GetPositive("log_likelihood_scale", m.log_likelihood_scale);
+    m.field.resolution_m = fs->GetPositive("resolution_m", m.field.resolution_m);
+    m.field.truncation_m = fs->GetPositive("truncation_m", m.field.truncation_m);
+    ValidateAt(*fs, [&] { f.ValidateOrThrow(); });
+    fs->Finish();
+    p.field_start = f;
+  }
   p.beam.threads = section.Get<int>("threads", 0);
   if (p.converged) p.converged->beam.threads = p.beam.threads;
+  if (p.field_start) p.field_start->model.threads = p.beam.threads;
   section.Finish();
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");

@@ -157,6 +157,44 @@ threads: 1
   EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.converged.has_value());
 }
 
+TEST(LocalizerConfigTest, FieldStartSection) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {global: {}}
+field_start: {max_spread_m: 3, max_updates: 4, sigma_m: 0.4, max_beams: 30, log_likelihood_scale: 0.2,
+              resolution_m: 0.25, truncation_m: 1.5}
+threads: 1
+)");
+  ASSERT_TRUE(c.mcl.field_start.has_value());
+  EXPECT_DOUBLE_EQ(c.mcl.field_start->max_spread_m, 3.0);
+  EXPECT_EQ(c.mcl.field_start->max_updates, 4);
+  EXPECT_DOUBLE_EQ(c.mcl.field_start->model.sigma_m, 0.4);
+  EXPECT_EQ(c.mcl.field_start->model.max_beams, 30);
+  EXPECT_DOUBLE_EQ(c.mcl.field_start->model.log_likelihood_scale, 0.2);
+  EXPECT_DOUBLE_EQ(c.mcl.field_start->model.field.resolution_m, 0.25);
+  EXPECT_DOUBLE_EQ(c.mcl.field_start->model.field.truncation_m, 1.5);
+  EXPECT_EQ(c.mcl.field_start->model.threads, 1);
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.field_start.has_value());
+  struct Case {
+    std::string yaml, key_part;
+    int line;
+  };
+  const Case cases[] = {
+      {"map: {build: {kind: mls}}\ninit: {tracking: {}}\nfield_start: {}\n", "field_start", 3},
+      {"map: {build: {kind: mls}}\ninit: {global: {}}\nfield_start: {max_updates: 0}\n", "max_updates", 3},
+      {"map: {build: {kind: mls}}\ninit: {global: {}}\nfield_start: {sigma_m: 0}\n", "sigma_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {global: {}}\nfield_start: {alpha_rand: 0}\n", "alpha_rand", 3},
+      {"map: {build: {kind: mls}}\ninit: {global: {}}\nfield_start: {resolution_m: 0.2, truncation_m: 0.1}\n",
+       "truncation_m", 3},
+      {"map: {build: {kind: mls}}\ninit: {global: {}}\nfield_start: {spread: 1}\n", "spread", 3},
+  };
+  for (const Case& k : cases) {
+    const InputError e = ParseError(k.yaml);
+    EXPECT_EQ(e.line(), k.line) << k.yaml << e.what();
+    EXPECT_NE(e.key().find(k.key_part), std::string::npos) << k.yaml << " -> " << e.what();
+  }
+}
+
 TEST(LocalizerConfigTest, AnnealSection) {
   EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.filter.anneal.enabled);
   const LocalizerConfig c = Parse(R"(

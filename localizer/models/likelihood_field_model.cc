@@ -1,0 +1,190 @@
+// Likelihood-field (endpoint) model on a 3-D distance field (see likelihood_field_model.h).
+#include "localizer/models/likelihood_field_model.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "localizer/common/input_error.h"
+#include "localizer/models/beam_model.h"
+
+namespace simloc {
+
+void LikelihoodFieldModelParams::ValidateOrThrow() const {
+  field.ValidateOrThrow();
+  auto fail = [](const char* key, const std::string& why) { throw InputError("", 0, key, why); };
+  if (!(sigma_m > 0.0) || !std::isfinite(sigma_m)) fail("sigma_m", "must be a finite number > 0");
+  if (!(alpha_hit >= 0.0) || !std::isfinite(alpha_hit)) fail("alpha_hit", "must be a finite number >= 0");
+  if (!(alpha_rand > 0.0) || !std::isfinite(alpha_rand))
+    fail("alpha_rand", "must be a finite number > 0, or one bad beam vetoes a correct particle");
+  if (max_beams < 0) fail("max_beams", "must be >= 0");
+  if (!(max_range_m > 0.0) || !std::isfinite(max_range_m)) fail("max_range_m", "must be a finite number > 0");
+  if (!(min_range_m >= 0.0) || min_range_m >= max_range_m) fail("min_range_m", "must be in [0, max_range_m)");
+  if (!(log_likelihood_scale > 0.0) || !std::isfinite(log_likelihood_scale))
+    fail("log_likelihood_scale", "must be a finite number > 0");
+}
+
+double EndpointLogLikelihood(const LikelihoodFieldModelParams& p, double distance_m, double z_max_m) {
+  const double hit = p.alpha_hit / (p.sigma_m * std::sqrt(2 * std::numbers::pi)) *
+                     std::exp(-0.5 * distance_m * distance_m / (p.sigma_m * p.sigma_m));
+  return std::log(hit + p.alpha_rand / z_max_m);
+}
+
+LikelihoodFieldModel::LikelihoodFieldModel(std::shared_ptr<const Map> map, const LikelihoodFieldModelParams& params)
+    : params_(params) {
+  params_.ValidateOrThrow();
+  if (!map) throw std::invalid_argument("LikelihoodFieldModel: map must not be null");
+  field_ = std::make_shared<const DistanceField>(DistanceField::FromMap(*map, params_.field, params_.threads));
+}
+
+LikelihoodFieldModel::LikelihoodFieldModel(std::shared_ptr<const DistanceField> field,
+                                           const LikelihoodFieldModelParams& params)
+    : field_(std::move(field)), params_(params) {
+  params_.ValidateOrThrow();
+  if (!field_) throw std::invalid_argument("LikelihoodFieldModel: field must not be null");
+}
+
+double LikelihoodFieldModel::ZMax(const BeamSet& beams) const { return std::min(params_.max_range_m, beams.max_range_m); }
+
+bool LikelihoodFieldModel::Scored(const BeamSet& beams, std::size_t j) const {
+  const float r = beams.range_m[j];
+  return !beams.no_return[j] && std::isfinite(r) && r >= params_.min_range_m && r < ZMax(beams);
+}
+
+BeamSet LikelihoodFieldModel::SelectBeams(std::span<const LaserScan> scans) const {
+  // Only returns within [min_range_m, max_range_m) can be scored; the budget is spread evenly over them, over
+  // the concatenation of the scans.
+  const std::vector<int> first = FirstBeamOfScans(scans);
+  double z_max = params_.max_range_m;
+  for (const LaserScan& scan : scans) z_max = std::min(z_max, static_cast<double>(scan.max_range_m));
+  std::vector<int> candidates;
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    const LaserScan& scan = scans[s];
+    for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
+      const uint8_t flag = b < scan.max_range.size() ? scan.max_range[b] : LaserScan::kBeamHit;
+      const float r = scan.ranges_m[b];
+      if (flag == LaserScan::kBeamHit && r >= params_.min_range_m && r < z_max)
+        candidates.push_back(first[s] + static_cast<int>(b));
+    }
+  }
+  std::vector<int> used;
+  for (int c : simloc::SelectBeams(static_cast<int>(candidates.size()), params_.max_beams))
+    used.push_back(candidates[c]);
+  return BeamSetFromScans(scans, used);
+}
+
+namespace {
+
+// The per-code log-likelihoods (scaled) of one update, and each scored beam's endpoint in its laser frame.
+struct Prepared {
+  std::array<double, 256> log_likelihood{};
+  std::vector<int> beam;            // scored beams
+  std::vector<Eigen::Vector3f> endpoint_laser_m;  // direction_laser * range, per scored beam
+};
+
+}  // namespace
+
+void LikelihoodFieldModel::PredictRanges(const BeamSet& beams, const ParticleSet& particles,
+                                         std::span<float> predicted_m_out) const {
+  const std::size_t k = beams.size(), n = particles.size();
+  if (predicted_m_out.size() != n * k)
+    throw std::invalid_argument("LikelihoodFieldModel::PredictRanges: one output per particle and beam");
+  const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Isometry3d T_world_base = particles.T_world_base(p);
+    // The arithmetic of the fused path (LogLikelihoods), so both read the same voxels.
+    int scan = -1;
+    Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
+    Eigen::Vector3f t = Eigen::Vector3f::Zero();
+    for (std::size_t j = 0; j < k; ++j) {
+      float& out = predicted_m_out[p * k + j];
+      if (!Scored(beams, j)) {
+        out = 0.0f;
+        continue;
+      }
+      if (beams.scan[j] != scan) {
+        scan = beams.scan[j];
+        const Eigen::Isometry3d T_world_laser = T_world_base * beams.T_base_laser[scan];
+        R = T_world_laser.linear().cast<float>();
+        t = T_world_laser.translation().cast<float>();
+      }
+      const Eigen::Vector3f e =
+          R * (beams.direction_laser[j] * static_cast<double>(beams.range_m[j])).cast<float>() + t;
+      out = static_cast<float>(field_->Decode(field_->CodeAt(e.x(), e.y(), e.z())));
+    }
+  }
+}
+
+void LikelihoodFieldModel::ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
+                                      std::span<double> beam_log_likelihood_out) const {
+  const std::size_t k = beams.size();
+  if (predicted_m.size() != beam_log_likelihood_out.size() || (k > 0 && predicted_m.size() % k != 0) ||
+      (k == 0 && !predicted_m.empty()))
+    throw std::invalid_argument("LikelihoodFieldModel::ScoreBeams: one block of beams.size() values per pose");
+  const double z_max = ZMax(beams);
+  for (std::size_t i = 0; i < predicted_m.size(); ++i) {
+    const std::size_t j = i % k;
+    beam_log_likelihood_out[i] =
+        Scored(beams, j) ? params_.log_likelihood_scale * EndpointLogLikelihood(params_, predicted_m[i], z_max) : 0.0;
+  }
+}
+
+BeamFit LikelihoodFieldModel::Fit(const BeamSet& beams, std::span<const float> predicted_m) const {
+  BeamFit fit;
+  if (predicted_m.size() != beams.size()) throw std::invalid_argument("LikelihoodFieldModel::Fit: one value per beam");
+  const double z_max = ZMax(beams);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < beams.size(); ++j) {
+    if (!Scored(beams, j)) continue;
+    sum += EndpointLogLikelihood(params_, predicted_m[j], z_max);
+    ++fit.beams;
+  }
+  if (fit.beams > 0) fit.mean_log_likelihood = sum / fit.beams;
+  return fit;
+}
+
+void LikelihoodFieldModel::LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,
+                                          std::span<double> log_likelihood_out) const {
+  const std::size_t n = particles.size();
+  if (log_likelihood_out.size() != n)
+    throw std::invalid_argument("LikelihoodFieldModel::LogLikelihoods: one output per particle");
+  Prepared prep;
+  const double z_max = ZMax(beams);
+  for (int c = 0; c < 256; ++c)
+    prep.log_likelihood[c] =
+        params_.log_likelihood_scale * EndpointLogLikelihood(params_, field_->Decode(static_cast<uint8_t>(c)), z_max);
+  for (std::size_t j = 0; j < beams.size(); ++j) {
+    if (!Scored(beams, j)) continue;
+    prep.beam.push_back(static_cast<int>(j));
+    prep.endpoint_laser_m.push_back((beams.direction_laser[j] * static_cast<double>(beams.range_m[j])).cast<float>());
+  }
+  const std::size_t k = prep.beam.size();
+  const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+  const DistanceField& field = *field_;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Isometry3d T_world_base = particles.T_world_base(p);
+    int scan = -1;
+    Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
+    Eigen::Vector3f t = Eigen::Vector3f::Zero();
+    double sum = 0.0;
+    for (std::size_t b = 0; b < k; ++b) {
+      const int j = prep.beam[b];
+      if (beams.scan[j] != scan) {
+        scan = beams.scan[j];
+        const Eigen::Isometry3d T_world_laser = T_world_base * beams.T_base_laser[scan];
+        R = T_world_laser.linear().cast<float>();
+        t = T_world_laser.translation().cast<float>();
+      }
+      const Eigen::Vector3f e = R * prep.endpoint_laser_m[b] + t;
+      sum += prep.log_likelihood[field.CodeAt(e.x(), e.y(), e.z())];
+    }
+    log_likelihood_out[p] = sum;
+  }
+}
+
+}  // namespace simloc
