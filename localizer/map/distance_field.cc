@@ -106,22 +106,36 @@ DistanceField DistanceField::FromOccupancy(const Eigen::Vector3d& origin_m, int 
   // (A free voxel's distance is the centres' distance less half a voxel, so the cap is half a voxel farther.)
   const int t_vox = static_cast<int>(std::ceil(truncation_m / resolution_m + 0.5));
   const auto cap = static_cast<uint16_t>(t_vox * t_vox + 1);
-  std::vector<uint16_t> sq(n);
-  for (std::size_t c = 0; c < n; ++c) sq[c] = occupied[c] ? 0 : cap;
+  // Two transforms: free voxels get the distance to the nearest occupied one, occupied voxels the distance to
+  // the nearest free one (so an endpoint deep inside a building or the ground scores as far from the surface
+  // as it is, instead of as on it).
   const std::size_t sx = 1, sy = nx, sz = static_cast<std::size_t>(nx) * ny;
-  TransformAxis(sq, nx, static_cast<std::size_t>(ny) * nz, sx, [&](std::size_t l) { return l * sy; }, cap, threads);
-  TransformAxis(sq, ny, static_cast<std::size_t>(nx) * nz, sy,
-                [&](std::size_t l) { return (l / nx) * sz + (l % nx); }, cap, threads);
-  TransformAxis(sq, nz, static_cast<std::size_t>(nx) * ny, sz, [&](std::size_t l) { return l; }, cap, threads);
+  auto transform = [&](std::vector<uint16_t>& sq) {
+    TransformAxis(sq, nx, static_cast<std::size_t>(ny) * nz, sx, [&](std::size_t l) { return l * sy; }, cap, threads);
+    TransformAxis(sq, ny, static_cast<std::size_t>(nx) * nz, sy,
+                  [&](std::size_t l) { return (l / nx) * sz + (l % nx); }, cap, threads);
+    TransformAxis(sq, nz, static_cast<std::size_t>(nx) * ny, sz, [&](std::size_t l) { return l; }, cap, threads);
+  };
+  std::vector<uint16_t> sq(n), sq_inside(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    sq[c] = occupied[c] ? 0 : cap;
+    sq_inside[c] = occupied[c] ? cap : 0;
+  }
+  transform(sq);
+  transform(sq_inside);
+  for (std::size_t c = 0; c < n; ++c)
+    if (occupied[c]) sq[c] = sq_inside[c];
+  sq_inside = {};
 
   // 256 codes: code = round(255 * distance / truncation), 255 at and beyond the truncation. The distance of a
-  // free voxel is from its centre to the nearest occupied voxel's face: the centres' distance minus half a
-  // voxel (exact along an axis), so endpoints on a face read about the same on either side of it instead of
-  // 0 inside and a whole voxel outside (which pulls a pose half a voxel into the surfaces). Squared distances
+  // voxel is from its centre to the nearest face between an occupied and a free voxel: the centres' distance
+  // minus half a voxel (exact along an axis), so both voxels at a face read half a voxel, and endpoints on a
+  // face score the same on either side of it (0 inside and a whole voxel outside would pull a pose half a
+  // voxel into the surfaces). Squared distances
   // are integers below the cap, so a table over them does the sqrt once per value.
   std::vector<uint8_t> code_of(cap + 1);
   for (int s = 0; s <= cap; ++s) {
-    const double d_m = s == 0 ? 0.0 : (std::sqrt(static_cast<double>(s)) - 0.5) * resolution_m;
+    const double d_m = s == 0 ? 0.0 : (std::sqrt(static_cast<double>(s)) - 0.5) * resolution_m;  // s > 0 always
     code_of[s] = d_m >= truncation_m ? 255 : static_cast<uint8_t>(std::lround(255.0 * d_m / truncation_m));
   }
   field.codes_.resize(n);

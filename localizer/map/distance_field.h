@@ -1,10 +1,12 @@
 // DistanceField: a truncated 3-D Euclidean distance field of a map's surfaces, for the likelihood-field
 // (endpoint) measurement model: the distance from any point to the nearest occupied voxel of a voxelisation of
 // the map (an MLS map's patch intervals, an elevation map's columns), found by one lookup. Voxels are cubes of
-// resolution_m; a free voxel holds the distance from its centre to the nearest occupied voxel's face (the exact
-// distance between voxel centres, by Felzenszwalb-Huttenlocher's separable squared distance transform along x,
-// then y, then z, minus half a voxel), an occupied one 0, up to truncation_m, stored as 8 bits (truncation_m /
-// 255 per step); farther points, and points outside the field's box, read truncation_m. Built once per map in memory
+// resolution_m; a free voxel holds the distance from its centre to the nearest occupied voxel's face, an
+// occupied voxel the distance to the nearest free voxel's face (unsigned: an endpoint deep inside a building
+// is as far from the surface as it is), each the exact distance between voxel centres (Felzenszwalb-
+// Huttenlocher's separable squared distance transform along x, then y, then z) minus half a voxel, up to
+// truncation_m, stored as 8 bits (truncation_m / 255 per step); farther points, and points outside the
+// field's box, read truncation_m. Built once per map in memory
 // (the campus at 0.2 m: 975 x 730 x ~100 voxels, one byte each); immutable after construction.
 #pragma once
 
@@ -37,7 +39,7 @@ class DistanceField {
   // empty map, or a field above params.max_voxels.
   static DistanceField FromMap(const Map& map, const DistanceFieldParams& params, int threads = 0);
 
-  // The stored code of the voxel containing (x, y, z) [m, world]: 0 = occupied, 255 = truncation_m or farther,
+  // The stored code of the voxel containing (x, y, z) [m, world]: 0 = distance 0, 255 = truncation_m or farther,
   // and outside the box.
   uint8_t CodeAt(float x_m, float y_m, float z_m) const {
     const float fi = (x_m - origin_f_[0]) * inv_resolution_, fj = (y_m - origin_f_[1]) * inv_resolution_,

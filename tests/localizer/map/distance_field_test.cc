@@ -17,17 +17,18 @@
 namespace simloc {
 namespace {
 
-// The exact distance from voxel centre (i, j, k) to the nearest occupied voxel centre [m], less half a voxel for
-// a free voxel (to the occupied voxel's face), capped at truncation.
+// The exact distance from voxel centre (i, j, k) to the nearest voxel centre of the other kind (occupied for a
+// free voxel, free for an occupied one) [m], less half a voxel (to that voxel's face), capped at truncation.
 double BruteForce(const std::vector<uint8_t>& occupied, int nx, int ny, int nz, double res, double truncation, int i,
                   int j, int k) {
+  const bool inside = occupied[(static_cast<std::size_t>(k) * ny + j) * nx + i] != 0;
   double best = std::numeric_limits<double>::infinity();
   for (int c = 0; c < nz; ++c)
     for (int b = 0; b < ny; ++b)
       for (int a = 0; a < nx; ++a)
-        if (occupied[(static_cast<std::size_t>(c) * ny + b) * nx + a])
+        if ((occupied[(static_cast<std::size_t>(c) * ny + b) * nx + a] != 0) != inside)
           best = std::min(best, res * std::sqrt(double((a - i) * (a - i) + (b - j) * (b - j) + (c - k) * (c - k))));
-  return std::min(best > 0 ? best - 0.5 * res : 0.0, truncation);
+  return std::min(best - 0.5 * res, truncation);
 }
 
 TEST(DistanceFieldTest, EqualsBruteForceOnRandomOccupancy) {
@@ -56,9 +57,11 @@ TEST(DistanceFieldTest, EqualsBruteForceOnRandomOccupancy) {
 }
 
 TEST(DistanceFieldTest, OutsideTheBoxReadsTheTruncation) {
-  std::vector<uint8_t> occupied(4 * 4 * 4, 1);
+  std::vector<uint8_t> occupied(4 * 4 * 4, 0);
+  occupied[(1 * 4 + 1) * 4 + 1] = 1;
   const DistanceField field = DistanceField::FromOccupancy(Eigen::Vector3d::Zero(), 4, 4, 4, 0.5, 1.0, occupied);
-  EXPECT_EQ(field.DistanceAt({1.0, 1.0, 1.0}), 0.0);
+  EXPECT_NEAR(field.DistanceAt({0.75, 0.75, 0.75}), 0.25, 0.003);  // inside: half a voxel to the free face
+  EXPECT_NEAR(field.DistanceAt({1.25, 0.75, 0.75}), 0.25, 0.003);  // its free neighbour: the same
   EXPECT_EQ(field.DistanceAt({-0.1, 1.0, 1.0}), 1.0);
   EXPECT_EQ(field.DistanceAt({1.0, 2.01, 1.0}), 1.0);
   EXPECT_EQ(field.DistanceAt({1.0, 1.0, std::numeric_limits<double>::quiet_NaN()}), 1.0);
@@ -93,9 +96,9 @@ TEST(DistanceFieldTest, MlsWallAndGroundAtTheirPlaces) {
   // In front of and behind the wall at 1.25 m height: the wall (x in [2.0, 2.2)) is nearer than the ground.
   EXPECT_NEAR(field.DistanceAt({1.55, 2.05, 1.25}), 0.45, tol);
   EXPECT_NEAR(field.DistanceAt({2.75, 2.05, 1.25}), 0.55, tol);
-  // Inside the wall and on the ground: 0.
-  EXPECT_EQ(field.DistanceAt({2.1, 1.0, 1.0}), 0.0);
-  EXPECT_EQ(field.DistanceAt({1.0, 1.0, 0.01}), 0.0);
+  // Inside the 2-voxel wall and in the ground's voxel: half a voxel to the nearest free face.
+  EXPECT_NEAR(field.DistanceAt({2.1, 1.0, 1.0}), 0.05, tol);
+  EXPECT_NEAR(field.DistanceAt({1.0, 1.0, 0.01}), 0.05, tol);
   // 1 m above the wall's top voxel; and far from everything: the truncation.
   EXPECT_NEAR(field.DistanceAt({2.15, 1.05, 3.05}), 0.95, tol);
   EXPECT_EQ(field.DistanceAt({0.35, 1.05, 3.05}), 1.5);
@@ -115,7 +118,7 @@ TEST(DistanceFieldTest, ElevationColumnsAreSolidBelowTheirTop) {
   const DistanceField field = DistanceField::FromMap(map, p);
   // The field starts 2 voxels under the lowest top (z0 = 0.6); the ground's top voxel is [1.0, 1.2).
   EXPECT_NEAR(field.DistanceAt({0.3, 0.3, 1.9}), 0.7, 0.02);
-  EXPECT_EQ(field.DistanceAt({0.3, 0.3, 0.7}), 0.0);          // inside a column
+  EXPECT_NEAR(field.DistanceAt({0.3, 0.3, 0.7}), 0.5, 0.02);  // inside a column, 3 voxels under its free voxel
   EXPECT_NEAR(field.DistanceAt({1.5, 1.1, 2.5}), 0.3, 0.02);  // beside the post, 1.4 m above the ground
 }
 

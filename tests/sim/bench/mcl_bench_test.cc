@@ -9,6 +9,7 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/map/mls_map.h"
 #include "tests/localizer/test_support/mcl_test_map.h"
 
 namespace simloc::sim {
@@ -18,6 +19,7 @@ MclBenchParams TinyParams() {
   MclBenchParams p;
   p.particles = {20, 40};
   p.global_particles = {30};
+  p.global_models = {"beam"};  // the box map is no MLS map: no distance field
   p.beams = 11;
   p.scan_beams = 31;
   p.threads = 1;
@@ -52,6 +54,32 @@ TEST(MclBenchTest, OneCasePerParticleCountWithItsUpdates) {
   EXPECT_GE(r.load.load_average_1min, 0.0);
 }
 
+TEST(MclBenchTest, GlobalCasesPerModel) {
+  // A 6 x 5 m MLS room at 0.1 m: floor, 2 m walls.
+  MapGrid grid;
+  grid.cell_m = 0.1;
+  grid.cols = 60;
+  grid.rows = 50;
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.cols; ++i) {
+      const bool wall = i < 2 || j < 2 || i >= 58 || j >= 48 || (i >= 20 && i < 24 && j < 30);
+      cells[grid.Index(i, j)] = {wall ? MlsPatch{2.0f, 2.0f, 0.0f} : MlsPatch{0.0f, 0.0f, 0.0f}};
+    }
+  auto map = std::make_shared<const MlsMap>(MlsMap::FromCells(grid, MlsMapParams{}, cells));
+  MclBenchParams p = TinyParams();
+  p.particles = {20};
+  p.global_models = {"beam", "likelihood_field"};
+  const MclBenchResult r = RunMclBench(map, p);
+  ASSERT_EQ(r.cases.size(), 3u);
+  EXPECT_EQ(r.cases[1].model, "beam");
+  EXPECT_EQ(r.cases[2].model, "likelihood_field");
+  EXPECT_EQ(r.cases[2].cloud, "global");
+  EXPECT_EQ(r.cases[2].updates, 2);
+  EXPECT_GT(r.cases[2].beams, 0);
+  EXPECT_GT(r.field_bytes, 0u);
+}
+
 TEST(MclBenchTest, BadParamsAreRefused) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   MclBenchParams p = TinyParams();
@@ -65,6 +93,9 @@ TEST(MclBenchTest, BadParamsAreRefused) {
   EXPECT_THROW(RunMclBench(map, p), InputError);
   p = TinyParams();
   p.global_region = {5, 0, 1, 1};
+  EXPECT_THROW(RunMclBench(map, p), InputError);
+  p = TinyParams();
+  p.global_models = {"octree"};
   EXPECT_THROW(RunMclBench(map, p), InputError);
   p = TinyParams();
   p.particles.clear();
