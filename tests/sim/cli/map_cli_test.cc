@@ -77,11 +77,15 @@ TEST_F(MapCliTest, BenchMclReportsEveryParticleCountAndRejectsBadOnes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* key : {"\"particles\": 50", "\"particles\": 100", "\"beams\": 31", "\"ms_per_update\"", "\"median_ms_per_update\"",
                           "\"time_per_particle_vs_first\"", "\"correct_rays_per_s\"", "\"cloud\": \"tracking\"",
-                          "\"cloud\": \"global\"", "\"particles\": 60", "\"cpu_median_ms_per_update\""})
+                          "\"cloud\": \"global\"", "\"particles\": 60", "\"cpu_median_ms_per_update\"",
+                          "\"model\": \"beam\"", "\"model\": \"likelihood_field\"", "\"field_bytes\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
   r = RunSimloc("bench mcl --map " + P("m.slmap") + " --particles 0 --seconds 0.01");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--particles"), std::string::npos) << r.output;
+  r = RunSimloc("bench mcl --map " + P("m.slmap") + " --global-models octree --seconds 0.01");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--global-models"), std::string::npos) << r.output;
   r = RunSimloc("bench mcl --map " + P("m.slmap") + " --beams 0");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(RunSimloc("bench mcl --map " + P("missing.slmap")).exit_code, 2);
