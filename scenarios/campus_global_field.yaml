@@ -2,7 +2,7 @@
 # same world, route, seed, 100,000 particles over the same 120 x 80 m region, the same tempered and annealed
 # beam model, KLD and converged switch. Only the first updates differ: they weigh the particles with the
 # endpoint model on a 3-D distance field of the map (0.2 m voxels, distances to 2 m, ~78 MB for the campus,
-# built at start in ~2.7 CPU s), one lookup per beam instead of a ray walk (500,000 particles: ~18x less CPU
+# built at start in ~5 CPU s), one lookup per beam instead of a ray walk (500,000 particles: ~10x less CPU
 # per update than the beam model, `simloc bench mcl`). Its sigma, scale and 40-beam budget are the beam
 # model's. Once the weighted x-y spread of the particles is below 2 m, or after 3 updates, the localizer
 # switches to the beam model (which sees through no walls) and from there on runs as campus_global.
