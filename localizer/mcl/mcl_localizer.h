@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "localizer/models/beam_model.h"
+#include "localizer/models/likelihood_field_model.h"
 #include "localizer/common/localizer.h"
 #include "localizer/map/map.h"
 #include "localizer/filter/particle_filter.h"
@@ -54,6 +55,17 @@ struct KidnapRecovery {
   void ValidateOrThrow() const;
 };
 
+// A global start on the likelihood-field model (likelihood_field_model.h): the first, wide-open updates weigh
+// the particles by their beams' endpoints in a distance field (one lookup per beam instead of a ray walk), until
+// the weighted x-y spread of the particles is below max_spread_m or max_updates updates have used it; then the
+// localizer switches (once) to the model of MclParams::beam (and later, by `converged`, to the sharp one).
+struct FieldStart {
+  LikelihoodFieldModelParams model;
+  double max_spread_m = 2.0;
+  int max_updates = 10;  // >= 1
+  void ValidateOrThrow() const;
+};
+
 struct MclParams {
   ParticleFilterParams filter;
   BeamModelParams beam;
@@ -69,6 +81,7 @@ struct MclParams {
   SensingRequest sensing;
 
   std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
+  std::optional<FieldStart> field_start;      // nullopt: the model of `beam` from the first update
   HealthParams health;  // PoseEstimate::status (estimate_health.h); an output only, never changes the estimate
                         // unless `recovery` acts on it
   std::optional<KidnapRecovery> recovery;  // nullopt (default): no re-initialisation
@@ -133,6 +146,7 @@ class MclLocalizer final : public Localizer {
   void MaybeSwitchToConvergedModel(double spread_m);
   // Kidnap recovery after the health decision of an update (KidnapRecovery); true when the set changed.
   bool StepRecovery(EstimateStatus status, double spread_m, int hypotheses);
+  void MaybeLeaveFieldStart(double spread_m);
 
   MclParams params_;
   std::unique_ptr<MeasurementModel> model_;
@@ -159,6 +173,7 @@ class MclLocalizer final : public Localizer {
   bool updated_once_ = false;
   bool own_model_ = false;        // model_ is the BeamModel built from params (only that one is switched)
   bool converged_model_ = false;  // the ConvergedSwitch happened
+  bool field_start_ = false;      // model_ is the FieldStart's likelihood-field model
   int update_index_ = 0;
   std::vector<UpdateDiagnostics> diagnostics_;
   bool recovering_ = false;          // a KidnapRecovery search is on
