@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -123,12 +124,17 @@ LoadedMap LoadMapWithInfo(const std::filesystem::path& path) {
   std::vector<unsigned char> data(file_bytes);
   if (file_bytes > 0 && !in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(file_bytes)))
     Fail(path, "", "read failed");
+  return LoadMapFromBytes(data, path);
+}
 
+LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::filesystem::path& path) {
+  const uint64_t file_bytes = data.size();
   if (file_bytes < 8 || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
     Fail(path, "magic", "not a simloc map file (the file does not start with \"SLMAP\\0\")");
   const char kind = static_cast<char>(data[6]);
   if ((kind != kKindMls && kind != kKindElevation) || data[7] != 0)
-    Fail(path, "magic", std::string("unknown map kind byte '") + (std::isprint(kind) ? std::string(1, kind) : "?") +
+    Fail(path, "magic", std::string("unknown map kind byte '") +
+                            (std::isprint(static_cast<unsigned char>(kind)) ? std::string(1, kind) : "?") +
                             "' (expected 'M' or 'E')");
   if (file_bytes < kMapFileHeaderBytes)
     Fail(path, "header", "truncated: " + std::to_string(file_bytes) + " bytes, the header alone has " +

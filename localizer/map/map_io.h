@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "localizer/map/map.h"
 
@@ -40,6 +41,9 @@ struct LoadedMap {
 void SaveMap(const Map& map, const std::filesystem::path& path);
 std::unique_ptr<Map> LoadMap(const std::filesystem::path& path);
 LoadedMap LoadMapWithInfo(const std::filesystem::path& path);
+// Same checks on the bytes of a whole file already in memory; `path` only names the file in errors (fuzzing and
+// mutation tests use this seam).
+LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::filesystem::path& path);
 
 // Height-coloured top view (north up, one pixel per cell, scaled down to at most max_side_px): the highest
 // surface of each cell in a turbo colour scale, unknown cells dark grey, MLS cells with several levels magenta.
