@@ -30,6 +30,11 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
     if (D.total() != 5) throw InputError(file.string(), 0, "distortion_coefficients", "expected 5 coefficients");
     if (T.rows != 4 || T.cols != 4) throw InputError(file.string(), 0, "T_base_camera", "expected a 4x4 matrix");
     if (k.width_px < 1 || k.height_px < 1) throw InputError(file.string(), 0, "image_width", "must be positive");
+    // The matrices may be stored with any element type (`dt`); read them as doubles, never a double out of a
+    // smaller element (that reads past the matrix).
+    K.convertTo(K, CV_64F);
+    D.convertTo(D, CV_64F);
+    T.convertTo(T, CV_64F);
     k.fx_px = K.at<double>(0, 0);
     k.fy_px = K.at<double>(1, 1);
     k.cx_px = K.at<double>(0, 2);
