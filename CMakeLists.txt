@@ -25,6 +25,17 @@ if(SIMLOC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz, the `fuzz` preset): clang only; every library is instrumented for coverage and
+# built with ASan and UBSan, and only the fuzz targets and what they link are built (not the unit tests).
+option(SIMLOC_FUZZ "Build the libFuzzer targets of tests/fuzz instead of the unit tests (clang)" OFF)
+if(SIMLOC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SIMLOC_FUZZ needs clang (cmake --preset fuzz; scripts/setup --fuzz installs it)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: Debian 12 packages only (scripts/setup installs them).
 find_package(PkgConfig REQUIRED)
@@ -66,4 +77,8 @@ add_subdirectory(render)
 add_subdirectory(sim)
 
 enable_testing()
-add_subdirectory(tests)
+if(SIMLOC_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(tests)
+endif()
