@@ -48,7 +48,13 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) T_base_camera->matrix()(r, c) = T.at<double>(r, c);
     }
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
+    throw InputError(file.string(), 0, "calibration", std::string("malformed: ") + e.what());
+  } catch (const std::exception& e) {
+    // OpenCV's parser also throws standard exceptions: a matrix without `data` gave std::length_error (fuzz
+    // finding, tests/data/bad_datasets/calibration_matrix_without_data).
     throw InputError(file.string(), 0, "calibration", std::string("malformed: ") + e.what());
   }
   return k;
