@@ -20,6 +20,17 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
   try {
     cv::FileStorage fs(file.string(), cv::FileStorage::READ);
     if (!fs.isOpened()) throw InputError(file.string(), 0, "calibration", "cannot open");
+    // The header of each matrix first: OpenCV allocates rows x cols before it reads the data, so a hostile
+    // size would allocate gigabytes (fuzz finding, tests/data/bad_datasets/calibration_huge_matrix).
+    for (const char* key : {"camera_matrix", "distortion_coefficients", "T_base_camera"}) {
+      const cv::FileNode node = fs[key];
+      if (node.isMap()) {
+        const int rows = static_cast<int>(node["rows"]), cols = static_cast<int>(node["cols"]);
+        if (rows < 0 || cols < 0 || static_cast<long>(rows) * cols > 16)
+          throw InputError(file.string(), 0, key, "a matrix of " + std::to_string(rows) + " x " +
+                                                     std::to_string(cols) + " is far larger than a calibration needs");
+      }
+    }
     cv::Mat K, D, T;
     fs["camera_matrix"] >> K;
     fs["distortion_coefficients"] >> D;
