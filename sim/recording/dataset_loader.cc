@@ -20,6 +20,17 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
   try {
     cv::FileStorage fs(file.string(), cv::FileStorage::READ);
     if (!fs.isOpened()) throw InputError(file.string(), 0, "calibration", "cannot open");
+    // The header of each matrix first: OpenCV allocates rows x cols before it reads the data, so a hostile
+    // size would allocate gigabytes (fuzz finding, tests/data/bad_datasets/calibration_huge_matrix).
+    for (const char* key : {"camera_matrix", "distortion_coefficients", "T_base_camera"}) {
+      const cv::FileNode node = fs[key];
+      if (node.isMap()) {
+        const int rows = static_cast<int>(node["rows"]), cols = static_cast<int>(node["cols"]);
+        if (rows < 0 || cols < 0 || static_cast<long>(rows) * cols > 16)
+          throw InputError(file.string(), 0, key, "a matrix of " + std::to_string(rows) + " x " +
+                                                     std::to_string(cols) + " is far larger than a calibration needs");
+      }
+    }
     cv::Mat K, D, T;
     fs["camera_matrix"] >> K;
     fs["distortion_coefficients"] >> D;
@@ -30,6 +41,11 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
     if (D.total() != 5) throw InputError(file.string(), 0, "distortion_coefficients", "expected 5 coefficients");
     if (T.rows != 4 || T.cols != 4) throw InputError(file.string(), 0, "T_base_camera", "expected a 4x4 matrix");
     if (k.width_px < 1 || k.height_px < 1) throw InputError(file.string(), 0, "image_width", "must be positive");
+    // The matrices may be stored with any element type (`dt`); read them as doubles, never a double out of a
+    // smaller element (that reads past the matrix).
+    K.convertTo(K, CV_64F);
+    D.convertTo(D, CV_64F);
+    T.convertTo(T, CV_64F);
     k.fx_px = K.at<double>(0, 0);
     k.fy_px = K.at<double>(1, 1);
     k.cx_px = K.at<double>(0, 2);
@@ -43,7 +59,13 @@ CameraIntrinsics ReadCalibration(const std::filesystem::path& file, Eigen::Isome
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) T_base_camera->matrix()(r, c) = T.at<double>(r, c);
     }
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
+    throw InputError(file.string(), 0, "calibration", std::string("malformed: ") + e.what());
+  } catch (const std::exception& e) {
+    // OpenCV's parser also throws standard exceptions: a matrix without `data` gave std::length_error (fuzz
+    // finding, tests/data/bad_datasets/calibration_matrix_without_data).
     throw InputError(file.string(), 0, "calibration", std::string("malformed: ") + e.what());
   }
   return k;
