@@ -5,7 +5,9 @@
 #include <omp.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
+#include <string>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -97,19 +99,27 @@ void BenchMcl(const BenchMclOptions& o) {
                 params.global_model.log_likelihood_scale);
   auto print_case = [&](const sim::MclBenchCase& c) {
     if (o.json) return;
-    // CPU time / threads is what the update would take with the cores to itself (the machine is shared).
+    // CPU time / threads is what the update would take with the cores to itself if every part of it ran in
+    // parallel; the parts that do not (motion, resampling) keep the wall time above it even on idle cores. So a
+    // target counts as met only when both the wall median and CPU / threads are within it (on a loaded machine
+    // the wall time is inflated: re-run quiet before believing a MISSED that only the wall time gives).
     const double idle_ms = c.cpu_median_ms / params.threads;
-    const char* verdict = "";
-    if (c.cloud == "tracking" && c.particles == 1000 && c.beams == 181)
-      verdict = idle_ms <= 7.0 ? "  [target <= 7 ms: met on idle cores]" : "  [target <= 7 ms: MISSED on idle cores]";
-    if (c.cloud == "global" && c.particles == 500000)
-      verdict = idle_ms <= 1000.0 ? "  [target <= 1 s: met on idle cores]" : "  [target <= 1 s: MISSED on idle cores]";
+    const double bound_ms = std::max(idle_ms, c.median_ms);
+    std::string verdict;
+    auto judge = [&](double target_ms, const char* target) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  [target %s: %s (wall %.1f ms, CPU/%d %.1f ms)]", target,
+                    bound_ms <= target_ms ? "met" : "MISSED", c.median_ms, params.threads, idle_ms);
+      verdict = buf;
+    };
+    if (c.cloud == "tracking" && c.particles == 1000 && c.beams == 181) judge(7.0, "<= 7 ms");
+    if (c.cloud == "global" && c.particles == 500000) judge(1000.0, "<= 1 s");
     std::printf("  %-8s %-16s %7d particles x %3d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
                 "%.2f), CPU median %9.2f ms (mean %.2f; %.2f ms on %d idle cores), %6.2f M rays/s in the correction, "
                 "time per particle x%.2f of the first, %d updates%s\n",
                 c.cloud.c_str(), c.model.c_str(), c.particles, c.beams, c.median_ms, c.mean_ms, c.max_ms, c.predict_ms, c.cpu_median_ms,
                 c.cpu_ms, idle_ms, params.threads, c.correct_rays_per_s / 1e6, c.time_per_particle_vs_first, c.updates,
-                verdict);
+                verdict.c_str());
     std::fflush(stdout);
   };
   const sim::MclBenchResult r = sim::RunMclBench(map, params, print_case);
