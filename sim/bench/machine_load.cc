@@ -2,6 +2,7 @@
 #include "sim/bench/machine_load.h"
 
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -45,6 +46,12 @@ MachineLoad MachineLoadMeter::Finish() const {
   if (getloadavg(load, 1) == 1) m.load_average_1min = load[0];
   m.steal_share = StealShare(start_, ReadCpuTicks());
   return m;
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace simloc::sim

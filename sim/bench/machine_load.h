@@ -28,6 +28,10 @@ struct MachineLoad {
 // Steal share of the ticks between `before` and `after` (-1 when either is missing or no tick passed).
 double StealShare(const std::optional<CpuTicks>& before, const std::optional<CpuTicks>& after);
 
+// CPU time the calling thread has used [s] (CLOCK_THREAD_CPUTIME_ID): what a single-threaded benchmark loop
+// costs whatever else the machine runs.
+double ThreadCpuSeconds();
+
 // Measures a benchmark's interval: construct before the timed work, call Finish() after it.
 class MachineLoadMeter {
  public:

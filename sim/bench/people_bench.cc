@@ -9,17 +9,12 @@
 
 #include "localizer/common/input_error.h"
 #include "sim/bench/ray_fans.h"
+#include "sim/bench/machine_load.h"
 #include "sim/world/walking_people.h"
 #include "sim/world/world_raycaster.h"
 
 namespace simloc::sim {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 struct Fan {
   double t_s = 0.0;

@@ -7,18 +7,10 @@
 #include <random>
 
 #include "localizer/common/pose.h"
+#include "sim/bench/machine_load.h"
 #include "sim/physics/physics_world.h"
 
 namespace simloc::sim {
-namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
 
 WorldDescription MakeCampusLikeWorld(int objects, uint32_t seed) {
   WorldDescription w;

@@ -23,6 +23,20 @@ struct Interval {
   Eigen::Vector3d n_in = Eigen::Vector3d::Zero();
   Eigen::Vector3d n_out = Eigen::Vector3d::Zero();
   bool Valid() const { return t_in <= t_out; }
+  // The first surface ahead of the ray's origin: the entry, or the exit for an origin inside the solid; false
+  // when the whole interval lies behind the origin.
+  bool FirstAhead(double* t, Eigen::Vector3d* n) const {
+    if (t_in >= 0) {
+      *t = t_in;
+      *n = n_in;
+    } else if (t_out >= 0) {
+      *t = t_out;
+      *n = n_out;
+    } else {
+      return false;
+    }
+    return true;
+  }
 };
 
 bool BoxInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& h, Interval* out) {
@@ -492,15 +506,7 @@ std::optional<RayHit> WorldRaycaster::CastFirst(const Eigen::Vector3d& origin_wo
       if (!impl->MayHit(k, o, inv_d, best->range_m) || !impl->ShapeInterval(k, o, d, &iv)) return;
       double t;
       Eigen::Vector3d n;
-      if (iv.t_in >= 0) {
-        t = iv.t_in;
-        n = iv.n_in;
-      } else if (iv.t_out >= 0) {
-        t = iv.t_out;
-        n = iv.n_out;
-      } else {
-        return;
-      }
+      if (!iv.FirstAhead(&t, &n)) return;
       if (t < best->range_m && t <= max_range) {
         best->range_m = t;
         best->normal_world = n;
@@ -642,15 +648,7 @@ std::optional<RayHit> DynamicShapes::CastFirst(const Eigen::Vector3d& o_world, c
       if (!hit) continue;
       double t;
       Eigen::Vector3d n;
-      if (iv.t_in >= 0) {
-        t = iv.t_in;
-        n = iv.n_in;
-      } else if (iv.t_out >= 0) {
-        t = iv.t_out;
-        n = iv.n_out;
-      } else {
-        continue;
-      }
+      if (!iv.FirstAhead(&t, &n)) continue;
       if (t < best.range_m && t <= max_range_m) {
         best.range_m = t;
         best.normal_world = p.R_world_shape * n;
