@@ -8,6 +8,8 @@ simloc_module(simloc_localizer_common common PUBLIC Eigen3::Eigen)
 simloc_module(simloc_localizer_map map PUBLIC simloc_localizer_common OpenMP::OpenMP_CXX
               PRIVATE ${OpenCV_LIBS} ZLIB::ZLIB)
 target_include_directories(simloc_localizer_map SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The AVX-512 packet walk must round like the scalar walk: no fused multiply-adds (mls_packet_walk.h).
+set_source_files_properties(map/internal/mls_packet_walk.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # filter: particles, the particle filter, motion model, resampling, weights, clustering, the model seam.
 simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map)
 # models: measurement models (the beam model).

@@ -50,7 +50,7 @@ MlsMap::CastCell MlsMap::MultiPatchCell(uint32_t first_patch, uint32_t count) {
 
 MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
                std::vector<MlsPatch> patches)
-    : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(std::move(patches)) {
+    : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(patches.begin(), patches.end()) {
   if (const auto error = GridRangeError(grid_)) throw InputError("", 0, error->first, error->second);
   if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "MLS map has no cells");
   const std::size_t n = grid_.NumCells();
@@ -109,7 +109,7 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
       tiled_offsets[Slot(i, j) + 1] = offsets_[c + 1] - offsets_[c];
     }
   for (std::size_t k = 0; k < slots; ++k) tiled_offsets[k + 1] += tiled_offsets[k];
-  std::vector<MlsPatch> tiled_patches(patches_.size());
+  std::vector<MlsPatch, internal::HugePageAllocator<MlsPatch>> tiled_patches(patches_.size());
   for (int j = 0; j < grid_.rows; ++j)
     for (int i = 0; i < grid_.cols; ++i) {
       const std::size_t c = grid_.Index(i, j);
@@ -172,16 +172,9 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
   const CastCell* cast_cells = cast_cells_.data();
-  // Where the ray, inside the cell over [t0, t1] at heights [z_lo, z_hi], enters [bottom, top]; +inf if never.
   auto interval_hit = [oz, dz, inv_dz](double bottom, double top, double t0, double t1, double z_lo, double z_hi,
                                        bool origin_in_cell) __attribute__((always_inline)) -> double {
-    if (z_hi < bottom || z_lo > top) return std::numeric_limits<double>::infinity();
-    // Starting inside a solid is not entering it.
-    if (origin_in_cell && bottom < oz && oz < top) return std::numeric_limits<double>::infinity();
-    double t = t0;
-    if (dz > 0) t = std::max(t0, (bottom - oz) * inv_dz);
-    else if (dz < 0) t = std::max(t0, (top - oz) * inv_dz);
-    return std::min(t, t1);
+    return internal::IntervalHit(oz, dz, inv_dz, bottom, top, t0, t1, z_lo, z_hi, origin_in_cell);
   };
   // Inlined into the walk: a call would spill the walk's state (x86-64 saves no floating-point registers).
   auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) __attribute__((always_inline)) -> double {
@@ -218,8 +211,41 @@ std::optional<double> MlsMap::CastPlain(const Eigen::Vector3d& origin_m, const E
   return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, Walk::kPlain));
 }
 
+internal::PacketCastMap MlsMap::PacketView() const {
+  internal::PacketCastMap view;
+  view.grid = &grid_;
+  view.pyramid = &pyramid_;
+  static_assert(sizeof(CastCell) == sizeof(uint64_t));
+  view.cast_cells = reinterpret_cast<const uint64_t*>(cast_cells_.data());
+  view.patches = patches_.data();
+  view.tiles_x = tiles_x_;
+  view.count_mask = kCountMask;
+  return view;
+}
+
+bool MlsMap::UsesPacketWalk() const {
+  return params_.packet_walk && FastestWalk() == Walk::kPyramid &&
+         internal::PacketWalkUsable(PacketView());
+}
+
 void MlsMap::CastBatch(std::span<const Ray> rays, double max_range_m, std::span<float> ranges_m_out,
                        int threads) const {
+  if (UsesPacketWalk()) {
+    // Chunks of rays, each walked eight at a time on one thread; every ray's range is independent of the chunk
+    // and of the thread, so the results equal single casts whatever the thread count.
+    const internal::PacketCastMap view = PacketView();
+    const long n = static_cast<long>(std::min(rays.size(), ranges_m_out.size()));
+    constexpr long kChunk = 256;
+    const long chunks = (n + kChunk - 1) / kChunk;
+    const int num_threads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads)
+    for (long c = 0; c < chunks; ++c) {
+      const long first = c * kChunk;
+      internal::PacketCast(view, rays.data() + first, std::min(kChunk, n - first), max_range_m,
+                           ranges_m_out.data() + first);
+    }
+    return;
+  }
   internal::ParallelCast(rays, max_range_m, ranges_m_out, threads,
                          [this, walk = FastestWalk()](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r) {
                            return CastImpl(o, d, r, walk);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "localizer/map/internal/map_grid.h"
+#include "localizer/map/internal/mls_packet_walk.h"
 #include "localizer/map/map.h"
 
 namespace simloc {
@@ -40,6 +41,10 @@ struct MlsMapParams {
   bool clearance_skip = false;
   int clearance_block_cells = 4;
   double clearance_slab_m = 0.25;
+  // CastBatch walks eight rays at once in SIMD lanes (internal/mls_packet_walk.h) where the CPU has AVX-512;
+  // same ranges bit for bit as the scalar walk, which is used otherwise (and when this is false). Not stored in
+  // map files.
+  bool packet_walk = true;
 };
 
 // One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).
@@ -92,6 +97,8 @@ class MlsMap final : public Map {
   std::size_t OccupiedCells() const;
   std::size_t MultiLevelCells() const;  // cells with more than one patch
   std::size_t MemoryBytes() const;
+  // True when CastBatch takes the packet walk (params().packet_walk, this CPU and this map allow it).
+  bool UsesPacketWalk() const;
 
  private:
   enum class Walk { kPlain, kPyramid, kClearance };
@@ -112,7 +119,7 @@ class MlsMap final : public Map {
   MlsMapParams params_;
   std::size_t tiles_x_ = 0;
   std::vector<uint32_t> offsets_;  // per slot, NumSlots + 1
-  std::vector<MlsPatch> patches_;  // in slot order
+  std::vector<MlsPatch, internal::HugePageAllocator<MlsPatch>> patches_;  // in slot order
   // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
   // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
   // count and top the bits of the index of the first patch (so the walk reads no offsets).
@@ -121,9 +128,10 @@ class MlsMap final : public Map {
   };
   static constexpr uint32_t kCountMask = (1u << 22) - 1;  // the payload bits of a quiet float NaN
   static CastCell MultiPatchCell(uint32_t first_patch, uint32_t count);
-  std::vector<CastCell> cast_cells_;
+  std::vector<CastCell, internal::HugePageAllocator<CastCell>> cast_cells_;
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
+  internal::PacketCastMap PacketView() const;
 };
 
 }  // namespace simloc

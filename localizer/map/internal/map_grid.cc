@@ -17,7 +17,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     // Without bands, an empty band (+inf, -inf) never lets a ray skip.
     cells[c] = {min_bottom_m[c], max_top_m[c], bands ? band_lo_m[c] : kInf, bands ? band_hi_m[c] : -kInf};
   }
-  const std::vector<ZRangePyramid::Block>* child = &cells;
+  const ZRangePyramid::Block* child = cells.data();
   const ZRangePyramid::Level* child_level = nullptr;  // null: the row-major cells
   int child_cols = grid.cols, child_rows = grid.rows;
   double block_m = grid.cell_m;
@@ -37,7 +37,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
     for (int cj = 0; cj < child_rows; ++cj) {
       for (int ci = 0; ci < child_cols; ++ci) {
         const ZRangePyramid::Block& c =
-            (*child)[child_level ? child_level->Index(ci, cj) : static_cast<std::size_t>(cj) * child_cols + ci];
+            child[child_level ? child_level->Index(ci, cj) : static_cast<std::size_t>(cj) * child_cols + ci];
         ZRangePyramid::Block& b = level.blocks[level.Index(ci / f, cj / f)];
         b.min_bottom_m = std::min(b.min_bottom_m, c.min_bottom_m);
         b.max_top_m = std::max(b.max_top_m, c.max_top_m);
@@ -46,7 +46,7 @@ ZRangePyramid BuildZRangePyramid(const MapGrid& grid, const std::vector<float>& 
       }
     }
     pyramid.levels.push_back(std::move(level));
-    child = &pyramid.levels.back().blocks;
+    child = pyramid.levels.back().blocks.data();
     child_level = &pyramid.levels.back();
     child_cols = pyramid.levels.back().cols;
     child_rows = pyramid.levels.back().rows;

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "localizer/map/internal/huge_page_allocator.h"
 #include "localizer/map/map.h"
 
 namespace simloc {
@@ -88,7 +89,7 @@ struct ZRangePyramid {
     int child_cols = 0, child_rows = 0;  // of the level below (the grid's cells under level 1)
     double block_m = 0.0;
     double inv_block_m = 0.0;  // the walk's start-block floor multiplies: a division per descent cost ~6 %
-    std::vector<Block> blocks;
+    std::vector<Block, internal::HugePageAllocator<Block>> blocks;
     std::size_t Index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(cols) + i; }
   };
   int factor = 4;
