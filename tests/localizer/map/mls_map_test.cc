@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -255,6 +256,98 @@ TEST(MlsMapTest, BatchEqualsSingleCastsForAnyThreadCount) {
     const auto single = map.Cast(rays[k].origin_m.cast<double>(), rays[k].direction.cast<double>(), limit_m);
     ASSERT_EQ(one[k], single ? static_cast<float>(*single) : -1.0f);
   }
+}
+
+// The AVX-512 packet walk (MlsMapParams::packet_walk, where the CPU has it) against the scalar pyramid walk,
+// bit for bit, through several pyramid shapes: random rays over multi-level cells, overhangs and walls; grazing
+// rays at surface heights; axis-parallel and vertical rays; origins on cell and block lines, outside the map and
+// at its edges; rays with their own limits; non-finite and degenerate rays. Skipped without AVX-512 (the scalar
+// walk then serves CastBatch and the comparison would be with itself).
+TEST(MlsMapTest, PacketWalkEqualsScalarWalkExactly) {
+  struct Shape {
+    int factor, levels, cols, rows;
+  };
+  for (const Shape shape : {Shape{4, 3, 300, 260}, Shape{2, 5, 130, 170}, Shape{4, 1, 90, 60}, Shape{4, 0, 50, 40},
+                            Shape{3, 2, 7, 5}}) {
+    SCOPED_TRACE("factor " + std::to_string(shape.factor) + ", levels " + std::to_string(shape.levels));
+    const MlsMap random = RandomMap(shape.cols, shape.rows, 0.1, 40 + shape.levels);
+    MlsMapParams on = random.params(), off = random.params();
+    on.pyramid_factor = off.pyramid_factor = shape.factor;
+    on.pyramid_levels = off.pyramid_levels = shape.levels;
+    on.packet_walk = true;
+    off.packet_walk = false;
+    const MlsMap packet(random.grid(), on, random.cell_offsets(), random.patches());
+    const MlsMap scalar(random.grid(), off, random.cell_offsets(), random.patches());
+    ASSERT_FALSE(scalar.UsesPacketWalk());
+    if (!packet.UsesPacketWalk()) GTEST_SKIP() << "this CPU has no AVX-512: CastBatch uses the scalar walk";
+    const MapGrid& g = random.grid();
+    std::mt19937 rng(77 + shape.levels);
+    const MapBounds b = random.Bounds();
+    std::uniform_real_distribution<double> ux(b.min_x_m - 2, b.max_x_m + 2), uy(b.min_y_m - 2, b.max_y_m + 2);
+    std::uniform_real_distribution<double> uz(-1.0, 7.0), u01(0.0, 1.0);
+    std::uniform_int_distribution<int> ui(0, g.cols), uj(0, g.rows);
+    std::vector<Ray> rays;
+    for (int k = 0; k < 40000; ++k) {
+      Ray ray;
+      Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+      Eigen::Vector3d d = RandomDirection(rng, 1.2);
+      switch (k % 8) {
+        case 1: {  // grazing: nearly horizontal at the height of a surface top
+          const auto cell = g.CellOf(o.x(), o.y());
+          const auto patches = cell ? random.Patches(cell->first, cell->second) : std::span<const MlsPatch>{};
+          if (!patches.empty()) o.z() = patches[k % patches.size()].z_m + 1e-4 * (u01(rng) - 0.5);
+          d.z() = 1e-3 * (u01(rng) - 0.5);
+          break;
+        }
+        case 2: d.x() = 0.0; break;  // along y
+        case 3: d.y() = 0.0; break;  // along x
+        case 4: d = Eigen::Vector3d(0.0, 0.0, u01(rng) < 0.5 ? -1.0 : 1.0); break;  // vertical
+        case 5:  // from a cell corner (often a block corner too)
+          o.x() = g.origin_x_m + ui(rng) * g.cell_m;
+          o.y() = g.origin_y_m + uj(rng) * g.cell_m;
+          break;
+        case 6:  // from the map's edge inwards or along it
+          o.x() = u01(rng) < 0.5 ? b.min_x_m : b.max_x_m;
+          break;
+        default: break;
+      }
+      d.normalize();
+      ray.origin_m = o.cast<float>();
+      ray.direction = d.cast<float>();
+      if (k % 3 == 0) ray.max_range_m = static_cast<float>(40.0 * u01(rng));
+      rays.push_back(ray);
+    }
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    rays.push_back({Eigen::Vector3f(1.0f, 0.0f, 1.0f), Eigen::Vector3f(nan, 0.0f, 0.0f), inf});
+    rays.push_back({Eigen::Vector3f(nan, 0.0f, 1.0f), Eigen::Vector3f(1.0f, 0.0f, 0.0f), inf});
+    rays.push_back({Eigen::Vector3f(1.0f, 0.0f, 1.0f), Eigen::Vector3f(inf, 0.0f, 0.0f), inf});
+    rays.push_back({Eigen::Vector3f(1.0f, 0.0f, 1.0f), Eigen::Vector3f(1.0f, 0.0f, 0.0f), 0.0f});
+    rays.push_back({Eigen::Vector3f(1.0f, 0.0f, 1.0f), Eigen::Vector3f(1.0f, 0.0f, 0.0f), nan});
+    rays.push_back({Eigen::Vector3f(1.0f, 0.0f, 1.0f), Eigen::Vector3f(0.0f, 0.0f, 0.0f), inf});
+    std::vector<float> expected(rays.size()), one(rays.size()), two(rays.size());
+    scalar.CastBatch(rays, 30.0, expected, 1);
+    packet.CastBatch(rays, 30.0, one, 1);
+    packet.CastBatch(rays, 30.0, two, 2);
+    int hits = 0;
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      ASSERT_EQ(std::bit_cast<uint32_t>(expected[k]), std::bit_cast<uint32_t>(one[k])) << "ray " << k;
+      ASSERT_EQ(std::bit_cast<uint32_t>(expected[k]), std::bit_cast<uint32_t>(two[k])) << "ray " << k;
+      hits += expected[k] >= 0 ? 1 : 0;
+    }
+    EXPECT_GT(hits, shape.cols >= 50 ? 4000 : 500);  // the 0.7 x 0.5 m map is hit by few of the rays around it
+  }
+}
+
+// A map with no occupied cell: every ray misses in both walks.
+TEST(MlsMapTest, PacketWalkOnAnEmptyMapMissesEverything) {
+  const MapGrid grid{0.1, 0.0, 0.0, 30, 20};
+  const MlsMap map = MlsMap::FromCells(grid, MlsMapParams{}, std::vector<std::vector<MlsPatch>>(grid.NumCells()));
+  std::vector<Ray> rays(100);
+  for (int k = 0; k < 100; ++k)
+    rays[k] = {Eigen::Vector3f(0.05f * k, 1.0f, 0.5f), Eigen::Vector3f(0.6f, 0.0f, -0.8f), 30.0f};
+  std::vector<float> ranges(rays.size(), 0.0f);
+  map.CastBatch(rays, 30.0, ranges, 2);
+  for (float r : ranges) EXPECT_EQ(r, -1.0f);
 }
 
 TEST(MlsMapTest, NonFiniteRaysMissInsteadOfHanging) {
