@@ -295,6 +295,7 @@ struct RaycastOptions {
   uint64_t seed = 1;
   double min_seconds = 1.0;
   bool compare_walks = false;
+  bool compare_packet = false;
   int jump_block_cells = 4;
   double jump_slab_m = 0.25;
 };
@@ -339,6 +340,43 @@ nlohmann::json CompareMlsWalks(const MlsMap& loaded, const std::vector<Ray>& ray
   return {{"rounds", rounds}, {"median_ratio", median}, {"identical_ranges", identical}};
 }
 
+// bench raycast --compare-packet: the same rays through the same MLS map with the AVX-512 packet walk
+// (MlsMapParams::packet_walk) and with the scalar pyramid walk, alternating in one process (three rounds), rays per
+// CPU second, their ratio, and whether the ranges agree bit for bit.
+nlohmann::json ComparePacketWalk(const MlsMap& loaded, const std::vector<Ray>& rays,
+                                 const sim::RaycastBenchParams& params, bool print) {
+  MlsMapParams on = loaded.params(), off = loaded.params();
+  on.packet_walk = true;
+  off.packet_walk = false;
+  const MlsMap packet(loaded.grid(), on, loaded.cell_offsets(), loaded.patches());
+  const MlsMap scalar(loaded.grid(), off, loaded.cell_offsets(), loaded.patches());
+  nlohmann::json rounds = nlohmann::json::array();
+  bool identical = true;
+  std::vector<double> ratios;
+  for (int round = 0; round < 3; ++round) {
+    const sim::RaycastBenchResult before = sim::RunRaycastBench(scalar, rays, params);
+    const sim::RaycastBenchResult now = sim::RunRaycastBench(packet, rays, params);
+    identical = identical && before.ranges_m == now.ranges_m;
+    for (std::size_t k = 0; k < now.runs.size(); ++k) {
+      const double ratio = now.runs[k].rays_per_cpu_s / std::max(1.0, before.runs[k].rays_per_cpu_s);
+      ratios.push_back(ratio);
+      rounds.push_back({{"round", round}, {"threads", now.runs[k].threads},
+                        {"scalar_rays_per_cpu_s", before.runs[k].rays_per_cpu_s},
+                        {"packet_rays_per_cpu_s", now.runs[k].rays_per_cpu_s}, {"ratio", ratio}});
+      if (print)
+        std::printf("compare %d, threads %d: scalar walk %.2f M rays per CPU second, packet walk %.2f M: x%.2f\n", round,
+                    now.runs[k].threads, before.runs[k].rays_per_cpu_s / 1e6, now.runs[k].rays_per_cpu_s / 1e6, ratio);
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  if (print)
+    std::printf("packet walk: x%.2f rays per CPU second (median), ranges identical: %s%s\n", median,
+                identical ? "yes" : "NO", packet.UsesPacketWalk() ? "" : " (no AVX-512 here: both walks are scalar)");
+  return {{"rounds", rounds}, {"median_ratio", median}, {"identical_ranges", identical},
+          {"packet_walk_available", packet.UsesPacketWalk()}};
+}
+
 void BenchRaycast(const RaycastOptions& o) {
   if (o.fans < 1) BadOption("--fans", "must be >= 1");
   if (o.threads < 0) BadOption("--threads", "must be >= 1");
@@ -363,6 +401,12 @@ void BenchRaycast(const RaycastOptions& o) {
     if (o.jump_block_cells < 1) BadOption("--jump-block", "must be >= 1");
     if (!(o.jump_slab_m > 0)) BadOption("--jump-slab", "must be > 0");
     compare = CompareMlsWalks(*mls, rays, params, r.ranges_m, o.jump_block_cells, o.jump_slab_m, !o.json);
+  }
+  nlohmann::json compare_packet;
+  if (o.compare_packet) {
+    const auto* mls = dynamic_cast<const MlsMap*>(map.get());
+    if (!mls) BadOption("--compare-packet", "needs an MLS map");
+    compare_packet = ComparePacketWalk(*mls, rays, params, !o.json);
   }
 
   if (!o.dump.empty()) {
@@ -398,6 +442,8 @@ void BenchRaycast(const RaycastOptions& o) {
                       {"identical_across_threads", r.identical_across_threads},
                       {"runs", runs}};
   if (!compare.is_null()) j["compare_walks"] = compare;
+  if (!compare_packet.is_null()) j["compare_packet"] = compare_packet;
+  if (const auto* mls = dynamic_cast<const MlsMap*>(map.get())) j["packet_walk"] = mls->UsesPacketWalk();
   AddMachineLoadJson(j, r.load);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -412,6 +458,8 @@ void BenchRaycast(const RaycastOptions& o) {
                 run.rays_per_s / 1e6, run.rays_per_cpu_s / 1e6, run.cpu_per_wall);
   std::printf("%s\n", MachineLoadLine(r.load).c_str());
   std::printf("identical across thread counts: %s\n", r.identical_across_threads ? "yes" : "NO");
+  if (const auto* mls = dynamic_cast<const MlsMap*>(map.get()))
+    std::printf("walk:       %s\n", mls->UsesPacketWalk() ? "AVX-512 packet walk" : "scalar pyramid walk");
 }
 
 // --- bench map-agreement --------------------------------------------------------------------------------------
@@ -566,6 +614,8 @@ void RegisterMapCommands(CLI::App& app, CLI::App& bench, CliContext& /*ctx*/) {
   br->add_option("--min-seconds", rc->min_seconds, "Minimum timing per thread count (default 1 s)");
   br->add_flag("--compare-walks", rc->compare_walks,
                "MLS: time the walk with and without empty-space jumps on the same rays, alternating, and compare");
+  br->add_flag("--compare-packet", rc->compare_packet,
+               "MLS: time the AVX-512 packet walk and the scalar walk on the same rays, alternating, and compare");
   br->add_option("--jump-block", rc->jump_block_cells, "--compare-walks: jump block side [cells] (default 4)");
   br->add_option("--jump-slab", rc->jump_slab_m, "--compare-walks: jump slab height [m] (default 0.25)");
   br->callback([rc] { BenchRaycast(*rc); });
