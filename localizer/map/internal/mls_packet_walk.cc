@@ -92,7 +92,7 @@ SIMLOC_AVX512 inline void LoadBlocks(__m512i addr, __mmask8 mask, __m512d& min_b
 
 // The rays and walk state of eight lanes: level, index at that level and its index box, exit (tx, ty) and, at
 // level 0, entry (ex, ey) parameters, the end of the current walk (tend), the block walk's t_cur and the ray
-// height there (za); per level l >= 1 the block it descended from and its tend (si, sj, st), to resume it.
+// height there (za); per level l >= 1 the block it descended from and its tend (si, sj, st), to resume it when the walk below finds nothing.
 struct Lanes {
   __m512d ox, oy, oz, dx, dy, dz, idx, idy, idz, t_lo, t_hi;
   __m256i sx, sy, xn, yn;
@@ -100,7 +100,7 @@ struct Lanes {
   __m512d tx, ty, ex, ey, tend, tcur, za;
   __m256i si[8], sj[8];
   __m512d st[8];
-  __mmask8 active, setup, resume, wait;  // wait: the lane stays at its multi-patch cell for one step
+  __mmask8 active, setup, wait;  // wait: the lane stays at its multi-patch cell for one step
   __m512i ray_id;
 };
 constexpr int kPackets = 4;
@@ -113,7 +113,7 @@ constexpr int kPackets = 4;
   [[maybe_unused]] auto &tx = P.tx, &ty = P.ty, &ex = P.ex, &ey = P.ey, &tend = P.tend, &tcur = P.tcur, &za = P.za;               \
   [[maybe_unused]] auto &si = P.si, &sj = P.sj;                                                                                    \
   [[maybe_unused]] auto &st = P.st;                                                                                                \
-  [[maybe_unused]] auto &active = P.active, &setup = P.setup, &resume = P.resume, &wait = P.wait;                                                  \
+  [[maybe_unused]] auto &active = P.active, &setup = P.setup, &wait = P.wait;                                                  \
   [[maybe_unused]] auto &ray_id = P.ray_id
 
 // The prepared rays of a call, in the order they enter the lanes (rays that miss the map box are not here).
@@ -254,7 +254,7 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
     P.tx = P.ty = P.ex = P.ey = P.tend = P.tcur = P.za = zero;
     P.sx = P.sy = P.xn = P.yn = P.L = P.i = P.j = P.ilo = P.ihi = P.jlo = P.jhi = zero_i;
     for (int l = 0; l < 8; ++l) P.si[l] = zero_i, P.sj[l] = zero_i, P.st[l] = zero;
-    P.active = P.setup = P.resume = P.wait = 0;
+    P.active = P.setup = P.wait = 0;
     P.ray_id = _mm512_setzero_si512();
   }
 
@@ -294,7 +294,6 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
     tcur = _mm512_mask_mov_pd(tcur, filled, t_lo);
     za = _mm512_mask_mov_pd(za, filled, _mm512_add_pd(oz, _mm512_mul_pd(dz, t_lo)));
     setup |= filled;
-    resume &= static_cast<__mmask8>(~filled);
     wait &= static_cast<__mmask8>(~filled);
     active |= filled;
   };
@@ -431,13 +430,13 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
 
     wait = waiting;
 
-    // Levels >= 1: the block test, unless the lane resumes this level after a descent that found nothing.
+    // Levels >= 1: the block test.
     __mmask8 descend = 0;
     __m512d zb = zero;
     {
       const __m512d t_end = StdMin(t_exit, tend);
       zb = _mm512_add_pd(oz, _mm512_mul_pd(dz, t_end));
-      const __mmask8 test = at_blocks & ~resume;
+      const __mmask8 test = at_blocks;
       {
         const __m512d z_lo = StdMin(za, zb), z_hi = StdMax(za, zb);
         const __m256i cols = _mm256_permutevar8x32_epi32(cols_tab_v, L);
@@ -470,59 +469,64 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
       }
     }
 
-    // Every other lane steps on at its level, or leaves it.
-    const __mmask8 advance = active & ~hit & ~descend & ~waiting;
-    const __mmask8 leave = advance & _mm512_cmp_pd_mask(t_exit, tend, _CMP_GE_OQ);
-    const __mmask8 step = advance & ~leave;
-    const __mmask8 step_blocks = step & ~at_cells;
-    tcur = _mm512_mask_mov_pd(tcur, step_blocks, t_exit);
-    za = _mm512_mask_mov_pd(za, step_blocks, zb);
-    const __mmask8 x_first = _mm512_cmp_pd_mask(tx, ty, _CMP_LE_OQ);
-    const __mmask8 mx = step & x_first, my = step & ~x_first;
-    i = _mm256_mask_add_epi32(i, mx, i, sx);
-    j = _mm256_mask_add_epi32(j, my, j, sy);
-    const __mmask8 out_of_box = (mx & (_mm256_cmpgt_epi32_mask(ilo, i) | _mm256_cmpgt_epi32_mask(i, ihi))) |
-                                (my & (_mm256_cmpgt_epi32_mask(jlo, j) | _mm256_cmpgt_epi32_mask(j, jhi)));
-    const __mmask8 mx2 = mx & ~out_of_box, my2 = my & ~out_of_box;
-    ex = _mm512_mask_mov_pd(ex, mx2 & at_cells, tx);
-    ey = _mm512_mask_mov_pd(ey, my2 & at_cells, ty);
-    tx = _mm512_mask_mov_pd(tx, mx2, LineT(gx, _mm256_add_epi32(i, xn), s, ox, idx));
-    ty = _mm512_mask_mov_pd(ty, my2, LineT(gy, _mm256_add_epi32(j, yn), s, oy, idy));
-    resume &= static_cast<__mmask8>(~step);
-
-    // Leaving a level: resume the one above, or the ray is done.
-    const __mmask8 up = leave | out_of_box;
+    // Every other lane steps on at its level, or leaves it; a lane that leaves its level resumes the level above
+    // in the same pass (the nested walk's parent after a child that found nothing), possibly several levels up.
+    __mmask8 advance = active & ~hit & ~descend & ~waiting;
     __mmask8 done = hit;
-    {
+    __m512d s_cur = s, t_exit_cur = t_exit, zb_cur = zb;
+    __mmask8 cells_cur = at_cells;
+    for (;;) {
+      const __mmask8 leave = advance & _mm512_cmp_pd_mask(t_exit_cur, tend, _CMP_GE_OQ);
+      const __mmask8 step = advance & ~leave;
+      const __mmask8 step_blocks = step & ~cells_cur;
+      tcur = _mm512_mask_mov_pd(tcur, step_blocks, t_exit_cur);
+      za = _mm512_mask_mov_pd(za, step_blocks, zb_cur);
+      const __mmask8 x_first = _mm512_cmp_pd_mask(tx, ty, _CMP_LE_OQ);
+      const __mmask8 mx = step & x_first, my = step & ~x_first;
+      i = _mm256_mask_add_epi32(i, mx, i, sx);
+      j = _mm256_mask_add_epi32(j, my, j, sy);
+      const __mmask8 out_of_box = (mx & (_mm256_cmpgt_epi32_mask(ilo, i) | _mm256_cmpgt_epi32_mask(i, ihi))) |
+                                  (my & (_mm256_cmpgt_epi32_mask(jlo, j) | _mm256_cmpgt_epi32_mask(j, jhi)));
+      const __mmask8 mx2 = mx & ~out_of_box, my2 = my & ~out_of_box;
+      ex = _mm512_mask_mov_pd(ex, mx2 & cells_cur, tx);
+      ey = _mm512_mask_mov_pd(ey, my2 & cells_cur, ty);
+      tx = _mm512_mask_mov_pd(tx, mx2, LineT(gx, _mm256_add_epi32(i, xn), s_cur, ox, idx));
+      ty = _mm512_mask_mov_pd(ty, my2, LineT(gy, _mm256_add_epi32(j, yn), s_cur, oy, idy));
+
+      // Leaving a level: resume the one above, or the ray is done.
+      const __mmask8 up = leave | out_of_box;
+      if (!up) break;
       L = _mm256_mask_add_epi32(L, up, L, one_i);
       const __mmask8 finished = up & _mm256_cmpgt_epi32_mask(L, top_i);
       const __mmask8 back = up & ~finished;
       done |= finished;
-      {
-        for (int l = 1; l <= top; ++l) {
-          const __mmask8 here = back & _mm256_cmpeq_epi32_mask(L, _mm256_set1_epi32(l));
-          i = _mm256_mask_mov_epi32(i, here, si[l]);
-          j = _mm256_mask_mov_epi32(j, here, sj[l]);
-          tend = _mm512_mask_mov_pd(tend, here, st[l]);
-          if (l == top) {
-            ilo = _mm256_mask_mov_epi32(ilo, here, zero_i);
-            jlo = _mm256_mask_mov_epi32(jlo, here, zero_i);
-            ihi = _mm256_mask_mov_epi32(ihi, here, top_cols_hi);
-            jhi = _mm256_mask_mov_epi32(jhi, here, top_rows_hi);
-          } else {
-            const __m256i i0 = _mm256_mullo_epi32(si[l + 1], f_i), j0 = _mm256_mullo_epi32(sj[l + 1], f_i);
-            ilo = _mm256_mask_mov_epi32(ilo, here, i0);
-            jlo = _mm256_mask_mov_epi32(jlo, here, j0);
-            ihi = _mm256_mask_mov_epi32(ihi, here, _mm256_min_epi32(_mm256_add_epi32(i0, f1_i), _mm256_set1_epi32(cols_tab[l] - 1)));
-            jhi = _mm256_mask_mov_epi32(jhi, here, _mm256_min_epi32(_mm256_add_epi32(j0, f1_i), _mm256_set1_epi32(rows_tab[l] - 1)));
-          }
+      if (!back) break;
+      for (int l = 1; l <= top; ++l) {
+        const __mmask8 here = back & _mm256_cmpeq_epi32_mask(L, _mm256_set1_epi32(l));
+        i = _mm256_mask_mov_epi32(i, here, si[l]);
+        j = _mm256_mask_mov_epi32(j, here, sj[l]);
+        tend = _mm512_mask_mov_pd(tend, here, st[l]);
+        if (l == top) {
+          ilo = _mm256_mask_mov_epi32(ilo, here, zero_i);
+          jlo = _mm256_mask_mov_epi32(jlo, here, zero_i);
+          ihi = _mm256_mask_mov_epi32(ihi, here, top_cols_hi);
+          jhi = _mm256_mask_mov_epi32(jhi, here, top_rows_hi);
+        } else {
+          const __m256i i0 = _mm256_mullo_epi32(si[l + 1], f_i), j0 = _mm256_mullo_epi32(sj[l + 1], f_i);
+          ilo = _mm256_mask_mov_epi32(ilo, here, i0);
+          jlo = _mm256_mask_mov_epi32(jlo, here, j0);
+          ihi = _mm256_mask_mov_epi32(ihi, here, _mm256_min_epi32(_mm256_add_epi32(i0, f1_i), _mm256_set1_epi32(cols_tab[l] - 1)));
+          jhi = _mm256_mask_mov_epi32(jhi, here, _mm256_min_epi32(_mm256_add_epi32(j0, f1_i), _mm256_set1_epi32(rows_tab[l] - 1)));
         }
-        const __m512i L64b = _mm512_cvtepi32_epi64(L);
-        const __m512d sb = _mm512_permutexvar_pd(L64b, s_tab_v);
-        tx = _mm512_mask_mov_pd(tx, back, _mm512_mask_mov_pd(inf, sx_nz, LineT(gx, _mm256_add_epi32(i, xn), sb, ox, idx)));
-        ty = _mm512_mask_mov_pd(ty, back, _mm512_mask_mov_pd(inf, sy_nz, LineT(gy, _mm256_add_epi32(j, yn), sb, oy, idy)));
-        resume |= back;
       }
+      s_cur = _mm512_permutexvar_pd(_mm512_cvtepi32_epi64(L), s_tab_v);
+      tx = _mm512_mask_mov_pd(tx, back, _mm512_mask_mov_pd(inf, sx_nz, LineT(gx, _mm256_add_epi32(i, xn), s_cur, ox, idx)));
+      ty = _mm512_mask_mov_pd(ty, back, _mm512_mask_mov_pd(inf, sy_nz, LineT(gy, _mm256_add_epi32(j, yn), s_cur, oy, idy)));
+      // The resumed block's exit and height there, as its own step computed them before it descended.
+      advance = back;
+      cells_cur = 0;
+      t_exit_cur = StdMin(tx, ty);
+      zb_cur = _mm512_add_pd(oz, _mm512_mul_pd(dz, StdMin(t_exit_cur, tend)));
     }
 
     if (done) {
