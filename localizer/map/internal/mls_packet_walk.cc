@@ -335,12 +335,15 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
       const __m512i addr = _mm512_mask_mov_epi64(block_addr, cells, cell_addr);
       // Extracts, not a store and eight loads: a vector store does not forward to narrower loads here.
       const __m256i lo = _mm512_castsi512_si256(addr), hi = _mm512_extracti64x4_epi64(addr, 1);
-      const __m128i q[4] = {_mm256_castsi256_si128(lo), _mm256_extracti128_si256(lo, 1), _mm256_castsi256_si128(hi),
-                            _mm256_extracti128_si256(hi, 1)};
-      for (const __m128i& pair : q) {  // a prefetch never faults, so idle lanes need no test
+      auto fetch = [](__m128i pair) __attribute__((target("avx512f,avx512vl"), always_inline)) {
         _mm_prefetch(reinterpret_cast<const char*>(static_cast<uintptr_t>(_mm_cvtsi128_si64(pair))), _MM_HINT_T0);
         _mm_prefetch(reinterpret_cast<const char*>(static_cast<uintptr_t>(_mm_extract_epi64(pair, 1))), _MM_HINT_T0);
-      }
+      };
+      // A prefetch never faults, so idle lanes need no test.
+      fetch(_mm256_castsi256_si128(lo));
+      fetch(_mm256_extracti128_si256(lo, 1));
+      fetch(_mm256_castsi256_si128(hi));
+      fetch(_mm256_extracti128_si256(hi, 1));
     }
   };
   for (Lanes& P : packs) {
@@ -404,19 +407,20 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
         const __mmask8 first_visit = multi & ~wait;
         const __mmask8 ready = multi & wait;
         if (multi) {
-          alignas(64) uint64_t rec_a[8];
-          alignas(64) double oz_a[8], dz_a[8], idz_a[8], t0_a[8], t1_a[8];
-          _mm512_store_si512(rec_a, rec);
-          _mm512_store_pd(oz_a, oz), _mm512_store_pd(dz_a, dz), _mm512_store_pd(idz_a, idz);
-          _mm512_store_pd(t0_a, t0), _mm512_store_pd(t1_a, t1);
-          for (int lane = 0; lane < 8; ++lane) {
+          // Lane values by permutes, not a vector store and scalar loads (which would stall on store forwarding).
+          auto lane_f = [](__m512d v, int lane) __attribute__((target("avx512f,avx512vl"), always_inline)) {
+            return _mm512_cvtsd_f64(_mm512_permutexvar_pd(_mm512_set1_epi64(lane), v));
+          };
+          for (__mmask8 rest = multi; rest; rest &= static_cast<__mmask8>(rest - 1)) {
+            const int lane = __builtin_ctz(rest);
+            const uint64_t record = static_cast<uint64_t>(
+                _mm_cvtsi128_si64(_mm512_castsi512_si128(_mm512_permutexvar_epi64(_mm512_set1_epi64(lane), rec))));
             if ((first_visit >> lane) & 1) {
-              _mm_prefetch(reinterpret_cast<const char*>(m.patches + static_cast<uint32_t>(rec_a[lane])), _MM_HINT_T0);
+              _mm_prefetch(reinterpret_cast<const char*>(m.patches + static_cast<uint32_t>(record)), _MM_HINT_T0);
               continue;
             }
-            if (!((ready >> lane) & 1)) continue;
-            const double t = MultiPatchHit(m, rec_a[lane], oz_a[lane], dz_a[lane], idz_a[lane], t0_a[lane], t1_a[lane],
-                                           (origin_in_cell >> lane) & 1);
+            const double t = MultiPatchHit(m, record, lane_f(oz, lane), lane_f(dz, lane), lane_f(idz, lane),
+                                           lane_f(t0, lane), lane_f(t1, lane), (origin_in_cell >> lane) & 1);
             if (t >= 0.0) {
               const __mmask8 bit = static_cast<__mmask8>(1u << lane);
               t_hit = _mm512_mask_mov_pd(t_hit, bit, _mm512_set1_pd(t));
