@@ -405,7 +405,6 @@ SIMLOC_AVX512 void PacketCast(const PacketCastMap& m, const Ray* rays, long n, d
         // A multi-patch cell's patches are a second, dependent load (often a cache miss): the lane first only
         // prefetches them and waits a step (the other packets run meanwhile), then tests them.
         const __mmask8 first_visit = multi & ~wait;
-        const __mmask8 ready = multi & wait;
         if (multi) {
           // Lane values by permutes, not a vector store and scalar loads (which would stall on store forwarding).
           auto lane_f = [](__m512d v, int lane) __attribute__((target("avx512f,avx512vl"), always_inline)) {
