@@ -42,9 +42,11 @@ struct MlsMapParams {
   int clearance_block_cells = 4;
   double clearance_slab_m = 0.25;
   // CastBatch walks eight rays at once in SIMD lanes (internal/mls_packet_walk.h) where the CPU has AVX-512;
-  // same ranges bit for bit as the scalar walk, which is used otherwise (and when this is false). Not stored in
-  // map files.
-  bool packet_walk = true;
+  // same ranges bit for bit as the scalar walk, which is used otherwise (and when this is false). Off by default:
+  // x1.2-1.3 rays per CPU second on `bench raycast`'s fans, but the MCL tracking update (`bench mcl`) measured
+  // 1.4-1.6 x slower with it, cause not found (docs/benchmarks.md, "Issue 15, helper C (session 7)"). Not stored
+  // in map files.
+  bool packet_walk = false;
 };
 
 // One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).

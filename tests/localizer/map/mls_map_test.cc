@@ -341,7 +341,9 @@ TEST(MlsMapTest, PacketWalkEqualsScalarWalkExactly) {
 // A map with no occupied cell: every ray misses in both walks.
 TEST(MlsMapTest, PacketWalkOnAnEmptyMapMissesEverything) {
   const MapGrid grid{0.1, 0.0, 0.0, 30, 20};
-  const MlsMap map = MlsMap::FromCells(grid, MlsMapParams{}, std::vector<std::vector<MlsPatch>>(grid.NumCells()));
+  MlsMapParams params;
+  params.packet_walk = true;
+  const MlsMap map = MlsMap::FromCells(grid, params, std::vector<std::vector<MlsPatch>>(grid.NumCells()));
   std::vector<Ray> rays(100);
   for (int k = 0; k < 100; ++k)
     rays[k] = {Eigen::Vector3f(0.05f * k, 1.0f, 0.5f), Eigen::Vector3f(0.6f, 0.0f, -0.8f), 30.0f};
