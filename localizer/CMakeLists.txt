@@ -9,7 +9,7 @@ simloc_module(simloc_localizer_map map PUBLIC simloc_localizer_common OpenMP::Op
               PRIVATE ${OpenCV_LIBS} ZLIB::ZLIB)
 target_include_directories(simloc_localizer_map SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # filter: particles, the particle filter, motion model, resampling, weights, clustering, the model seam.
-simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map)
+simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map OpenMP::OpenMP_CXX)
 # models: measurement models (the beam model).
 simloc_module(simloc_localizer_models models PUBLIC simloc_localizer_filter simloc_localizer_map
               PRIVATE OpenMP::OpenMP_CXX)

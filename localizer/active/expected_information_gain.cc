@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "localizer/common/input_error.h"
+#include "localizer/filter/parallel_loops.h"
 
 namespace simloc {
 namespace {
@@ -174,17 +175,23 @@ std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, const Be
                                          std::span<const std::size_t> first_beam, std::span<const float> z_sources,
                                          std::size_t sources, std::span<const float> predicted, std::size_t poses) {
   const std::size_t k = all.size(), actions = first_beam.size() - 1;
-  std::vector<double> out(sources * actions * poses, 0.0), scratch(poses * k);
-  for (std::size_t j = 0; j < sources; ++j) {
-    const BeamSet measured = Measured(all, z_sources.subspan(j * k, k));
-    model.ScoreBeams(measured, predicted, scratch);
-    for (std::size_t a = 0; a < actions; ++a)
-      for (std::size_t p = 0; p < poses; ++p) {
-        double sum_l = 0.0;
-        for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
-        out[(j * actions + a) * poses + p] = sum_l;
-      }
-  }
+  std::vector<double> out(sources * actions * poses, 0.0);
+  // One source per iteration, each with its own scratch and its own block of `out`: the same numbers for every
+  // thread count (ScoreBeams is const and writes only its output).
+  ParallelFor(
+      sources, 0,
+      [&](std::size_t j) {
+        std::vector<double> scratch(poses * k);
+        const BeamSet measured = Measured(all, z_sources.subspan(j * k, k));
+        model.ScoreBeams(measured, predicted, scratch);
+        for (std::size_t a = 0; a < actions; ++a)
+          for (std::size_t p = 0; p < poses; ++p) {
+            double sum_l = 0.0;
+            for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
+            out[(j * actions + a) * poses + p] = sum_l;
+          }
+      },
+      2);
   return out;
 }
 
@@ -305,6 +312,10 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     result.casting_ms += MsSince(t0);
     t0 = Clock::now();
     const std::vector<double> log_lg = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, G);
+    // log W_g once per group (the sums below take it sources x actions times).
+    std::vector<double> log_W(G, -kInf);
+    for (std::size_t g = 0; g < G; ++g)
+      if (groups[g].W > 0.0) log_W[g] = std::log(groups[g].W);
     // Pass 1: the posterior mass each group takes, weighted by its source, for every (source, action). A group
     // whose mass reaches refine_mass somewhere is where sharing one likelihood among its members would flatten
     // a sharp posterior most (the entropy error of a group is at most its mass times log of its size).
@@ -314,14 +325,14 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
         const double* l = log_lg.data() + (j * actions + a) * G;
         double top = -kInf;
         for (std::size_t g = 0; g < G; ++g)
-          if (groups[g].W > 0.0) top = std::max(top, l[g] + std::log(groups[g].W));
+          if (groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
         double sum = 0.0;
         for (std::size_t g = 0; g < G; ++g)
-          if (groups[g].W > 0.0) sum += std::exp(l[g] + std::log(groups[g].W) - top);
+          if (groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
         const double log_z = top + std::log(sum);
         for (std::size_t g = 0; g < G; ++g)
           if (groups[g].W > 0.0 && groups[g].members.size() > 1)
-            importance[g] = std::max(importance[g], source_w[j] * std::exp(l[g] + std::log(groups[g].W) - log_z));
+            importance[g] = std::max(importance[g], source_w[j] * std::exp(l[g] + log_W[g] - log_z));
       }
     result.scoring_ms += MsSince(t0);
     // Refinement: the most important groups (down to refine_mass, up to refine_max_particles particles in all)
@@ -368,11 +379,11 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
         // log p(z | a) = log (sum over unrefined groups W_g p(z | r_g) + sum over refined particles w_i p(z | x_i)).
         double top = -kInf;
         for (std::size_t g = 0; g < G; ++g)
-          if (!refined[g] && groups[g].W > 0.0) top = std::max(top, l[g] + std::log(groups[g].W));
+          if (!refined[g] && groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
         for (std::size_t r = 0; r < R; ++r) top = std::max(top, lr[r] + log_wr[r]);
         double sum = 0.0;
         for (std::size_t g = 0; g < G; ++g)
-          if (!refined[g] && groups[g].W > 0.0) sum += std::exp(l[g] + std::log(groups[g].W) - top);
+          if (!refined[g] && groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
         for (std::size_t r = 0; r < R; ++r) sum += std::exp(lr[r] + log_wr[r] - top);
         const double log_z = top + std::log(sum);
         double h = 0.0;

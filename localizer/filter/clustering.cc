@@ -11,6 +11,8 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/filter/key_index.h"
+#include "localizer/filter/parallel_loops.h"
 
 namespace simloc {
 namespace {
@@ -40,19 +42,29 @@ struct BallScore {
 
 class BallIndex {
  public:
+  // Stops (overflow() true) as soon as more than max_cells cells are occupied: the set is then partitioned by
+  // the grid instead, and the rest of the index would be built for nothing.
   BallIndex(const ParticleSet& particles, std::span<const double> weights, const ClusteringParams& params)
-      : p_(particles), w_(weights), cell_m_(params.cell_m), radius_m_(0.5 * params.max_diameter_m),
-        taken_(particles.size(), 0) {
-    index_of_.reserve(particles.size());
+      : p_(particles), w_(weights), cell_m_(params.cell_m), radius_m_(0.5 * params.max_diameter_m) {
+    const auto max_cells = static_cast<std::size_t>(params.max_qt_cells);
+    index_of_.reserve(std::min(particles.size(), max_cells + 1));
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const int64_t ix = Bin(particles.x_m[i]), iy = Bin(particles.y_m[i]), iz = Bin(particles.z_m[i]);
       auto [it, inserted] = index_of_.try_emplace(KeyOf(ix, iy, iz), static_cast<uint32_t>(cells_.size()));
-      if (inserted) cells_.push_back(Cell{ix, iy, iz, {}, 0});
+      if (inserted) {
+        if (cells_.size() == max_cells) {
+          overflow_ = true;
+          return;
+        }
+        cells_.push_back(Cell{ix, iy, iz, {}, 0});
+      }
       Cell& cell = cells_[it->second];
       cell.members.push_back(static_cast<uint32_t>(i));
       ++cell.free;
     }
+    taken_.assign(particles.size(), 0);
   }
+  bool overflow() const { return overflow_; }
   std::vector<Cell>& cells() { return cells_; }
   Eigen::Vector3d CentreOf(const Cell& c) const {
     return {(c.ix + 0.5) * cell_m_, (c.iy + 0.5) * cell_m_, (c.iz + 0.5) * cell_m_};
@@ -120,6 +132,7 @@ class BallIndex {
   std::vector<Cell> cells_;
   std::unordered_map<CellKey, uint32_t> index_of_;
   std::vector<uint8_t> taken_;
+  bool overflow_ = false;
 };
 
 }  // namespace
@@ -161,35 +174,85 @@ void FinishCluster(const ParticleSet& particles, std::span<const double> weights
 }
 
 // The grid partition of a sparse set: every occupied cube of side max_diameter_m / sqrt(3) (its diagonal is the
-// diameter) is one cluster, in the order of first occupation before the sort by weight.
-std::vector<ParticleCluster> GridClusters(const ParticleSet& particles, std::span<const double> weights,
-                                          const ClusteringParams& params) {
+// diameter) is one cluster, numbered in the order of first occupation. cell[i]: particle i's cluster; offsets
+// and members: the clusters' particles, ascending, as one CSR array.
+struct GridPartition {
+  std::vector<uint32_t> cell;
+  std::vector<uint32_t> offsets;
+  std::vector<uint32_t> members;
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+};
+
+GridPartition PartitionByGrid(const ParticleSet& particles, const ClusteringParams& params) {
   const double side_m = params.max_diameter_m / std::sqrt(3.0) * (1.0 - 1e-9);
   auto bin = [&](double v) { return static_cast<int64_t>(std::floor(v / side_m)); };
-  std::unordered_map<CellKey, uint32_t> index_of;
-  index_of.reserve(particles.size() / 2 + 1);
-  std::vector<ParticleCluster> clusters;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const CellKey key = KeyOf(bin(particles.x_m[i]), bin(particles.y_m[i]), bin(particles.z_m[i]));
-    auto [it, inserted] = index_of.try_emplace(key, static_cast<uint32_t>(clusters.size()));
-    if (inserted) clusters.emplace_back();
-    clusters[it->second].indices.push_back(static_cast<uint32_t>(i));
-  }
-  for (ParticleCluster& c : clusters) FinishCluster(particles, weights, c);
-  std::stable_sort(clusters.begin(), clusters.end(),
-                   [](const ParticleCluster& a, const ParticleCluster& b) { return a.weight > b.weight; });
-  return clusters;
+  const std::size_t n = particles.size();
+  std::vector<CellKey> key(n);
+  ParallelFor(n, 0, [&](std::size_t i) { key[i] = KeyOf(bin(particles.x_m[i]), bin(particles.y_m[i]), bin(particles.z_m[i])); });
+  GridPartition g;
+  g.cell.resize(n);
+  KeyIndex ids(n / 2 + 1);
+  for (std::size_t i = 0; i < n; ++i) g.cell[i] = ids.Insert(key[i]);
+  g.offsets.assign(ids.size() + 1, 0);
+  for (uint32_t c : g.cell) ++g.offsets[c + 1];
+  for (std::size_t c = 0; c < ids.size(); ++c) g.offsets[c + 1] += g.offsets[c];
+  std::vector<uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+  g.members.resize(n);
+  for (std::size_t i = 0; i < n; ++i) g.members[fill[g.cell[i]]++] = static_cast<uint32_t>(i);
+  return g;
+}
+
+std::vector<ParticleCluster> GridClusters(const ParticleSet& particles, std::span<const double> weights,
+                                          const ClusteringParams& params) {
+  const GridPartition g = PartitionByGrid(particles, params);
+  const std::size_t m = g.size();
+  std::vector<ParticleCluster> clusters(m);
+  ParallelFor(m, 0, [&](std::size_t c) {
+    clusters[c].indices.assign(g.members.begin() + g.offsets[c], g.members.begin() + g.offsets[c + 1]);
+    FinishCluster(particles, weights, clusters[c]);
+  });
+  // By descending weight, ties in the order of first occupation (a stable sort of the cluster numbers).
+  std::vector<uint32_t> order(m);
+  for (std::size_t c = 0; c < m; ++c) order[c] = static_cast<uint32_t>(c);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return clusters[a].weight > clusters[b].weight; });
+  std::vector<ParticleCluster> sorted(m);
+  ParallelFor(m, 0, [&](std::size_t k) { sorted[k] = std::move(clusters[order[k]]); });
+  return sorted;
+}
+
+// The heaviest grid cluster's particles (the first of GridClusters' order), without making the others.
+std::vector<uint32_t> HeaviestGridCluster(const ParticleSet& particles, std::span<const double> weights,
+                                          const ClusteringParams& params) {
+  const GridPartition g = PartitionByGrid(particles, params);
+  // Each cluster's weight summed over its particles in ascending order, as FinishCluster sums it.
+  std::vector<double> w(g.size(), 0.0);
+  for (std::size_t i = 0; i < particles.size(); ++i) w[g.cell[i]] += weights[i];
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < w.size(); ++c)
+    if (w[c] > w[best]) best = c;
+  return std::vector<uint32_t>(g.members.begin() + g.offsets[best], g.members.begin() + g.offsets[best + 1]);
 }
 
 }  // namespace
 
-std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std::span<const double> weights,
-                                              const ClusteringParams& params) {
+namespace {
+
+// ClusterParticles; heaviest_only: a sparse set (the grid partition) gives only its heaviest cluster (its
+// indices and moments), which is all the estimate needs, without making the others.
+std::vector<ParticleCluster> Cluster(const ParticleSet& particles, std::span<const double> weights,
+                                     const ClusteringParams& params, bool heaviest_only) {
   if (weights.size() != particles.size())
     throw std::invalid_argument("ClusterParticles: one weight per particle expected");
   BallIndex index(particles, weights, params);
+  if (index.overflow() && heaviest_only) {
+    std::vector<ParticleCluster> one(1);
+    one[0].indices = HeaviestGridCluster(particles, weights, params);
+    FinishCluster(particles, weights, one[0]);
+    return one;
+  }
+  if (index.overflow()) return GridClusters(particles, weights, params);
   std::vector<Cell>& cells = index.cells();
-  if (cells.size() > static_cast<std::size_t>(params.max_qt_cells)) return GridClusters(particles, weights, params);
   // Max-heap of (score, -key) per cell; a popped entry is re-scored and accepted only when still the best.
   struct Entry {
     BallScore score;
@@ -250,6 +313,13 @@ std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std:
   return clusters;
 }
 
+}  // namespace
+
+std::vector<ParticleCluster> ClusterParticles(const ParticleSet& particles, std::span<const double> weights,
+                                              const ClusteringParams& params) {
+  return Cluster(particles, weights, params, false);
+}
+
 PoseMoments ComputePoseMoments(const ParticleSet& particles, std::span<const double> weights,
                                std::span<const uint32_t> indices) {
   PoseMoments m;
@@ -300,7 +370,7 @@ PoseEstimate EstimateFromBestCluster(const ParticleSet& particles, std::span<con
   PoseEstimate estimate;
   estimate.stamp_s = stamp_s;
   if (particles.empty()) return estimate;
-  const auto clusters = ClusterParticles(particles, weights, params);
+  const auto clusters = Cluster(particles, weights, params, true);
   const PoseMoments m = ComputePoseMoments(particles, weights, clusters.front().indices);
   estimate.valid = true;
   estimate.T_world_base = MakePose(m.mean[0], m.mean[1], m.mean[2], m.mean[3], m.mean[4], m.mean[5]);

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/filter/parallel_loops.h"
 
 namespace simloc {
 
@@ -45,19 +47,37 @@ void SampleOdometryMotion(const OdometryMotionParams& params, const OdometryIncr
   const double sd_trans = std::sqrt(params.alpha3 * t * t + params.alpha4 * (r1 * r1 + r2 * r2));
   const double sd_rot2 = std::sqrt(params.alpha1 * r2 * r2 + params.alpha2 * t * t);
   std::normal_distribution<double> normal(0.0, 1.0);
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    // Sequential draws in a fixed order: the result depends only on the seed.
-    const double rot1 = r1 - sd_rot1 * normal(rng);
-    const double trans = t - sd_trans * normal(rng);
-    const double rot2 = r2 - sd_rot2 * normal(rng);
-    const double jx = params.jitter_xy_m * normal(rng);
-    const double jy = params.jitter_xy_m * normal(rng);
-    const double jyaw = params.jitter_yaw_rad * normal(rng);
+  // Sequential draws in a fixed order (six per particle: rot1, trans, rot2, jitter x, y, yaw): the result depends
+  // only on the seed. Large sets draw them first, serially, and move the particles in parallel (the same
+  // numbers as one serial loop, for every thread count).
+  const std::size_t n = particles.size();
+  const bool parallel = LoopThreads(n, 0) > 1;
+  std::vector<double> draws;
+  if (parallel) {
+    draws.resize(6 * n);
+    for (double& d : draws) d = normal(rng);
+  }
+  auto move = [&](std::size_t i, const double* d) {
+    const double rot1 = r1 - sd_rot1 * d[0];
+    const double trans = t - sd_trans * d[1];
+    const double rot2 = r2 - sd_rot2 * d[2];
+    const double jx = params.jitter_xy_m * d[3];
+    const double jy = params.jitter_xy_m * d[4];
+    const double jyaw = params.jitter_yaw_rad * d[5];
     const double heading = particles.yaw_rad[i] + rot1;
     const double planar = trans * std::cos(particles.pitch_rad[i]);
     particles.x_m[i] += planar * std::cos(heading) + jx;
     particles.y_m[i] += planar * std::sin(heading) + jy;
     particles.yaw_rad[i] = WrapAngle(particles.yaw_rad[i] + rot1 + rot2 + jyaw);
+  };
+  if (parallel) {
+    ParallelFor(n, 0, [&](std::size_t i) { move(i, draws.data() + 6 * i); });
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    double d[6];
+    for (double& v : d) v = normal(rng);
+    move(i, d);
   }
 }
 
@@ -85,10 +105,19 @@ Eigen::Vector2d TerrainRollPitch(const Map& map, double x_m, double y_m, double 
 
 int FollowTerrain(const Map& map, const TerrainFollowParams& params, const ImuAttitude& imu, ParticleSet& particles,
                   std::mt19937_64& rng) {
-  int off_surface = 0;
   const bool top_surface_only = map.TopSurfaceOnly();
+  const bool imu_attitude = params.use_imu_attitude && imu.valid;
+  const std::size_t n = particles.size();
+  // The attitude noise (roll, pitch per particle, in particle order) is drawn serially first, so the map
+  // look-ups can run in parallel with the numbers of one serial loop.
   std::normal_distribution<double> normal(0.0, 1.0);
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  std::vector<double> draws;
+  if (imu_attitude) {
+    draws.resize(2 * n);
+    for (double& d : draws) d = normal(rng);
+  }
+  std::vector<uint8_t> off(n, 0);
+  ParallelFor(n, 0, [&](std::size_t i) {
     const auto surface = NearestSurface(map.GroundHeights(particles.x_m[i], particles.y_m[i]), particles.z_m[i]);
     if (surface && std::abs(*surface - particles.z_m[i]) <= params.max_step_m) {
       particles.z_m[i] = *surface;
@@ -96,18 +125,20 @@ int FollowTerrain(const Map& map, const TerrainFollowParams& params, const ImuAt
       // Under an overhang of a top-surface map: the ground here is unknown, so no evidence either way.
     } else {
       particles.log_weight[i] += params.off_surface_log_penalty;
-      ++off_surface;
+      off[i] = 1;
     }
-    if (params.use_imu_attitude && imu.valid) {
-      particles.roll_rad[i] = imu.roll_rad + params.attitude_sigma_rad * normal(rng);
-      particles.pitch_rad[i] = imu.pitch_rad + params.attitude_sigma_rad * normal(rng);
+    if (imu_attitude) {
+      particles.roll_rad[i] = imu.roll_rad + params.attitude_sigma_rad * draws[2 * i];
+      particles.pitch_rad[i] = imu.pitch_rad + params.attitude_sigma_rad * draws[2 * i + 1];
     } else {
       const Eigen::Vector2d rp = TerrainRollPitch(map, particles.x_m[i], particles.y_m[i], particles.z_m[i],
                                                   particles.yaw_rad[i], params.normal_probe_m);
       particles.roll_rad[i] = rp.x();
       particles.pitch_rad[i] = rp.y();
     }
-  }
+  });
+  int off_surface = 0;
+  for (uint8_t o : off) off_surface += o;
   return off_surface;
 }
 

@@ -11,6 +11,7 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/filter/parallel_loops.h"
 #include "localizer/filter/resampling.h"
 #include "localizer/filter/weights.h"
 
@@ -38,15 +39,21 @@ void AnnealParams::ValidateOrThrow() const {
 
 namespace {
 
-// ESS / N of the weights exp(log_weight + gain * log_likelihood), in log space: (sum w)^2 / (N sum w^2).
-double EssFraction(const std::vector<double>& log_weight, const std::vector<double>& log_likelihood, double gain) {
+// ESS / N of the weights exp(log_weight + gain * log_likelihood), in log space: (sum w)^2 / (N sum w^2). The
+// exponents and exps are computed in parallel into `scratch`, the max and the sums serially in index order, so
+// the value is the serial loop's to the bit.
+double EssFraction(const std::vector<double>& log_weight, const std::vector<double>& log_likelihood, double gain,
+                   std::vector<double>& scratch) {
   const std::size_t n = log_weight.size();
-  double max_a = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) max_a = std::max(max_a, log_weight[i] + gain * log_likelihood[i]);
+  scratch.resize(n);
+  const double max_a = ParallelMax(n, 0, -std::numeric_limits<double>::infinity(), [&](std::size_t i) {
+    return scratch[i] = log_weight[i] + gain * log_likelihood[i];
+  });
   if (!std::isfinite(max_a)) return 0.0;
+  ParallelFor(n, 0, [&](std::size_t i) { scratch[i] = std::exp(scratch[i] - max_a); });
   double s1 = 0.0, s2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double e = std::exp(log_weight[i] + gain * log_likelihood[i] - max_a);
+    const double e = scratch[i];
     s1 += e;
     s2 += e * e;
   }
@@ -58,12 +65,13 @@ double EssFraction(const std::vector<double>& log_weight, const std::vector<doub
 double AnnealingGain(const AnnealParams& a, const std::vector<double>& log_weight,
                      const std::vector<double>& log_likelihood) {
   if (!a.enabled || log_weight.empty()) return 1.0;
-  if (EssFraction(log_weight, log_likelihood, a.max_gain) >= a.ess_fraction) return a.max_gain;
-  if (EssFraction(log_weight, log_likelihood, a.min_gain) < a.ess_fraction) return a.min_gain;
+  std::vector<double> scratch;
+  if (EssFraction(log_weight, log_likelihood, a.max_gain, scratch) >= a.ess_fraction) return a.max_gain;
+  if (EssFraction(log_weight, log_likelihood, a.min_gain, scratch) < a.ess_fraction) return a.min_gain;
   double lo = a.min_gain, hi = a.max_gain;
   for (int it = 0; it < 30; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (EssFraction(log_weight, log_likelihood, mid) >= a.ess_fraction ? lo : hi) = mid;
+    (EssFraction(log_weight, log_likelihood, mid, scratch) >= a.ess_fraction ? lo : hi) = mid;
   }
   return lo;
 }
@@ -175,8 +183,8 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const Be
   std::vector<double> log_likelihood(particles_.size());
   model.LogLikelihoods(beams, particles_, log_likelihood);
   result.likelihood_gain = AnnealingGain(params_.anneal, particles_.log_weight, log_likelihood);
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i];
+  ParallelFor(particles_.size(), 0,
+              [&](std::size_t i) { particles_.log_weight[i] += result.likelihood_gain * log_likelihood[i]; });
   NormalizeLogWeights(particles_.log_weight);
   const std::vector<double> w = Weights();
   result.effective_sample_size = EffectiveSampleSize(w);
@@ -188,10 +196,8 @@ CorrectionResult ParticleFilter::Correct(const MeasurementModel& model, const Be
     std::vector<std::size_t> indices = LowVarianceResampleIndices(w, particles_.size(), rng_);
     if (params_.kld.enabled) {
       // Size the set by the bins the resampled set occupies, between min_particles and num_particles.
-      ParticleSet trial = particles_;
-      ApplyResampling(trial, indices);
       const std::size_t wanted = std::clamp<std::size_t>(
-          KldParticleCount(CountOccupiedBins(trial, params_.kld), params_.kld.epsilon, params_.kld.z),
+          KldParticleCount(CountOccupiedBins(particles_, indices, params_.kld), params_.kld.epsilon, params_.kld.z),
           static_cast<std::size_t>(std::min(params_.kld.min_particles, params_.num_particles)),
           static_cast<std::size_t>(params_.num_particles));
       if (wanted != particles_.size()) indices = LowVarianceResampleIndices(w, wanted, rng_);

@@ -36,6 +36,9 @@ struct KldParams {
 std::size_t KldParticleCount(std::size_t occupied_bins, double epsilon, double z);
 // Occupied (x, y, z, yaw) bins of a particle set.
 std::size_t CountOccupiedBins(const ParticleSet& particles, const KldParams& params);
+// Occupied bins of the set ApplyResampling(particles, indices) would make, without making it.
+std::size_t CountOccupiedBins(const ParticleSet& particles, std::span<const std::size_t> indices,
+                              const KldParams& params);
 
 // True when ess < threshold_fraction * n.
 bool ShouldResample(double effective_sample_size, std::size_t n, double threshold_fraction);

@@ -321,13 +321,55 @@ void BeamModel::ScoreBeams(const BeamSet& beams, std::span<const float> predicte
   if (k == 0) return;
   const Prepared prep = Prepare(beams);
   const BeamTerms terms(params_, prep.z_max);
-  for (std::size_t i = 0; i < predicted_m.size(); ++i) {
-    const std::size_t j = i % k;
-    beam_log_likelihood_out[i] =
-        prep.unmeasured[j]
-            ? 0.0
-            : params_.log_likelihood_scale *
-                  terms.Log(prep.measured[j], prep.measured_max[j], static_cast<double>(predicted_m[i]));
+  // Most predictions of a sharp model are far from the reading: there the hit part c_hit exp(e) is below
+  // 2^-54 of the next part of Log's sum (the short part when it applies, else the floor), so adding it leaves
+  // the rounded sum unchanged, and Log returns the log of the rest, which depends on the beam only. Per beam:
+  // the exponent below which that holds (with a factor e of margin for exp's rounding) and the log it gives;
+  // every value equals terms.Log's to the bit.
+  struct Far {
+    double below_exponent = -std::numeric_limits<double>::infinity();  // no short part (z >= z_star)
+    double log_sum = 0.0;
+    double below_exponent_short = -std::numeric_limits<double>::infinity();  // with the short part
+    double log_sum_short = 0.0;
+  };
+  std::vector<Far> far(k);
+  constexpr double kTwoPowMinus55 = 0x1p-55;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (prep.unmeasured[j] || !(terms.c_hit > 0.0)) continue;
+    const bool mm = prep.measured_max[j];
+    const double floor_term = mm ? terms.c_max : terms.c_rand;
+    if (floor_term > 1e-300) {
+      far[j].below_exponent = std::log(kTwoPowMinus55 * floor_term / terms.c_hit) - 1.0;
+      far[j].log_sum = std::log(floor_term);
+    }
+    if (terms.c_short > 0.0 && !mm) {
+      const double short_part = terms.c_short * std::exp(-terms.lambda * prep.measured[j]);
+      const double sum = short_part + floor_term;
+      if (short_part > 0.0 && sum > 1e-300) {
+        far[j].below_exponent_short = std::log(kTwoPowMinus55 * short_part / terms.c_hit) - 1.0;
+        far[j].log_sum_short = std::log(sum);
+      }
+    }
+  }
+  const double scale = params_.log_likelihood_scale;
+  const std::size_t poses = predicted_m.size() / k;
+  for (std::size_t p = 0; p < poses; ++p) {
+    const float* predicted = predicted_m.data() + p * k;
+    double* out = beam_log_likelihood_out.data() + p * k;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (prep.unmeasured[j]) {
+        out[j] = 0.0;
+        continue;
+      }
+      const double z = prep.measured[j], z_star = static_cast<double>(predicted[j]);
+      const double d = z - z_star;
+      const double hit_exponent = -d * d * terms.inv_two_sigma2;
+      const bool short_ok = terms.c_short > 0 && !prep.measured_max[j] && z < z_star;
+      if (short_ok ? hit_exponent < far[j].below_exponent_short : hit_exponent < far[j].below_exponent)
+        out[j] = scale * (short_ok ? far[j].log_sum_short : far[j].log_sum);
+      else
+        out[j] = scale * terms.Log(z, prep.measured_max[j], z_star);
+    }
   }
 }
 

@@ -3,7 +3,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -85,6 +87,49 @@ struct Prepared {
   std::vector<Eigen::Vector3f> endpoint_laser_m;  // direction_laser * range, per scored beam
 };
 
+// Spreads the bits of v (< 2^16) to the even bit positions.
+uint32_t SpreadBits(uint32_t v) {
+  v = (v | (v << 8)) & 0x00FF00FFu;
+  v = (v | (v << 4)) & 0x0F0F0F0Fu;
+  v = (v | (v << 2)) & 0x33333333u;
+  v = (v | (v << 1)) & 0x55555555u;
+  return v;
+}
+
+// The particles in the order of a Z (Morton) curve over kTileM x-y tiles of the field, and by heading within a
+// tile: particles close on the curve have their beam ends in the same part of the field (tens of MB for a
+// campus), so the look-ups of a thread's block hit the caches far more often than in the set's own (random)
+// order. A counting sort, O(N). Only the order of the work changes: every particle's sum is its own.
+std::vector<uint32_t> SpatialOrder(const ParticleSet& particles, const DistanceField& field) {
+  constexpr double kTileM = 2.0;
+  constexpr int kYawBins = 8;
+  const std::size_t n = particles.size();
+  const double x0 = field.origin_m().x(), y0 = field.origin_m().y();
+  const double extent_x = field.nx() * field.resolution_m(), extent_y = field.ny() * field.resolution_m();
+  // Tiles per axis at most 2^10 (a larger map gets larger tiles), so the key stays below 2^20 * kYawBins.
+  const double tile_m = std::max({kTileM, extent_x / 1024.0, extent_y / 1024.0});
+  const auto tiles = [&](double extent) { return std::max(1, static_cast<int>(std::ceil(extent / tile_m))); };
+  const int tx = std::min(tiles(extent_x), 1024), ty = std::min(tiles(extent_y), 1024);
+  uint32_t span = 1;
+  while (span < static_cast<uint32_t>(std::max(tx, ty))) span <<= 1;
+  const std::size_t buckets = static_cast<std::size_t>(span) * span * kYawBins;
+  std::vector<uint32_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = std::clamp(static_cast<int>(std::floor((particles.x_m[i] - x0) / tile_m)), 0, tx - 1);
+    const int iy = std::clamp(static_cast<int>(std::floor((particles.y_m[i] - y0) / tile_m)), 0, ty - 1);
+    const double u = (particles.yaw_rad[i] + std::numbers::pi) / (2.0 * std::numbers::pi);
+    const int yaw = std::clamp(static_cast<int>(std::floor(u * kYawBins)), 0, kYawBins - 1);
+    key[i] = ((SpreadBits(static_cast<uint32_t>(ix)) | (SpreadBits(static_cast<uint32_t>(iy)) << 1)) * kYawBins) +
+             static_cast<uint32_t>(yaw);
+  }
+  std::vector<uint32_t> start(buckets + 1, 0);
+  for (uint32_t k : key) ++start[k + 1];
+  for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+  std::vector<uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[start[key[i]]++] = static_cast<uint32_t>(i);
+  return order;
+}
+
 }  // namespace
 
 void LikelihoodFieldModel::PredictRanges(const BeamSet& beams, const ParticleSet& particles,
@@ -165,8 +210,10 @@ void LikelihoodFieldModel::LogLikelihoods(const BeamSet& beams, const ParticleSe
   const std::size_t k = prep.beam.size();
   const int threads = params_.threads > 0 ? params_.threads : omp_get_max_threads();
   const DistanceField& field = *field_;
+  const std::vector<uint32_t> order = SpatialOrder(particles, field);
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t p = 0; p < n; ++p) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t p = order[q];
     const Eigen::Isometry3d T_world_base = particles.T_world_base(p);
     int scan = -1;
     Eigen::Matrix3f R = Eigen::Matrix3f::Identity();

@@ -5,6 +5,7 @@
 #include "localizer/active/expected_information_gain.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <memory>
@@ -214,6 +215,34 @@ TEST(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
     EXPECT_GT(e_shared, 0.1);  // the flattening is real here
     EXPECT_LT(e_refined, 0.5 * e_shared);
   }
+}
+
+// The sources are scored in parallel (one per thread at a time): every gain is the same to the bit on one, two
+// and three threads, in both modes.
+TEST(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  std::vector<double> w;
+  const ParticleSet s = TrackingCloud(w, 31);
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+  ASSERT_GT(clusters.size(), 1u);
+  const int default_threads = omp_get_max_threads();
+  for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
+    InformationGainParams gp;
+    gp.mode = mode;
+    std::vector<std::vector<double>> gains;
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+      gains.emplace_back();
+      for (const ActionGain& a : r.actions) gains.back().push_back(a.expected_gain_nats);
+    }
+    EXPECT_EQ(gains[0], gains[1]);
+    EXPECT_EQ(gains[0], gains[2]);
+  }
+  omp_set_num_threads(default_threads);
 }
 
 TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {

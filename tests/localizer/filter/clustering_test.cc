@@ -3,8 +3,11 @@
 #include "localizer/filter/clustering.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 #include <set>
@@ -160,6 +163,70 @@ TEST(ClusteringTest, SeparatesLevels) {
   const auto clusters = ClusterParticles(s, std::vector<double>{0.4, 0.6}, ClusteringParams{});
   ASSERT_EQ(clusters.size(), 2u);
   EXPECT_NEAR(clusters[0].centroid_m.z(), 3.0, 1e-12);
+}
+
+
+// A sparse set (more occupied cells than max_qt_cells) is partitioned by the grid. The fast path (flat key
+// table, CSR members, clusters finished in parallel) gives exactly the clusters of the plain algorithm written
+// out here, on one thread and on several; the estimate takes the heaviest of them.
+TEST(ClusteringTest, GridPartitionOfASparseSetMatchesThePlainAlgorithm) {
+  const std::size_t n = 60000;
+  ParticleSet s;
+  s.Resize(n);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> ux(-60.0, 60.0), uy(-40.0, 40.0), uyaw(-3.1, 3.1);
+  std::vector<double> w(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.Set(i, Particle{ux(rng), uy(rng), (i % 5 == 0) ? 3.0 : 0.0, 0, 0, uyaw(rng), 0});
+    w[i] = std::exp(-0.001 * (s.x_m[i] - 10) * (s.x_m[i] - 10) - 0.002 * s.y_m[i] * s.y_m[i]);
+    total += w[i];
+  }
+  for (double& v : w) v /= total;
+  const ClusteringParams params;
+  // The plain algorithm: clusters in the order of first occupation, then a stable sort by weight.
+  const double side_m = params.max_diameter_m / std::sqrt(3.0) * (1.0 - 1e-9);
+  auto bin = [&](double v) { return static_cast<int64_t>(std::floor(v / side_m)); };
+  std::map<std::tuple<int64_t, int64_t, int64_t>, std::size_t> id_of;
+  std::vector<ParticleCluster> plain;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto [it, fresh] = id_of.try_emplace({bin(s.x_m[i]), bin(s.y_m[i]), bin(s.z_m[i])}, plain.size());
+    if (fresh) plain.emplace_back();
+    plain[it->second].indices.push_back(static_cast<uint32_t>(i));
+  }
+  for (ParticleCluster& c : plain) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double ys = 0.0, yc = 0.0;
+    for (uint32_t i : c.indices) {
+      sum += w[i] * Eigen::Vector3d(s.x_m[i], s.y_m[i], s.z_m[i]);
+      c.weight += w[i];
+      ys += w[i] * std::sin(s.yaw_rad[i]);
+      yc += w[i] * std::cos(s.yaw_rad[i]);
+    }
+    c.centroid_m = sum / c.weight;
+    c.mean_yaw_rad = std::atan2(ys, yc);
+  }
+  std::stable_sort(plain.begin(), plain.end(),
+                   [](const ParticleCluster& a, const ParticleCluster& b) { return a.weight > b.weight; });
+  ASSERT_GT(plain.size(), static_cast<std::size_t>(params.max_qt_cells));
+  const int default_threads = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const auto clusters = ClusterParticles(s, w, params);
+    ASSERT_EQ(clusters.size(), plain.size()) << threads << " threads";
+    for (std::size_t c = 0; c < plain.size(); ++c) {
+      ASSERT_EQ(clusters[c].indices, plain[c].indices) << "cluster " << c;
+      ASSERT_EQ(clusters[c].weight, plain[c].weight) << "cluster " << c;
+      ASSERT_TRUE(clusters[c].centroid_m == plain[c].centroid_m) << "cluster " << c;
+      ASSERT_EQ(clusters[c].mean_yaw_rad, plain[c].mean_yaw_rad) << "cluster " << c;
+    }
+    const PoseEstimate e = EstimateFromBestCluster(s, w, params, 1.0);
+    const PoseMoments m = ComputePoseMoments(s, w, plain.front().indices);
+    EXPECT_EQ(e.T_world_base.translation().x(), m.mean[0]);
+    EXPECT_EQ(e.T_world_base.translation().y(), m.mean[1]);
+    EXPECT_TRUE(e.covariance == m.covariance);
+  }
+  omp_set_num_threads(default_threads);
 }
 
 }  // namespace

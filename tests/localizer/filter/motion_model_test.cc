@@ -3,9 +3,11 @@
 #include "localizer/filter/motion_model.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -193,6 +195,77 @@ TEST(MotionModelTest, RejectsNegativeAlphas) {
   OdometryMotionParams params;
   params.alpha3 = -1;
   EXPECT_THROW(params.ValidateOrThrow(), InputError);
+}
+
+
+// A large set takes the parallel path (the normals drawn first, serially): on any thread count it moves the
+// particles exactly as one serial loop drawing six normals per particle (rot1, trans, rot2, jitter x, y, yaw) and
+// then two per particle (roll, pitch) for the IMU attitude.
+TEST(MotionModelTest, LargeSetsMoveAsOneSerialLoopOnEveryThreadCount) {
+  const std::size_t n = 20000;
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  OdometryMotionParams mp;
+  TerrainFollowParams tp;
+  const ImuAttitude imu{true, 0.02, -0.01};
+  const OdometryIncrement inc{0.1, 0.4, -0.05};
+  auto start = [&] {
+    ParticleSet s;
+    s.Resize(n);
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> ux(1.0, 19.0), uy(1.0, 13.0), uyaw(-3.0, 3.0);
+    for (std::size_t i = 0; i < n; ++i) s.Set(i, Particle{ux(rng), uy(rng), 0.0, 0.0, 0.01, uyaw(rng), 0.0});
+    return s;
+  };
+  // The reference: one serial loop per step, the documented draw order.
+  ParticleSet ref = start();
+  std::mt19937_64 ref_rng(77);
+  {
+    const double r1 = inc.rot1_rad, t = inc.trans_m, r2 = inc.rot2_rad;
+    const double sd_rot1 = std::sqrt(mp.alpha1 * r1 * r1 + mp.alpha2 * t * t);
+    const double sd_trans = std::sqrt(mp.alpha3 * t * t + mp.alpha4 * (r1 * r1 + r2 * r2));
+    const double sd_rot2 = std::sqrt(mp.alpha1 * r2 * r2 + mp.alpha2 * t * t);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double rot1 = r1 - sd_rot1 * normal(ref_rng);
+      const double trans = t - sd_trans * normal(ref_rng);
+      const double rot2 = r2 - sd_rot2 * normal(ref_rng);
+      const double jx = mp.jitter_xy_m * normal(ref_rng);
+      const double jy = mp.jitter_xy_m * normal(ref_rng);
+      const double jyaw = mp.jitter_yaw_rad * normal(ref_rng);
+      const double heading = ref.yaw_rad[i] + rot1;
+      const double planar = trans * std::cos(ref.pitch_rad[i]);
+      ref.x_m[i] += planar * std::cos(heading) + jx;
+      ref.y_m[i] += planar * std::sin(heading) + jy;
+      ref.yaw_rad[i] = WrapAngle(ref.yaw_rad[i] + rot1 + rot2 + jyaw);
+    }
+    std::normal_distribution<double> att(0.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto surface = NearestSurface(map->GroundHeights(ref.x_m[i], ref.y_m[i]), ref.z_m[i]);
+      if (surface && std::abs(*surface - ref.z_m[i]) <= tp.max_step_m) ref.z_m[i] = *surface;
+      else ref.log_weight[i] += tp.off_surface_log_penalty;
+      ref.roll_rad[i] = imu.roll_rad + tp.attitude_sigma_rad * att(ref_rng);
+      ref.pitch_rad[i] = imu.pitch_rad + tp.attitude_sigma_rad * att(ref_rng);
+    }
+  }
+  const std::mt19937_64 ref_end = ref_rng;
+  const int default_threads = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    ParticleSet s = start();
+    std::mt19937_64 rng(77);
+    SampleOdometryMotion(mp, inc, s, rng);
+    FollowTerrain(*map, tp, imu, s, rng);
+    EXPECT_EQ(s.x_m, ref.x_m) << threads << " threads";
+    EXPECT_EQ(s.y_m, ref.y_m) << threads << " threads";
+    EXPECT_EQ(s.z_m, ref.z_m) << threads << " threads";
+    EXPECT_EQ(s.yaw_rad, ref.yaw_rad) << threads << " threads";
+    EXPECT_EQ(s.roll_rad, ref.roll_rad) << threads << " threads";
+    EXPECT_EQ(s.pitch_rad, ref.pitch_rad) << threads << " threads";
+    EXPECT_EQ(s.log_weight, ref.log_weight) << threads << " threads";
+    std::mt19937_64 end = ref_end;
+    EXPECT_EQ(rng(), end()) << "the generators must end in the same state";
+  }
+  omp_set_num_threads(default_threads);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "localizer/filter/particle_filter.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -244,6 +245,74 @@ TEST(ParticleFilterTest, TrackingConvergesOnASyntheticMap) {
   EXPECT_LT(final_error, 0.15);
   const PoseEstimate e = filter.Estimate(0.0);
   EXPECT_NEAR(RpyFromRotation(e.T_world_base.linear()).yaw_rad, 0.0, DegToRad(2));
+}
+
+}  // namespace
+}  // namespace simloc
+
+namespace simloc {
+namespace {
+
+using testing::BoxWorldMap;
+
+// The filter's per-particle loops run in parallel for large sets (parallel_loops.h): a global-size update
+// (uniform start, motion, terrain following with IMU noise, annealed correction, KLD resampling, estimate) gives
+// the same particles, weights and estimate to the bit on one thread (the serial loops) and on two or three.
+TEST(ParticleFilterTest, LargeSetUpdatesAreBitIdenticalForEveryThreadCount) {
+  auto map = std::make_shared<BoxWorldMap>(BoxWorldMap::Room());
+  const Eigen::Isometry3d T_base_laser = MakePose(0.1, 0, 0.5, 0, 0, 0);
+  BeamModelParams beam;
+  beam.max_beams = 20;
+  beam.threads = 1;
+  const BeamModel model(map, beam);
+  const Eigen::Isometry3d truth = MakePose(6, 7, 0, 0, 0, 0.3);
+  struct Outcome {
+    ParticleSet particles;
+    std::vector<CorrectionResult> results;
+  };
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    ParticleFilterParams params;
+    params.num_particles = 30000;
+    params.seed = 9;
+    params.anneal = {true, 0.1, 10.0, 0.3};
+    params.kld.enabled = true;
+    params.kld.min_particles = 2000;
+    ParticleFilter filter(map, params);
+    const ImuAttitude imu{true, 0.01, -0.02};
+    filter.InitUniform(MapBounds{0, 0, 20, 14}, imu);
+    Outcome out;
+    std::mt19937_64 sim_rng(3);
+    for (int step = 0; step < 3; ++step) {
+      filter.Predict(OdometryIncrement{0.05, 0.2, -0.02}, imu);
+      out.results.push_back(filter.Correct(model, testing::SimulateScan(*map, truth, T_base_laser, &sim_rng)));
+    }
+    out.particles = filter.particles();
+    return out;
+  };
+  const int default_threads = omp_get_max_threads();
+  const Outcome one = run(1);
+  for (int threads : {2, 3}) {
+    const Outcome many = run(threads);
+    ASSERT_EQ(one.particles.size(), many.particles.size()) << threads << " threads";
+    EXPECT_EQ(one.particles.x_m, many.particles.x_m);
+    EXPECT_EQ(one.particles.y_m, many.particles.y_m);
+    EXPECT_EQ(one.particles.z_m, many.particles.z_m);
+    EXPECT_EQ(one.particles.roll_rad, many.particles.roll_rad);
+    EXPECT_EQ(one.particles.pitch_rad, many.particles.pitch_rad);
+    EXPECT_EQ(one.particles.yaw_rad, many.particles.yaw_rad);
+    EXPECT_EQ(one.particles.log_weight, many.particles.log_weight);
+    for (std::size_t u = 0; u < one.results.size(); ++u) {
+      EXPECT_EQ(one.results[u].likelihood_gain, many.results[u].likelihood_gain);
+      EXPECT_EQ(one.results[u].effective_sample_size, many.results[u].effective_sample_size);
+      EXPECT_EQ(one.results[u].weight_entropy, many.results[u].weight_entropy);
+      EXPECT_EQ(one.results[u].off_surface, many.results[u].off_surface);
+      EXPECT_TRUE(one.results[u].estimate.T_world_base.matrix() == many.results[u].estimate.T_world_base.matrix());
+    }
+  }
+  // The set was resampled and shrunk by KLD at some point, so those paths ran too.
+  EXPECT_TRUE(one.results.back().resampled || one.results.front().resampled);
+  omp_set_num_threads(default_threads);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace simloc {
@@ -57,6 +58,39 @@ TEST(ResamplingTest, CountsOccupiedBins) {
   s.x_m = {0.1, 0.2, 0.7, 0.1};
   s.yaw_rad = {0.0, 0.05, 0.0, 1.0};
   EXPECT_EQ(CountOccupiedBins(s, KldParams{}), 3u);  // the first two share a bin
+}
+
+
+// Bin -1 on every axis makes the bin key of all ones (KeyIndex's reserved key): it still counts as a bin.
+TEST(ResamplingTest, CountsTheBinOfAllOnes) {
+  ParticleSet s;
+  s.Resize(3);
+  s.x_m = {-0.1, -0.1, 3.0};
+  s.y_m = {-0.1, -0.2, 3.0};
+  s.z_m = {-0.5, -0.5, 0.0};
+  s.yaw_rad = {-0.05, -0.1, 0.0};
+  EXPECT_EQ(CountOccupiedBins(s, KldParams{}), 2u);
+}
+
+// The bins of a resampled set, counted from the indices without making the set, as the set itself counts them.
+TEST(ResamplingTest, CountsTheBinsOfAResampledSetFromItsIndices) {
+  ParticleSet s;
+  const std::size_t n = 40000;
+  s.Resize(n);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-20.0, 20.0), uyaw(-3.1, 3.1);
+  std::vector<double> w(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.Set(i, Particle{u(rng), u(rng), 0.1 * u(rng), 0, 0, uyaw(rng), 0});
+    w[i] = std::exp(-0.01 * s.x_m[i] * s.x_m[i]);
+  }
+  for (std::size_t count : {std::size_t{500}, std::size_t{5000}, n}) {
+    const std::vector<std::size_t> indices = LowVarianceResampleIndices(w, count, rng);
+    ParticleSet trial = s;
+    ApplyResampling(trial, indices);
+    EXPECT_EQ(CountOccupiedBins(s, indices, KldParams{}), CountOccupiedBins(trial, KldParams{})) << count;
+    EXPECT_GT(CountOccupiedBins(trial, KldParams{}), count / 4);
+  }
 }
 
 }  // namespace

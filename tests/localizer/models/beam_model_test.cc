@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -319,6 +320,70 @@ TEST(BeamModelTest, ExpectedBeamLogLikelihoodMatchesSampling) {
   EXPECT_NEAR(e.mean_log_likelihood, sum / n, 0.02);
   EXPECT_GT(e.hit_share, 0.7);
   EXPECT_LT(e.hit_share, p.alpha_hit / total + 0.05);
+}
+
+}  // namespace
+}  // namespace simloc
+
+namespace simloc {
+namespace {
+
+// ScoreBeams skips the hit part's exp (and the log) where it cannot change the rounded sum: every value still
+// equals the single-beam formula to the bit, for readings and predictions near and far, short and long, max
+// readings and unmeasured beams, with and without the short part.
+TEST(BeamModelTest, ScoreBeamsEqualsTheSingleBeamFormulaToTheBit) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> range(0.0, 30.0);
+  for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams(), BeamModelParams{}}) {
+    for (double sigma : {0.05, 0.5, 3.0}) {
+      p.sigma_m = sigma;
+      p.max_range_m = 30.0;
+      p.log_likelihood_scale = 0.3;
+      const BeamModel model(map, p);
+      BeamSet beams;
+      beams.max_range_m = 30.0;
+      beams.T_base_laser.push_back(Eigen::Isometry3d::Identity());
+      const int k = 60;
+      for (int j = 0; j < k; ++j) {
+        const bool unmeasured = j % 17 == 3, no_return = j % 11 == 5;
+        beams.origin_base_m.push_back(Eigen::Vector3d::Zero());
+        beams.direction_base.push_back(Eigen::Vector3d::UnitX());
+        beams.direction_laser.push_back(Eigen::Vector3d::UnitX());
+        beams.range_m.push_back(unmeasured ? std::numeric_limits<float>::quiet_NaN()
+                                           : no_return ? 30.0f : static_cast<float>(range(rng)));
+        beams.no_return.push_back(no_return ? 1 : 0);
+        beams.label.push_back(BeamSet::kNoLabel);
+        beams.stamp_s.push_back(0.0);
+        beams.scan.push_back(0);
+      }
+      const std::size_t poses = 50;
+      std::vector<float> predicted(poses * k);
+      for (std::size_t i = 0; i < predicted.size(); ++i) {
+        const double z = beams.range_m[i % k];
+        // Half near the reading (within a few sigma), half anywhere; some exactly at it, some at max range.
+        const double pick = range(rng);
+        predicted[i] = static_cast<float>(i % 13 == 0   ? 30.0
+                                          : i % 7 == 0  ? (std::isnan(z) ? 5.0 : z)
+                                          : pick < 15.0 ? std::clamp((std::isnan(z) ? 5.0 : z) + sigma * (pick - 7.5) / 2.0, 0.0, 29.99)
+                                                        : range(rng));
+      }
+      std::vector<double> scores(predicted.size());
+      model.ScoreBeams(beams, predicted, scores);
+      for (std::size_t i = 0; i < predicted.size(); ++i) {
+        const std::size_t j = i % k;
+        if (std::isnan(beams.range_m[j])) {
+          ASSERT_EQ(scores[i], 0.0);
+          continue;
+        }
+        const bool measured_max = beams.no_return[j] || beams.range_m[j] >= 30.0f;
+        const double expected = p.log_likelihood_scale * BeamLogLikelihood(p, beams.range_m[j], measured_max,
+                                                                            predicted[i], false, 30.0);
+        ASSERT_EQ(scores[i], expected) << "beam " << j << " reading " << beams.range_m[j] << " predicted "
+                                       << predicted[i] << " sigma " << sigma;
+      }
+    }
+  }
 }
 
 }  // namespace
