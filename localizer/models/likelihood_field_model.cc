@@ -104,12 +104,18 @@ std::vector<uint32_t> SpatialOrder(const ParticleSet& particles, const DistanceF
   constexpr double kTileM = 2.0;
   constexpr int kYawBins = 8;
   const std::size_t n = particles.size();
+  // A small set fits the caches in any order; the sort would cost more than it saves.
+  if (n < 8192) {
+    std::vector<uint32_t> identity(n);
+    for (std::size_t i = 0; i < n; ++i) identity[i] = static_cast<uint32_t>(i);
+    return identity;
+  }
   const double x0 = field.origin_m().x(), y0 = field.origin_m().y();
   const double extent_x = field.nx() * field.resolution_m(), extent_y = field.ny() * field.resolution_m();
-  // Tiles per axis at most 2^10 (a larger map gets larger tiles), so the key stays below 2^20 * kYawBins.
-  const double tile_m = std::max({kTileM, extent_x / 1024.0, extent_y / 1024.0});
+  // Tiles per axis at most 2^8 (a larger map gets larger tiles), so the key stays below 2^16 * kYawBins.
+  const double tile_m = std::max({kTileM, extent_x / 256.0, extent_y / 256.0});
   const auto tiles = [&](double extent) { return std::max(1, static_cast<int>(std::ceil(extent / tile_m))); };
-  const int tx = std::min(tiles(extent_x), 1024), ty = std::min(tiles(extent_y), 1024);
+  const int tx = std::min(tiles(extent_x), 256), ty = std::min(tiles(extent_y), 256);
   uint32_t span = 1;
   while (span < static_cast<uint32_t>(std::max(tx, ty))) span <<= 1;
   const std::size_t buckets = static_cast<std::size_t>(span) * span * kYawBins;

@@ -105,7 +105,8 @@ TEST(LikelihoodFieldModelTest, FusedPathEqualsPredictAndScoreAndIgnoresThreads) 
   const LaserScan scan = testing::SimulateScan(*map, MakePose(6.0, 4.0, 0.0, 0, 0, 2.0), LaserMount(), &rng);
   std::uniform_real_distribution<double> ux(0.5, 9.5), uy(0.5, 7.5), uyaw(-3, 3), small(-0.05, 0.05);
   std::vector<Particle> poses;
-  for (int i = 0; i < 3000; ++i) poses.push_back({ux(rng), uy(rng), small(rng), small(rng), small(rng), uyaw(rng), 0.0});
+  // 12,000 particles: above 8,192 the fused path visits them in Z-curve order, which must change no value.
+  for (int i = 0; i < 12000; ++i) poses.push_back({ux(rng), uy(rng), small(rng), small(rng), small(rng), uyaw(rng), 0.0});
   const ParticleSet particles = Poses(poses);
   std::vector<std::vector<double>> by_threads;
   for (int threads : {1, 2, 3}) {
