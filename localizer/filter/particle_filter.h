@@ -1,6 +1,7 @@
 // ParticleFilter: the sampling-importance-resampling core of 6-DOF MCL on a 3-D map. It owns the particle set
 // and the one random generator (every draw is sequential, so a seed fixes the result whatever the thread
-// count; only the measurement model's ray casting runs in parallel). Steps: Predict (odometry motion +
+// count; large sets run their per-particle loops in parallel with the serial loops' numbers, parallel_loops.h).
+// Steps: Predict (odometry motion +
 // terrain following), Correct (a MeasurementModel's log-likelihoods, log-space normalisation, ESS / entropy,
 // low-variance resampling when ESS < fraction * N), Inject (proposals with importance weights, the hook for
 // Mixture-MCL and place recognition), and the estimate from the best cluster.
