@@ -11,7 +11,7 @@ target_include_directories(simloc_localizer_map SYSTEM PRIVATE ${OpenCV_INCLUDE_
 # The AVX-512 packet walk must round like the scalar walk: no fused multiply-adds (mls_packet_walk.h).
 set_source_files_properties(map/internal/mls_packet_walk.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # filter: particles, the particle filter, motion model, resampling, weights, clustering, the model seam.
-simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map)
+simloc_module(simloc_localizer_filter filter PUBLIC simloc_localizer_common simloc_localizer_map OpenMP::OpenMP_CXX)
 # models: measurement models (the beam model).
 simloc_module(simloc_localizer_models models PUBLIC simloc_localizer_filter simloc_localizer_map
               PRIVATE OpenMP::OpenMP_CXX)
