@@ -171,22 +171,28 @@ void main() {
   float ndl = dot(n, u_to_sun);
   vec3 diffuse = u_ambient * (0.7 + 0.3 * n.z);
   vec3 highlight = vec3(0.0);
+#if BAKED
+  // Lamps' diffuse light (rgb) and, with BAKED_SUN, the sun's shadow-map visibility (alpha) from the lightmap.
+  vec4 baked = texture(u_lightmap, v_lightmap_uv);
+  diffuse += baked.rgb * u_lightmap_scale;
+#endif
   if (ndl > 0.0) {
     float lit = 1.0;
+#if BAKED && BAKED_SUN
+    if (u_has_shadow != 0) lit = baked.a;
+#else
     if (u_has_shadow != 0) {
       // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
       vec3 s = (u_shadow_from_world * vec4(v_world + n * u_shadow_normal_offset_m, 1.0)).xyz;
       lit = texture(u_shadow_map, s);
     }
+#endif
     diffuse += u_sun_color * (ndl * lit);
 #if SPECULAR
     highlight += u_sun_color * (lit * spec_k * SpecPow(dot(n, normalize(u_to_sun + to_eye)), shininess));
 #endif
   }
-  // Lamps: their diffuse light from the lightmap (BAKED), or per pixel; highlights per pixel.
-#if BAKED
-  diffuse += texture(u_lightmap, v_lightmap_uv).rgb * u_lightmap_scale;
-#endif
+  // Lamps: diffuse light per pixel unless BAKED; highlights per pixel.
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 d = u_light_pos[i] - v_world;
     float d2 = max(dot(d, d), 0.04);
@@ -548,6 +554,7 @@ class OsmesaRenderer final : public Renderer {
     int cull_state = -1;
     int decal_state = -1;
     if (lamps_dirty_) AssignLamps();
+    if (shadows && lightmap_texture_ != 0 && params_.bake_sun_light && !sun_baked_) BakeSun();
     bound_vao_ = ~0u;  // whatever is bound, bind again
     BindVao(scene_vao_);
     // Depth pre-pass: lay down the nearest depth everywhere first, so that the shading pass (depth test
@@ -766,8 +773,9 @@ class OsmesaRenderer final : public Renderer {
       const int lamps = index % (kMaxPointLights + 1), variant = index / (kMaxPointLights + 1);
       const int specular = variant % 2, baked = variant / 2;
       const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) + "\n#define BAKED " +
-                             std::to_string(baked) + "\n#define NUM_LIGHTS " + std::to_string(lamps) +
-                             kSceneFragmentShader;
+                             std::to_string(baked) + "\n#define BAKED_SUN " +
+                             std::to_string(params_.bake_sun_light ? 1 : 0) + "\n#define NUM_LIGHTS " +
+                             std::to_string(lamps) + kSceneFragmentShader;
       scene_programs_[index] = LinkProgram(kSceneVertexShader, fs.c_str());
     }
     return scene_programs_[index];
@@ -843,8 +851,8 @@ class OsmesaRenderer final : public Renderer {
       baked_draws.push_back(static_cast<int>(di));
     }
     if (meshes.empty()) return;
-    const internal::LightmapBake bake =
-        internal::BakeLampLightmap(cpu_vertices_, meshes, lighting_.lights, kLightmapTexelsPerM);
+    lightmap_ = internal::BakeLampLightmap(cpu_vertices_, meshes, lighting_.lights, kLightmapTexelsPerM);
+    internal::LightmapBake& bake = lightmap_;
     std::vector<uint32_t> indices;
     for (std::size_t k = 0; k < baked_draws.size(); ++k) {
       DrawRange& d = draws_[baked_draws[k]];
@@ -853,6 +861,7 @@ class OsmesaRenderer final : public Renderer {
       indices.insert(indices.end(), bake.indices[k].begin(), bake.indices[k].end());
     }
     lightmap_scale_ = bake.scale;
+    sun_baked_ = false;
     gl_.GenVertexArrays(1, &baked_vao_);
     BindVao(baked_vao_);
     gl_.GenBuffers(1, &baked_vbo_);
@@ -884,6 +893,33 @@ class OsmesaRenderer final : public Renderer {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     CheckGl("lamp lightmap");
+    // Kept for BakeSun (the texels' points and the image to re-upload); the vertices are on the GPU.
+    bake.vertices.clear();
+    bake.vertices.shrink_to_fit();
+    bake.indices.clear();
+    bake.indices.shrink_to_fit();
+    if (!params_.bake_sun_light) lightmap_ = {};
+  }
+
+  // Bakes the sun's visibility into the lightmap's alpha (internal::BakeSunVisibility) from the current shadow
+  // map, read back once per sun direction (or lamp re-bake), and re-uploads the lightmap.
+  void BakeSun() {
+    const int size = params_.shadow_map_px;
+    std::vector<float> depth(static_cast<std::size_t>(size) * size);
+    gl_.BindTexture(GL_TEXTURE_2D, shadow_texture_);
+    gl_.GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    internal::ShadowMapView map;
+    map.depth = depth.data();
+    map.size_px = size;
+    map.shadow_from_world = shadow_from_world_;
+    map.normal_offset_m = shadow_normal_offset_m_;
+    internal::BakeSunVisibility(lightmap_, map);
+    gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, lightmap_.width_px, lightmap_.height_px, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, lightmap_.rgba.data());
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    CheckGl("sun visibility bake");
+    sun_baked_ = true;
   }
 
   void ReleaseBake() {
@@ -892,6 +928,8 @@ class OsmesaRenderer final : public Renderer {
     if (baked_vao_ != 0) gl_.DeleteVertexArrays(1, &baked_vao_);
     if (lightmap_texture_ != 0) gl_.DeleteTextures(1, &lightmap_texture_);
     baked_vbo_ = baked_ibo_ = baked_vao_ = lightmap_texture_ = 0;
+    lightmap_ = {};
+    sun_baked_ = false;
     bound_vao_ = ~0u;
     for (DrawRange& d : draws_) d.baked = false;
   }
@@ -1110,6 +1148,7 @@ class OsmesaRenderer final : public Renderer {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     CheckGl("shadow map");
     shadow_valid_ = true;
+    sun_baked_ = false;  // the lightmap's sun visibility is of the old map
   }
 
   void EnsureFramebuffer(int width, int height) {
@@ -1215,6 +1254,8 @@ class OsmesaRenderer final : public Renderer {
   bool baked_lights_valid_ = false;
   GLuint baked_vao_ = 0, baked_vbo_ = 0, baked_ibo_ = 0, lightmap_texture_ = 0;
   float lightmap_scale_ = 1.0f;
+  internal::LightmapBake lightmap_;  // the atlas and its texels' points, for BakeSun (bake_sun_light)
+  bool sun_baked_ = false;           // lightmap_'s alpha holds the current shadow map's sun visibility
   mutable GLuint bound_vao_ = ~0u;
   bool lamps_dirty_ = true;
   std::vector<NodeMesh> node_meshes_;           // the movable draws (RenderMesh::node >= 0)

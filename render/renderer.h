@@ -29,6 +29,10 @@ struct RendererParams {
   // Bake the lamps' diffuse light into a lightmap when the lamps change (false: shade it per pixel, as a
   // reference for tests and benchmarks; the images differ by the lightmap's interpolation only).
   bool bake_lamp_light = true;
+  // With bake_lamp_light: also bake the sun's shadow-map visibility into the lightmap once per sun direction
+  // (false: look the shadow map up per pixel). The lightmapped draws then need no shadow lookup; shadow edges
+  // are those of the shadow map filtered over the lightmap's 1/16 m texels.
+  bool bake_sun_light = true;
 };
 
 // An RGB8 image, row-major, top row first.

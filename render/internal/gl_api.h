@@ -46,6 +46,7 @@ namespace simloc::render::internal {
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                                     \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                                 \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                       \
+  X(PFNGLGETTEXIMAGEPROC, GetTexImage)                                                     \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                                 \
   X(PFNGLTEXPARAMETERFVPROC, TexParameterfv)                                               \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                               \

@@ -213,6 +213,8 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
 
   // Bake: the irradiance at every texel centre (the border extrapolates the chart's plane and normals).
   std::vector<Eigen::Vector3f> irradiance(static_cast<std::size_t>(atlas_w) * atlas_h, Eigen::Vector3f::Zero());
+  out.texel_position_world_m.assign(irradiance.size(), Eigen::Vector3f::Zero());
+  out.texel_normal_world.assign(irradiance.size(), Eigen::Vector3f::Zero());
   float max_e = 0.0f;
   for (const Chart& c : charts) {
     const std::vector<uint32_t>& idx = meshes[c.mesh].indices;
@@ -246,7 +248,10 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
           if (s.norm() > 1e-6f) n = s.normalized();
         }
         const Eigen::Vector3f e = LampIrradiance(lights, mask, p, n);
-        irradiance[static_cast<std::size_t>(c.y0 + 1 + j) * atlas_w + (c.x0 + 1 + i)] = e;
+        const std::size_t texel = static_cast<std::size_t>(c.y0 + 1 + j) * atlas_w + (c.x0 + 1 + i);
+        irradiance[texel] = e;
+        out.texel_position_world_m[texel] = p;
+        out.texel_normal_world[texel] = n;
         if (i >= 0 && i < c.w && j >= 0 && j < c.h) max_e = std::max(max_e, e.maxCoeff());
       }
     }
@@ -285,6 +290,36 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
     }
   }
   return out;
+}
+
+float SunVisibility(const ShadowMapView& map, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
+  const Eigen::Vector4f q = map.shadow_from_world * (p + n * map.normal_offset_m).homogeneous();
+  const int size = map.size_px;
+  const float r = std::clamp(q.z(), 0.0f, 1.0f);
+  const float x = q.x() * static_cast<float>(size) - 0.5f, y = q.y() * static_cast<float>(size) - 0.5f;
+  const float fx = std::floor(x), fy = std::floor(y);
+  const float ax = x - fx, ay = y - fy;
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  auto lit = [&](int xi, int yi) {
+    xi = std::clamp(xi, 0, size - 1);
+    yi = std::clamp(yi, 0, size - 1);
+    return r <= map.depth[static_cast<std::size_t>(yi) * size + xi] ? 1.0f : 0.0f;
+  };
+  return (1.0f - ay) * ((1.0f - ax) * lit(x0, y0) + ax * lit(x0 + 1, y0)) +
+         ay * ((1.0f - ax) * lit(x0, y0 + 1) + ax * lit(x0 + 1, y0 + 1));
+}
+
+void BakeSunVisibility(LightmapBake& bake, const ShadowMapView& map) {
+  if (map.depth == nullptr || map.size_px < 1) throw std::invalid_argument("sun visibility: no shadow map");
+  const std::size_t texels = bake.texel_position_world_m.size();
+  if (bake.rgba.size() != 4 * texels || bake.texel_normal_world.size() != texels) {
+    throw std::invalid_argument("sun visibility: the bake's texel arrays do not match its image");
+  }
+  for (std::size_t i = 0; i < texels; ++i) {
+    const Eigen::Vector3f& n = bake.texel_normal_world[i];
+    const float v = n.squaredNorm() > 0.0f ? SunVisibility(map, bake.texel_position_world_m[i], n) : 1.0f;
+    bake.rgba[4 * i + 3] = static_cast<uint8_t>(std::lround(255.0f * v));
+  }
 }
 
 }  // namespace simloc::render::internal

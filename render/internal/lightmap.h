@@ -8,6 +8,11 @@
 // the chart's bounding rectangle (edges sample texel centres, so bilinear filtering stays inside the chart) and
 // a one-texel border of extrapolated values. Vertices shared by two charts are duplicated: positions are copied
 // bit for bit, so depth and coverage stay exactly those of the unbaked mesh.
+//
+// The sun's shadow map is static too (movable meshes cast no sun shadow), so the sun's visibility (the shadow
+// map's filtered lookup, 0 in shadow .. 1 lit) is baked into the atlas's alpha channel as well, once per sun
+// direction (BakeSunVisibility); the shader then multiplies the per-pixel sun terms by it instead of looking the
+// shadow map up per pixel.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,7 +48,28 @@ struct LightmapBake {
   float scale = 1.0f;  // irradiance = sampled value * scale; irradiance above it is clipped
   int charts = 0;
   float texels_per_m = 0.0f;  // the density used (lowered when the atlas would exceed max_texels)
+  // Every texel's centre on its chart's plane and its normal (zero in the gaps between charts), row-major like
+  // rgba: what BakeSunVisibility looks the shadow map up for.
+  std::vector<Eigen::Vector3f> texel_position_world_m, texel_normal_world;
 };
+
+// The sun's shadow map as the renderer holds it: depth per texel (row 0 at t = 0), its clip-to-texture matrix
+// (texture s, t, depth r in [0, 1]) and the normal offset the scene shader looks the map up from.
+struct ShadowMapView {
+  const float* depth = nullptr;
+  int size_px = 0;
+  Eigen::Matrix4f shadow_from_world = Eigen::Matrix4f::Identity();
+  float normal_offset_m = 0.0f;
+};
+
+// The scene shader's texture(u_shadow_map, s) for a surface point p with unit normal n: s = shadow_from_world *
+// (p + n * normal_offset_m); the depth comparison r <= D of the 2 x 2 texels around s (clamped to the edge),
+// bilinearly weighted, as GL_LINEAR filtering with GL_COMPARE_REF_TO_TEXTURE and GL_LEQUAL does.
+float SunVisibility(const ShadowMapView& map, const Eigen::Vector3f& p_world_m, const Eigen::Vector3f& n_world);
+
+// Writes SunVisibility at every texel (texel_position_world_m, texel_normal_world) into bake.rgba's alpha,
+// 0..255 (linear: GL does not sRGB-decode alpha).
+void BakeSunVisibility(LightmapBake& bake, const ShadowMapView& map);
 
 // vertices8: 8 floats per vertex (position, normal, uv) as in the renderer's vertex buffer.
 // Throws std::invalid_argument for an index out of range.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -42,10 +43,22 @@ RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenc
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene = BuildRenderScene(world);
   for (const auto& m : scene.meshes) r.triangles += m.indices.size() / 3;
-  auto renderer = render::MakeOsmesaRenderer({params.width_px, params.height_px, 2, 4096});
+  render::RendererParams rp = params.renderer;
+  rp.width_px = params.width_px;
+  rp.height_px = params.height_px;
+  auto renderer = render::MakeOsmesaRenderer(rp);
   renderer->SetScene(scene);
   renderer->SetLighting(RenderLightingFromWorld(world.lighting));
   r.upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::unique_ptr<render::Renderer> baseline;
+  if (params.compare) {
+    render::RendererParams bp = params.baseline;
+    bp.width_px = params.width_px;
+    bp.height_px = params.height_px;
+    baseline = render::MakeOsmesaRenderer(bp);
+    baseline->SetScene(scene);
+    baseline->SetLighting(RenderLightingFromWorld(world.lighting));
+  }
   CameraParams cp;
   cp.width_px = params.width_px;
   cp.height_px = params.height_px;
@@ -67,16 +80,29 @@ RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenc
   renderer->Render(cam, view(0));  // builds the shadow map once
   r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
   for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
-  const auto t1 = std::chrono::steady_clock::now();
-  const std::clock_t c1 = std::clock();
-  for (int i = 0; i < params.frames; ++i) {
-    const render::RenderOutput out = renderer->Render(cam, view(4 + i));
-    if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
+  if (baseline) {
+    for (int i = 0; i <= 3; ++i) baseline->Render(cam, view(i));
   }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  r.fps = params.frames / s;
-  r.ms_per_frame = 1000.0 * s / params.frames;
-  r.cpu_ms_per_frame = 1000.0 * static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC / params.frames;
+  // Wall and CPU seconds of each renderer's timed frames (Render returns when the images are read back).
+  double wall[2] = {0, 0}, cpu[2] = {0, 0};
+  for (int i = 0; i < params.frames; ++i) {
+    for (int k = 0; k < (baseline ? 2 : 1); ++k) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::clock_t c1 = std::clock();
+      const render::RenderOutput out = (k == 0 ? renderer : baseline)->Render(cam, view(4 + i));
+      cpu[k] += static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
+      wall[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
+    }
+  }
+  r.fps = params.frames / wall[0];
+  r.ms_per_frame = 1000.0 * wall[0] / params.frames;
+  r.cpu_ms_per_frame = 1000.0 * cpu[0] / params.frames;
+  if (baseline) {
+    r.baseline_fps = params.frames / wall[1];
+    r.baseline_ms_per_frame = 1000.0 * wall[1] / params.frames;
+    r.baseline_cpu_ms_per_frame = 1000.0 * cpu[1] / params.frames;
+  }
   return r;
 }
 

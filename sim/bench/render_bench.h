@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 
+#include "render/renderer.h"
 #include "sim/world/world_description.h"
 
 namespace simloc::sim {
@@ -14,6 +15,11 @@ struct RenderBenchParams {
   std::string path = "main_loop";  // world path to look along; a circle round the middle when missing
   int width_px = 720, height_px = 576;
   int frames = 60;  // timed, after the first frame and 3 warm-up frames; > 0
+  render::RendererParams renderer;  // width, height come from the fields above; threads 2, shadow map 4096
+  // Also time a second renderer with these params, frame by frame alternately with the first (same views), so
+  // that the two figures see the same machine load: the ratio of a change (new path vs old path) in one run.
+  bool compare = false;
+  render::RendererParams baseline;
   void ValidateOrThrow() const;
 };
 
@@ -23,6 +29,8 @@ struct RenderBenchResult {
   double cpu_ms_per_frame = 0;  // process CPU time (all llvmpipe threads) per frame: load-independent cost
   std::size_t triangles = 0;
   double upload_s = 0, first_frame_s = 0;
+  // With RenderBenchParams::compare: the baseline renderer's figures over the same frames.
+  double baseline_fps = 0, baseline_ms_per_frame = 0, baseline_cpu_ms_per_frame = 0;
 };
 
 // Throws std::runtime_error when the renderer returns no image.

@@ -278,7 +278,20 @@ void RunDataset(const DatasetOptions& o) {
             << " Hz over " << stats.sim_time_s << " s simulated, " << wall << " s wall) to " << o.out << "\n";
 }
 
-void RunBench(bool json, int frames, const std::string& only_world) {
+// `bench render --baseline NAME`: the old path a change is measured against, in the same run.
+render::RendererParams BaselineRendererParams(const std::string& name) {
+  render::RendererParams p;
+  if (name == "per-pixel-sun") {
+    p.bake_sun_light = false;
+  } else if (name == "per-pixel") {
+    p.bake_lamp_light = false;
+  } else {
+    throw InputError("<command line>", 0, "--baseline", "unknown baseline '" + name + "'");
+  }
+  return p;
+}
+
+void RunBench(bool json, int frames, const std::string& only_world, const std::string& baseline) {
   struct Case {
     std::string world;
     sim::RenderBenchResult r;
@@ -294,6 +307,10 @@ void RunBench(bool json, int frames, const std::string& only_world) {
       params.width_px = w;
       params.height_px = h;
       params.frames = frames;
+      if (!baseline.empty()) {
+        params.compare = true;
+        params.baseline = BaselineRendererParams(baseline);
+      }
       results.push_back({world_name, sim::RunRenderBench(world, params)});
     }
   }
@@ -319,6 +336,11 @@ void RunBench(bool json, int frames, const std::string& only_world) {
       j["results"].push_back({{"world", c.world}, {"width", r.width_px}, {"height", r.height_px}, {"frames", r.frames},
                               {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"cpu_ms_per_frame", r.cpu_ms_per_frame}, {"triangles", r.triangles},
                               {"scene_build_upload_s", r.upload_s}, {"first_frame_with_shadow_map_s", r.first_frame_s}});
+      if (!baseline.empty()) {
+        j["results"].back()["baseline"] = {{"name", baseline}, {"fps", r.baseline_fps}, {"ms_per_frame", r.baseline_ms_per_frame},
+                                           {"cpu_ms_per_frame", r.baseline_cpu_ms_per_frame},
+                                           {"cpu_ratio", r.cpu_ms_per_frame / r.baseline_cpu_ms_per_frame}};
+      }
     }
     std::cout << j.dump(2) << "\n";
   } else {
@@ -329,6 +351,11 @@ void RunBench(bool json, int frames, const std::string& only_world) {
       std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
                   c.world.c_str(), r.width_px, r.height_px, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame, r.upload_s,
                   r.first_frame_s);
+      if (!baseline.empty()) {
+        std::printf("  baseline %-13s %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (new / baseline CPU: x%.3f, wall: x%.3f)\n",
+                    baseline.c_str(), r.baseline_fps, r.baseline_ms_per_frame, r.baseline_cpu_ms_per_frame,
+                    r.cpu_ms_per_frame / r.baseline_cpu_ms_per_frame, r.ms_per_frame / r.baseline_ms_per_frame);
+      }
     }
     std::printf("%s\n", MachineLoadLine(load).c_str());
   }
@@ -406,8 +433,13 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   bench_render->add_option("--frames", *bench_frames, "Timed frames per case")->check(CLI::Range(1, 10000));
   bench_render->add_option("--world", *bench_world, "Only this world (campus or office)")
       ->check(CLI::IsMember({"campus", "office"}));
+  auto bench_baseline = std::make_shared<std::string>();
+  bench_render->add_option("--baseline", *bench_baseline,
+                           "Also time this older path, frame by frame alternately in the same run (per-pixel-sun: "
+                           "the shadow map looked up per pixel; per-pixel: no lightmap at all)")
+      ->check(CLI::IsMember({"per-pixel-sun", "per-pixel"}));
   bench_render->callback([=, &ctx] {
-    RunBench(*bench_json, *bench_frames, *bench_world);
+    RunBench(*bench_json, *bench_frames, *bench_world, *bench_baseline);
     ctx.exit_code = 0;
   });
 }

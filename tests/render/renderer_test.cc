@@ -458,7 +458,9 @@ TEST_F(RendererTest, MovableMeshUnderABakedLampFollowsItsPose) {
 TEST(RendererLightmapTest, BakedLampLightMatchesPerPixelShadingAndKeepsDepth) {
   RendererParams per_pixel_params{kWidth, kHeight, 2, 1024};
   per_pixel_params.bake_lamp_light = false;
-  auto baked = MakeOsmesaRenderer({kWidth, kHeight, 2, 1024});
+  RendererParams baked_params{kWidth, kHeight, 2, 1024};
+  baked_params.bake_sun_light = false;  // the lamps alone (RendererSunBakeTest below: the sun too)
+  auto baked = MakeOsmesaRenderer(baked_params);
   auto per_pixel = MakeOsmesaRenderer(per_pixel_params);
   Scene scene;
   scene.materials.push_back({Eigen::Vector3f(0.6f, 0.6f, 0.6f), -1, 1.0f, 0.0f});  // matte
@@ -519,6 +521,84 @@ TEST(RendererLightmapTest, BakedLampLightMatchesPerPixelShadingAndKeepsDepth) {
   double lit_minus_dark = 0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) lit_minus_dark += a.rgb[i] - dark.rgb[i];
   EXPECT_GT(lit_minus_dark / static_cast<double>(a.rgb.size()), 3.0);
+}
+
+// The lamp room of RendererLightmapTest with a tall block that throws a sun shadow across the floor: with the
+// sun's visibility baked into the lightmap (the default) the image matches the per-pixel shadow-map lookup
+// (bake_sun_light = false) but for the shadow edges, filtered over the 1/16 m texels, the depth is the same to
+// the bit, and moving the sun re-bakes (the shadow moves with it).
+TEST(RendererSunBakeTest, BakedSunShadowMatchesThePerPixelLookupAndFollowsTheSun) {
+  RendererParams per_pixel_params{kWidth, kHeight, 2, 2048};
+  per_pixel_params.bake_sun_light = false;
+  auto baked = MakeOsmesaRenderer({kWidth, kHeight, 2, 2048});
+  auto per_pixel = MakeOsmesaRenderer(per_pixel_params);
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.6f, 0.6f, 0.6f), -1, 1.0f, 0.0f});  // matte
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.4f, 0.3f), -1, 0.3f, 0.5f});  // glossy: sun highlight
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {6.0f, 6.0f, 0.5f}, 0));
+  scene.meshes.push_back(MakeBox({2.0f, 0.8f, 0.6f}, {0.3f, 0.3f, 0.6f}, 1));
+  Lighting l;
+  l.sun_direction_world = Eigen::Vector3f(-0.2f, -0.5f, -0.8f).normalized();
+  l.ambient = {0.1f, 0.1f, 0.1f};
+  l.haze_per_m = 0.0f;
+  PointLight lamp;
+  lamp.position_world_m = {1.5f, 0.0f, 2.5f};
+  lamp.color = {0.5f, 0.5f, 0.5f};
+  lamp.range_m = 6.0f;
+  lamp.bounds_world = Eigen::AlignedBox3f(Eigen::Vector3f(-5, -5, -1), Eigen::Vector3f(5, 5, 3));
+  l.lights.push_back(lamp);
+  Eigen::Isometry3d T = CameraLookingAlongX({-1.0, 0.0, 1.8});
+  T.linear() = T.linear() * Eigen::AngleAxisd(-0.45, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (Renderer* r : {baked.get(), per_pixel.get()}) {
+    r->SetScene(scene);
+    r->SetLighting(l);
+  }
+  // Mean absolute difference (grey levels), share of values off by more than 8, and how much of the floor
+  // changed between two suns (the shadow moved).
+  struct Diff {
+    double mean = 0, share_over_8 = 0;
+  };
+  auto diff = [](const RenderOutput& a, const RenderOutput& b) {
+    Diff d;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+      const int e = std::abs(static_cast<int>(a.rgb[i]) - static_cast<int>(b.rgb[i]));
+      d.mean += e;
+      d.share_over_8 += e > 8;
+    }
+    d.mean /= static_cast<double>(a.rgb.size());
+    d.share_over_8 /= static_cast<double>(a.rgb.size());
+    return d;
+  };
+  RenderOutput first_sun;
+  for (int sun = 0; sun < 2; ++sun) {
+    if (sun == 1) {
+      l.sun_direction_world = Eigen::Vector3f(0.5f, -0.3f, -0.8f).normalized();
+      baked->SetLighting(l);
+      per_pixel->SetLighting(l);
+    }
+    const RenderOutput a = baked->Render(TestCamera(), T);
+    const RenderOutput b = per_pixel->Render(TestCamera(), T);
+    ASSERT_EQ(a.depth_m.size(), b.depth_m.size());
+    EXPECT_EQ(0, std::memcmp(a.depth_m.data(), b.depth_m.data(), a.depth_m.size() * sizeof(float)));
+    ASSERT_EQ(a.rgb.size(), b.rgb.size());
+    const Diff d = diff(a, b);
+    EXPECT_LT(d.mean, 0.5) << "sun " << sun;
+    EXPECT_LT(d.share_over_8, 0.01) << "sun " << sun;
+    // There is a shadow: the per-pixel image has dark floor pixels (the sun is most of the floor's light),
+    // and the baked image has them too.
+    auto dark = [](const RenderOutput& o) {
+      int n = 0;
+      for (std::size_t i = 0; i < o.rgb.size(); i += 3) n += o.rgb[i] < 110 && o.depth_m[i / 3] > 0.0f;
+      return n;
+    };
+    EXPECT_GT(dark(b), 200) << "sun " << sun;
+    EXPECT_NEAR(dark(a), dark(b), 0.1 * dark(b)) << "sun " << sun;
+    if (sun == 0) {
+      first_sun = a;
+    } else {
+      EXPECT_GT(diff(a, first_sun).share_over_8, 0.02);  // re-baked for the new sun
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -142,6 +143,65 @@ TEST(LampLightmapTest, LowersTheDensityToFitTheTexelBudget) {
   const LightmapBake bake = BakeLampLightmap(vertices, meshes, {OmniLamp({0, 0, 3}, 1.0f, 8.0f)}, 16.0f, 512 * 512);
   EXPECT_LE(static_cast<std::size_t>(bake.width_px) * bake.height_px, 512u * 512u);
   EXPECT_LT(bake.texels_per_m, 5.2f);
+}
+
+// A 4 x 4 shadow map over [0, 1]^2 x [0, 1] (texture = world x, y, depth = world z), depth 0.5 in the left half
+// (x < 0.5: an occluder), 1 (nothing) in the right half.
+struct TestShadowMap {
+  std::vector<float> depth = std::vector<float>(16, 1.0f);
+  ShadowMapView view;
+  TestShadowMap() {
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 2; ++x) depth[4 * y + x] = 0.5f;
+    }
+    view.depth = depth.data();
+    view.size_px = 4;
+  }
+};
+
+TEST(SunVisibilityTest, FiltersTheDepthComparisonBilinearly) {
+  TestShadowMap map;
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  EXPECT_EQ(SunVisibility(map.view, {0.1f, 0.5f, 0.8f}, up), 0.0f);  // behind the occluder
+  EXPECT_EQ(SunVisibility(map.view, {0.1f, 0.5f, 0.4f}, up), 1.0f);  // in front of it
+  EXPECT_EQ(SunVisibility(map.view, {0.9f, 0.5f, 0.8f}, up), 1.0f);  // nothing above
+  // Texel centres at 0.125 + k / 4: x = 0.5 lies halfway between the occluded texel 1 and the free texel 2.
+  EXPECT_NEAR(SunVisibility(map.view, {0.5f, 0.5f, 0.8f}, up), 0.5f, 1e-6f);
+  EXPECT_NEAR(SunVisibility(map.view, {0.5625f, 0.5f, 0.8f}, up), 0.75f, 1e-6f);
+  // Clamped to the edge outside the map.
+  EXPECT_EQ(SunVisibility(map.view, {-3.0f, 0.5f, 0.8f}, up), 0.0f);
+  EXPECT_EQ(SunVisibility(map.view, {3.0f, 0.5f, 0.8f}, up), 1.0f);
+  // The normal offset moves the lookup point: 0.35 m along +x from 0.3 reaches the free half's texel centre.
+  map.view.normal_offset_m = 0.325f;
+  EXPECT_EQ(SunVisibility(map.view, {0.3f, 0.5f, 0.8f}, Eigen::Vector3f::UnitX()), 1.0f);
+}
+
+TEST(SunVisibilityTest, BakesIntoTheAlphaOfEveryChartTexel) {
+  std::vector<float> vertices;
+  const std::vector<LightmapMeshInput> meshes = {AddFloor(vertices, 0.5f)};
+  for (std::size_t v = 0; v < vertices.size(); v += 8) {  // the floor [0, 1]^2 at height 0.8
+    vertices[v] += 0.5f;
+    vertices[v + 1] += 0.5f;
+    vertices[v + 2] = 0.8f;
+  }
+  LightmapBake bake = BakeLampLightmap(vertices, meshes, {OmniLamp({0.5f, 0.5f, 2}, 1.0f, 8.0f)}, 16.0f);
+  const std::vector<uint8_t> rgb_before = bake.rgba;
+  TestShadowMap map;
+  BakeSunVisibility(bake, map.view);
+  int shadowed = 0, lit = 0;
+  for (std::size_t i = 0; i < bake.texel_position_world_m.size(); ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(bake.rgba[4 * i + c], rgb_before[4 * i + c]);  // lamp light untouched
+    if (bake.texel_normal_world[i].squaredNorm() == 0.0f) continue;
+    const Eigen::Vector3f& p = bake.texel_position_world_m[i];
+    const int expected = static_cast<int>(std::lround(255.0f * SunVisibility(map.view, p, Eigen::Vector3f::UnitZ())));
+    EXPECT_EQ(bake.rgba[4 * i + 3], expected);
+    if (p.x() < 0.3f) shadowed += bake.rgba[4 * i + 3] == 0;
+    if (p.x() > 0.7f) lit += bake.rgba[4 * i + 3] == 255;
+  }
+  EXPECT_GT(shadowed, 50);
+  EXPECT_GT(lit, 50);
+  map.view.depth = nullptr;
+  EXPECT_THROW(BakeSunVisibility(bake, map.view), std::invalid_argument);
 }
 
 TEST(LampLightmapTest, RejectsBadIndices) {
