@@ -113,7 +113,9 @@ void main() {
 // branch still costs. NUM_LIGHTS is the draw's lamp count (AssignLamps): a constant trip count lets the loop
 // be unrolled with constant array indices, where a uniform count made llvmpipe fetch each lamp's uniforms
 // lane by lane. BAKED 1 for draws whose lamp diffuse light is in the lightmap (internal/lightmap.h): the loop
-// then adds only highlights, and runs only for glossy materials (kLampHighlightMin).
+// then adds only highlights, and runs only for glossy materials (kLampHighlightMin). SUN 0 for lightmapped
+// draws that no sunlight reaches (their lightmap's sun visibility is 0 everywhere: most of an office, lit through
+// a few windows): their sun terms are exactly 0, so they are left out.
 constexpr const char* kSceneFragmentShader = R"(
 #define MAX_LIGHTS 16
 in vec2 v_uv;
@@ -168,7 +170,6 @@ void main() {
   float shininess = mix(256.0, 6.0, u_roughness);
   float spec_k = u_specular * (1.0 - u_roughness);
   // Sun.
-  float ndl = dot(n, u_to_sun);
   vec3 diffuse = u_ambient * (0.7 + 0.3 * n.z);
   vec3 highlight = vec3(0.0);
 #if BAKED
@@ -176,6 +177,8 @@ void main() {
   vec4 baked = texture(u_lightmap, v_lightmap_uv);
   diffuse += baked.rgb * u_lightmap_scale;
 #endif
+#if SUN
+  float ndl = dot(n, u_to_sun);
   if (ndl > 0.0) {
     float lit = 1.0;
 #if BAKED && BAKED_SUN
@@ -192,6 +195,7 @@ void main() {
     highlight += u_sun_color * (lit * spec_k * SpecPow(dot(n, normalize(u_to_sun + to_eye)), shininess));
 #endif
   }
+#endif
   // Lamps: diffuse light per pixel unless BAKED; highlights per pixel.
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 d = u_light_pos[i] - v_world;
@@ -293,6 +297,8 @@ struct DrawRange {
   // Drawn from the lightmapped buffer (baked_vao_) at baked_offset_bytes (its LODs at the same distance from it).
   bool baked = false;
   std::size_t baked_offset_bytes = 0;
+  int lightmap_mesh = -1;  // the draw's mesh in the lightmap bake
+  bool sunless = false;    // baked, and no sunlight reaches it (internal::MeshesReachedBySun)
   std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
   int node = -1;  // RenderMesh::node: a movable draw, left out of the (static) shadow map
@@ -311,7 +317,7 @@ class OsmesaRenderer final : public Renderer {
  public:
   explicit OsmesaRenderer(const RendererParams& params)
       : params_(params), context_(params.threads), gl_(internal::LoadGlApi()) {
-    scene_programs_.assign(4 * (kMaxPointLights + 1), 0);
+    scene_programs_.assign(6 * (kMaxPointLights + 1), 0);
     program_frame_.assign(scene_programs_.size(), 0);
     program_lamps_.assign(scene_programs_.size(), ~0u);
     sky_program_ = LinkProgram(kSkyVertexShader, kSkyFragmentShader);
@@ -555,6 +561,7 @@ class OsmesaRenderer final : public Renderer {
     int decal_state = -1;
     if (lamps_dirty_) AssignLamps();
     if (shadows && lightmap_texture_ != 0 && params_.bake_sun_light && !sun_baked_) BakeSun();
+    frame_shadows_ = shadows;
     bound_vao_ = ~0u;  // whatever is bound, bind again
     BindVao(scene_vao_);
     // Depth pre-pass: lay down the nearest depth everywhere first, so that the shading pass (depth test
@@ -610,8 +617,8 @@ class OsmesaRenderer final : public Renderer {
         const DrawRange& db = draws_[b.second];
         if (da.decal != db.decal) return !da.decal;
         if (da.decal) return false;  // decals keep their front-to-back order
-        const int pa = ProgramIndex(da.specular, ShadedLamps(a.second), da.baked);
-        const int pb = ProgramIndex(db.specular, ShadedLamps(b.second), db.baked);
+        const int pa = DrawProgram(a.second);
+        const int pb = DrawProgram(b.second);
         return pa != pb ? pa < pb : a.second < b.second;
       });
     }
@@ -621,7 +628,7 @@ class OsmesaRenderer final : public Renderer {
     for (const auto& [dist, index] : visible_) {
       const DrawRange& d = draws_[index];
       const uint32_t lamps = ShadedLamps(index);
-      const int pi = ProgramIndex(d.specular, lamps, d.baked);
+      const int pi = DrawProgram(index);
       const GLuint prog = SceneProgram(pi);
       if (pi != bound_program) {
         gl_.UseProgram(prog);
@@ -756,8 +763,18 @@ class OsmesaRenderer final : public Renderer {
     gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
   }
 
-  static int ProgramIndex(int specular, uint32_t lamps, bool baked = false) {
-    return ((baked ? 2 : 0) + specular) * (kMaxPointLights + 1) + std::popcount(lamps);
+  // variant 0: per-pixel lamps, 1: lightmapped (BAKED), 2: lightmapped without the sun's terms (SUN 0).
+  static int ProgramIndex(int specular, uint32_t lamps, int variant = 0) {
+    return (2 * variant + specular) * (kMaxPointLights + 1) + std::popcount(lamps);
+  }
+
+  // The scene program of draw `index` this frame: a sunless draw (while shadows are on; without them the sun
+  // reaches everything) drops the sun's terms, and its highlights too unless lamps' highlights remain.
+  int DrawProgram(int index) const {
+    const DrawRange& d = draws_[index];
+    const uint32_t lamps = ShadedLamps(index);
+    if (d.baked && d.sunless && frame_shadows_) return ProgramIndex(lamps != 0 ? d.specular : 0, lamps, 2);
+    return ProgramIndex(d.specular, lamps, d.baked ? 1 : 0);
   }
 
   // The lamps whose per-pixel terms draw `index` shades: all its lamps, or for a baked draw only those of a
@@ -771,9 +788,9 @@ class OsmesaRenderer final : public Renderer {
   GLuint SceneProgram(int index) {
     if (scene_programs_[index] == 0) {
       const int lamps = index % (kMaxPointLights + 1), variant = index / (kMaxPointLights + 1);
-      const int specular = variant % 2, baked = variant / 2;
+      const int specular = variant % 2, baked = variant / 2 >= 1 ? 1 : 0, sun = variant / 2 == 2 ? 0 : 1;
       const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) + "\n#define BAKED " +
-                             std::to_string(baked) + "\n#define BAKED_SUN " +
+                             std::to_string(baked) + "\n#define SUN " + std::to_string(sun) + "\n#define BAKED_SUN " +
                              std::to_string(params_.bake_sun_light ? 1 : 0) + "\n#define NUM_LIGHTS " +
                              std::to_string(lamps) + kSceneFragmentShader;
       scene_programs_[index] = LinkProgram(kSceneVertexShader, fs.c_str());
@@ -857,6 +874,7 @@ class OsmesaRenderer final : public Renderer {
     for (std::size_t k = 0; k < baked_draws.size(); ++k) {
       DrawRange& d = draws_[baked_draws[k]];
       d.baked = true;
+      d.lightmap_mesh = static_cast<int>(k);
       d.baked_offset_bytes = indices.size() * sizeof(uint32_t);
       indices.insert(indices.end(), bake.indices[k].begin(), bake.indices[k].end());
     }
@@ -914,6 +932,10 @@ class OsmesaRenderer final : public Renderer {
     map.shadow_from_world = shadow_from_world_;
     map.normal_offset_m = shadow_normal_offset_m_;
     internal::BakeSunVisibility(lightmap_, map);
+    std::size_t meshes = 0;
+    for (const DrawRange& d : draws_) meshes = std::max<std::size_t>(meshes, d.lightmap_mesh + 1);
+    const std::vector<bool> reached = internal::MeshesReachedBySun(lightmap_, meshes);
+    for (DrawRange& d : draws_) d.sunless = d.baked && !reached[d.lightmap_mesh];
     gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
     gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, lightmap_.width_px, lightmap_.height_px, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, lightmap_.rgba.data());
@@ -931,7 +953,10 @@ class OsmesaRenderer final : public Renderer {
     lightmap_ = {};
     sun_baked_ = false;
     bound_vao_ = ~0u;
-    for (DrawRange& d : draws_) d.baked = false;
+    for (DrawRange& d : draws_) {
+      d.baked = d.sunless = false;
+      d.lightmap_mesh = -1;
+    }
   }
 
   // glBindVertexArray, skipped when `vao` is bound already (the passes switch between the two buffers).
@@ -1256,6 +1281,7 @@ class OsmesaRenderer final : public Renderer {
   float lightmap_scale_ = 1.0f;
   internal::LightmapBake lightmap_;  // the atlas and its texels' points, for BakeSun (bake_sun_light)
   bool sun_baked_ = false;           // lightmap_'s alpha holds the current shadow map's sun visibility
+  bool frame_shadows_ = false;       // the frame being drawn has sun shadows (DrawProgram)
   mutable GLuint bound_vao_ = ~0u;
   bool lamps_dirty_ = true;
   std::vector<NodeMesh> node_meshes_;           // the movable draws (RenderMesh::node >= 0)

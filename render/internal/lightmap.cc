@@ -209,6 +209,7 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
   out.width_px = atlas_w;
   out.height_px = atlas_h;
   out.charts = static_cast<int>(charts.size());
+  for (const Chart& c : charts) out.chart_rects.push_back({c.mesh, c.x0, c.y0, c.w + 2, c.h + 2});
   out.texels_per_m = density;
 
   // Bake: the irradiance at every texel centre (the border extrapolates the chart's plane and normals).
@@ -320,6 +321,22 @@ void BakeSunVisibility(LightmapBake& bake, const ShadowMapView& map) {
     const float v = n.squaredNorm() > 0.0f ? SunVisibility(map, bake.texel_position_world_m[i], n) : 1.0f;
     bake.rgba[4 * i + 3] = static_cast<uint8_t>(std::lround(255.0f * v));
   }
+}
+
+std::vector<bool> MeshesReachedBySun(const LightmapBake& bake, std::size_t mesh_count) {
+  std::vector<bool> reached(mesh_count, false);
+  for (const LightmapBake::ChartRect& r : bake.chart_rects) {
+    if (r.mesh < 0 || static_cast<std::size_t>(r.mesh) >= mesh_count || reached[r.mesh]) continue;
+    for (int y = r.y0; y < r.y0 + r.height_px && !reached[r.mesh]; ++y) {
+      for (int x = r.x0; x < r.x0 + r.width_px; ++x) {
+        if (bake.rgba[4 * (static_cast<std::size_t>(y) * bake.width_px + x) + 3] > 0) {
+          reached[r.mesh] = true;
+          break;
+        }
+      }
+    }
+  }
+  return reached;
 }
 
 }  // namespace simloc::render::internal

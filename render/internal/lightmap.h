@@ -51,6 +51,12 @@ struct LightmapBake {
   // Every texel's centre on its chart's plane and its normal (zero in the gaps between charts), row-major like
   // rgba: what BakeSunVisibility looks the shadow map up for.
   std::vector<Eigen::Vector3f> texel_position_world_m, texel_normal_world;
+  // Each chart's texels, border included (what bilinear filtering of the chart's uvs can reach), and its mesh.
+  struct ChartRect {
+    int mesh = 0;
+    int x0 = 0, y0 = 0, width_px = 0, height_px = 0;
+  };
+  std::vector<ChartRect> chart_rects;
 };
 
 // The sun's shadow map as the renderer holds it: depth per texel (row 0 at t = 0), its clip-to-texture matrix
@@ -70,6 +76,10 @@ float SunVisibility(const ShadowMapView& map, const Eigen::Vector3f& p_world_m, 
 // Writes SunVisibility at every texel (texel_position_world_m, texel_normal_world) into bake.rgba's alpha,
 // 0..255 (linear: GL does not sRGB-decode alpha).
 void BakeSunVisibility(LightmapBake& bake, const ShadowMapView& map);
+
+// Per input mesh: whether any texel its charts can sample has a sun visibility (alpha) above 0. A mesh without
+// one gets exactly no sunlight from the lightmap, so the renderer draws it without the sun's terms.
+std::vector<bool> MeshesReachedBySun(const LightmapBake& bake, std::size_t mesh_count);
 
 // vertices8: 8 floats per vertex (position, normal, uv) as in the renderer's vertex buffer.
 // Throws std::invalid_argument for an index out of range.

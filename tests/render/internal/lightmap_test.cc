@@ -200,6 +200,11 @@ TEST(SunVisibilityTest, BakesIntoTheAlphaOfEveryChartTexel) {
   }
   EXPECT_GT(shadowed, 50);
   EXPECT_GT(lit, 50);
+  EXPECT_EQ(MeshesReachedBySun(bake, 1), std::vector<bool>{true});
+  // Everything behind an occluder: no texel of the floor sees the sun.
+  std::fill(map.depth.begin(), map.depth.end(), 0.1f);
+  BakeSunVisibility(bake, map.view);
+  EXPECT_EQ(MeshesReachedBySun(bake, 1), std::vector<bool>{false});
   map.view.depth = nullptr;
   EXPECT_THROW(BakeSunVisibility(bake, map.view), std::invalid_argument);
 }
