@@ -163,7 +163,10 @@ float SpecPow(float c, float s) {
 }
 void main() {
   vec3 albedo = u_base_color;
-  if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
+  if (u_has_texture != 0) {
+    vec3 t = texture(u_texture, v_uv).rgb;  // sqrt(linear albedo): UploadGamma2Texture
+    albedo *= t * t;
+  }
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;  // double-sided meshes: light the side that is seen
   vec3 to_eye = u_orthographic == 0 ? normalize(u_camera_world - v_world) : -u_view_dir_world;
@@ -463,16 +466,7 @@ class OsmesaRenderer final : public Renderer {
     for (std::size_t t = 0; t < scene.textures.size(); ++t) {
       const TextureImage& img = scene.textures[t];
       gl_.BindTexture(GL_TEXTURE_2D, textures_[t]);
-      // sRGB storage: sampling returns linear values, so lighting is computed in linear light. Stored with an
-      // (opaque) alpha: llvmpipe fetches 4-byte texels on its fast path, 3-byte ones through a generic one.
-      rgba_scratch_.resize(img.rgb.size() / 3 * 4);
-      for (std::size_t i = 0, n = img.rgb.size() / 3; i < n; ++i) {
-        std::memcpy(&rgba_scratch_[4 * i], &img.rgb[3 * i], 3);
-        rgba_scratch_[4 * i + 3] = 255;
-      }
-      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, img.width_px, img.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     rgba_scratch_.data());
-      gl_.GenerateMipmap(GL_TEXTURE_2D);
+      UploadGamma2Texture(img);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -728,6 +722,53 @@ class OsmesaRenderer final : public Renderer {
   GLint Loc(GLuint program, const char* name) const { return gl_.GetUniformLocation(program, name); }
   void SetVec3(GLuint program, const char* name, const Eigen::Vector3f& v) const {
     gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
+  }
+
+  // Uploads an sRGB8 texture image with its mip chain to the bound texture as RGBA8 holding sqrt(linear) (gamma
+  // 2, decoded by squaring in the shader), with an opaque alpha (llvmpipe fetches 4-byte texels on its fast
+  // path). Lighting needs linear albedo; an sRGB texture format decodes it too, but llvmpipe's sRGB sampling
+  // costs about an eighth of the office frame, and a plain UNORM8 fetch plus a square does not. The mip levels
+  // are box-filtered in linear light here, as GL's sRGB mipmap generation does; bilinear filtering within a
+  // level now happens on the encoded values (a grey level or so darker between contrasting texels).
+  void UploadGamma2Texture(const TextureImage& img) {
+    std::array<float, 256> srgb_to_linear{};
+    for (int v = 0; v < 256; ++v) {
+      const float c = static_cast<float>(v) / 255.0f;
+      srgb_to_linear[v] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+    }
+    int w = img.width_px, h = img.height_px;
+    std::vector<float> level(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < level.size(); ++i) level[i] = srgb_to_linear[img.rgb[i]];
+    for (int lod = 0;; ++lod) {
+      rgba_scratch_.resize(static_cast<std::size_t>(w) * h * 4);
+      for (std::size_t i = 0, n = static_cast<std::size_t>(w) * h; i < n; ++i) {
+        for (int c = 0; c < 3; ++c) {
+          const float linear = std::clamp(level[3 * i + c], 0.0f, 1.0f);
+          rgba_scratch_[4 * i + c] = static_cast<uint8_t>(std::lround(255.0f * std::sqrt(linear)));
+        }
+        rgba_scratch_[4 * i + 3] = 255;
+      }
+      gl_.TexImage2D(GL_TEXTURE_2D, lod, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba_scratch_.data());
+      if (w == 1 && h == 1) break;
+      const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+      std::vector<float> next(static_cast<std::size_t>(w2) * h2 * 3);
+      for (int y = 0; y < h2; ++y) {
+        for (int x = 0; x < w2; ++x) {
+          const int xs[2] = {std::min(2 * x, w - 1), std::min(2 * x + 1, w - 1)};
+          const int ys[2] = {std::min(2 * y, h - 1), std::min(2 * y + 1, h - 1)};
+          for (int c = 0; c < 3; ++c) {
+            float sum = 0.0f;
+            for (int yy : ys) {
+              for (int xx : xs) sum += level[3 * (static_cast<std::size_t>(yy) * w + xx) + c];
+            }
+            next[3 * (static_cast<std::size_t>(y) * w2 + x) + c] = 0.25f * sum;
+          }
+        }
+      }
+      level = std::move(next);
+      w = w2;
+      h = h2;
+    }
   }
 
   // Sets the draw's face culling and decal offset (cached in cull_state / decal_state) and draws its

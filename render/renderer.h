@@ -43,7 +43,7 @@ struct TextureImage {
 };
 
 struct RenderMaterial {
-  Eigen::Vector3f base_color{0.7f, 0.7f, 0.7f};  // linear; multiplies the (sRGB-decoded) texture
+  Eigen::Vector3f base_color{0.7f, 0.7f, 0.7f};  // linear; multiplies the texture (sRGB, decoded to linear)
   int texture = -1;                               // index into Scene::textures; -1: flat colour
   float roughness = 0.8f;                         // 0 sharp highlight .. 1 fully diffuse
   float specular = 0.2f;                          // highlight strength
