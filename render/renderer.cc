@@ -4,8 +4,9 @@
 // that is rendered once per sun direction (the scene is static), so shadows cost one lookup per fragment.
 // Each frame: a depth-only pre-pass, then one shading pass in which every pixel is shaded once, each draw with
 // only the lamps that can reach it. The lamps' diffuse light is baked once per lamp setup into a lightmap
-// (internal/lightmap.h), so per pixel only the sun, its shadow lookup and glossy highlights remain (see
-// docs/benchmarks.md for what each step saved).
+// (internal/lightmap.h) and the sun's shadow-map visibility into its alpha once per sun direction, so per pixel
+// only the sun's n.l, glossy highlights and two texture fetches remain on lightmapped draws, and draws the sun
+// never reaches skip the sun's terms (see docs/benchmarks.md for what each step saved).
 #include "render/renderer.h"
 
 #include <algorithm>
