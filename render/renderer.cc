@@ -4,8 +4,9 @@
 // that is rendered once per sun direction (the scene is static), so shadows cost one lookup per fragment.
 // Each frame: a depth-only pre-pass, then one shading pass in which every pixel is shaded once, each draw with
 // only the lamps that can reach it. The lamps' diffuse light is baked once per lamp setup into a lightmap
-// (internal/lightmap.h), so per pixel only the sun, its shadow lookup and glossy highlights remain (see
-// docs/benchmarks.md for what each step saved).
+// (internal/lightmap.h) and the sun's shadow-map visibility into its alpha once per sun direction, so per pixel
+// only the sun's n.l, glossy highlights and two texture fetches remain on lightmapped draws, and draws the sun
+// never reaches skip the sun's terms (see docs/benchmarks.md for what each step saved).
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -113,7 +114,9 @@ void main() {
 // branch still costs. NUM_LIGHTS is the draw's lamp count (AssignLamps): a constant trip count lets the loop
 // be unrolled with constant array indices, where a uniform count made llvmpipe fetch each lamp's uniforms
 // lane by lane. BAKED 1 for draws whose lamp diffuse light is in the lightmap (internal/lightmap.h): the loop
-// then adds only highlights, and runs only for glossy materials (kLampHighlightMin).
+// then adds only highlights, and runs only for glossy materials (kLampHighlightMin). SUN 0 for lightmapped
+// draws that no sunlight reaches (their lightmap's sun visibility is 0 everywhere: most of an office, lit through
+// a few windows): their sun terms are exactly 0, so they are left out.
 constexpr const char* kSceneFragmentShader = R"(
 #define MAX_LIGHTS 16
 in vec2 v_uv;
@@ -161,32 +164,43 @@ float SpecPow(float c, float s) {
 }
 void main() {
   vec3 albedo = u_base_color;
-  if (u_has_texture != 0) albedo *= texture(u_texture, v_uv).rgb;
+  if (u_has_texture != 0) {
+    vec3 t = texture(u_texture, v_uv).rgb;  // sqrt(linear albedo): UploadGamma2Texture
+    albedo *= t * t;
+  }
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;  // double-sided meshes: light the side that is seen
   vec3 to_eye = u_orthographic == 0 ? normalize(u_camera_world - v_world) : -u_view_dir_world;
   float shininess = mix(256.0, 6.0, u_roughness);
   float spec_k = u_specular * (1.0 - u_roughness);
   // Sun.
-  float ndl = dot(n, u_to_sun);
   vec3 diffuse = u_ambient * (0.7 + 0.3 * n.z);
   vec3 highlight = vec3(0.0);
+#if BAKED
+  // Lamps' diffuse light (rgb) and, with BAKED_SUN, the sun's shadow-map visibility (alpha) from the lightmap.
+  vec4 baked = texture(u_lightmap, v_lightmap_uv);
+  diffuse += baked.rgb * u_lightmap_scale;
+#endif
+#if SUN
+  float ndl = dot(n, u_to_sun);
   if (ndl > 0.0) {
     float lit = 1.0;
+#if BAKED && BAKED_SUN
+    if (u_has_shadow != 0) lit = baked.a;
+#else
     if (u_has_shadow != 0) {
       // Normal offset: look the occluder up from slightly off the surface, which removes shadow acne.
       vec3 s = (u_shadow_from_world * vec4(v_world + n * u_shadow_normal_offset_m, 1.0)).xyz;
       lit = texture(u_shadow_map, s);
     }
+#endif
     diffuse += u_sun_color * (ndl * lit);
 #if SPECULAR
     highlight += u_sun_color * (lit * spec_k * SpecPow(dot(n, normalize(u_to_sun + to_eye)), shininess));
 #endif
   }
-  // Lamps: their diffuse light from the lightmap (BAKED), or per pixel; highlights per pixel.
-#if BAKED
-  diffuse += texture(u_lightmap, v_lightmap_uv).rgb * u_lightmap_scale;
 #endif
+  // Lamps: diffuse light per pixel unless BAKED; highlights per pixel.
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 d = u_light_pos[i] - v_world;
     float d2 = max(dot(d, d), 0.04);
@@ -287,6 +301,8 @@ struct DrawRange {
   // Drawn from the lightmapped buffer (baked_vao_) at baked_offset_bytes (its LODs at the same distance from it).
   bool baked = false;
   std::size_t baked_offset_bytes = 0;
+  int lightmap_mesh = -1;  // the draw's mesh in the lightmap bake
+  bool sunless = false;    // baked, and no sunlight reaches it (internal::MeshesReachedBySun)
   std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
   int node = -1;  // RenderMesh::node: a movable draw, left out of the (static) shadow map
@@ -305,7 +321,7 @@ class OsmesaRenderer final : public Renderer {
  public:
   explicit OsmesaRenderer(const RendererParams& params)
       : params_(params), context_(params.threads), gl_(internal::LoadGlApi()) {
-    scene_programs_.assign(4 * (kMaxPointLights + 1), 0);
+    scene_programs_.assign(6 * (kMaxPointLights + 1), 0);
     program_frame_.assign(scene_programs_.size(), 0);
     program_lamps_.assign(scene_programs_.size(), ~0u);
     sky_program_ = LinkProgram(kSkyVertexShader, kSkyFragmentShader);
@@ -451,16 +467,7 @@ class OsmesaRenderer final : public Renderer {
     for (std::size_t t = 0; t < scene.textures.size(); ++t) {
       const TextureImage& img = scene.textures[t];
       gl_.BindTexture(GL_TEXTURE_2D, textures_[t]);
-      // sRGB storage: sampling returns linear values, so lighting is computed in linear light. Stored with an
-      // (opaque) alpha: llvmpipe fetches 4-byte texels on its fast path, 3-byte ones through a generic one.
-      rgba_scratch_.resize(img.rgb.size() / 3 * 4);
-      for (std::size_t i = 0, n = img.rgb.size() / 3; i < n; ++i) {
-        std::memcpy(&rgba_scratch_[4 * i], &img.rgb[3 * i], 3);
-        rgba_scratch_[4 * i + 3] = 255;
-      }
-      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, img.width_px, img.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     rgba_scratch_.data());
-      gl_.GenerateMipmap(GL_TEXTURE_2D);
+      UploadGamma2Texture(img);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -548,6 +555,8 @@ class OsmesaRenderer final : public Renderer {
     int cull_state = -1;
     int decal_state = -1;
     if (lamps_dirty_) AssignLamps();
+    if (shadows && lightmap_texture_ != 0 && params_.bake_sun_light && !sun_baked_) BakeSun();
+    frame_shadows_ = shadows;
     bound_vao_ = ~0u;  // whatever is bound, bind again
     BindVao(scene_vao_);
     // Depth pre-pass: lay down the nearest depth everywhere first, so that the shading pass (depth test
@@ -603,8 +612,8 @@ class OsmesaRenderer final : public Renderer {
         const DrawRange& db = draws_[b.second];
         if (da.decal != db.decal) return !da.decal;
         if (da.decal) return false;  // decals keep their front-to-back order
-        const int pa = ProgramIndex(da.specular, ShadedLamps(a.second), da.baked);
-        const int pb = ProgramIndex(db.specular, ShadedLamps(b.second), db.baked);
+        const int pa = DrawProgram(a.second);
+        const int pb = DrawProgram(b.second);
         return pa != pb ? pa < pb : a.second < b.second;
       });
     }
@@ -614,7 +623,7 @@ class OsmesaRenderer final : public Renderer {
     for (const auto& [dist, index] : visible_) {
       const DrawRange& d = draws_[index];
       const uint32_t lamps = ShadedLamps(index);
-      const int pi = ProgramIndex(d.specular, lamps, d.baked);
+      const int pi = DrawProgram(index);
       const GLuint prog = SceneProgram(pi);
       if (pi != bound_program) {
         gl_.UseProgram(prog);
@@ -716,6 +725,53 @@ class OsmesaRenderer final : public Renderer {
     gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
   }
 
+  // Uploads an sRGB8 texture image with its mip chain to the bound texture as RGBA8 holding sqrt(linear) (gamma
+  // 2, decoded by squaring in the shader), with an opaque alpha (llvmpipe fetches 4-byte texels on its fast
+  // path). Lighting needs linear albedo; an sRGB texture format decodes it too, but llvmpipe's sRGB sampling
+  // costs about an eighth of the office frame, and a plain UNORM8 fetch plus a square does not. The mip levels
+  // are box-filtered in linear light here, as GL's sRGB mipmap generation does; bilinear filtering within a
+  // level now happens on the encoded values (a grey level or so darker between contrasting texels).
+  void UploadGamma2Texture(const TextureImage& img) {
+    std::array<float, 256> srgb_to_linear{};
+    for (int v = 0; v < 256; ++v) {
+      const float c = static_cast<float>(v) / 255.0f;
+      srgb_to_linear[v] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+    }
+    int w = img.width_px, h = img.height_px;
+    std::vector<float> level(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < level.size(); ++i) level[i] = srgb_to_linear[img.rgb[i]];
+    for (int lod = 0;; ++lod) {
+      rgba_scratch_.resize(static_cast<std::size_t>(w) * h * 4);
+      for (std::size_t i = 0, n = static_cast<std::size_t>(w) * h; i < n; ++i) {
+        for (int c = 0; c < 3; ++c) {
+          const float linear = std::clamp(level[3 * i + c], 0.0f, 1.0f);
+          rgba_scratch_[4 * i + c] = static_cast<uint8_t>(std::lround(255.0f * std::sqrt(linear)));
+        }
+        rgba_scratch_[4 * i + 3] = 255;
+      }
+      gl_.TexImage2D(GL_TEXTURE_2D, lod, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba_scratch_.data());
+      if (w == 1 && h == 1) break;
+      const int w2 = std::max(1, w / 2), h2 = std::max(1, h / 2);
+      std::vector<float> next(static_cast<std::size_t>(w2) * h2 * 3);
+      for (int y = 0; y < h2; ++y) {
+        for (int x = 0; x < w2; ++x) {
+          const int xs[2] = {std::min(2 * x, w - 1), std::min(2 * x + 1, w - 1)};
+          const int ys[2] = {std::min(2 * y, h - 1), std::min(2 * y + 1, h - 1)};
+          for (int c = 0; c < 3; ++c) {
+            float sum = 0.0f;
+            for (int yy : ys) {
+              for (int xx : xs) sum += level[3 * (static_cast<std::size_t>(yy) * w + xx) + c];
+            }
+            next[3 * (static_cast<std::size_t>(y) * w2 + x) + c] = 0.25f * sum;
+          }
+        }
+      }
+      level = std::move(next);
+      w = w2;
+      h = h2;
+    }
+  }
+
   // Sets the draw's face culling and decal offset (cached in cull_state / decal_state) and draws its
   // triangles, or its coarser LOD when the camera is far enough (squared distance dist2, perspective only).
   void Draw(const DrawRange& d, double dist2, bool ortho, int& cull_state, int& decal_state) const {
@@ -749,8 +805,18 @@ class OsmesaRenderer final : public Renderer {
     gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
   }
 
-  static int ProgramIndex(int specular, uint32_t lamps, bool baked = false) {
-    return ((baked ? 2 : 0) + specular) * (kMaxPointLights + 1) + std::popcount(lamps);
+  // variant 0: per-pixel lamps, 1: lightmapped (BAKED), 2: lightmapped without the sun's terms (SUN 0).
+  static int ProgramIndex(int specular, uint32_t lamps, int variant = 0) {
+    return (2 * variant + specular) * (kMaxPointLights + 1) + std::popcount(lamps);
+  }
+
+  // The scene program of draw `index` this frame: a sunless draw (while shadows are on; without them the sun
+  // reaches everything) drops the sun's terms, and its highlights too unless lamps' highlights remain.
+  int DrawProgram(int index) const {
+    const DrawRange& d = draws_[index];
+    const uint32_t lamps = ShadedLamps(index);
+    if (d.baked && d.sunless && frame_shadows_) return ProgramIndex(lamps != 0 ? d.specular : 0, lamps, 2);
+    return ProgramIndex(d.specular, lamps, d.baked ? 1 : 0);
   }
 
   // The lamps whose per-pixel terms draw `index` shades: all its lamps, or for a baked draw only those of a
@@ -764,10 +830,11 @@ class OsmesaRenderer final : public Renderer {
   GLuint SceneProgram(int index) {
     if (scene_programs_[index] == 0) {
       const int lamps = index % (kMaxPointLights + 1), variant = index / (kMaxPointLights + 1);
-      const int specular = variant % 2, baked = variant / 2;
+      const int specular = variant % 2, baked = variant / 2 >= 1 ? 1 : 0, sun = variant / 2 == 2 ? 0 : 1;
       const std::string fs = "#version 330 core\n#define SPECULAR " + std::to_string(specular) + "\n#define BAKED " +
-                             std::to_string(baked) + "\n#define NUM_LIGHTS " + std::to_string(lamps) +
-                             kSceneFragmentShader;
+                             std::to_string(baked) + "\n#define SUN " + std::to_string(sun) + "\n#define BAKED_SUN " +
+                             std::to_string(params_.bake_sun_light ? 1 : 0) + "\n#define NUM_LIGHTS " +
+                             std::to_string(lamps) + kSceneFragmentShader;
       scene_programs_[index] = LinkProgram(kSceneVertexShader, fs.c_str());
     }
     return scene_programs_[index];
@@ -843,16 +910,18 @@ class OsmesaRenderer final : public Renderer {
       baked_draws.push_back(static_cast<int>(di));
     }
     if (meshes.empty()) return;
-    const internal::LightmapBake bake =
-        internal::BakeLampLightmap(cpu_vertices_, meshes, lighting_.lights, kLightmapTexelsPerM);
+    lightmap_ = internal::BakeLampLightmap(cpu_vertices_, meshes, lighting_.lights, kLightmapTexelsPerM);
+    internal::LightmapBake& bake = lightmap_;
     std::vector<uint32_t> indices;
     for (std::size_t k = 0; k < baked_draws.size(); ++k) {
       DrawRange& d = draws_[baked_draws[k]];
       d.baked = true;
+      d.lightmap_mesh = static_cast<int>(k);
       d.baked_offset_bytes = indices.size() * sizeof(uint32_t);
       indices.insert(indices.end(), bake.indices[k].begin(), bake.indices[k].end());
     }
     lightmap_scale_ = bake.scale;
+    sun_baked_ = false;
     gl_.GenVertexArrays(1, &baked_vao_);
     BindVao(baked_vao_);
     gl_.GenBuffers(1, &baked_vbo_);
@@ -884,6 +953,37 @@ class OsmesaRenderer final : public Renderer {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     CheckGl("lamp lightmap");
+    // Kept for BakeSun (the texels' points and the image to re-upload); the vertices are on the GPU.
+    bake.vertices.clear();
+    bake.vertices.shrink_to_fit();
+    bake.indices.clear();
+    bake.indices.shrink_to_fit();
+    if (!params_.bake_sun_light) lightmap_ = {};
+  }
+
+  // Bakes the sun's visibility into the lightmap's alpha (internal::BakeSunVisibility) from the current shadow
+  // map, read back once per sun direction (or lamp re-bake), and re-uploads the lightmap.
+  void BakeSun() {
+    const int size = params_.shadow_map_px;
+    std::vector<float> depth(static_cast<std::size_t>(size) * size);
+    gl_.BindTexture(GL_TEXTURE_2D, shadow_texture_);
+    gl_.GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    internal::ShadowMapView map;
+    map.depth = depth.data();
+    map.size_px = size;
+    map.shadow_from_world = shadow_from_world_;
+    map.normal_offset_m = shadow_normal_offset_m_;
+    internal::BakeSunVisibility(lightmap_, map);
+    std::size_t meshes = 0;
+    for (const DrawRange& d : draws_) meshes = std::max<std::size_t>(meshes, d.lightmap_mesh + 1);
+    const std::vector<bool> reached = internal::MeshesReachedBySun(lightmap_, meshes);
+    for (DrawRange& d : draws_) d.sunless = d.baked && !reached[d.lightmap_mesh];
+    gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, lightmap_.width_px, lightmap_.height_px, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, lightmap_.rgba.data());
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    CheckGl("sun visibility bake");
+    sun_baked_ = true;
   }
 
   void ReleaseBake() {
@@ -892,8 +992,13 @@ class OsmesaRenderer final : public Renderer {
     if (baked_vao_ != 0) gl_.DeleteVertexArrays(1, &baked_vao_);
     if (lightmap_texture_ != 0) gl_.DeleteTextures(1, &lightmap_texture_);
     baked_vbo_ = baked_ibo_ = baked_vao_ = lightmap_texture_ = 0;
+    lightmap_ = {};
+    sun_baked_ = false;
     bound_vao_ = ~0u;
-    for (DrawRange& d : draws_) d.baked = false;
+    for (DrawRange& d : draws_) {
+      d.baked = d.sunless = false;
+      d.lightmap_mesh = -1;
+    }
   }
 
   // glBindVertexArray, skipped when `vao` is bound already (the passes switch between the two buffers).
@@ -1110,6 +1215,7 @@ class OsmesaRenderer final : public Renderer {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     CheckGl("shadow map");
     shadow_valid_ = true;
+    sun_baked_ = false;  // the lightmap's sun visibility is of the old map
   }
 
   void EnsureFramebuffer(int width, int height) {
@@ -1215,6 +1321,9 @@ class OsmesaRenderer final : public Renderer {
   bool baked_lights_valid_ = false;
   GLuint baked_vao_ = 0, baked_vbo_ = 0, baked_ibo_ = 0, lightmap_texture_ = 0;
   float lightmap_scale_ = 1.0f;
+  internal::LightmapBake lightmap_;  // the atlas and its texels' points, for BakeSun (bake_sun_light)
+  bool sun_baked_ = false;           // lightmap_'s alpha holds the current shadow map's sun visibility
+  bool frame_shadows_ = false;       // the frame being drawn has sun shadows (DrawProgram)
   mutable GLuint bound_vao_ = ~0u;
   bool lamps_dirty_ = true;
   std::vector<NodeMesh> node_meshes_;           // the movable draws (RenderMesh::node >= 0)
