@@ -553,6 +553,194 @@ void Sign(Canvas& cv, uint32_t seed) {
   Glyphs(cv, n / 2, n / 3, 4, 2, std::max(1, n / 48), fg, seed * 31u + 7u);
 }
 
+
+// Carpet tiles: four 50 cm tiles per repeat, laid quarter-turned as offices lay them (the pile rows of
+// neighbouring tiles run across each other, so the tiles look alternately lighter and darker), with dark
+// seams between the tiles and sparse flecks of lighter and darker yarn (a "tweed" tile). Tiles seamlessly.
+void CarpetTiles(Canvas& cv, uint32_t seed) {
+  const int n = cv.size();
+  const int cells = std::max(4, n / 16);  // fleck lattice: one possible fleck per cell
+  cv.Fill([&](float x, float y, int px, int py) -> Rgb {
+    const int tx = x < 0.5f ? 0 : 1, ty = y < 0.5f ? 0 : 1;
+    const bool across = ((tx + ty) % 2) == 1;
+    const float fx = x * 2 - tx, fy = y * 2 - ty;  // position in the tile, 0..1
+    const float along = across ? fx : fy;
+    const float rows = 0.5f + 0.5f * std::sin(along * 6.2831853f * 24.0f);  // pile rows, 24 per tile
+    const float fibre = Unit(Hash(static_cast<uint32_t>(px), static_cast<uint32_t>(py), seed)) - 0.5f;
+    const float mottle = Fbm(x, y, 4, 3, seed + 1) - 0.5f;
+    const float tile_tone = (across ? 0.93f : 1.05f) +
+                            0.04f * (Unit(Hash(static_cast<uint32_t>(tx), static_cast<uint32_t>(ty), seed + 5)) - 0.5f);
+    float v = tile_tone * (0.9f + 0.12f * rows + 0.14f * fibre + 0.12f * mottle);
+    Rgb c = Rgb(0.30f, 0.32f, 0.40f) * v;
+    // Flecks: a short dash of other yarn, along the pile rows, in a few lattice cells.
+    const int cx = std::min(cells - 1, static_cast<int>(x * cells)), cy = std::min(cells - 1, static_cast<int>(y * cells));
+    const uint32_t h = Hash(static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), seed + 9);
+    if (Unit(h) < 0.12f) {
+      const float ox = x * cells - cx - 0.5f, oy = y * cells - cy - 0.5f;
+      const float a = across ? ox : oy, b = across ? oy : ox;
+      if (a * a / 0.16f + b * b / 0.025f < 1.0f) {
+        const float pick = Unit(Hash(h, 1u, seed));
+        c = pick < 0.45f ? Rgb(0.62f, 0.63f, 0.66f) : pick < 0.85f ? Rgb(0.10f, 0.11f, 0.16f) : Rgb(0.55f, 0.22f, 0.16f);
+      }
+    }
+    // Seams: a thin dark line where two tiles meet (at the texture's edges and its middle).
+    const float edge = std::min({fx, 1 - fx, fy, 1 - fy}) * n / 2;  // in pixels
+    if (edge < 0.9f) c *= 0.55f;
+    return c;
+  });
+}
+
+// A panel radiator seen from the front: vertical convector channels with rounded profiles, the grille of the
+// top cover, a shadow line at the bottom, a thermostatic valve at one end and a small maker's label.
+void Radiator(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  const int channels = 22 + static_cast<int>(seed % 6u);
+  const bool valve_right = (seed % 2u) == 0;
+  cv.Fill([&](float x, float y, int px, int) -> Rgb {
+    const float grain = 0.02f * (Fbm(x, y, 8, 2, seed) - 0.5f);
+    if (x < 0.015f || x > 0.985f) return Rgb(0.86f, 0.86f, 0.84f) * (1 + grain);  // end caps
+    if (y < 0.07f) {  // top grille: slots between the cover's bars
+      const bool slot = (px / std::max(2, n / 100)) % 2 == 0 && y > 0.015f && y < 0.06f;
+      return slot ? Rgb(0.18f, 0.18f, 0.18f) : Rgb(0.9f, 0.9f, 0.88f);
+    }
+    if (y > 0.965f) return Rgb(0.55f, 0.55f, 0.53f);  // bottom edge in its own shadow
+    const float f = x * channels - std::floor(x * channels);
+    float v = 0.7f + 0.28f * std::sin(3.14159265f * f);
+    if (f < 0.06f || f > 0.94f) v = 0.5f;  // the groove between two channels
+    return Rgb(0.92f, 0.92f, 0.9f) * (v + grain);
+  });
+  // Thermostatic valve head (a white disc with a grey ring and a number scale) low at one end.
+  const int cx = valve_right ? n - n / 18 : n / 18, cy = n * 3 / 4, r = n / 26;
+  for (int yy = cy - 2 * r; yy <= cy + 2 * r; ++yy)
+    for (int xx = cx - r; xx <= cx + r; ++xx) {
+      if (xx < 0 || yy < 0 || xx >= n || yy >= n) continue;
+      const float dx = static_cast<float>(xx - cx) / r, dy = static_cast<float>(yy - cy) / (2.0f * r);
+      const float d2 = dx * dx + dy * dy;
+      if (d2 <= 1.0f) cv.at(xx, yy) = d2 > 0.6f ? Rgb(0.35f, 0.35f, 0.37f) : Rgb(0.96f, 0.96f, 0.95f);
+    }
+  Glyphs(cv, cx - r / 2, cy - r / 2, 1, 3, std::max(1, n / 400), Rgb(0.2f, 0.2f, 0.2f), seed + 3);
+  // Maker's label near the bottom, on the opposite end.
+  const int lx = valve_right ? n / 12 : n - n / 12 - n / 10, ly = n * 7 / 8;
+  FillRect(cv, lx, ly, lx + n / 10, ly + n / 40, Rgb(0.75f, 0.75f, 0.76f));
+  Glyphs(cv, lx + 2, ly + 2, std::max(1, n / 80), 1, std::max(1, n / 512), Rgb(0.1f, 0.1f, 0.12f), Hash(seed, 7u, rnd.Int(0, 99)));
+}
+
+// A wall plate, picked by the seed: 0 a switched double socket, 1 a light switch (one or two rockers),
+// 2 a data outlet (two network ports and a label), 3 a switched single socket. Off-white plastic with a
+// bevelled edge and screw heads; u runs across the plate (stretched over its width).
+void WallPlate(Canvas& cv, uint32_t seed) {
+  const int n = cv.size();
+  const int kind = static_cast<int>(seed % 4u);
+  cv.Fill([&](float x, float y, int, int) -> Rgb {
+    const float edge = std::min({x, 1 - x, y, 1 - y});
+    const float bevel = edge < 0.06f ? 0.78f + 2.5f * edge : 0.93f;
+    const float shade = edge < 0.06f && (x < 0.06f || y < 0.06f) ? 1.04f : 1.0f;  // lit from above-left
+    return Rgb(0.95f, 0.94f, 0.9f) * std::min(1.0f, bevel * shade);
+  });
+  const Rgb hole(0.06f, 0.06f, 0.06f), rocker(0.98f, 0.98f, 0.96f), rim(0.7f, 0.7f, 0.68f);
+  auto rect = [&](float x0, float y0, float x1, float y1, const Rgb& c) {
+    FillRect(cv, static_cast<int>(x0 * n), static_cast<int>(y0 * n), static_cast<int>(x1 * n), static_cast<int>(y1 * n), c);
+  };
+  auto screw = [&](float x, float y) {
+    const int cx = static_cast<int>(x * n), cy = static_cast<int>(y * n), r = std::max(1, n / 40);
+    for (int yy = cy - 2 * r; yy <= cy + 2 * r; ++yy)
+      for (int xx = cx - r; xx <= cx + r; ++xx) {
+        const float dx = static_cast<float>(xx - cx) / r, dy = static_cast<float>(yy - cy) / (2.0f * r);
+        if (xx >= 0 && yy >= 0 && xx < n && yy < n && dx * dx + dy * dy <= 1) cv.at(xx, yy) = Rgb(0.6f, 0.6f, 0.58f);
+      }
+    FillRect(cv, cx - r, cy, cx + r, cy, Rgb(0.3f, 0.3f, 0.3f));
+  };
+  auto outlet = [&](float cx, float w) {  // three-pin outlet centred at cx, w wide, with its rocker switch
+    const float sx = w / 8;
+    rect(cx - sx * 0.5f, 0.22f, cx + sx * 0.5f, 0.42f, hole);               // earth
+    rect(cx - sx * 2.5f, 0.55f, cx - sx * 1.1f, 0.65f, hole);                // line
+    rect(cx + sx * 1.1f, 0.55f, cx + sx * 2.5f, 0.65f, hole);                // neutral
+    rect(cx + sx * 2.8f, 0.2f, cx + sx * 3.9f, 0.5f, rim);                   // switch surround
+    rect(cx + sx * 2.9f, 0.22f, cx + sx * 3.8f, 0.36f, Rgb(0.75f, 0.1f, 0.08f));  // "on" mark
+    rect(cx + sx * 2.9f, 0.36f, cx + sx * 3.8f, 0.48f, rocker);
+  };
+  switch (kind) {
+    case 0:
+      outlet(0.28f, 0.4f);
+      outlet(0.68f, 0.4f);
+      screw(0.48f, 0.8f);
+      break;
+    case 1: {
+      const int rockers = 1 + static_cast<int>((seed / 4u) % 2u);
+      for (int k = 0; k < rockers; ++k) {
+        const float x0 = rockers == 1 ? 0.32f : 0.18f + 0.34f * k, x1 = x0 + (rockers == 1 ? 0.36f : 0.3f);
+        rect(x0 - 0.02f, 0.2f, x1 + 0.02f, 0.8f, rim);
+        rect(x0, 0.22f, x1, 0.5f, rocker);
+        rect(x0, 0.5f, x1, 0.78f, Rgb(0.82f, 0.82f, 0.8f));  // the rocker's lower half, tilted away
+      }
+      screw(0.5f, 0.1f);
+      screw(0.5f, 0.9f);
+      break;
+    }
+    case 2:
+      for (int k = 0; k < 2; ++k) {
+        const float x0 = 0.17f + 0.4f * k;
+        rect(x0, 0.25f, x0 + 0.26f, 0.62f, Rgb(0.25f, 0.26f, 0.28f));
+        rect(x0 + 0.05f, 0.33f, x0 + 0.21f, 0.55f, hole);
+        rect(x0 + 0.1f, 0.3f, x0 + 0.16f, 0.33f, hole);
+      }
+      rect(0.2f, 0.7f, 0.8f, 0.84f, Rgb(0.98f, 0.98f, 0.98f));
+      Glyphs(cv, n / 4, static_cast<int>(0.72f * n), 6, 1, std::max(1, n / 80), Rgb(0.1f, 0.1f, 0.1f), seed + 11);
+      break;
+    default:
+      outlet(0.42f, 0.6f);
+      screw(0.12f, 0.5f);
+      screw(0.88f, 0.5f);
+      break;
+  }
+}
+
+// A notice board: cork in an aluminium frame, with pinned sheets (memos, lists, a calendar, coloured flyers)
+// that carry lines of text, each held by a coloured pin.
+void NoticeBoard(Canvas& cv, uint32_t seed) {
+  Stream rnd(seed);
+  const int n = cv.size();
+  cv.Fill([&](float x, float y, int px, int py) -> Rgb {
+    const float grain = Unit(Hash(static_cast<uint32_t>(px), static_cast<uint32_t>(py), seed)) - 0.5f;
+    const float blotch = Fbm(x, y, 16, 3, seed + 1) - 0.5f;
+    return Rgb(0.6f, 0.43f, 0.26f) * (0.95f + 0.35f * grain + 0.3f * blotch);
+  });
+  const Rgb papers[6] = {Rgb(0.96f, 0.96f, 0.94f), Rgb(0.97f, 0.93f, 0.55f), Rgb(0.7f, 0.85f, 0.95f),
+                         Rgb(0.96f, 0.75f, 0.8f), Rgb(0.75f, 0.92f, 0.7f), Rgb(0.96f, 0.96f, 0.94f)};
+  const int sheets = rnd.Int(9, 14);
+  for (int s = 0; s < sheets; ++s) {
+    const int w = rnd.Int(n / 9, n / 4), h = static_cast<int>(w * rnd.Uniform(0.7f, 1.45f));
+    const int x0 = rnd.Int(n / 30, n - n / 30 - w), y0 = rnd.Int(n / 30, std::max(n / 30, n - n / 30 - h));
+    const Rgb paper = papers[rnd.Int(0, 5)];
+    FillRect(cv, x0 + 2, y0 + 2, x0 + w + 2, y0 + h + 2, Rgb(0.3f, 0.22f, 0.13f));  // shadow on the cork
+    FillRect(cv, x0, y0, x0 + w, y0 + h, paper);
+    const int style = rnd.Int(0, 3);
+    const int cell = std::max(1, n / 300);
+    if (style == 0) {  // a calendar: a title and a grid of days
+      FillRect(cv, x0 + w / 10, y0 + h / 12, x0 + w - w / 10, y0 + h / 5, HsvColor(rnd.Uniform(), 0.7f, 0.7f));
+      for (int k = 0; k <= 7; ++k) FillRect(cv, x0 + w / 10 + k * (w * 8 / 10) / 7, y0 + h / 4, x0 + w / 10 + k * (w * 8 / 10) / 7, y0 + h - h / 10, Rgb(0.3f, 0.3f, 0.3f));
+      for (int k = 0; k <= 5; ++k) FillRect(cv, x0 + w / 10, y0 + h / 4 + k * (h * 13 / 20) / 5, x0 + w - w / 10, y0 + h / 4 + k * (h * 13 / 20) / 5, Rgb(0.3f, 0.3f, 0.3f));
+    } else if (style == 1) {  // a flyer: a coloured picture block and a headline
+      FillRect(cv, x0 + w / 8, y0 + h / 8, x0 + w - w / 8, y0 + h / 2, HsvColor(rnd.Uniform(), 0.8f, 0.6f));
+      Glyphs(cv, x0 + w / 8, y0 + h * 6 / 10, std::max(1, (w * 3 / 4) / (12 * cell)), 2, 2 * cell, Rgb(0.1f, 0.1f, 0.1f), Hash(seed, static_cast<uint32_t>(s), 3u));
+    } else {  // a memo or list: lines of text
+      Glyphs(cv, x0 + w / 10, y0 + h / 10, std::max(1, (w * 8 / 10) / (6 * cell)), std::max(1, (h * 8 / 10) / (9 * cell) / 2), cell,
+             Rgb(0.08f, 0.08f, 0.15f), Hash(seed, static_cast<uint32_t>(s), 4u));
+    }
+    // The pin.
+    const int pcx = x0 + w / 2, pcy = y0 + h / 20 + 2, r = std::max(2, n / 120);
+    const Rgb pin = HsvColor(rnd.Uniform(), 0.9f, 0.85f);
+    for (int yy = pcy - r; yy <= pcy + r; ++yy)
+      for (int xx = pcx - r; xx <= pcx + r; ++xx)
+        if (xx >= 0 && yy >= 0 && xx < n && yy < n && (xx - pcx) * (xx - pcx) + (yy - pcy) * (yy - pcy) <= r * r) cv.at(xx, yy) = pin;
+  }
+  const int frame = std::max(2, n / 50);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      if (x < frame || y < frame || x >= n - frame || y >= n - frame) cv.at(x, y) = Rgb(0.72f, 0.73f, 0.75f) * (x < frame || y < frame ? 1.1f : 0.85f);
+}
+
 }  // namespace
 
 TextureImage GenerateTexture(TextureKind kind, uint32_t seed, int size_px) {
@@ -578,6 +766,10 @@ TextureImage GenerateTexture(TextureKind kind, uint32_t seed, int size_px) {
     case TextureKind::kKeyboard: Keyboard(cv, seed); break;
     case TextureKind::kWindowView: WindowView(cv, seed); break;
     case TextureKind::kSign: Sign(cv, seed); break;
+    case TextureKind::kCarpetTiles: CarpetTiles(cv, seed); break;
+    case TextureKind::kRadiator: Radiator(cv, seed); break;
+    case TextureKind::kWallPlate: WallPlate(cv, seed); break;
+    case TextureKind::kNoticeBoard: NoticeBoard(cv, seed); break;
   }
   return cv.ToImage();
 }

@@ -11,11 +11,14 @@
 
 namespace simloc::render {
 
-// kPoster and the kinds after it are pictures, stretched once over a face: a row of book spines, of binders, a
-// written-on whiteboard, a computer screen, a keyboard seen from above, the view out of a window, a sign.
+// kPoster and the kinds after it up to kSign are pictures, stretched once over a face: a row of book spines, of
+// binders, a written-on whiteboard, a computer screen, a keyboard seen from above, the view out of a window, a
+// sign; then kRadiator (a panel radiator's front), kWallPlate (a socket, switch or data-outlet plate) and
+// kNoticeBoard (a cork board with pinned papers) are pictures too. kCarpetTiles is a surface: four 50 cm carpet
+// tiles per repeat, laid quarter-turned, with seams and yarn flecks.
 enum class TextureKind { kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
                          kMetal, kTile, kPoster, kBooks, kBinders, kWhiteboard, kScreen, kKeyboard, kWindowView,
-                         kSign };
+                         kSign, kCarpetTiles, kRadiator, kWallPlate, kNoticeBoard };
 
 // Colours are sRGB display values in their natural hue (red brick, green grass); callers tint by multiplying.
 // size_px: edge length, 8..4096. Throws std::invalid_argument outside that range.

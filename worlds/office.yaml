@@ -16,7 +16,8 @@ lighting:
   sun_color: [1.0, 0.95, 0.88]
   ambient: [0.24, 0.24, 0.25]
 materials:
-  - {name: carpet, color: [0.35, 0.38, 0.45], texture: carpet, texture_scale_m: 0.5, roughness: 1.0}
+  # Carpet tiles, 50 cm, laid quarter-turned (so they look alternately lighter and darker), with flecks.
+  - {name: carpet, color: [0.35, 0.38, 0.45], texture: carpet_tiles, texture_scale_m: 1.0, roughness: 1.0}
   - {name: wall, color: [0.88, 0.86, 0.8], texture: painted_wall, texture_scale_m: 2.0}
   - {name: wood, color: [0.62, 0.46, 0.3], texture: wood, texture_scale_m: 0.8, roughness: 0.6}
   - {name: desk_light, color: [0.78, 0.72, 0.6], texture: wood, texture_scale_m: 1.2, texture_seed: 4, roughness: 0.5}
@@ -60,6 +61,21 @@ materials:
   - {name: sign_fire, texture: sign, texture_seed: 2, roughness: 0.5}
   - {name: sign_notice, texture: sign, texture_seed: 3, roughness: 0.5}
   - {name: coat, color: [0.3, 0.2, 0.12], roughness: 0.9}
+  # Fittings: panel radiators, perimeter cable trunking with socket and data plates, light switches, notice
+  # boards, and the east door's leaf with its handle and kick plate.
+  - {name: radiator_1, texture: radiator, texture_seed: 0, roughness: 0.5}
+  - {name: radiator_2, texture: radiator, texture_seed: 1, roughness: 0.5}
+  - {name: radiator_3, texture: radiator, texture_seed: 4, roughness: 0.5}
+  - {name: pipe, color: [0.8, 0.8, 0.78], roughness: 0.4}
+  - {name: trunking, color: [0.88, 0.88, 0.86], roughness: 0.4}
+  - {name: plate_socket2, texture: wall_plate, texture_seed: 0, roughness: 0.4}
+  - {name: plate_switch, texture: wall_plate, texture_seed: 1, roughness: 0.4}
+  - {name: plate_switch2, texture: wall_plate, texture_seed: 5, roughness: 0.4}
+  - {name: plate_data, texture: wall_plate, texture_seed: 2, roughness: 0.4}
+  - {name: plate_socket1, texture: wall_plate, texture_seed: 3, roughness: 0.4}
+  - {name: notice_1, texture: notice_board, texture_seed: 1, roughness: 0.9}
+  - {name: notice_2, texture: notice_board, texture_seed: 2, roughness: 0.9}
+  - {name: door_wood, color: [0.55, 0.42, 0.3], texture: wood, texture_scale_m: 1.0, texture_seed: 7, roughness: 0.6}
 terrain:
   material: carpet
   flat: {size: [17, 11.5], origin: [-0.85, -1.0], cell_m: 0.5}
@@ -174,3 +190,72 @@ objects:
   - {kind: poster, name: poster_1, material: poster_sunset, xyz: [8.4, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_2, material: poster_sunset, xyz: [12.5, 9.5, 1.2], rpy_deg: [0, 0, -90], size: [0.7, 1.0]}
   - {kind: poster, name: poster_3, material: poster_map, xyz: [0.0, 7.5, 1.1], rpy_deg: [0, 0, 0], size: [1.0, 0.7]}
+  # Panel radiators (15 cm above the floor, 2 cm off the wall) under every window, one on the partition and
+  # one on the west wall, each with its flow and return pipes from the floor.
+  - {kind: box, name: rad_s1, material: radiator_1, xyz: [1.3, 0.07, 0.45], size: [1.4, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_s1_pipe_a, material: pipe, xyz: [0.64, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_s1_pipe_b, material: pipe, xyz: [1.96, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_s2, material: radiator_2, xyz: [8.6, 0.07, 0.45], size: [1.2, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_s2_pipe_a, material: pipe, xyz: [8.04, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_s2_pipe_b, material: pipe, xyz: [9.16, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_s3, material: radiator_3, xyz: [11.6, 0.07, 0.45], size: [1.2, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_s3_pipe_a, material: pipe, xyz: [11.04, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_s3_pipe_b, material: pipe, xyz: [12.16, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_s4, material: radiator_1, xyz: [14.25, 0.07, 0.45], size: [0.8, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_s4_pipe_a, material: pipe, xyz: [13.89, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_s4_pipe_b, material: pipe, xyz: [14.61, 0.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_n1, material: radiator_2, xyz: [1.3, 9.43, 0.45], size: [1.2, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_n1_pipe_a, material: pipe, xyz: [0.74, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_n1_pipe_b, material: pipe, xyz: [1.86, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_n2, material: radiator_3, xyz: [6.5, 9.43, 0.45], size: [1.4, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_n2_pipe_a, material: pipe, xyz: [5.84, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_n2_pipe_b, material: pipe, xyz: [7.16, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_n3, material: radiator_1, xyz: [13.9, 9.43, 0.45], size: [1.2, 0.1, 0.6]}
+  - {kind: cylinder, name: rad_n3_pipe_a, material: pipe, xyz: [13.34, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_n3_pipe_b, material: pipe, xyz: [14.46, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_p, material: radiator_2, xyz: [9.83, 4.8, 0.45], size: [0.1, 1.2, 0.6]}
+  - {kind: cylinder, name: rad_p_pipe_a, material: pipe, xyz: [9.84, 4.24, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_p_pipe_b, material: pipe, xyz: [9.84, 5.36, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_w, material: radiator_3, xyz: [0.07, 6.6, 0.4], size: [0.1, 1, 0.5]}
+  - {kind: cylinder, name: rad_w_pipe_a, material: pipe, xyz: [0.06, 6.14, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_w_pipe_b, material: pipe, xyz: [0.06, 7.06, 0.085], radius_m: 0.011, height_m: 0.17}
+  # Perimeter trunking (10 cm high, 5 cm deep, just above the skirting) with double sockets, single sockets
+  # and data outlets on it, where desks and printers are plugged in.
+  - {kind: box, name: trunk_w, material: trunking, xyz: [0.025, 3.275, 0.17], size: [0.05, 5.25, 0.1]}
+  - {kind: box, name: trunk_p1, material: trunking, xyz: [9.875, 3.7, 0.17], size: [0.05, 0.9, 0.1]}
+  - {kind: box, name: trunk_p2, material: trunking, xyz: [9.875, 5.875, 0.17], size: [0.05, 0.75, 0.1]}
+  - {kind: box, name: trunk_n, material: trunking, xyz: [5.35, 9.475, 0.17], size: [0.6, 0.05, 0.1]}
+  - {kind: box, name: trunk_se, material: trunking, xyz: [10.575, 0.025, 0.17], size: [0.75, 0.05, 0.1]}
+  - {kind: box, name: trunk_e1, material: trunking, xyz: [15.275, 1.525, 0.17], size: [0.05, 1.65, 0.1]}
+  - {kind: box, name: trunk_e2, material: trunking, xyz: [15.275, 4.25, 0.17], size: [0.05, 1.2, 0.1]}
+  - {kind: poster, name: outlet_1, material: plate_socket2, xyz: [0.05, 1, 0.1325], rpy_deg: [0, 0, 0], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_2, material: plate_data, xyz: [0.05, 2.2, 0.1325], rpy_deg: [0, 0, 0], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_3, material: plate_socket2, xyz: [0.05, 3, 0.1325], rpy_deg: [0, 0, 0], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_4, material: plate_socket1, xyz: [0.05, 3.8, 0.1325], rpy_deg: [0, 0, 0], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_5, material: plate_socket2, xyz: [0.05, 5.2, 0.1325], rpy_deg: [0, 0, 0], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_6, material: plate_data, xyz: [0.05, 5.7, 0.1325], rpy_deg: [0, 0, 0], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_7, material: plate_socket2, xyz: [9.85, 3.5, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_8, material: plate_data, xyz: [9.85, 3.95, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_9, material: plate_socket2, xyz: [9.85, 5.7, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_10, material: plate_data, xyz: [9.85, 6.1, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_11, material: plate_socket2, xyz: [5.35, 9.45, 0.1325], rpy_deg: [0, 0, -90], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_12, material: plate_socket2, xyz: [10.4, 0.05, 0.1325], rpy_deg: [0, 0, 90], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_13, material: plate_data, xyz: [10.8, 0.05, 0.1325], rpy_deg: [0, 0, 90], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_14, material: plate_socket2, xyz: [15.25, 1, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_15, material: plate_data, xyz: [15.25, 1.9, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_16, material: plate_socket2, xyz: [15.25, 4, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_17, material: plate_socket1, xyz: [15.25, 4.6, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
+  # Light switches by the doorways, 1.05 m up.
+  - {kind: poster, name: switch_pw_s, material: plate_switch2, xyz: [9.9, 3.35, 1.05], rpy_deg: [0, 0, 180], size: [0.086, 0.086], thickness_m: 0.012}
+  - {kind: poster, name: switch_pw_n, material: plate_switch, xyz: [9.9, 6.15, 1.05], rpy_deg: [0, 0, 180], size: [0.086, 0.086], thickness_m: 0.012}
+  - {kind: poster, name: switch_pe_s, material: plate_switch, xyz: [10.1, 3.35, 1.05], rpy_deg: [0, 0, 0], size: [0.086, 0.086], thickness_m: 0.012}
+  - {kind: poster, name: switch_pe_n, material: plate_switch2, xyz: [10.1, 6.15, 1.05], rpy_deg: [0, 0, 0], size: [0.086, 0.086], thickness_m: 0.012}
+  - {kind: poster, name: switch_door, material: plate_switch, xyz: [15.3, 7.8, 1.05], rpy_deg: [0, 0, 180], size: [0.086, 0.086], thickness_m: 0.012}
+  # Notice boards with pinned sheets: over the partition radiator and on the north wall of the west room.
+  - {kind: poster, name: notice_board_p, material: notice_1, xyz: [9.9, 4.8, 0.95], rpy_deg: [0, 0, 180], size: [1.2, 0.9], thickness_m: 0.02}
+  - {kind: poster, name: notice_board_n, material: notice_2, xyz: [7.68, 9.5, 0.95], rpy_deg: [0, 0, -90], size: [0.6, 0.8], thickness_m: 0.02}
+  # The east door's leaf (closed, set 4 cm into the frame), its lever handle with a lock plate, and a kick plate.
+  - {kind: box, name: door_east_leaf, material: door_wood, xyz: [15.36, 8.5, 1.03], size: [0.04, 0.9, 2.04]}
+  - {kind: box, name: door_east_handle, material: alu, xyz: [15.315, 8.17, 1], size: [0.03, 0.14, 0.025]}
+  - {kind: box, name: door_east_lockplate, material: alu, xyz: [15.337, 8.12, 0.93], size: [0.006, 0.05, 0.2]}
+  - {kind: box, name: door_east_kickplate, material: alu, xyz: [15.337, 8.5, 0.12], size: [0.006, 0.86, 0.2]}

@@ -27,7 +27,10 @@ bool IsPicture(TextureKind k) {
     case TextureKind::kScreen:
     case TextureKind::kKeyboard:
     case TextureKind::kWindowView:
-    case TextureKind::kSign: return true;
+    case TextureKind::kSign:
+    case TextureKind::kRadiator:
+    case TextureKind::kWallPlate:
+    case TextureKind::kNoticeBoard: return true;
     default: return false;
   }
 }
@@ -337,6 +340,8 @@ float Specular(TextureKind kind) {
     case TextureKind::kWhiteboard: return 0.6f;
     case TextureKind::kWindowView: return 0.0f;
     case TextureKind::kPaintedWall: return 0.15f;
+    case TextureKind::kRadiator: return 0.3f;
+    case TextureKind::kWallPlate: return 0.3f;
     default: return 0.1f;
   }
 }
@@ -364,6 +369,10 @@ render::TextureKind RenderTextureKind(TextureKind kind) {
     case TextureKind::kKeyboard: return render::TextureKind::kKeyboard;
     case TextureKind::kWindowView: return render::TextureKind::kWindowView;
     case TextureKind::kSign: return render::TextureKind::kSign;
+    case TextureKind::kCarpetTiles: return render::TextureKind::kCarpetTiles;
+    case TextureKind::kRadiator: return render::TextureKind::kRadiator;
+    case TextureKind::kWallPlate: return render::TextureKind::kWallPlate;
+    case TextureKind::kNoticeBoard: return render::TextureKind::kNoticeBoard;
     case TextureKind::kNone: break;
   }
   return render::TextureKind::kConcrete;

@@ -18,7 +18,7 @@ namespace simloc::sim {
 // Procedural texture kinds understood by the renderer's texture generator; kNone is a flat colour.
 enum class TextureKind { kNone, kBrick, kConcrete, kBark, kFoliage, kGrass, kAsphalt, kWood, kCarpet, kPaintedWall,
                          kPoster, kMetal, kTile, kBooks, kBinders, kWhiteboard, kScreen, kKeyboard, kWindowView,
-                         kSign };
+                         kSign, kCarpetTiles, kRadiator, kWallPlate, kNoticeBoard };
 
 struct Material {
   std::string name;

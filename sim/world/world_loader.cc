@@ -37,7 +37,8 @@ constexpr double kMaxOutsideTerrainM = 100.0;
 const std::vector<std::string> kTextureNames = {"none",   "brick",  "concrete", "bark",   "foliage",
                                                 "grass",  "asphalt", "wood",    "carpet", "painted_wall",
                                                 "poster", "metal",  "tile",     "books",  "binders",
-                                                "whiteboard", "screen", "keyboard", "window_view", "sign"};
+                                                "whiteboard", "screen", "keyboard", "window_view", "sign",
+                                                "carpet_tiles", "radiator", "wall_plate", "notice_board"};
 const std::vector<std::string> kObjectKinds = {"box",  "cylinder", "sphere", "capsule", "tree",  "building",
                                                "bridge", "wall",   "pole",   "ramp",    "desk",  "shelf",
                                                "cabinet", "poster", "workstation", "chair", "plant", "coat_stand",

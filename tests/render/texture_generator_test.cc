@@ -12,7 +12,8 @@ namespace {
 constexpr TextureKind kAllKinds[] = {TextureKind::kBrick,  TextureKind::kConcrete, TextureKind::kBark,
                                      TextureKind::kFoliage, TextureKind::kGrass,   TextureKind::kAsphalt,
                                      TextureKind::kWood,   TextureKind::kCarpet,   TextureKind::kPaintedWall,
-                                     TextureKind::kMetal,  TextureKind::kTile,     TextureKind::kPoster};
+                                     TextureKind::kMetal,  TextureKind::kTile,     TextureKind::kPoster,
+                                     TextureKind::kCarpetTiles};
 
 double MeanAbsColumnStep(const TextureImage& t, int c0, int c1) {
   double sum = 0;
@@ -74,6 +75,39 @@ TEST(TextureGeneratorTest, PostersAreBusyAndDistinct) {
   int differing = 0;
   for (std::size_t i = 0; i < a.rgb.size(); i += 3) differing += std::abs(a.rgb[i] - b.rgb[i]) > 40;
   EXPECT_GT(differing, 256 * 256 / 4);
+}
+
+// The office fittings (radiator, wall plates, notice board) are pictures: deterministic, and different seeds
+// give different pictures; each has strong edges (channels, holes, pinned sheets) for a camera to find.
+TEST(TextureGeneratorTest, FittingPicturesAreDeterministicAndHaveEdges) {
+  for (TextureKind kind : {TextureKind::kRadiator, TextureKind::kWallPlate, TextureKind::kNoticeBoard}) {
+    const TextureImage a = GenerateTexture(kind, 1, 256);
+    EXPECT_EQ(a.rgb, GenerateTexture(kind, 1, 256).rgb) << static_cast<int>(kind);
+    EXPECT_NE(a.rgb, GenerateTexture(kind, 2, 256).rgb) << static_cast<int>(kind);
+    int strong = 0;
+    for (int r = 0; r < a.height_px; ++r) {
+      for (int c = 0; c + 1 < a.width_px; ++c) {
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d += std::abs(a.rgb[(r * a.width_px + c) * 3 + k] - a.rgb[(r * a.width_px + c + 1) * 3 + k]);
+        strong += d > 60;
+      }
+    }
+    EXPECT_GT(strong, 200) << static_cast<int>(kind);
+  }
+  // Wall plates: seed % 4 picks the plate, so seeds 0 and 4 are the same kind of plate (a double socket).
+  EXPECT_EQ(GenerateTexture(TextureKind::kWallPlate, 0, 64).rgb, GenerateTexture(TextureKind::kWallPlate, 4, 64).rgb);
+}
+
+// Carpet tiles: the seams show as dark lines at the texture's edges and middle (where four tiles meet).
+TEST(TextureGeneratorTest, CarpetTilesHaveSeams) {
+  const TextureImage t = GenerateTexture(TextureKind::kCarpetTiles, 0, 128);
+  auto row_mean = [&](int r) {
+    double sum = 0;
+    for (int c = 0; c < t.width_px; ++c) sum += t.rgb[(r * t.width_px + c) * 3 + 1];
+    return sum / t.width_px;
+  };
+  EXPECT_LT(row_mean(0), 0.8 * row_mean(32));
+  EXPECT_LT(row_mean(64), 0.8 * row_mean(32));
 }
 
 TEST(TextureGeneratorTest, RejectsSillySizes) {

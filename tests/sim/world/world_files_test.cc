@@ -172,7 +172,7 @@ TEST(WorldFilesTest, OfficeRoomFurnitureAndTour) {
   for (const auto& [m, n] : poster_materials) repeated += n >= 2;
   EXPECT_GE(repeated, 1);
   for (const char* m : {"carpet", "wall", "wood"}) EXPECT_GE(w.FindMaterial(m), 0) << m;
-  EXPECT_EQ(w.materials[w.FindMaterial("carpet")].texture, TextureKind::kCarpet);
+  EXPECT_EQ(w.materials[w.FindMaterial("carpet")].texture, TextureKind::kCarpetTiles);
   EXPECT_EQ(w.materials[w.FindMaterial("wall")].texture, TextureKind::kPaintedWall);
   EXPECT_EQ(w.materials[w.FindMaterial("wood")].texture, TextureKind::kWood);
   // Interior width: from the west wall face at x = 0 to the east wall face at 15.3 (through the partition
