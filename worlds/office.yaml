@@ -4,6 +4,9 @@
 # Windows (with frames, mullions and a view outside) on the north and south walls, ceiling light panels
 # (one off, one dimmed), skirting, signs and a fire extinguisher in each room. Some pieces repeat (three steel
 # cabinets, the sunset poster twice), which makes places look alike, as in real offices.
+# Fittings where the robot camera (0.33 m up) would otherwise see bare wall: panel radiators under the windows,
+# perimeter trunking with sockets and data outlets, light switches by the doors, notice boards, the east door's
+# leaf; the floor is quarter-turned carpet tiles.
 # The path office_tour is a closed loop through both doorways, office_query an open route the other way round
 # (image queries); both >= 0.8 m (plus half the robot) clear of everything below 1.5 m
 # (tests/sim/recording/image_db_test.cc).
@@ -75,6 +78,9 @@ materials:
   - {name: plate_socket1, texture: wall_plate, texture_seed: 3, roughness: 0.4}
   - {name: notice_1, texture: notice_board, texture_seed: 1, roughness: 0.9}
   - {name: notice_2, texture: notice_board, texture_seed: 2, roughness: 0.9}
+  - {name: label_1, texture: sign, texture_seed: 3, roughness: 0.5}
+  - {name: label_2, texture: sign, texture_seed: 7, roughness: 0.5}
+  - {name: label_3, texture: sign, texture_seed: 11, roughness: 0.5}
   - {name: door_wood, color: [0.55, 0.42, 0.3], texture: wood, texture_scale_m: 1.0, texture_seed: 7, roughness: 0.6}
 terrain:
   material: carpet
@@ -213,17 +219,16 @@ objects:
   - {kind: box, name: rad_n3, material: radiator_1, xyz: [13.9, 9.43, 0.45], size: [1.2, 0.1, 0.6]}
   - {kind: cylinder, name: rad_n3_pipe_a, material: pipe, xyz: [13.34, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
   - {kind: cylinder, name: rad_n3_pipe_b, material: pipe, xyz: [14.46, 9.44, 0.085], radius_m: 0.011, height_m: 0.17}
-  - {kind: box, name: rad_p, material: radiator_2, xyz: [9.83, 4.8, 0.45], size: [0.1, 1.2, 0.6]}
-  - {kind: cylinder, name: rad_p_pipe_a, material: pipe, xyz: [9.84, 4.24, 0.085], radius_m: 0.011, height_m: 0.17}
-  - {kind: cylinder, name: rad_p_pipe_b, material: pipe, xyz: [9.84, 5.36, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: box, name: rad_p, material: radiator_2, xyz: [9.83, 4.05, 0.45], size: [0.1, 1.2, 0.6]}
+  - {kind: cylinder, name: rad_p_pipe_a, material: pipe, xyz: [9.84, 3.49, 0.085], radius_m: 0.011, height_m: 0.17}
+  - {kind: cylinder, name: rad_p_pipe_b, material: pipe, xyz: [9.84, 4.61, 0.085], radius_m: 0.011, height_m: 0.17}
   - {kind: box, name: rad_w, material: radiator_3, xyz: [0.07, 6.6, 0.4], size: [0.1, 1, 0.5]}
   - {kind: cylinder, name: rad_w_pipe_a, material: pipe, xyz: [0.06, 6.14, 0.085], radius_m: 0.011, height_m: 0.17}
   - {kind: cylinder, name: rad_w_pipe_b, material: pipe, xyz: [0.06, 7.06, 0.085], radius_m: 0.011, height_m: 0.17}
   # Perimeter trunking (10 cm high, 5 cm deep, just above the skirting) with double sockets, single sockets
   # and data outlets on it, where desks and printers are plugged in.
   - {kind: box, name: trunk_w, material: trunking, xyz: [0.025, 3.275, 0.17], size: [0.05, 5.25, 0.1]}
-  - {kind: box, name: trunk_p1, material: trunking, xyz: [9.875, 3.7, 0.17], size: [0.05, 0.9, 0.1]}
-  - {kind: box, name: trunk_p2, material: trunking, xyz: [9.875, 5.875, 0.17], size: [0.05, 0.75, 0.1]}
+  - {kind: box, name: trunk_p, material: trunking, xyz: [9.875, 5.475, 0.17], size: [0.05, 1.55, 0.1]}
   - {kind: box, name: trunk_n, material: trunking, xyz: [5.35, 9.475, 0.17], size: [0.6, 0.05, 0.1]}
   - {kind: box, name: trunk_se, material: trunking, xyz: [10.575, 0.025, 0.17], size: [0.75, 0.05, 0.1]}
   - {kind: box, name: trunk_e1, material: trunking, xyz: [15.275, 1.525, 0.17], size: [0.05, 1.65, 0.1]}
@@ -234,8 +239,8 @@ objects:
   - {kind: poster, name: outlet_4, material: plate_socket1, xyz: [0.05, 3.8, 0.1325], rpy_deg: [0, 0, 0], size: [0.086, 0.075], thickness_m: 0.012}
   - {kind: poster, name: outlet_5, material: plate_socket2, xyz: [0.05, 5.2, 0.1325], rpy_deg: [0, 0, 0], size: [0.146, 0.075], thickness_m: 0.012}
   - {kind: poster, name: outlet_6, material: plate_data, xyz: [0.05, 5.7, 0.1325], rpy_deg: [0, 0, 0], size: [0.086, 0.075], thickness_m: 0.012}
-  - {kind: poster, name: outlet_7, material: plate_socket2, xyz: [9.85, 3.5, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
-  - {kind: poster, name: outlet_8, material: plate_data, xyz: [9.85, 3.95, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_7, material: plate_socket2, xyz: [9.85, 4.9, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
+  - {kind: poster, name: outlet_8, material: plate_data, xyz: [9.85, 5.3, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
   - {kind: poster, name: outlet_9, material: plate_socket2, xyz: [9.85, 5.7, 0.1325], rpy_deg: [0, 0, 180], size: [0.146, 0.075], thickness_m: 0.012}
   - {kind: poster, name: outlet_10, material: plate_data, xyz: [9.85, 6.1, 0.1325], rpy_deg: [0, 0, 180], size: [0.086, 0.075], thickness_m: 0.012}
   - {kind: poster, name: outlet_11, material: plate_socket2, xyz: [5.35, 9.45, 0.1325], rpy_deg: [0, 0, -90], size: [0.146, 0.075], thickness_m: 0.012}
@@ -259,3 +264,49 @@ objects:
   - {kind: box, name: door_east_handle, material: alu, xyz: [15.315, 8.17, 1], size: [0.03, 0.14, 0.025]}
   - {kind: box, name: door_east_lockplate, material: alu, xyz: [15.337, 8.12, 0.93], size: [0.006, 0.05, 0.2]}
   - {kind: box, name: door_east_kickplate, material: alu, xyz: [15.337, 8.5, 0.12], size: [0.006, 0.86, 0.2]}
+  # Drawer fronts of the steel cabinets: four drawers each, the gaps between them, a handle and a label card
+  # in its holder on every drawer.
+  - {kind: box, name: cabinet_1_handle_0, material: alu, xyz: [3, 8.938, 0.19], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_1_label_0, material: label_2, xyz: [3, 8.95, 0.225], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_1_gap_1, material: plastic_dark, xyz: [3, 8.948, 0.3], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_1_handle_1, material: alu, xyz: [3, 8.938, 0.49], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_1_label_1, material: label_3, xyz: [3, 8.95, 0.525], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_1_gap_2, material: plastic_dark, xyz: [3, 8.948, 0.6], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_1_handle_2, material: alu, xyz: [3, 8.938, 0.79], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_1_label_2, material: label_1, xyz: [3, 8.95, 0.825], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_1_gap_3, material: plastic_dark, xyz: [3, 8.948, 0.9], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_1_handle_3, material: alu, xyz: [3, 8.938, 1.09], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_1_label_3, material: label_2, xyz: [3, 8.95, 1.125], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_2_handle_0, material: alu, xyz: [3.8, 8.938, 0.19], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_2_label_0, material: label_3, xyz: [3.8, 8.95, 0.225], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_2_gap_1, material: plastic_dark, xyz: [3.8, 8.948, 0.3], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_2_handle_1, material: alu, xyz: [3.8, 8.938, 0.49], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_2_label_1, material: label_1, xyz: [3.8, 8.95, 0.525], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_2_gap_2, material: plastic_dark, xyz: [3.8, 8.948, 0.6], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_2_handle_2, material: alu, xyz: [3.8, 8.938, 0.79], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_2_label_2, material: label_2, xyz: [3.8, 8.95, 0.825], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_2_gap_3, material: plastic_dark, xyz: [3.8, 8.948, 0.9], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_2_handle_3, material: alu, xyz: [3.8, 8.938, 1.09], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_2_label_3, material: label_3, xyz: [3.8, 8.95, 1.125], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_3_handle_0, material: alu, xyz: [4.6, 8.938, 0.19], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_3_label_0, material: label_1, xyz: [4.6, 8.95, 0.225], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_3_gap_1, material: plastic_dark, xyz: [4.6, 8.948, 0.3], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_3_handle_1, material: alu, xyz: [4.6, 8.938, 0.49], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_3_label_1, material: label_2, xyz: [4.6, 8.95, 0.525], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_3_gap_2, material: plastic_dark, xyz: [4.6, 8.948, 0.6], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_3_handle_2, material: alu, xyz: [4.6, 8.938, 0.79], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_3_label_2, material: label_3, xyz: [4.6, 8.95, 0.825], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_3_gap_3, material: plastic_dark, xyz: [4.6, 8.948, 0.9], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_3_handle_3, material: alu, xyz: [4.6, 8.938, 1.09], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_3_label_3, material: label_1, xyz: [4.6, 8.95, 1.125], rpy_deg: [0, 0, -90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_e_handle_0, material: alu, xyz: [13, 0.562, 0.19], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_e_label_0, material: label_3, xyz: [13, 0.55, 0.225], rpy_deg: [0, 0, 90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_e_gap_1, material: plastic_dark, xyz: [13, 0.552, 0.3], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_e_handle_1, material: alu, xyz: [13, 0.562, 0.49], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_e_label_1, material: label_1, xyz: [13, 0.55, 0.525], rpy_deg: [0, 0, 90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_e_gap_2, material: plastic_dark, xyz: [13, 0.552, 0.6], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_e_handle_2, material: alu, xyz: [13, 0.562, 0.79], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_e_label_2, material: label_2, xyz: [13, 0.55, 0.825], rpy_deg: [0, 0, 90], size: [0.1, 0.045], thickness_m: 0.004}
+  - {kind: box, name: cabinet_e_gap_3, material: plastic_dark, xyz: [13, 0.552, 0.9], size: [0.76, 0.006, 0.006]}
+  - {kind: box, name: cabinet_e_handle_3, material: alu, xyz: [13, 0.562, 1.09], size: [0.18, 0.024, 0.022]}
+  - {kind: poster, name: cabinet_e_label_3, material: label_3, xyz: [13, 0.55, 1.125], rpy_deg: [0, 0, 90], size: [0.1, 0.045], thickness_m: 0.004}
