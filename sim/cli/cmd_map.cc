@@ -31,11 +31,11 @@
 #include "sim/cli/commands.h"
 #include "sim/common/data_paths.h"
 #include "sim/common/ply.h"
+#include "sim/evaluation/scan_map.h"
 #include "sim/scenario/localizer_config.h"
 #include "sim/mapping/map_builder.h"
 #include "sim/mapping/map_cache.h"
 #include "sim/scenario/scenario.h"
-#include "sim/scenario/scenario_runner.h"
 #include "sim/world/world_loader.h"
 
 namespace simloc::cli {
@@ -136,22 +136,6 @@ struct BuildOptions {
   bool json = false;
 };
 
-// Collects the world-frame points of every scan at its ground-truth pose.
-class PointCollector : public sim::RunSink {
- public:
-  void OnLaserScan(const LaserScan& scan, const sim::ScanTruth& truth) override {
-    const Eigen::Isometry3d T_world_laser = truth.T_world_base * truth.T_base_laser;
-    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-      if (i < scan.max_range.size() && scan.max_range[i]) continue;
-      const double r = scan.ranges_m[i], a = scan.angles_rad[i];
-      points.push_back((T_world_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0)).cast<float>());
-    }
-    ++scans;
-  }
-  std::vector<Eigen::Vector3f> points;
-  int64_t scans = 0;
-};
-
 void BuildCommand(const BuildOptions& o) {
   const double cell_m = CheckedCell(o.cell_m, o.kind == "elevation" ? 0.25 : 0.1);
   if (o.kind == "mls" && o.source == "aerial")
@@ -193,18 +177,12 @@ void BuildCommand(const BuildOptions& o) {
       sim::Scenario scenario =
           sim::LoadScenario(sim::ResolveDataFile(o.scenario, "scenarios", std::filesystem::current_path()));
       if (o.seed) scenario.seed = o.seed;
-      PointCollector collector;
-      sim::ScenarioRunner runner(scenario);
-      runner.AddSink(&collector);
-      runner.Run();
-      points = std::move(collector.points);
-      extra["mapping_run"] = {{"scenario", o.scenario}, {"scans", collector.scans}, {"sim_time_s", runner.time_s()}};
+      sim::MappingRunPoints run = sim::CollectMappingRunPoints(scenario);
+      points = std::move(run.points_world);
+      extra["mapping_run"] = {{"scenario", o.scenario}, {"scans", run.scans}, {"sim_time_s", run.sim_time_s}};
     }
     extra["points"] = points.size();
-    sim::PointsMlsParams params;
-    params.cell_m = cell_m;
-    params.grid = sim::GridCoveringWorld(world, cell_m);
-    map = std::make_unique<MlsMap>(sim::BuildMlsFromPoints(points, params));
+    map = std::make_unique<MlsMap>(sim::BuildScanMls(world, points, cell_m));
   }
   const double build_s = SecondsSince(t0);
   SaveMap(*map, o.out);

@@ -3,6 +3,7 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/map/map_io.h"
+#include "sim/evaluation/scan_map.h"
 #include "sim/mapping/map_cache.h"
 #include "sim/world/world_loader.h"
 
@@ -10,10 +11,12 @@ namespace simloc::sim {
 
 std::shared_ptr<const Map> LoadLocalizerMap(const MapSpec& spec, const Scenario& scenario, std::ostream* log) {
   if (!spec.file.empty()) return std::shared_ptr<const Map>(LoadMap(spec.file));
-  if (spec.source == "scans")
-    throw InputError(scenario.source.string(), 0, "localizer.map.build.source",
-                     "building from scans inside `simloc run` is not supported; build it with `simloc map build "
-                     "--source scans` and give `file:`");
+  if (spec.source == "scans") {
+    if (spec.mapping_scenario_file.empty())
+      throw InputError(scenario.source.string(), 0, "localizer.map.build.scenario",
+                       "`source: scans` needs the mapping scenario whose scans make the map");
+    return LoadOrBuildScanMap(spec.mapping_scenario_file, spec.cell_m, spec.cache_dir, log);
+  }
   if (spec.kind == "mls" && spec.source != "geometry")
     throw InputError(scenario.source.string(), 0, "localizer.map.build.source", "an mls map is built from geometry");
   // `build: {world: ...}` builds the map of another world than the one the robot drives in (the wrong map).

@@ -169,4 +169,13 @@ std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_fil
                      [&] { return BuildMapFromWorldFile(world_file, kind, source, cell_m, seed); });
 }
 
+std::shared_ptr<const Map> LoadOrBuildMapByKey(const std::string& file_stem, const std::string& key_bytes,
+                                               const std::filesystem::path& cache_dir, std::ostream* log,
+                                               const std::function<std::unique_ptr<Map>()>& build) {
+  const uint64_t h = Fnv1a64("v" + std::to_string(kBuilderVersion), Fnv1a64(key_bytes));
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return LoadOrBuild(cache_dir / (file_stem + "_" + hex + ".slmap"), cache_dir, log, build);
+}
+
 }  // namespace simloc::sim

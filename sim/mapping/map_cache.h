@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -41,6 +42,13 @@ std::shared_ptr<const Map> LoadOrBuildMap(const std::filesystem::path& world_fil
 std::filesystem::path MapCachePath(const std::filesystem::path& world_file, const std::string& kind,
                                    const std::string& source, double cell_m, const std::filesystem::path& cache_dir,
                                    uint64_t seed = 0);
+
+// A map another builder makes (the map from a mapping run's scans, sim/evaluation/scan_map.h), cached as
+// <cache_dir>/<file_stem>_<FNV-1a of key_bytes and the builder version>.slmap, loaded, rebuilt when damaged and
+// shared in-process like the maps above. key_bytes must hold every input the map depends on.
+std::shared_ptr<const Map> LoadOrBuildMapByKey(const std::string& file_stem, const std::string& key_bytes,
+                                               const std::filesystem::path& cache_dir, std::ostream* log,
+                                               const std::function<std::unique_ptr<Map>()>& build);
 
 // Builds without the cache.
 std::unique_ptr<Map> BuildMap(const WorldDescription& world, const std::string& kind, const std::string& source,

@@ -37,6 +37,18 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
     spec.source = b.GetEnum("source", {"geometry", "aerial", "scans"}, spec.kind == "mls" ? "geometry" : "aerial");
     spec.cell_m = b.GetPositive("cell_m", spec.kind == "mls" ? 0.1 : 0.25);
     if (spec.cell_m < 0.02 || spec.cell_m > 5.0) b.Fail("cell_m", "must be in [0.02, 5] m");
+    if (const std::optional<std::string> mapping = b.Optional<std::string>("scenario")) {
+      if (spec.source != "scans") b.Fail("scenario", "a mapping scenario is only for `source: scans`");
+      spec.mapping_scenario_file = ResolveDataFile(*mapping, "scenarios", b.Directory());
+      if (!std::filesystem::is_regular_file(spec.mapping_scenario_file))
+        b.Fail("scenario", "unknown mapping scenario '" + *mapping + "' (no " + spec.mapping_scenario_file.string() + ")");
+    }
+    if (spec.source == "scans") {
+      if (spec.kind != "mls") b.Fail("source", "scans build MLS maps: use `kind: mls`");
+      if (spec.mapping_scenario_file.empty())
+        b.Fail("source", "`source: scans` needs `scenario: S`, the mapping run whose scans make the map");
+      if (b.Has("world")) b.Fail("world", "a map from scans is of its mapping scenario's world");
+    }
     if (const std::optional<std::string> world = b.Optional<std::string>("world")) {
       spec.world_file = ResolveDataFile(*world, "worlds", b.Directory());
       if (!std::filesystem::is_regular_file(spec.world_file))

@@ -28,6 +28,8 @@ struct MapSpec {
   // build: the world file the map is built from; empty: the scenario's own world. Another world's map is the
   // wrong-map health test (the localizer should say it is lost).
   std::filesystem::path world_file;
+  // build, source scans: the mapping scenario whose run's scans make the map (sim/evaluation/scan_map.h).
+  std::filesystem::path mapping_scenario_file;
   std::filesystem::path cache_dir;  // build: where built maps are cached
 };
 

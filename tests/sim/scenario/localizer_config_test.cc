@@ -267,6 +267,32 @@ TEST(LocalizerConfigTest, MapOfAnotherWorld) {
   EXPECT_NE(e.reason().find("atlantis"), std::string::npos) << e.what();
 }
 
+TEST(LocalizerConfigTest, MapFromAMappingRunsScans) {
+  // The mapping scenario resolves in <data>/scenarios/; the map is of its world, built from its run's scans.
+  const LocalizerConfig c =
+      Parse("map: {build: {kind: mls, source: scans, scenario: campus_loop}}\ninit: {tracking: {}}\n");
+  EXPECT_EQ(c.map.source, "scans");
+  EXPECT_EQ(c.map.mapping_scenario_file, std::filesystem::path(SIMLOC_DATA_DIR) / "scenarios" / "campus_loop.yaml");
+  EXPECT_TRUE(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").map.mapping_scenario_file.empty());
+  struct Case {
+    std::string build, key_part, reason_part;
+  };
+  const Case cases[] = {
+      {"{kind: mls, source: scans}", "source", "scenario"},                                      // no mapping run
+      {"{kind: mls, source: scans, scenario: atlantis}", "scenario", "atlantis"},                // unknown
+      {"{kind: mls, source: geometry, scenario: campus_loop}", "scenario", "source: scans"},     // wrong source
+      {"{kind: elevation, source: scans, scenario: campus_loop}", "source", "kind: mls"},        // not MLS
+      {"{kind: mls, source: scans, scenario: campus_loop, world: sym_hall}", "world", "world"},  // two worlds
+  };
+  for (const Case& k : cases) {
+    const std::string yaml = "map:\n  build: " + k.build + "\ninit: {tracking: {}}\n";
+    const InputError e = ParseError(yaml);
+    EXPECT_EQ(e.line(), 2) << yaml << e.what();
+    EXPECT_NE(e.key().find(k.key_part), std::string::npos) << yaml << " -> " << e.what();
+    EXPECT_NE(e.reason().find(k.reason_part), std::string::npos) << yaml << " -> " << e.what();
+  }
+}
+
 TEST(LocalizerConfigTest, BadInputNamesFileLineAndKey) {
   struct Case {
     std::string yaml, key_part;
