@@ -1,6 +1,6 @@
 # Reduced Fig. 3 of the active-MCL paper (what docs/active.md reports): campus_tracking_fast (the first ~50 m
 # of the loop, 90 s, 40 beams per update) with 1,000 particles as in the paper, 9 fixed tilts and the active
-# policy (default gain settings), 2 seeds each. Tilt sign: positive tilts the beam DOWN. Exact geometry MLS map.
+# policy (default gain settings), 10 seeds each. Tilt sign: positive tilts the beam DOWN. Exact geometry MLS map.
 #   simloc sweep scenarios/sweeps/active_fig3_fast.yaml --out runs/sweeps/active_fig3_fast --jobs 2
 # Full size: active_fig3.yaml.
 name: active_fig3_fast
@@ -15,7 +15,7 @@ configurations:
   - {name: passive_down8, set: {localizer.algorithm.tilt_deg: 8, localizer.particles: 1000}}
   - {name: passive_down10, set: {localizer.algorithm.tilt_deg: 10, localizer.particles: 1000}}
   - {name: passive_down15, set: {localizer.algorithm.tilt_deg: 15, localizer.particles: 1000}}
-seeds: 1-2
+seeds: 1-10
 timeout_s: 3600
 metrics:
   position_error_mean_m: position_error_m.mean

@@ -5,7 +5,7 @@ name: active_fig3_fast_active
 scenarios: [campus_active_tracking_fast]
 configurations:
   - {name: active, set: {localizer.algorithm.beams_per_action: 30, localizer.algorithm.max_source_clusters: 16, localizer.algorithm.particle_casts: 96, localizer.particles: 1000}}
-seeds: 1-2
+seeds: 1-10
 timeout_s: 7200
 metrics:
   position_error_mean_m: position_error_m.mean

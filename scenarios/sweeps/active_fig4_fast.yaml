@@ -3,13 +3,13 @@
 # the histogram of the tilts the active policy chose (docs/active.md). Tilt sign: positive tilts the beam DOWN.
 # Exact geometry MLS map. The steps until R >= 0.9 and the area under R, with Welch t-tests, are computed from
 # the runs by scripts/experiments/active_fig4.sh (which runs this sweep first).
-# Reduced (what docs/active.md reports): campus_global_fast, 20,000 particles over 30 x 20 m, 30 s, 2 seeds:
+# Reduced (what docs/active.md reports): campus_global_fast, 20,000 particles over 30 x 20 m, 30 s, 20 seeds:
 #   simloc sweep scenarios/sweeps/active_fig4_fast.yaml --out runs/sweeps/active_fig4_fast --jobs 2
 name: active_fig4_fast
 scenarios: [campus_global_fast]
 configurations:
   - {name: passive, set: {localizer.algorithm.tilt_deg: 0}}
-seeds: 1-2
+seeds: 1-20
 timeout_s: 3600
 metrics:
   global_success: global_success

@@ -4,7 +4,7 @@ name: active_fig4_fast_active
 scenarios: [campus_active_global_fast]
 configurations:
   - {name: active, set: {localizer.algorithm.beams_per_action: 30, localizer.algorithm.max_source_clusters: 16, localizer.algorithm.particle_casts: 96}}
-seeds: 1-2
+seeds: 1-20
 timeout_s: 3600
 metrics:
   global_success: global_success

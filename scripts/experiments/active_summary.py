@@ -8,7 +8,7 @@ convention). Configurations: passive_up<T>, passive_0, passive_down<T>, active (
 kidnap).
   fig3 OUT    error against tilt (passive_tilt_T) with 95 % CI, the active mean as a line, chosen-tilt histogram
   fig4 OUT    R per resampling step (mean and band), Welch t-tests on steps to R >= 0.9 and on the area under R
-  kidnap OUT  time from the teleport to `tracking` again and to R >= 0.9, Welch t-test
+  kidnap OUT  time from the teleport to `tracking` and to within 1 m again, to stay (metrics.json events), Welch
 """
 import argparse
 import csv
@@ -149,11 +149,39 @@ def fig3(a):
         md.append(f"| passive {tilt:g} deg | {n} | {mu:.3f} | {sd:.3f} | {ci:.3f} | {' '.join(f'{e:.3f}' for e in errs)} | {' '.join(rcs)} |")
     md.append(f"| active | {len(aerrs)} | {amu:.3f} | {asd:.3f} | {aci:.3f} | {' '.join(f'{e:.3f}' for e in aerrs)} | "
               f"{' '.join(rc for _, _, rc in ars)} |")
+    # Every seed, by configuration (a blank: that run has not finished or has no metrics).
+    all_seeds = sorted({sd for c in configs + ["active"] for sd, _, _ in runs(out, c)})
+    md += ["", "Every run, mean position error [m] by seed (exit code when not 0):", "",
+           "| config | " + " | ".join(f"s{sd}" for sd in all_seeds) + " |", "|---|" + "---|" * len(all_seeds)]
+    for c in configs + ["active"]:
+        by_seed = {sd: (m, rc) for sd, m, rc in runs(out, c)}
+        cells = []
+        for sd in all_seeds:
+            m, rc = by_seed.get(sd, (None, ""))
+            cell = f"{m['position_error_m']['mean']:.3f}" if m else ("crash" if sd in by_seed else "")
+            cells.append(cell + ("" if rc in ("", "0") else f" ({rc})"))
+        label = "active" if c == "active" else f"passive {tilt_of(c):g}"
+        md.append(f"| {label} | " + " | ".join(cells) + " |")
     if best:
         t, p = welch(aerrs, best[5])
         md += ["", f"Best passive: {best[0]:g} deg ({best[1]:.3f} m). Welch t-test active vs best passive: t = {t:.2f}, p = {p:.3g}."]
         summary["active_vs_best_passive"] = {"best_tilt_deg": best[0], "t": t, "p": p}
-    md += ["", "Chosen tilts (active, all decisions of all seeds):", "", hist_md(tilts, counts)]
+    # Welch t-tests: active against every passive tilt, and level against every other tilt.
+    level = next((r for r in rows if r[0] == 0), None)
+    md += ["", "| passive tilt [deg] | active - passive [m] | Welch t, p (active vs it) | it - level [m] | Welch t, p (it vs level) |",
+           "|---|---|---|---|---|"]
+    summary["welch"] = []
+    for tilt, mu, _, _, _, errs, _ in rows:
+        t_a, p_a = welch(aerrs, errs)
+        t_l, p_l = welch(errs, level[5]) if level and tilt != 0 else (float("nan"), float("nan"))
+        dl = mu - level[1] if level else float("nan")
+        md.append(f"| {tilt:g} | {amu - mu:+.4f} | {t_a:.2f}, {p_a:.3g} | {dl:+.4f} | {t_l:.2f}, {p_l:.3g} |")
+        summary["welch"].append({"tilt_deg": tilt, "active_vs_t": t_a, "active_vs_p": p_a,
+                                 "vs_level_t": t_l, "vs_level_p": p_l})
+    total = sum(counts) or 1
+    up = sum(c for t, c in zip(tilts, counts) if t < 0)
+    md += ["", "Chosen tilts (active, all decisions of all seeds): %.1f %% upward (< 0), %.1f %% downward (> 0)."
+           % (100.0 * up / total, 100.0 * sum(c for t, c in zip(tilts, counts) if t > 0) / total), "", hist_md(tilts, counts)]
     with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
@@ -164,10 +192,14 @@ def fig3(a):
             f.write(f"{tilt} {mu} {0 if math.isnan(ci) else ci}\n")
     gnuplot(f"""set terminal pngcairo size 700,450
 set output '{os.path.join(out, "fig3.png")}'
-set title 'Tracking error against tilt ({a.map}); bars: 95 % CI'
+set title 'Tracking error against tilt, {len(aerrs)} active seeds ({a.map})'
 set xlabel 'tilt [deg] (positive: beam plane down)'
 set ylabel 'mean position error [m]'
-plot '{data}' using 1:2:3 with yerrorlines title 'passive', {amu} with lines title 'active'
+set key top left
+plot '{data}' using 1:2:3 with yerrorlines lw 2 title 'passive, fixed tilt (mean, 95 % CI)', \
+     {amu} with lines lw 2 lc rgb 'red' title 'active (mean)', \
+     {amu - (0 if math.isnan(aci) else aci)} with lines dt 2 lc rgb 'red' title 'active 95 % CI', \
+     {amu + (0 if math.isnan(aci) else aci)} with lines dt 2 lc rgb 'red' notitle
 """)
     plot_hist(os.path.join(out, "fig3_hist.png"), f"Tilts chosen by the active policy (tracking, {a.map})", tilts, counts)
     print("\n".join(md))
@@ -246,35 +278,42 @@ plot {', '.join(plots)}
 
 
 def kidnap(a):
+    """Per seed: the event metrics the run itself computed (metrics.json `events`, docs/formats.md): `lost` after
+    the teleport, back within 1 m of the truth to stay (recovered_after_s) and `tracking` to stay
+    (tracking_after_s); -1 or missing = never. Welch t-tests over the seeds where both happened."""
     out = a.out
-    summary, md = {"event_s": a.event_s}, ["# Kidnapped robot: time from the teleport to `tracking` again and to R >= 0.9", ""]
-    md += ["| policy | seed | lost after [s] | tracking again after [s] | R >= 0.9 after [s] | exit code |", "|---|---|---|---|---|---|"]
-    times = {}
+    summary, md = {"event_s": a.event_s}, ["# Kidnapped robot: time from the teleport to `tracking` again, to stay", ""]
+    md += ["From metrics.json `events` (docs/formats.md): lost after the teleport; back within 1 m of the truth "
+           "to stay; status `tracking` to stay. Never = the run ended first.", "",
+           "| policy | seed | lost after [s] | within 1 m to stay after [s] | `tracking` to stay after [s] | exit code |",
+           "|---|---|---|---|---|---|"]
+    times, recov = {}, {}
     for c in ("passive", "active"):
         rs = runs(out, c)
-        times[c] = []
-        summary[c] = []
+        times[c], recov[c], summary[c] = [], [], []
         for seed, m, rc in rs:
-            ups = m["per_update"]
-            lost = next((u for u in ups if u["stamp_s"] >= a.event_s and u.get("status") == "lost"), None)
-            back = None
-            if lost is not None:
-                back = next((u for u in ups if u["stamp_s"] > lost["stamp_s"] and u.get("status") == "tracking"), None)
-            conv = next((u for u in ups if u["stamp_s"] >= a.event_s + 1.0 and u.get("convergence_rate", 0) >= 0.9), None)
-            t_lost = lost["stamp_s"] - a.event_s if lost else None
-            t_back = back["stamp_s"] - a.event_s if back else None
-            t_conv = conv["stamp_s"] - a.event_s if conv else None
-            summary[c].append({"seed": seed, "lost_after_s": t_lost, "tracking_again_after_s": t_back,
-                               "R_0.9_after_s": t_conv, "exit_code": rc})
+            ev = (m.get("events") or [{}])[0]
+            val = lambda k: ev.get(k) if ev.get(k) is not None and ev.get(k) >= 0 else None
+            t_lost, t_rec, t_back = val("lost_after_s"), val("recovered_after_s"), val("tracking_after_s")
+            summary[c].append({"seed": seed, "lost_after_s": t_lost, "recovered_after_s": t_rec,
+                               "tracking_after_s": t_back, "exit_code": rc})
             if t_back is not None:
                 times[c].append(t_back)
+            if t_rec is not None:
+                recov[c].append(t_rec)
             fmt = lambda v: "never" if v is None else f"{v:.1f}"
-            md.append(f"| {c} | {seed} | {fmt(t_lost)} | {fmt(t_back)} | {fmt(t_conv)} | {rc} |")
+            md.append(f"| {c} | {seed} | {fmt(t_lost)} | {fmt(t_rec)} | {fmt(t_back)} | {rc} |")
     t, p = welch(times["active"], times["passive"])
-    summary["welch_tracking_again"] = {"t": t, "p": p}
-    md += ["", f"Recovered (tracking again): passive {len(times['passive'])} of {len(summary['passive'])}, "
-               f"active {len(times['active'])} of {len(summary['active'])}. Welch t-test on the recovery times of the "
-               f"recovered seeds: t = {t:.2f}, p = {p:.3g}."]
+    t2, p2 = welch(recov["active"], recov["passive"])
+    summary["welch_tracking_after_s"] = {"t": t, "p": p}
+    summary["welch_recovered_after_s"] = {"t": t2, "p": p2}
+    for name, d in (("`tracking` to stay", times), ("within 1 m to stay", recov)):
+        ma, sa, _ = mean_sd_ci(d["active"])
+        mp, sp, _ = mean_sd_ci(d["passive"])
+        md += ["", f"{name}: passive {len(d['passive'])} of {len(summary['passive'])} seeds, mean {mp:.2f} s (sd {sp:.2f}); "
+                   f"active {len(d['active'])} of {len(summary['active'])}, mean {ma:.2f} s (sd {sa:.2f})."]
+    md += [f"Welch t-test active vs passive, `tracking` to stay: t = {t:.2f}, p = {p:.3g}; within 1 m to stay: "
+           f"t = {t2:.2f}, p = {p2:.3g}."]
     with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:

@@ -1,0 +1,26 @@
+# campus_active_tracking_fast on the MLS map built from a mapping run's own scans (`source: scans, scenario:
+# campus_loop`) instead of the exact geometry map: the map the active-MCL paper had (docs/active.md, Fig. 3 on
+# the map from scans). Everything else, the expectations too, is campus_active_tracking_fast's.
+name: campus_active_tracking_fast_scans
+world: campus
+robot: pioneer2at
+seed: 1
+duration_s: 90
+controller:
+  waypoints: {path: main_loop, speed_mps: 0.6, loop: true, laps: 1, lookahead_m: 1.2}
+pan_tilt: {mode: localizer, tilt_deg: 0}
+outputs: {points_ply: false, scans: false}
+localizer:
+  # The MLS map from the scans of a mapping run (campus_loop: the loop once, the laser sweeping 0..45 deg up),
+  # built on first use and cached: what the active-MCL paper localized in.
+  map: {build: {kind: mls, source: scans, scenario: campus_loop, cell_m: 0.1}}
+  # 11 tilts -20 (up) .. +10 (down) deg in 3 deg steps; fewer casts than the defaults (30 beams, 16 sources,
+  # 256 casting poses) so that the CI run stays short.
+  algorithm: {kind: active, gain: fast, beams_per_action: 15, max_source_clusters: 8, particle_casts: 64}
+  particles: 500
+  init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
+  noise: {beam: {max_beams: 40}}
+expect:
+  position_error_mean_m: {max: 0.3}
+  yaw_error_mean_deg: {max: 2}
+  converged_within_updates: {max: 20}

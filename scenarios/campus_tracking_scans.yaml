@@ -1,0 +1,28 @@
+# campus_tracking on the MLS map built from a mapping run's own scans (`source: scans, scenario:
+# campus_loop`) instead of the exact geometry map: the map the active-MCL paper had (docs/active.md, Fig. 3 on
+# the map from scans). Everything else, the expectations too, is campus_tracking's.
+name: campus_tracking_scans
+world: campus
+robot: pioneer2at
+seed: 1
+duration_s: 720
+controller:
+  waypoints: {path: main_loop, speed_mps: 0.6, loop: true, laps: 1, lookahead_m: 1.2}
+pan_tilt: {mode: localizer, tilt_deg: 0}
+outputs: {points_ply: false, scans: false}
+localizer:
+  # The MLS map from the scans of a mapping run (campus_loop: the loop once, the laser sweeping 0..45 deg up),
+  # built on first use and cached: what the active-MCL paper localized in.
+  map: {build: {kind: mls, source: scans, scenario: campus_loop, cell_m: 0.1}}
+  algorithm: {kind: passive, tilt_deg: 0}
+  particles: 1000
+  init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
+  use_imu_attitude: true
+expect:
+  position_error_mean_m: {max: 0.3}
+  yaw_error_mean_deg: {max: 2}
+  position_error_max_m: {max: 1.5}
+  converged_within_updates: {max: 20}
+  tracking_from_update: {max: 10}
+  final_status_tracking: {equals: true}
+  status_share_lost: {max: 0.0}
