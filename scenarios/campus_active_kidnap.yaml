@@ -4,7 +4,7 @@
 # `lost`, 40,000 particles over the drivable ground within 25 m of the lost estimate, searched with the
 # annealed, tempered model, shrunk back to 1,000 once they agree; docs/localizer.md) it has 60 s to get back to
 # `tracking`. scripts/experiments/active_kidnap.sh runs it active and passive (campus_active_kidnap_passive),
-# 10 seeds, and measures the time from the teleport to `tracking` again. Expectation: it says `lost`.
+# 10 seeds, and measures the time from the teleport to `tracking` again. Expectations: it says `lost` and recovers.
 name: campus_active_kidnap
 world: campus
 robot: pioneer2at
@@ -29,3 +29,4 @@ localizer:
     anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
 expect:
   lost_after_event_s: {max: 20}
+  recovered_within_s: {max: 30}   # seeds 1-4 measured 1.4-7.9 s (docs/active.md)
