@@ -238,6 +238,19 @@ def fig4(a):
     t2, p2 = welch(areas["active"], areas["passive"])
     summary["welch_steps"] = {"t": t1, "p": p1}
     summary["welch_area"] = {"t": t2, "p": p2}
+    # Paired by seed (the same seed starts both policies from the same pose and particle draw): the paired
+    # t-test and the Wilcoxon signed-rank test on the steps to R >= 0.9, over the seeds both have.
+    pa = {sd: st for (sd, m, _), st in zip([r for r in runs(out, "passive") if r[1]], steps["passive"])}
+    ac = {sd: st for (sd, m, _), st in zip([r for r in runs(out, "active") if r[1]], steps["active"])}
+    both = sorted(set(pa) & set(ac))
+    d = [ac[sd] - pa[sd] for sd in both]
+    if len(both) >= 2 and any(d):
+        tp, pp = stats.ttest_rel([ac[sd] for sd in both], [pa[sd] for sd in both])
+        wp = stats.wilcoxon(d).pvalue
+    else:
+        tp = pp = wp = float("nan")
+    summary["paired_steps"] = {"seeds": both, "active_minus_passive": d, "t": float(tp), "p": float(pp),
+                               "wilcoxon_p": float(wp)}
     md += ["Resampling steps: the updates that resampled. A run that never reached R >= 0.9 counts its number of steps.", "",
            "| policy | seeds | steps to R >= 0.9 (per seed) | mean | sd | mean R over the first %d steps (per seed) | mean | global_success | exit codes |" % n_common,
            "|---|---|---|---|---|---|---|---|---|"]
@@ -248,6 +261,9 @@ def fig4(a):
                   f"{' '.join(f'{x:.3f}' for x in areas[c])} | {ma:.3f} | {' '.join(str(x).lower() for x in summary[c]['global_success'])} | {' '.join(summary[c]['exit_codes'])} |")
     md += ["", f"Welch t-test, steps to R >= 0.9, active vs passive: t = {t1:.2f}, p = {p1:.3g}.",
            f"Welch t-test, mean R over the first {n_common} steps (area under R), active vs passive: t = {t2:.2f}, p = {p2:.3g}.",
+           f"Paired by seed ({len(both)} seeds), steps to R >= 0.9, active - passive: fewer in {sum(x < 0 for x in d)}, "
+           f"equal in {sum(x == 0 for x in d)}, more in {sum(x > 0 for x in d)}; paired t = {tp:.2f}, p = {pp:.3g}; "
+           f"Wilcoxon signed-rank p = {wp:.3g}.",
            "", "Chosen tilts (active, all decisions of all seeds):", "",
            hist_md(summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])]
     with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
