@@ -33,7 +33,28 @@ def sweep_rows(out):
                 for row in csv.DictReader(h):
                     row["folder"] = os.path.join(out, folder)
                     rows.append(row)
+        else:
+            rows += unfinished_sweep_rows(os.path.join(out, folder))
     return rows
+
+
+def unfinished_sweep_rows(folder):
+    """The finished runs of a sweep folder that was stopped before it wrote results.csv, from its
+    manifest.json. Configuration ids map to the sweep file's `configurations:` in order (one scenario, no grid:
+    what the active sweeps are)."""
+    m, y = os.path.join(folder, "manifest.json"), os.path.join(folder, "sweep.yaml")
+    if not (os.path.exists(m) and os.path.exists(y)):
+        return []
+    import yaml
+    with open(y) as h:
+        sweep = yaml.safe_load(h)
+    if len(sweep.get("scenarios", [])) != 1 or "grid" in sweep:
+        return []
+    names = [c["name"] for c in sweep["configurations"]]
+    with open(m) as h:
+        manifest = json.load(h)
+    return [{"name": names[int(r["configuration"][1:])], "configuration": r["configuration"], "seed": str(r["seed"]),
+             "exit_code": str(r["exit_code"]), "outcome": r["outcome"], "folder": folder} for r in manifest["runs"]]
 
 
 def runs(out, config):
@@ -50,6 +71,34 @@ def runs(out, config):
                 m = json.load(h)
         res.append((int(row["seed"]), m, row["exit_code"] + ("" if row["outcome"] in ("success", "failed") else f" ({row['outcome']})")))
     return sorted(res, key=lambda r: r[0])
+
+
+def xy_z_errors(run_dir):
+    """(mean horizontal, mean vertical) error [m] of a run from its estimate.tum against groundtruth.tum (the
+    truth sample at or after each estimate's stamp); (nan, nan) when the files are missing. metrics.json's
+    position error is the 3-D norm, so on a map whose ground is poorly seen the height can dominate it."""
+    try:
+        g = [list(map(float, l.split())) for l in open(os.path.join(run_dir, "groundtruth.tum")) if l.strip() and l[0] != "#"]
+        e = [list(map(float, l.split())) for l in open(os.path.join(run_dir, "estimate.tum")) if l.strip() and l[0] != "#"]
+    except OSError:
+        return float("nan"), float("nan")
+    if not g or not e:
+        return float("nan"), float("nan")
+    import bisect
+    ts = [r[0] for r in g]
+    sxy = sz = 0.0
+    for r in e:
+        t = g[min(bisect.bisect_left(ts, r[0]), len(g) - 1)]
+        sxy += math.hypot(r[1] - t[1], r[2] - t[2])
+        sz += abs(r[3] - t[3])
+    return sxy / len(e), sz / len(e)
+
+
+def run_dir(out, config, seed):
+    for row in sweep_rows(out):
+        if row["name"] == config and int(row["seed"]) == seed:
+            return os.path.join(row["folder"], "runs", f"{row['configuration']}_s{row['seed']}")
+    return ""
 
 
 def tilt_of(name):
@@ -149,6 +198,19 @@ def fig3(a):
         md.append(f"| passive {tilt:g} deg | {n} | {mu:.3f} | {sd:.3f} | {ci:.3f} | {' '.join(f'{e:.3f}' for e in errs)} | {' '.join(rcs)} |")
     md.append(f"| active | {len(aerrs)} | {amu:.3f} | {asd:.3f} | {aci:.3f} | {' '.join(f'{e:.3f}' for e in aerrs)} | "
               f"{' '.join(rc for _, _, rc in ars)} |")
+    # Horizontal and vertical parts of the error (from the trajectories), by configuration.
+    md += ["", "The error split (from estimate.tum and groundtruth.tum; metrics.json's error is the 3-D norm):", "",
+           "| config | mean horizontal (x, y) error [m] | sd | mean vertical (z) error [m] |", "|---|---|---|---|"]
+    summary["xy_z"] = {}
+    for c in configs + ["active"]:
+        xz = [xy_z_errors(run_dir(out, c, sd)) for sd, m, _ in runs(out, c) if m]
+        xs = [x for x, _ in xz if not math.isnan(x)]
+        zs = [z for _, z in xz if not math.isnan(z)]
+        mx, sx, _ = mean_sd_ci(xs)
+        mz, _, _ = mean_sd_ci(zs)
+        label = "active" if c == "active" else f"passive {tilt_of(c):g}"
+        md.append(f"| {label} | {mx:.3f} | {sx:.3f} | {mz:.3f} |")
+        summary["xy_z"][label] = {"xy_m": xs, "z_m": zs}
     # Every seed, by configuration (a blank: that run has not finished or has no metrics).
     all_seeds = sorted({sd for c in configs + ["active"] for sd, _, _ in runs(out, c)})
     md += ["", "Every run, mean position error [m] by seed (exit code when not 0):", "",
@@ -200,6 +262,26 @@ plot '{data}' using 1:2:3 with yerrorlines lw 2 title 'passive, fixed tilt (mean
      {amu} with lines lw 2 lc rgb 'red' title 'active (mean)', \
      {amu - (0 if math.isnan(aci) else aci)} with lines dt 2 lc rgb 'red' title 'active 95 % CI', \
      {amu + (0 if math.isnan(aci) else aci)} with lines dt 2 lc rgb 'red' notitle
+""")
+    # The same figure for the horizontal error alone.
+    data_xy = os.path.join(out, "fig3_xy.dat")
+    with open(data_xy, "w") as f:
+        for c in configs:
+            mu, _, ci = mean_sd_ci(summary["xy_z"][f"passive {tilt_of(c):g}"]["xy_m"])
+            f.write(f"{tilt_of(c)} {mu} {0 if math.isnan(ci) else ci}\n")
+    axy, _, axyci = mean_sd_ci(summary["xy_z"]["active"]["xy_m"])
+    axyci = 0 if math.isnan(axyci) else axyci
+    if not math.isnan(axy):
+        gnuplot(f"""set terminal pngcairo size 700,450
+set output '{os.path.join(out, "fig3_xy.png")}'
+set title 'Horizontal (x, y) tracking error against tilt, {len(aerrs)} active seeds ({a.map})'
+set xlabel 'tilt [deg] (positive: beam plane down)'
+set ylabel 'mean horizontal position error [m]'
+set key top left
+plot '{data_xy}' using 1:2:3 with yerrorlines lw 2 title 'passive, fixed tilt (mean, 95 % CI)', \\
+     {axy} with lines lw 2 lc rgb 'red' title 'active (mean)', \\
+     {axy - axyci} with lines dt 2 lc rgb 'red' title 'active 95 % CI', \\
+     {axy + axyci} with lines dt 2 lc rgb 'red' notitle
 """)
     plot_hist(os.path.join(out, "fig3_hist.png"), f"Tilts chosen by the active policy (tracking, {a.map})", tilts, counts)
     print("\n".join(md))
