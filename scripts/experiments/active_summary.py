@@ -353,6 +353,7 @@ def fig4(a):
     with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     plots = []
+    colours = {"passive": "#1f77b4", "active": "#d62728"}
     for c in ("passive", "active"):
         data = os.path.join(out, f"fig4_{c}.dat")
         n = max((len(r) for r in curves[c]), default=0)
@@ -361,13 +362,17 @@ def fig4(a):
                 xs = [r[i] if i < len(r) else r[-1] for r in curves[c] if r]
                 mu = sum(xs) / len(xs)
                 f.write(f"{i} {mu} {min(xs)} {max(xs)}\n")
-        plots.append(f"'{data}' using 1:3:4 with filledcurves fs transparent solid 0.2 notitle, '{data}' using 1:2 with lines lw 2 title '{c} (mean; band: min-max over seeds)'")
+        plots.append(f"'{data}' using 1:3:4 with filledcurves fs transparent solid 0.2 lc rgb '{colours[c]}' notitle, "
+                     f"'{data}' using 1:2 with lines lw 2 lc rgb '{colours[c]}' title '{c}, {len(curves[c])} seeds (mean; band: min-max)'")
+    x_max = max([s for c in steps for s in steps[c]] or [10]) + 5
     gnuplot(f"""set terminal pngcairo size 800,450
 set output '{os.path.join(out, "fig4.png")}'
 set title 'Global localization ({a.map}): particles within 1 m of the truth'
 set xlabel 'resampling step'
 set ylabel 'R'
 set yrange [0:1]
+set xrange [0:{x_max}]
+set key bottom right
 plot {', '.join(plots)}
 """)
     plot_hist(os.path.join(out, "fig4_hist.png"), f"Tilts chosen by the active policy (global, {a.map})",
