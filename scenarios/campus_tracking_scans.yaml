@@ -1,5 +1,5 @@
 # campus_tracking on the MLS map built from a mapping run's own scans (`source: scans, scenario:
-# campus_loop`) instead of the exact geometry map: the map the active-MCL paper had (docs/active.md, Fig. 3 on
+# campus_mapping`) instead of the exact geometry map: the map the active-MCL paper had (docs/active.md, Fig. 3 on
 # the map from scans). Everything else, the expectations too, is campus_tracking's.
 name: campus_tracking_scans
 world: campus
@@ -11,9 +11,10 @@ controller:
 pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 localizer:
-  # The MLS map from the scans of a mapping run (campus_loop: the loop once, the laser sweeping 0..45 deg up),
-  # built on first use and cached: what the active-MCL paper localized in.
-  map: {build: {kind: mls, source: scans, scenario: campus_loop, cell_m: 0.1}}
+  # The MLS map from the scans of a mapping run (campus_mapping: the loop once, the laser sweeping from 30 deg
+  # down to 45 deg up), built on first use and cached: what the active-MCL paper localized in. campus_loop's
+  # sweep (level to 45 deg up) leaves the ground out of the map and the height error dominates (docs/active.md).
+  map: {build: {kind: mls, source: scans, scenario: campus_mapping, cell_m: 0.1}}
   algorithm: {kind: passive, tilt_deg: 0}
   particles: 1000
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}

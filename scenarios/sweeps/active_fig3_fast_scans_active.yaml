@@ -1,5 +1,5 @@
 # active_fig3_fast_active.yaml on the MLS map built from a mapping run's scans (the scenarios' `_scans` twins:
-# `map: {build: {kind: mls, source: scans, scenario: campus_loop}}`, built on first use and cached), the map the
+# `map: {build: {kind: mls, source: scans, scenario: campus_mapping}}`, built on first use and cached), the map the
 # active-MCL paper had; everything else is active_fig3_fast_active.yaml's (docs/active.md). Tilt sign: positive tilts DOWN.
 #   scripts/experiments/active_fig3.sh scenarios/sweeps/active_fig3_fast_scans.yaml OUT   (with MAP_LABEL='MLS from scans')
 name: active_fig3_fast_scans_active
