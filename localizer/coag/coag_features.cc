@@ -86,6 +86,8 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     int np = -1;     // nearest point
     double r_np = 0;
     CoagClass c = CoagClass::kUN;
+    int run_low = -1;  // lowest point of the run of same-r points ending at np (lines 15-17 extend it)
+    int run_n = 0;
   };
   std::vector<State> state(num_partitions);
   // Algorithm 1 takes one sensing point per tilt and partition (lines 3-9); a scan with several beams in a
@@ -101,20 +103,27 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     if (cand.point < 0) return;
     State& st = state[k];
     const double r = cand.r;
+    auto z_of = [&](int point) { return sweep.points[point].p_level_m.z(); };
     if (st.n++ == 0) {  // lines 10-11
       st.np = cand.point;
       st.r_np = r;
       st.c = CoagClass::kUN;
+      st.run_low = cand.point;
+      st.run_n = 1;
     } else if (r > st.r_np + eps) {  // lines 13-14
       st.c = CoagClass::kCO;
     } else if (std::abs(r - st.r_np) < eps) {  // lines 15-17
       st.c = CoagClass::kPCO;
       st.np = cand.point;
       st.r_np = r;
+      if (z_of(cand.point) < z_of(st.run_low)) st.run_low = cand.point;
+      ++st.run_n;
     } else if (r < st.r_np - eps) {  // lines 18-20
       st.c = CoagClass::kNCO;
       st.np = cand.point;
       st.r_np = r;
+      st.run_low = cand.point;
+      st.run_n = 1;
     }
   };
   const Eigen::Vector3d& o = sweep.polar_origin_level_m;
@@ -139,6 +148,8 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     if (st.n == 0) continue;
     CoagFeature f;
     f.point = st.np;
+    f.beam_point = params.beam_point == CoagParams::BeamPoint::kRunLowest ? st.run_low : st.np;
+    f.run_points = st.run_n;
     f.cls = st.c;
     f.partition = k;
     f.points_in_partition = st.n;

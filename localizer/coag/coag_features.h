@@ -43,6 +43,15 @@ struct CoagParams {
   double min_range_m = 0.1;  // shorter readings are not sensing points (robot self-hits)
   // Which classes the measurement model uses (index = CoagClass); default CO and PCO, as the paper.
   std::array<bool, kNumCoagClasses> use_class = {true, true, false, false};
+  // Which point of a feature's partition its beam goes to (a model choice of ours, not the paper's; docs/coag.md,
+  // "The feature's beam"). kNearest: the nearest point itself, as the paper (for PCO and CO that is the top of
+  // the nearest vertical surface, since line 17 moves it up the surface). kRunLowest: the lowest point of the
+  // run of points within epsilon of the nearest point's r that ends at it (the same surface, same r): an
+  // aerial DSM smooths and lowers the top edges of what it maps and drops thin parts such as railings, so a
+  // beam at the very top of a surface often passes over the map's column and is predicted at maximum range;
+  // lower down the same surface it hits the column's face.
+  enum class BeamPoint { kNearest, kRunLowest };
+  BeamPoint beam_point = BeamPoint::kRunLowest;
   void ValidateOrThrow() const;  // InputError
 };
 
@@ -69,7 +78,9 @@ struct LevelSweep {
 LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateContext& context, double min_range_m);
 
 struct CoagFeature {
-  int point = 0;  // index into LevelSweep::points of the nearest point
+  int point = 0;       // index into LevelSweep::points of the nearest point
+  int beam_point = 0;  // the point the feature's beam goes to (CoagParams::beam_point)
+  int run_points = 1;  // points of the same-surface run ending at the nearest point (1: the nearest alone)
   CoagClass cls = CoagClass::kUN;
   int partition = 0;
   int points_in_partition = 0;  // n of Algorithm 1: scans that put a point into the partition

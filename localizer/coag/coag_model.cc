@@ -14,7 +14,7 @@ CoagSweepResult ClassifySweep(std::span<const LaserScan> scans, const UpdateCont
   // Beams in the update's base frame: the level frame turned back by the attitude at the update.
   const Eigen::Isometry3d T_base_level = out.sweep.T_level_base.inverse();
   for (const CoagFeature& f : out.features) {
-    const SweepPoint& p = out.sweep.points[f.point];
+    const SweepPoint& p = out.sweep.points[f.beam_point];
     const Eigen::Vector3d origin = T_base_level * p.origin_level_m;
     const Eigen::Vector3d to = T_base_level * p.p_level_m - origin;
     const double range = to.norm();

@@ -29,6 +29,7 @@ struct CoagCommonOptions {
   double tilt_from_deg = 0.0, tilt_to_deg = -45.0, tilt_step_deg = 1.0;
   double epsilon_m = CoagParams{}.epsilon_m;
   double partition_deg = 2.0;
+  std::string beam_point = "run_lowest";  // run_lowest | nearest (CoagParams::beam_point)
   uint64_t seed = 1;
   int threads = 0;
   bool json = false;
@@ -67,6 +68,9 @@ void AddCommonOptions(CLI::App* cmd, CoagCommonOptions& o) {
   cmd->add_option("--tilt-step-deg", o.tilt_step_deg, "tilt step between scans")->capture_default_str();
   cmd->add_option("--epsilon", o.epsilon_m, "Algorithm 1 margin epsilon [m]")->capture_default_str();
   cmd->add_option("--partition-deg", o.partition_deg, "partition width alpha [deg]")->capture_default_str();
+  cmd->add_option("--beam-point", o.beam_point, "point a feature's beam goes to: run_lowest (of its same-r run) or nearest")
+      ->check(CLI::IsMember({"run_lowest", "nearest"}))
+      ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of the poses and the laser noise")->capture_default_str();
   cmd->add_option("--threads", o.threads, "threads (0: all)")->capture_default_str();
   cmd->add_flag("--json", o.json, "machine-readable output");
@@ -79,6 +83,7 @@ sim::CoagTableParams SweepParams(const CoagCommonOptions& o) {
   p.tilt_step_rad = DegToRad(o.tilt_step_deg);
   p.coag.epsilon_m = o.epsilon_m;
   p.coag.partition_rad = DegToRad(o.partition_deg);
+  p.coag.beam_point = o.beam_point == "nearest" ? CoagParams::BeamPoint::kNearest : CoagParams::BeamPoint::kRunLowest;
   p.seed = o.seed;
   p.threads = o.threads;
   return p;
@@ -172,7 +177,7 @@ void CoagTable(const CoagTableOptions& o) {
                         {"seed", params.seed},
                         {"sweep", {{"tilt_from_deg", o.tilt_from_deg}, {"tilt_to_deg", o.tilt_to_deg},
                                    {"tilt_step_deg", o.tilt_step_deg}, {"max_range_m", params.max_range_m}}},
-                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}}},
+                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}, {"beam_point", o.beam_point}}},
                         {"sweep_points", r.sweep_points},
                         {"table", {{"co_pco", StatsJson(r.co_pco, params.histogram_bin_m)},
                                    {"all", StatsJson(r.all, params.histogram_bin_m)},

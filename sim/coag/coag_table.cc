@@ -164,7 +164,7 @@ std::vector<CoagBeamRecord> PoseBeams(const WorldRaycaster& world, const RobotDe
     for (std::size_t j = 0; j < beams.size(); ++j) {
       CoagBeamRecord b;
       b.cls = classified ? beams.label[j] : -1;
-      b.scan = classified ? result.sweep.points[result.features[j].point].scan : 0;
+      b.scan = classified ? result.sweep.points[result.features[j].beam_point].scan : 0;
       b.measured_m = beams.range_m[j];
       b.predicted_m = predicted[j];
       if (detail) {

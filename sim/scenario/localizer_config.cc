@@ -65,11 +65,14 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN]}.
+// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN], beam_point}.
 void ParseCoag(const YamlReader& r, CoagParams& c) {
   c.partition_rad = DegToRad(r.GetInRange("partition_deg", 0.1, 180.0, RadToDeg(c.partition_rad)));
   c.epsilon_m = r.GetPositive("epsilon_m", c.epsilon_m);
   c.min_range_m = r.GetNonNegative("min_range_m", c.min_range_m);
+  c.beam_point = r.GetEnum("beam_point", {"run_lowest", "nearest"}, "run_lowest") == "nearest"
+                     ? CoagParams::BeamPoint::kNearest
+                     : CoagParams::BeamPoint::kRunLowest;
   if (r.Has("classes")) {
     const YamlReader list = r.Child("classes");
     if (!list.IsSequence()) r.Fail("classes", "expected a list such as [CO, PCO]");

@@ -166,6 +166,31 @@ TEST(CoagFeatures, EpsilonDecidesBetweenPcoAndCo) {
   EXPECT_EQ(OnlyFeature(s, params).cls, CoagClass::kCO);
 }
 
+TEST(CoagFeatures, TheBeamGoesToTheLowestPointOfTheNearestSurface) {
+  // A wall at 5 m, 20 m high (PCO): line 17 moves the nearest point up the wall to the sweep's last point;
+  // kRunLowest aims the beam at the lowest point of the same-r run (the tilt-0 point at laser height) instead.
+  const coag_test::Sweep sweep = MakeSweep(PcoScene());
+  const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, 0.1);
+  CoagParams params;
+  const std::vector<CoagFeature> lowest = ExtractCoagFeatures(level, params);
+  ASSERT_EQ(lowest.size(), 1u);
+  EXPECT_EQ(lowest[0].cls, CoagClass::kPCO);
+  EXPECT_EQ(lowest[0].run_points, 46);
+  EXPECT_NEAR(level.points[lowest[0].point].p_level_m.z(), 0.5 + 5.0, 0.05);     // tan 45 deg * 5 m
+  EXPECT_NEAR(level.points[lowest[0].beam_point].p_level_m.z(), 0.5, 1e-6);        // tilt 0
+  params.beam_point = CoagParams::BeamPoint::kNearest;
+  const std::vector<CoagFeature> nearest = ExtractCoagFeatures(level, params);
+  ASSERT_EQ(nearest.size(), 1u);
+  EXPECT_EQ(nearest[0].beam_point, nearest[0].point);
+  // Under a deck the run restarts at each nearer point (NCO): the beam stays on the last, nearest one.
+  const coag_test::Sweep under = MakeSweep(NcoScene());
+  const LevelSweep level_under = AssembleLevelSweep(under.scans, under.context, 0.1);
+  const std::vector<CoagFeature> nco = ExtractCoagFeatures(level_under, CoagParams{});
+  ASSERT_EQ(nco.size(), 1u);
+  EXPECT_EQ(nco[0].cls, CoagClass::kNCO);
+  EXPECT_EQ(nco[0].beam_point, nco[0].point);
+}
+
 TEST(CoagParams, BadValuesThrow) {
   CoagParams p;
   p.epsilon_m = 0.0;

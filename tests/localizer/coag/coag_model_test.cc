@@ -114,6 +114,36 @@ TEST(CoagModel, CoAndPcoMatchTheAerialMapAndNcoDoesNot) {
   EXPECT_GT(nco, 3.0);
 }
 
+TEST(CoagModel, RunLowestBeamHitsAWallWhoseTopTheSurveyLowered) {
+  // A wall at 5 m, 3 m high, with a 1 m railing on top that the survey missed and a top the survey lowered by
+  // 0.3 m (what a DSM's smoothing does to an edge): the map column ends at 2.7 m. The nearest point is the
+  // top of the railing, and its beam passes over the map's column (predicted at maximum range); the beam to
+  // the lowest point of the same surface hits the column's face at the measured range.
+  std::vector<Box> world = {{{-30, -30, -1}, {40, 30, 0}}, {{5, -10, -1}, {5.5, 10, 4}}};
+  std::vector<Box> surveyed = {{{-30, -30, -1}, {40, 30, 0}}, {{5, -10, -1}, {5.5, 10, 2.7}}};
+  coag_test::SweepSpec spec;
+  spec.boxes = world;
+  const coag_test::Sweep sweep = coag_test::MakeSweep(spec);
+  const auto map = AerialMap(surveyed);
+  BeamModelParams untruncated = Params();
+  untruncated.truncate_sigmas = 0;
+  const BeamModel cast(map, untruncated);
+  for (const auto point : {CoagParams::BeamPoint::kNearest, CoagParams::BeamPoint::kRunLowest}) {
+    CoagParams params;
+    params.beam_point = point;
+    const CoagSweepResult r = ClassifySweep(sweep.scans, sweep.context, params);
+    ASSERT_EQ(r.beams.size(), 1u);
+    EXPECT_EQ(r.beams.label[0], int(CoagClass::kPCO));
+    std::vector<float> predicted(1);
+    cast.PredictRanges(r.beams, Poses({Particle{}}), predicted);
+    if (point == CoagParams::BeamPoint::kNearest) {
+      EXPECT_GT(predicted[0], 20.0f);  // over the lowered top
+    } else {
+      EXPECT_NEAR(predicted[0], r.beams.range_m[0], 0.05);
+    }
+  }
+}
+
 TEST(CoagModel, TruePoseScoresBestAndTheFactoryBuildsIt) {
   const auto map = AerialMap(Scene());
   const coag_test::Sweep sweep = GroundSweep();
