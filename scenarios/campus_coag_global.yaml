@@ -15,7 +15,8 @@ pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 localizer:
   map: {build: {kind: elevation, source: aerial, cell_m: 0.25}}
-  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO]}}
+  # beam_point: nearest (the paper's point): on seed 1 run_lowest left R at 0 here (docs/coag.md, "Global").
+  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO], beam_point: nearest}}
   particles: 100000
   init: {global: {region: [-60, -40, 60, 40]}}
   noise: {beam: {preset: coag}}

@@ -11,7 +11,8 @@ pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 localizer:
   map: {build: {kind: elevation, source: aerial, cell_m: 0.25}}
-  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO]}}
+  # beam_point: nearest (the paper's point): on seed 1 run_lowest left R at 0 here (docs/coag.md, "Global").
+  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO], beam_point: nearest}}
   particles: 20000
   init: {global: {region: [-55, -35, -25, -15]}}
   noise: {beam: {preset: coag}}

@@ -221,7 +221,7 @@ void BenchCoag(const CoagBenchOptions& o) {
     nlohmann::json cycles = nlohmann::json::array();
     for (const sim::CoagCycleTiming& c : r.cycles)
       cycles.push_back({{"particles", c.particles}, {"median_ms", c.median_ms}, {"min_ms", c.min_ms},
-                        {"max_ms", c.max_ms}, {"median_feature_beams", c.median_beams}});
+                        {"max_ms", c.max_ms}, {"cpu_median_ms", c.cpu_median_ms}, {"median_feature_beams", c.median_beams}});
     nlohmann::json j = {{"world", l.scenario.world.name}, {"reference_map", l.reference_name},
                         {"threads", r.threads},
                         {"extraction", {{"sweeps", params.sweeps}, {"points_per_sweep_median", r.points_per_sweep_median},
@@ -236,8 +236,8 @@ void BenchCoag(const CoagBenchOptions& o) {
   std::printf("  extraction: median %.0f points per sweep in %.3f ms = %.2f M points/s (one thread)\n",
               r.points_per_sweep_median, r.extraction_ms_median, r.extraction_points_per_s / 1e6);
   for (const sim::CoagCycleTiming& c : r.cycles)
-    std::printf("  MCL cycle, %7d samples: median %.2f ms (min %.2f, max %.2f), %.0f feature beams%s\n", c.particles,
-                c.median_ms, c.min_ms, c.max_ms, c.median_beams,
+    std::printf("  MCL cycle, %7d samples: median %.2f ms (min %.2f, max %.2f; CPU %.2f ms), %.0f feature beams%s\n",
+                c.particles, c.median_ms, c.min_ms, c.max_ms, c.cpu_median_ms, c.median_beams,
                 c.particles == 1000 ? (c.median_ms <= 10.0 ? "  [target <= 10 ms: met]" : "  [target <= 10 ms: MISSED]") : "");
   std::printf("%s\n", MachineLoadLine(load).c_str());
 }

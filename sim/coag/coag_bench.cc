@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -12,6 +13,12 @@
 
 namespace simloc::sim {
 namespace {
+
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -64,7 +71,7 @@ CoagBenchResult RunCoagBench(const WorldRaycaster& world, const RobotDescription
   for (int n : params.particles) {
     CoagCycleTiming timing;
     timing.particles = n;
-    std::vector<double> cycle_ms, beams;
+    std::vector<double> cycle_ms, cpu_ms, beams;
     for (int c = 0; c < params.cycles; ++c) {
       LocalizerSpec spec;
       spec.algorithm = "coag";
@@ -103,7 +110,9 @@ CoagBenchResult RunCoagBench(const WorldRaycaster& world, const RobotDescription
       trigger(1);
       odometry.T_odom_base.translation().x() += 0.2;
       feed(sweeps[2 * c + 1], 1);
+      const double cpu_start = ProcessCpuMs();
       trigger(2);
+      cpu_ms.push_back(ProcessCpuMs() - cpu_start);
       const std::vector<UpdateDiagnostics> d = localizer->TakeDiagnostics();
       if (d.size() < 2) throw std::logic_error("bench coag: the sweeps did not trigger two updates");
       cycle_ms.push_back(d.back().wall_time_ms);
@@ -112,6 +121,7 @@ CoagBenchResult RunCoagBench(const WorldRaycaster& world, const RobotDescription
       beams.push_back(scored);
     }
     timing.median_ms = Median(cycle_ms);
+    timing.cpu_median_ms = Median(cpu_ms);
     timing.min_ms = *std::min_element(cycle_ms.begin(), cycle_ms.end());
     timing.max_ms = *std::max_element(cycle_ms.begin(), cycle_ms.end());
     timing.median_beams = Median(beams);

@@ -26,6 +26,8 @@ struct CoagBenchParams {
 struct CoagCycleTiming {
   int particles = 0;
   double median_ms = 0, min_ms = 0, max_ms = 0;
+  // Process CPU time of the timed update, all threads (what a loaded machine cannot take away) [ms].
+  double cpu_median_ms = 0;
   double median_beams = 0;  // feature beams scored per cycle
 };
 

@@ -407,6 +407,15 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");
   p.filter.drivable = DrivableGroundFor(scenario.world, scenario.robot);
+  if (c.map.file.empty() && c.map.kind == "elevation" && c.map.source == "aerial") {
+    // An aerial DSM's cells carry independent vertical noise (docs/maps.md, 0.15 m): a plane fitted to the
+    // few cells under the robot leaves residuals and tilts of that size, so the drivable test (made for the
+    // exact MLS map) allows 3 sigma of it, or it rejects almost every cell (docs/coag.md, "Global").
+    const double sigma = kAerialHeightNoiseSigmaM;
+    p.filter.drivable->max_step_m = std::max(p.filter.drivable->max_step_m, 3.0 * sigma);
+    const double support = p.filter.drivable->SupportRadiusM();
+    p.filter.drivable->max_slope_rad += std::atan(3.0 * sigma / support);
+  }
   p.T_world_base_init = scenario.T_world_base_start;
   ValidateAt(section, [&] { p.ValidateOrThrow(); });
   return c;

@@ -66,6 +66,10 @@ const std::vector<std::pair<std::string, bool>>& KnownExpectationMetrics();
 // Default folder for built maps: $SIMLOC_MAP_CACHE, else <data dir>/build/map_cache.
 std::filesystem::path DefaultMapCacheDir();
 
+// The vertical noise of the aerial survey map (sim/mapping AerialSurveyParams::height_noise_sigma_m; a test
+// keeps the two equal): on `build: {kind: elevation, source: aerial}` the global init's drivable-ground test
+// allows 3 sigma of it in its step and slope limits.
+inline constexpr double kAerialHeightNoiseSigmaM = 0.15;
 LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& scenario);
 std::vector<Expectation> ParseExpectations(const YamlReader& section);
 

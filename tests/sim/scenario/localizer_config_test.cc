@@ -9,6 +9,7 @@
 #include <string>
 
 #include "localizer/common/pose.h"
+#include "sim/mapping/map_builder.h"
 
 namespace simloc::sim {
 namespace {
@@ -142,6 +143,24 @@ TEST(LocalizerConfigTest, CoagAlgorithmUpdatesPerHalfSweepWithItsClasses) {
   EXPECT_DOUBLE_EQ(c.coag.epsilon_m, 0.2);
   EXPECT_EQ(c.coag.use_class, (std::array<bool, 4>{true, false, true, false}));
   EXPECT_EQ(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").algorithm, "mcl");
+  EXPECT_EQ(c.coag.beam_point, CoagParams::BeamPoint::kRunLowest);
+  EXPECT_EQ(Parse("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                  "algorithm: {kind: coag, sweep: {}, coag: {beam_point: nearest}}\n")
+                .coag.beam_point,
+            CoagParams::BeamPoint::kNearest);
+  EXPECT_EQ(ParseError("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                       "algorithm: {kind: coag, sweep: {}, coag: {beam_point: top}}\n")
+                .key(),
+            "algorithm.coag.beam_point");
+}
+
+TEST(LocalizerConfigTest, AerialMapWidensTheDrivableTestByItsNoise) {
+  const LocalizerConfig exact = Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n");
+  const LocalizerConfig aerial = Parse("map: {build: {kind: elevation, source: aerial}}\ninit: {global: {}}\n");
+  ASSERT_TRUE(exact.mcl.filter.drivable && aerial.mcl.filter.drivable);
+  EXPECT_DOUBLE_EQ(aerial.mcl.filter.drivable->max_step_m, 3.0 * AerialSurveyParams{}.height_noise_sigma_m);
+  EXPECT_GT(aerial.mcl.filter.drivable->max_slope_rad, exact.mcl.filter.drivable->max_slope_rad);
+  EXPECT_DOUBLE_EQ(kAerialHeightNoiseSigmaM, AerialSurveyParams{}.height_noise_sigma_m);
 }
 
 TEST(LocalizerConfigTest, ConvergedSection) {
