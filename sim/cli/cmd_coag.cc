@@ -29,6 +29,7 @@ struct CoagCommonOptions {
   double tilt_from_deg = 0.0, tilt_to_deg = -45.0, tilt_step_deg = 1.0;
   double epsilon_m = CoagParams{}.epsilon_m;
   double partition_deg = 2.0;
+  std::string beam_point = "run_lowest";  // run_lowest | nearest (CoagParams::beam_point)
   uint64_t seed = 1;
   int threads = 0;
   bool json = false;
@@ -67,6 +68,9 @@ void AddCommonOptions(CLI::App* cmd, CoagCommonOptions& o) {
   cmd->add_option("--tilt-step-deg", o.tilt_step_deg, "tilt step between scans")->capture_default_str();
   cmd->add_option("--epsilon", o.epsilon_m, "Algorithm 1 margin epsilon [m]")->capture_default_str();
   cmd->add_option("--partition-deg", o.partition_deg, "partition width alpha [deg]")->capture_default_str();
+  cmd->add_option("--beam-point", o.beam_point, "point a feature's beam goes to: run_lowest (of its same-r run) or nearest")
+      ->check(CLI::IsMember({"run_lowest", "nearest"}))
+      ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of the poses and the laser noise")->capture_default_str();
   cmd->add_option("--threads", o.threads, "threads (0: all)")->capture_default_str();
   cmd->add_flag("--json", o.json, "machine-readable output");
@@ -79,6 +83,7 @@ sim::CoagTableParams SweepParams(const CoagCommonOptions& o) {
   p.tilt_step_rad = DegToRad(o.tilt_step_deg);
   p.coag.epsilon_m = o.epsilon_m;
   p.coag.partition_rad = DegToRad(o.partition_deg);
+  p.coag.beam_point = o.beam_point == "nearest" ? CoagParams::BeamPoint::kNearest : CoagParams::BeamPoint::kRunLowest;
   p.seed = o.seed;
   p.threads = o.threads;
   return p;
@@ -172,7 +177,7 @@ void CoagTable(const CoagTableOptions& o) {
                         {"seed", params.seed},
                         {"sweep", {{"tilt_from_deg", o.tilt_from_deg}, {"tilt_to_deg", o.tilt_to_deg},
                                    {"tilt_step_deg", o.tilt_step_deg}, {"max_range_m", params.max_range_m}}},
-                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}}},
+                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}, {"beam_point", o.beam_point}}},
                         {"sweep_points", r.sweep_points},
                         {"table", {{"co_pco", StatsJson(r.co_pco, params.histogram_bin_m)},
                                    {"all", StatsJson(r.all, params.histogram_bin_m)},
@@ -216,7 +221,7 @@ void BenchCoag(const CoagBenchOptions& o) {
     nlohmann::json cycles = nlohmann::json::array();
     for (const sim::CoagCycleTiming& c : r.cycles)
       cycles.push_back({{"particles", c.particles}, {"median_ms", c.median_ms}, {"min_ms", c.min_ms},
-                        {"max_ms", c.max_ms}, {"median_feature_beams", c.median_beams}});
+                        {"max_ms", c.max_ms}, {"cpu_median_ms", c.cpu_median_ms}, {"median_feature_beams", c.median_beams}});
     nlohmann::json j = {{"world", l.scenario.world.name}, {"reference_map", l.reference_name},
                         {"threads", r.threads},
                         {"extraction", {{"sweeps", params.sweeps}, {"points_per_sweep_median", r.points_per_sweep_median},
@@ -231,8 +236,8 @@ void BenchCoag(const CoagBenchOptions& o) {
   std::printf("  extraction: median %.0f points per sweep in %.3f ms = %.2f M points/s (one thread)\n",
               r.points_per_sweep_median, r.extraction_ms_median, r.extraction_points_per_s / 1e6);
   for (const sim::CoagCycleTiming& c : r.cycles)
-    std::printf("  MCL cycle, %7d samples: median %.2f ms (min %.2f, max %.2f), %.0f feature beams%s\n", c.particles,
-                c.median_ms, c.min_ms, c.max_ms, c.median_beams,
+    std::printf("  MCL cycle, %7d samples: median %.2f ms (min %.2f, max %.2f; CPU %.2f ms), %.0f feature beams%s\n",
+                c.particles, c.median_ms, c.min_ms, c.max_ms, c.cpu_median_ms, c.median_beams,
                 c.particles == 1000 ? (c.median_ms <= 10.0 ? "  [target <= 10 ms: met]" : "  [target <= 10 ms: MISSED]") : "");
   std::printf("%s\n", MachineLoadLine(load).c_str());
 }

@@ -77,11 +77,14 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN]}.
+// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN], beam_point}.
 void ParseCoag(const YamlReader& r, CoagParams& c) {
   c.partition_rad = DegToRad(r.GetInRange("partition_deg", 0.1, 180.0, RadToDeg(c.partition_rad)));
   c.epsilon_m = r.GetPositive("epsilon_m", c.epsilon_m);
   c.min_range_m = r.GetNonNegative("min_range_m", c.min_range_m);
+  c.beam_point = r.GetEnum("beam_point", {"run_lowest", "nearest"}, "run_lowest") == "nearest"
+                     ? CoagParams::BeamPoint::kNearest
+                     : CoagParams::BeamPoint::kRunLowest;
   if (r.Has("classes")) {
     const YamlReader list = r.Child("classes");
     if (!list.IsSequence()) r.Fail("classes", "expected a list such as [CO, PCO]");
@@ -416,6 +419,15 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");
   p.filter.drivable = DrivableGroundFor(scenario.world, scenario.robot);
+  if (c.map.file.empty() && c.map.kind == "elevation" && c.map.source == "aerial") {
+    // An aerial DSM's cells carry independent vertical noise (docs/maps.md, 0.15 m): a plane fitted to the
+    // few cells under the robot leaves residuals and tilts of that size, so the drivable test (made for the
+    // exact MLS map) allows 3 sigma of it, or it rejects almost every cell (docs/coag.md, "Global").
+    const double sigma = kAerialHeightNoiseSigmaM;
+    p.filter.drivable->max_step_m = std::max(p.filter.drivable->max_step_m, 3.0 * sigma);
+    const double support = p.filter.drivable->SupportRadiusM();
+    p.filter.drivable->max_slope_rad += std::atan(3.0 * sigma / support);
+  }
   p.T_world_base_init = scenario.T_world_base_start;
   ValidateAt(section, [&] { p.ValidateOrThrow(); });
   return c;
