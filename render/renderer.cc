@@ -179,7 +179,8 @@ void main() {
 #if BAKED
   // Lamps' diffuse light (rgb) and, with BAKED_SUN, the sun's shadow-map visibility (alpha) from the lightmap.
   vec4 baked = texture(u_lightmap, v_lightmap_uv);
-  diffuse += baked.rgb * u_lightmap_scale;
+
+  diffuse += baked.rgb * baked.rgb * u_lightmap_scale;  // gamma 2: internal::DecodeLightmapSample
 #endif
 #if SUN
   float ndl = dot(n, u_to_sun);
@@ -522,10 +523,13 @@ class OsmesaRenderer final : public Renderer {
     const float zero[4] = {0, 0, 0, 1};
     // Overviews have no sky pass: whatever lies outside the world shows the horizon colour, not black.
     const float background[4] = {lighting_.sky_horizon.x(), lighting_.sky_horizon.y(), lighting_.sky_horizon.z(), 1};
-    gl_.ClearBufferfv(GL_COLOR, 0, camera.projection == CameraModel::Projection::kOrthographic ? background : zero);
+    // A perspective frame needs no colour clear: every pixel gets the scene or the sky (the sky pass fills
+    // whatever the depth target's clear value 0 shows was not drawn).
+    if (camera.projection == CameraModel::Projection::kOrthographic) gl_.ClearBufferfv(GL_COLOR, 0, background);
     gl_.ClearBufferfv(GL_COLOR, 1, zero);
     gl_.ClearDepth(1.0);
     gl_.Clear(GL_DEPTH_BUFFER_BIT);
+    triangles_unflushed_ = 0;
 
     const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
     const Eigen::Matrix4d P = GlProjectionFromCamera(camera);
@@ -572,6 +576,7 @@ class OsmesaRenderer final : public Renderer {
       gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       gl_.DepthFunc(GL_LEQUAL);
       gl_.DepthMask(GL_FALSE);
+      if (params_.flush_triangles > 0) Flush();  // the rasterisers lay the depth down while the shading is binned
     }
     const Eigen::Matrix4f camera_from_world_f = ToFloat(T_camera_world.matrix());
     // Haze fades towards the horizon colour in linear light.
@@ -664,35 +669,33 @@ class OsmesaRenderer final : public Renderer {
 
     // Sky (perspective only; an overview looks at the ground).
     // After the scene, on the far plane with depth test LEQUAL: early depth rejection skips every pixel the
-    // scene covers, so the sky costs only what is visible of it.
-    gl_.Enable(GL_DEPTH_TEST);
-    gl_.DepthFunc(GL_LEQUAL);
-    gl_.DepthMask(GL_FALSE);
-    gl_.Disable(GL_CULL_FACE);
-    if (!ortho) {
-      gl_.UseProgram(sky_program_);
-      Eigen::Matrix3d K_inv = Eigen::Matrix3d::Identity();
-      K_inv(0, 0) = 1.0 / camera.fx_px;
-      K_inv(1, 1) = 1.0 / camera.fy_px;
-      K_inv(0, 2) = -camera.cx_px / camera.fx_px;
-      K_inv(1, 2) = -camera.cy_px / camera.fy_px;
-      const Eigen::Matrix3f world_from_pixel = (T_world_camera.linear() * K_inv).cast<float>();
-      gl_.UniformMatrix3fv(Loc(sky_program_, "u_world_from_pixel"), 1, GL_FALSE, world_from_pixel.data());
-      SetVec3(sky_program_, "u_to_sun", to_sun);
-      SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
-      SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
-      SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
-      BindVao(empty_vao_);
-      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-
-    BindVao(0);
+    // scene covers. That rejection still walks every 4x4 block of the image (about 4 % of an office frame, where
+    // no sky shows through the ceiling and the window views), so when the last frame showed no sky and depth is
+    // read back, the sky is left out and drawn afterwards only if the depth shows it is needed (exact either way).
+    const bool sky_in_frame = !ortho && (sky_seen_ || !options.depth);
+    if (sky_in_frame) DrawSky(camera, T_world_camera, to_sun);
     gl_.DepthMask(GL_TRUE);
 
     RenderOutput out;
     out.width_px = camera.width_px;
     out.height_px = camera.height_px;
     const std::size_t pixels = static_cast<std::size_t>(camera.width_px) * camera.height_px;
+    if (options.depth) {
+      out.depth_m.resize(pixels);
+      gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+      gl_.ReadPixels(0, 0, camera.width_px, camera.height_px, GL_RED, GL_FLOAT, out.depth_m.data());
+      if (!ortho) {
+        // Sky pixels: where nothing was drawn the depth target keeps its clear value 0 (scene depths are >= near).
+        std::size_t sky = 0;
+        for (const float z : out.depth_m) sky += z == 0.0f ? 1 : 0;
+        sky_seen_ = sky > 0;
+        if (sky_seen_ && !sky_in_frame) {
+          gl_.DepthMask(GL_FALSE);
+          DrawSky(camera, T_world_camera, to_sun);
+          gl_.DepthMask(GL_TRUE);
+        }
+      }
+    }
     if (options.color) {
       // RGBA is the framebuffer's native layout and reads back on Mesa's fast path; packing to RGB here is
       // cheaper than GL's generic conversion.
@@ -708,11 +711,6 @@ class OsmesaRenderer final : public Renderer {
         dst[2] = src[2];
       }
     }
-    if (options.depth) {
-      out.depth_m.resize(pixels);
-      gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
-      gl_.ReadPixels(0, 0, camera.width_px, camera.height_px, GL_RED, GL_FLOAT, out.depth_m.data());
-    }
     if (!options.color && !options.depth) gl_.Finish();
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     CheckGl("render");
@@ -723,6 +721,30 @@ class OsmesaRenderer final : public Renderer {
   GLint Loc(GLuint program, const char* name) const { return gl_.GetUniformLocation(program, name); }
   void SetVec3(GLuint program, const char* name, const Eigen::Vector3f& v) const {
     gl_.Uniform3f(Loc(program, name), v.x(), v.y(), v.z());
+  }
+
+  // The sky pass: a full-screen triangle on the far plane, depth test LEQUAL without depth writes, so it fills
+  // only the pixels the scene left clear (colour, and depth 0).
+  void DrawSky(const CameraModel& camera, const Eigen::Isometry3d& T_world_camera, const Eigen::Vector3f& to_sun) {
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LEQUAL);
+    gl_.DepthMask(GL_FALSE);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.UseProgram(sky_program_);
+    Eigen::Matrix3d K_inv = Eigen::Matrix3d::Identity();
+    K_inv(0, 0) = 1.0 / camera.fx_px;
+    K_inv(1, 1) = 1.0 / camera.fy_px;
+    K_inv(0, 2) = -camera.cx_px / camera.fx_px;
+    K_inv(1, 2) = -camera.cy_px / camera.fy_px;
+    const Eigen::Matrix3f world_from_pixel = (T_world_camera.linear() * K_inv).cast<float>();
+    gl_.UniformMatrix3fv(Loc(sky_program_, "u_world_from_pixel"), 1, GL_FALSE, world_from_pixel.data());
+    SetVec3(sky_program_, "u_to_sun", to_sun);
+    SetVec3(sky_program_, "u_sun_color", lighting_.sun_color);
+    SetVec3(sky_program_, "u_sky_zenith", lighting_.sky_zenith);
+    SetVec3(sky_program_, "u_sky_horizon", lighting_.sky_horizon);
+    BindVao(empty_vao_);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    BindVao(0);
   }
 
   // Uploads an sRGB8 texture image with its mip chain to the bound texture as RGBA8 holding sqrt(linear) (gamma
@@ -803,6 +825,14 @@ class OsmesaRenderer final : public Renderer {
     BindVao(d.baked ? baked_vao_ : scene_vao_);
     if (d.baked) offset = d.baked_offset_bytes + (offset - d.index_offset_bytes);
     gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
+    triangles_unflushed_ += count / 3;
+    if (params_.flush_triangles > 0 && triangles_unflushed_ >= params_.flush_triangles) Flush();
+  }
+
+  // Starts rasterising what was drawn so far on llvmpipe's threads (RendererParams::flush_triangles).
+  void Flush() const {
+    gl_.Flush();
+    triangles_unflushed_ = 0;
   }
 
   // variant 0: per-pixel lamps, 1: lightmapped (BAKED), 2: lightmapped without the sun's terms (SUN 0).
@@ -943,7 +973,7 @@ class OsmesaRenderer final : public Renderer {
     BindVao(0);
     gl_.GenTextures(1, &lightmap_texture_);
     gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, bake.width_px, bake.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bake.width_px, bake.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                    bake.rgba.data());
     // No mipmaps: a coarser level would mix neighbouring charts. The light varies slowly, so minifying
     // without them shows no aliasing.
@@ -979,7 +1009,7 @@ class OsmesaRenderer final : public Renderer {
     const std::vector<bool> reached = internal::MeshesReachedBySun(lightmap_, meshes);
     for (DrawRange& d : draws_) d.sunless = d.baked && !reached[d.lightmap_mesh];
     gl_.BindTexture(GL_TEXTURE_2D, lightmap_texture_);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, lightmap_.width_px, lightmap_.height_px, 0, GL_RGBA,
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, lightmap_.width_px, lightmap_.height_px, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, lightmap_.rgba.data());
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     CheckGl("sun visibility bake");
@@ -1325,6 +1355,8 @@ class OsmesaRenderer final : public Renderer {
   bool sun_baked_ = false;           // lightmap_'s alpha holds the current shadow map's sun visibility
   bool frame_shadows_ = false;       // the frame being drawn has sun shadows (DrawProgram)
   mutable GLuint bound_vao_ = ~0u;
+  bool sky_seen_ = true;  // the last perspective frame read back with depth showed sky (Render: the sky pass)
+  mutable int triangles_unflushed_ = 0;  // drawn since the last glFlush (RendererParams::flush_triangles)
   bool lamps_dirty_ = true;
   std::vector<NodeMesh> node_meshes_;           // the movable draws (RenderMesh::node >= 0)
   std::vector<Eigen::Isometry3d> node_poses_;   // T_world_node

@@ -33,6 +33,12 @@ struct RendererParams {
   // (false: look the shadow map up per pixel). The lightmapped draws then need no shadow lookup; shadow edges
   // are those of the shadow map filtered over the lightmap's 1/16 m texels.
   bool bake_sun_light = true;
+  // Hand the frame's draws to llvmpipe's rasteriser threads in pieces of about this many triangles (glFlush),
+  // so that they rasterise one piece while this thread still transforms and bins the next; 0: the whole frame
+  // at the read-back, when this thread's part and the rasterisers' run one after the other. Same images.
+  // Off by default: under load it cost about 3-5 % more CPU time per frame, and its wall-time gain (it lets the
+  // idle core work) cannot be measured under load: `simloc bench render --baseline flush-N` on a quiet machine.
+  int flush_triangles = 0;
 };
 
 // An RGB8 image, row-major, top row first.

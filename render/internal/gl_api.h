@@ -29,6 +29,7 @@ namespace simloc::render::internal {
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                                       \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                     \
   X(PFNGLFINISHPROC, Finish)                                                               \
+  X(PFNGLFLUSHPROC, Flush)                                                                 \
   X(PFNGLGENBUFFERSPROC, GenBuffers)                                                       \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                                 \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                                       \

@@ -16,12 +16,8 @@ constexpr float kBoxSlackM = 0.05f;   // as the scene shader's box test (rendere
 constexpr float kFlatCos = 0.9999f;   // vertex normals this close to the face normal: a flat face
 constexpr float kMaxScale = 4.0f;     // irradiance stored up to this; albedo >= 0.25 clips to white before it
 
-float EncodeSrgb(float c) {
-  c = std::clamp(c, 0.0f, 1.0f);
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-float DecodeSrgb(float s) { return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f); }
+// Gamma 2 (the stored value is sqrt(irradiance / scale)), decoded by the scene shader squaring the filtered sample.
+float EncodeGamma2(float c) { return std::sqrt(std::clamp(c, 0.0f, 1.0f)); }
 
 struct Chart {
   int mesh = 0;
@@ -82,7 +78,7 @@ Eigen::Vector3f LampIrradiance(const std::vector<PointLight>& lights, uint32_t m
   return sum;
 }
 
-float DecodeLightmapTexel(uint8_t value, float scale) { return DecodeSrgb(value / 255.0f) * scale; }
+float DecodeLightmapSample(float sample, float scale) { return sample * sample * scale; }
 
 LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::vector<LightmapMeshInput>& meshes,
                               const std::vector<PointLight>& lights, float texels_per_m, std::size_t max_texels) {
@@ -261,7 +257,7 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
   out.rgba.assign(irradiance.size() * 4, 255);
   for (std::size_t i = 0; i < irradiance.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      out.rgba[4 * i + k] = static_cast<uint8_t>(std::lround(255.0f * EncodeSrgb(irradiance[i][k] / out.scale)));
+      out.rgba[4 * i + k] = static_cast<uint8_t>(std::lround(255.0f * EncodeGamma2(irradiance[i][k] / out.scale)));
     }
   }
 

@@ -42,8 +42,9 @@ struct LightmapBake {
   std::vector<float> vertices;
   std::vector<std::vector<uint32_t>> indices;  // per input mesh, same triangles in the same order
   int width_px = 0, height_px = 0;
-  // Irradiance / scale, sRGB-encoded (the texture is GL_SRGB8_ALPHA8, so sampling decodes it to linear and
-  // filtering happens in linear light); alpha 255.
+  // sqrt(irradiance / scale) (gamma 2; the texture is GL_RGBA8, filtered on these encoded values, and the
+  // shader squares the sample: DecodeLightmapSample); alpha 255. llvmpipe's sRGB sampling, which would filter in
+  // linear light, cost about 4 % of the office frame.
   std::vector<uint8_t> rgba;
   float scale = 1.0f;  // irradiance = sampled value * scale; irradiance above it is clipped
   int charts = 0;
@@ -87,7 +88,7 @@ LightmapBake BakeLampLightmap(const std::vector<float>& vertices8, const std::ve
                               const std::vector<PointLight>& lights, float texels_per_m = 16.0f,
                               std::size_t max_texels = std::size_t{4096} * 4096);
 
-// The irradiance the bake stores for a texel value (the inverse of the encoding, as GL decodes sRGB8).
-float DecodeLightmapTexel(uint8_t value, float scale);
+// The irradiance the scene shader takes from a filtered lightmap sample (rgb, 0..1): sample^2 * scale.
+float DecodeLightmapSample(float sample, float scale);
 
 }  // namespace simloc::render::internal

@@ -27,6 +27,14 @@ Eigen::Isometry3d PathView(const WorldDescription& world, const WorldPath& path,
   return MakePose(p.x(), p.y(), z, 0.0, pitch_rad, yaw);
 }
 
+// CPU seconds of the calling thread alone (the one that issues the GL calls; llvmpipe's rasteriser threads are
+// the rest of the process's CPU time).
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
 void RenderBenchParams::ValidateOrThrow() const {
@@ -79,17 +87,21 @@ RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenc
   const auto tf = std::chrono::steady_clock::now();
   renderer->Render(cam, view(0));  // builds the shadow map once
   r.first_frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
-  for (int i = 1; i <= 3; ++i) renderer->Render(cam, view(i));
+  // Warm-up: every view once (llvmpipe compiles a shader variant the first time a draw needs it, which would
+  // otherwise fall into the timed frames of the first case of a process).
+  for (int i = 1; i < 4 + params.frames; ++i) renderer->Render(cam, view(i));
   if (baseline) {
-    for (int i = 0; i <= 3; ++i) baseline->Render(cam, view(i));
+    for (int i = 0; i < 4 + params.frames; ++i) baseline->Render(cam, view(i));
   }
   // Wall and CPU seconds of each renderer's timed frames (Render returns when the images are read back).
-  double wall[2] = {0, 0}, cpu[2] = {0, 0};
+  double wall[2] = {0, 0}, cpu[2] = {0, 0}, main_cpu[2] = {0, 0};
   for (int i = 0; i < params.frames; ++i) {
     for (int k = 0; k < (baseline ? 2 : 1); ++k) {
       const auto t1 = std::chrono::steady_clock::now();
       const std::clock_t c1 = std::clock();
+      const double m1 = ThreadCpuSeconds();
       const render::RenderOutput out = (k == 0 ? renderer : baseline)->Render(cam, view(4 + i));
+      main_cpu[k] += ThreadCpuSeconds() - m1;
       cpu[k] += static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
       wall[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       if (out.rgb.empty() || out.depth_m.empty()) throw std::runtime_error("renderer returned no image");
@@ -98,10 +110,12 @@ RenderBenchResult RunRenderBench(const WorldDescription& world, const RenderBenc
   r.fps = params.frames / wall[0];
   r.ms_per_frame = 1000.0 * wall[0] / params.frames;
   r.cpu_ms_per_frame = 1000.0 * cpu[0] / params.frames;
+  r.main_cpu_ms_per_frame = 1000.0 * main_cpu[0] / params.frames;
   if (baseline) {
     r.baseline_fps = params.frames / wall[1];
     r.baseline_ms_per_frame = 1000.0 * wall[1] / params.frames;
     r.baseline_cpu_ms_per_frame = 1000.0 * cpu[1] / params.frames;
+    r.baseline_main_cpu_ms_per_frame = 1000.0 * main_cpu[1] / params.frames;
   }
   return r;
 }

@@ -285,6 +285,9 @@ render::RendererParams BaselineRendererParams(const std::string& name) {
     p.bake_sun_light = false;
   } else if (name == "per-pixel") {
     p.bake_lamp_light = false;
+  } else if (name.rfind("flush-", 0) == 0 && name.size() > 6 &&
+             name.find_first_not_of("0123456789", 6) == std::string::npos && name.size() < 16) {
+    p.flush_triangles = std::stoi(name.substr(6));  // not an older path: the flushing option, to compare
   } else {
     throw InputError("<command line>", 0, "--baseline", "unknown baseline '" + name + "'");
   }
@@ -297,6 +300,7 @@ void RunBench(bool json, int frames, const std::string& only_world, const std::s
     sim::RenderBenchResult r;
   };
   std::vector<Case> results;
+  if (!baseline.empty()) BaselineRendererParams(baseline);  // a bad name is an input error before any work
   const sim::MachineLoadMeter meter;
   for (const auto& [world_name, path] : {std::pair<std::string, std::string>{"campus", "main_loop"}, {"office", "office_tour"}}) {
     if (!only_world.empty() && only_world != world_name) continue;
@@ -334,11 +338,13 @@ void RunBench(bool json, int frames, const std::string& only_world, const std::s
     for (const Case& c : results) {
       const sim::RenderBenchResult& r = c.r;
       j["results"].push_back({{"world", c.world}, {"width", r.width_px}, {"height", r.height_px}, {"frames", r.frames},
-                              {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"cpu_ms_per_frame", r.cpu_ms_per_frame}, {"triangles", r.triangles},
+                              {"fps", r.fps}, {"ms_per_frame", r.ms_per_frame}, {"cpu_ms_per_frame", r.cpu_ms_per_frame},
+                              {"main_thread_cpu_ms_per_frame", r.main_cpu_ms_per_frame}, {"triangles", r.triangles},
                               {"scene_build_upload_s", r.upload_s}, {"first_frame_with_shadow_map_s", r.first_frame_s}});
       if (!baseline.empty()) {
         j["results"].back()["baseline"] = {{"name", baseline}, {"fps", r.baseline_fps}, {"ms_per_frame", r.baseline_ms_per_frame},
                                            {"cpu_ms_per_frame", r.baseline_cpu_ms_per_frame},
+                                           {"main_thread_cpu_ms_per_frame", r.baseline_main_cpu_ms_per_frame},
                                            {"cpu_ratio", r.cpu_ms_per_frame / r.baseline_cpu_ms_per_frame}};
       }
     }
@@ -348,12 +354,13 @@ void RunBench(bool json, int frames, const std::string& only_world, const std::s
               << std::thread::hardware_concurrency() << " cores\n";
     for (const Case& c : results) {
       const sim::RenderBenchResult& r = c.r;
-      std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (scene build+upload %.2f s, first frame %.2f s)\n",
-                  c.world.c_str(), r.width_px, r.height_px, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame, r.upload_s,
-                  r.first_frame_s);
+      std::printf("%-8s %4dx%-4d %7zu triangles  %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame (%.2f main thread)  (scene build+upload %.2f s, first frame %.2f s)\n",
+                  c.world.c_str(), r.width_px, r.height_px, r.triangles, r.fps, r.ms_per_frame, r.cpu_ms_per_frame,
+                  r.main_cpu_ms_per_frame, r.upload_s, r.first_frame_s);
       if (!baseline.empty()) {
-        std::printf("  baseline %-13s %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame  (new / baseline CPU: x%.3f, wall: x%.3f)\n",
+        std::printf("  baseline %-13s %6.1f fps  %6.2f ms/frame  %6.2f CPU ms/frame (%.2f main thread)  (new / baseline CPU: x%.3f, wall: x%.3f)\n",
                     baseline.c_str(), r.baseline_fps, r.baseline_ms_per_frame, r.baseline_cpu_ms_per_frame,
+                    r.baseline_main_cpu_ms_per_frame,
                     r.cpu_ms_per_frame / r.baseline_cpu_ms_per_frame, r.ms_per_frame / r.baseline_ms_per_frame);
       }
     }
@@ -436,8 +443,8 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   auto bench_baseline = std::make_shared<std::string>();
   bench_render->add_option("--baseline", *bench_baseline,
                            "Also time this older path, frame by frame alternately in the same run (per-pixel-sun: "
-                           "the shadow map looked up per pixel; per-pixel: no lightmap at all)")
-      ->check(CLI::IsMember({"per-pixel-sun", "per-pixel"}));
+                           "the shadow map looked up per pixel; per-pixel: no lightmap at all; flush-N: the default "
+                           "path with RendererParams::flush_triangles = N, to measure that option)");
   bench_render->callback([=, &ctx] {
     RunBench(*bench_json, *bench_frames, *bench_world, *bench_baseline);
     ctx.exit_code = 0;

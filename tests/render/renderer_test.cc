@@ -178,6 +178,67 @@ TEST_F(RendererTest, SameSceneTwiceGivesIdenticalBytes) {
   EXPECT_EQ(a.depth_m, b.depth_m);
 }
 
+// After a frame without sky the renderer leaves the sky pass out of the next frame and draws it only when the
+// depth shows sky pixels: the images must be those of a renderer that drew the sky from the start.
+TEST(RendererSkyTest, SkyLeftOutAfterASkylessFrameComesBackWhenSeen) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.6f, 0.5f, 0.4f), -1, 0.8f, 0.2f});
+  scene.meshes.push_back(MakeBox({3.0f, 0.0f, 1.0f}, {0.5f, 50.0f, 50.0f}, 0));    // a wall filling the view ahead
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {20.0f, 20.0f, 0.5f}, 0));  // floor
+  Lighting light;
+  const Eigen::Isometry3d at_wall = CameraLookingAlongX({0, 0, 1.0});
+  Eigen::Isometry3d away = at_wall;  // looking along world -x: floor and sky
+  away.linear() << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+  auto fresh = [&](const Eigen::Isometry3d& T) {
+    auto r = MakeOsmesaRenderer({kWidth, kHeight, 2, 512});
+    r->SetScene(scene);
+    r->SetLighting(light);
+    return r->Render(TestCamera(), T);
+  };
+  auto sky_pixels = [](const RenderOutput& out) {
+    int n = 0;
+    for (float z : out.depth_m) n += z == 0.0f ? 1 : 0;
+    return n;
+  };
+  auto r = MakeOsmesaRenderer({kWidth, kHeight, 2, 512});
+  r->SetScene(scene);
+  r->SetLighting(light);
+  const RenderOutput wall = r->Render(TestCamera(), at_wall);
+  ASSERT_EQ(sky_pixels(wall), 0);
+  const RenderOutput sky = r->Render(TestCamera(), away);  // the sky pass left out, then drawn after the check
+  const RenderOutput sky_ref = fresh(away);
+  ASSERT_GT(sky_pixels(sky_ref), kWidth * kHeight / 4);
+  EXPECT_EQ(sky.depth_m, sky_ref.depth_m);
+  EXPECT_EQ(sky.rgb, sky_ref.rgb);
+  // The sky is not black where it shows (the colour target is not cleared in perspective frames).
+  const std::size_t top_left = 0;
+  EXPECT_GT(static_cast<int>(sky.rgb[top_left]) + sky.rgb[top_left + 1] + sky.rgb[top_left + 2], 300);
+  // Back at the wall, and colour only (the check needs the depth: the sky is drawn in the frame).
+  EXPECT_EQ(r->Render(TestCamera(), at_wall).rgb, wall.rgb);
+  EXPECT_EQ(r->Render(TestCamera(), away, {true, false}).rgb, sky_ref.rgb);
+}
+
+// RendererParams::flush_triangles hands the draws to the rasteriser in pieces: the same bytes as one piece.
+TEST(RendererFlushTest, FlushingInPiecesGivesTheSameImages) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.6f, 0.5f, 0.4f), -1, 0.3f, 0.5f});
+  for (int i = 0; i < 6; ++i) scene.meshes.push_back(MakeBox({4.0f + i, -1.5f + 0.6f * i, 1.0f}, {0.3f, 0.3f, 0.8f}, 0));
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {30.0f, 30.0f, 0.5f}, 0));
+  Lighting light;
+  auto render = [&](int flush_triangles) {
+    RendererParams p{kWidth, kHeight, 2, 512};
+    p.flush_triangles = flush_triangles;
+    auto r = MakeOsmesaRenderer(p);
+    r->SetScene(scene);
+    r->SetLighting(light);
+    return r->Render(TestCamera(), CameraLookingAlongX({0, 0.3, 1.2}));
+  };
+  const RenderOutput whole = render(0);
+  const RenderOutput pieces = render(12);  // a flush after every box
+  EXPECT_EQ(whole.rgb, pieces.rgb);
+  EXPECT_EQ(whole.depth_m, pieces.depth_m);
+}
+
 TEST_F(RendererTest, BackFacesAreCulledFrontFacesDrawn) {
   // Camera inside a single-sided box sees nothing (only back faces); outside, it sees the box.
   Scene scene;

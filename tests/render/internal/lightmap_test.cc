@@ -37,8 +37,8 @@ PointLight OmniLamp(const Eigen::Vector3f& p, float color, float range_m) {
   return l;
 }
 
-// The irradiance the GPU reconstructs at atlas coordinates (s, t) in [0, 1]: bilinear filtering of the decoded
-// texels (GL_LINEAR on an sRGB texture filters after decoding), channel c.
+// The irradiance the GPU reconstructs at atlas coordinates (s, t) in [0, 1]: bilinear filtering of the encoded
+// texels (GL_LINEAR on the GL_RGBA8 atlas), then the shader's decoding (DecodeLightmapSample), channel c.
 float SampleBilinear(const LightmapBake& bake, float s, float t, int c) {
   const float x = s * bake.width_px - 0.5f, y = t * bake.height_px - 0.5f;
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
@@ -46,10 +46,11 @@ float SampleBilinear(const LightmapBake& bake, float s, float t, int c) {
   auto texel = [&](int xi, int yi) {
     xi = std::clamp(xi, 0, bake.width_px - 1);
     yi = std::clamp(yi, 0, bake.height_px - 1);
-    return DecodeLightmapTexel(bake.rgba[4 * (static_cast<std::size_t>(yi) * bake.width_px + xi) + c], bake.scale);
+    return bake.rgba[4 * (static_cast<std::size_t>(yi) * bake.width_px + xi) + c] / 255.0f;
   };
-  return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
-         fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+  const float sample = (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
+                       fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+  return DecodeLightmapSample(sample, bake.scale);
 }
 
 TEST(LampIrradianceTest, MatchesTheInverseSquareCosineLaw) {
@@ -98,7 +99,7 @@ TEST(LampLightmapTest, BakedPlaneMatchesTheAnalyticIrradiance) {
       worst_rel = std::max(worst_rel, std::abs(baked - exact) / static_cast<double>(exact));
     }
   }
-  // Bilinear interpolation of 1/d^3 at 1/16 m (< 0.5 %) plus 8-bit sRGB storage (half a step is 1.6 % of the
+  // Bilinear interpolation of 1/d^3 at 1/16 m (< 0.5 %) plus 8-bit gamma-2 storage (half a step is 1.8 % of the
   // value at 1/20 of the scale, less above): within 2 % everywhere.
   EXPECT_LT(worst_rel, 0.02);
 }
