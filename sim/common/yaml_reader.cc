@@ -42,16 +42,19 @@ void CheckNoDuplicateKeys(const YAML::Node& root, const std::string& file) {
       std::map<std::string, int> first_line;
       for (auto it = node.begin(); it != node.end(); ++it) {
         const YAML::Node key = it->first;  // a copy: the iterator hands out a proxy that dies with the expression
-        const std::string key_text = key.IsScalar() ? key.Scalar() : std::string();
         const int line = key.Mark().is_null() ? 0 : key.Mark().line + 1;
+        // A key that is a list or a mapping (`{size: [1, 2], [0, 0, 9]}`: a dropped `room:`) would make every
+        // later key lookup throw yaml-cpp's bad conversion instead of an InputError.
+        if (!key.IsScalar()) {
+          throw InputError(file, line, path, "a key must be a plain name, not a list, a mapping or empty (a missing 'key:'?)");
+        }
+        const std::string key_text = key.Scalar();
         const std::string key_path = path.empty() ? key_text : path + "." + key_text;
-        if (key.IsScalar()) {
-          const auto [where, inserted] = first_line.emplace(key_text, line);
-          if (!inserted) {
-            throw InputError(file, line, key_path,
-                             "duplicate key (first given on line " + std::to_string(where->second) +
-                                 "); each key may appear once");
-          }
+        const auto [where, inserted] = first_line.emplace(key_text, line);
+        if (!inserted) {
+          throw InputError(file, line, key_path,
+                           "duplicate key (first given on line " + std::to_string(where->second) +
+                               "); each key may appear once");
         }
         stack.emplace_back(it->second, key_path);
       }

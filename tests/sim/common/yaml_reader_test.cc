@@ -128,6 +128,23 @@ TEST(YamlReaderTest, DuplicateKeysAreFoundInNestedMapsAndSequences) {
   EXPECT_NO_THROW(YamlReader::LoadString("a: {x: 1}\nb: {x: 1}\nc: [{x: 1}, {x: 2}]\n", "s.yaml"));
 }
 
+TEST(YamlReaderTest, AKeyThatIsAListOrAMappingIsAnInputError) {
+  // A dropped `room:` leaves a flow sequence as a key (with a null value): an InputError on its line, not
+  // yaml-cpp's bad conversion when the keys are later read.
+  for (const char* text : {"objects:\n  - {kind: box, size: [1, 2], [0, 0, 9]}\n", "a: 1\n{x: 1}: 2\n",
+                           "a: 1\n? [1, 2]\n: 3\n"}) {
+    SCOPED_TRACE(text);
+    try {
+      YamlReader::LoadString(text, "w.yaml");
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "w.yaml");
+      EXPECT_EQ(e.line(), 2);
+      EXPECT_NE(e.reason().find("plain name"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(YamlReaderTest, DeepNestingNamesTheLimit) {
   const std::string deep = "duration_s: " + std::string(100'000, '[') + std::string(100'000, ']') + "\n";
   try {
