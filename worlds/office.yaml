@@ -82,6 +82,19 @@ materials:
   - {name: label_2, texture: sign, texture_seed: 7, roughness: 0.5}
   - {name: label_3, texture: sign, texture_seed: 11, roughness: 0.5}
   - {name: door_wood, color: [0.55, 0.42, 0.3], texture: wood, texture_scale_m: 1.0, texture_seed: 7, roughness: 0.6}
+  # Office clutter low on the walls, where the robot camera looks: a printed sheet and stickers on a filing
+  # cabinet, a paper-recycling bin, archive boxes, a fire point board, a low shelf.
+  - {name: print_sheet_1, texture: poster, texture_seed: 47, roughness: 0.7}
+  - {name: print_sheet_2, texture: poster, texture_seed: 53, roughness: 0.7}
+  - {name: sticker_blue, texture: sign, texture_seed: 9, roughness: 0.4}
+  - {name: sticker_red, texture: sign, texture_seed: 14, roughness: 0.4}
+  - {name: sticker_green, texture: sign, texture_seed: 12, roughness: 0.4}
+  - {name: sign_recycle, texture: sign, texture_seed: 4, roughness: 0.5}
+  - {name: sign_fire_point, texture: sign, texture_seed: 6, roughness: 0.5}
+  - {name: box_label, texture: sign, texture_seed: 15, roughness: 0.6}
+  - {name: box_label_2, texture: sign, texture_seed: 19, roughness: 0.6}
+  - {name: bin_blue, color: [0.1, 0.25, 0.55], roughness: 0.5}
+  - {name: archive_cardboard, color: [1.0, 0.78, 0.52], texture: concrete, texture_scale_m: 0.6, texture_seed: 2, roughness: 0.9}
 terrain:
   material: carpet
   flat: {size: [17, 11.5], origin: [-0.85, -1.0], cell_m: 0.5}
@@ -164,7 +177,7 @@ objects:
   - {kind: plant, name: plant_nw, material: pot, foliage_material: leaves, xy: [0.35, 9.1], height_m: 1.3, pot_radius_m: 0.22}
   - {kind: plant, name: plant_sw, material: pot, foliage_material: leaves, xy: [0.35, 0.35], height_m: 0.9, pot_radius_m: 0.18}
   - {kind: plant, name: plant_ne_w, material: pot, foliage_material: leaves, xy: [9.55, 9.1], height_m: 1.1, pot_radius_m: 0.2}
-  - {kind: fire_extinguisher, name: extinguisher_w, material: extinguisher_red, detail_material: plastic_dark, xy: [9.78, 0.3]}
+  - {kind: fire_extinguisher, name: extinguisher_w, material: extinguisher_red, detail_material: plastic_dark, xy: [9.78, 0.3], rpy_deg: [0, 0, 180]}
   - {kind: poster, name: sign_fire_w, material: sign_fire, xyz: [9.9, 0.3, 1.15], rpy_deg: [0, 0, 180], size: [0.2, 0.2]}
   - {kind: poster, name: sign_room_w, material: sign_room_w, xyz: [9.9, 3.45, 1.45], rpy_deg: [0, 0, 180], size: [0.3, 0.2]}
   - {kind: poster, name: sign_room_e, material: sign_room_e, xyz: [10.1, 6.1, 1.45], rpy_deg: [0, 0, 0], size: [0.3, 0.2]}
@@ -310,3 +323,24 @@ objects:
   - {kind: box, name: cabinet_e_gap_3, material: plastic_dark, xyz: [13, 0.552, 0.9], size: [0.76, 0.006, 0.006]}
   - {kind: box, name: cabinet_e_handle_3, material: alu, xyz: [13, 0.562, 1.09], size: [0.18, 0.024, 0.022]}
   - {kind: poster, name: cabinet_e_label_3, material: label_3, xyz: [13, 0.55, 1.125], rpy_deg: [0, 0, 90], size: [0.1, 0.045], thickness_m: 0.004}
+  # Clutter low on the walls (what the robot camera, 0.33 m up, sees from 1-2 m). North steel cabinets: a
+  # printed sheet and a note held by magnets, stickers; a paper-recycling bin with its label beside them.
+  - {kind: poster, name: cabinet_1_sheet, material: print_sheet_1, xyz: [3.215, 8.95, 0.33], rpy_deg: [0, 0, -90], size: [0.18, 0.25], thickness_m: 0.002}
+  - {kind: poster, name: cabinet_1_note, material: print_sheet_2, xyz: [3.2, 8.95, 0.035], rpy_deg: [0, 0, -90], size: [0.15, 0.2], thickness_m: 0.002}
+  - {kind: poster, name: cabinet_1_sticker_a, material: sticker_blue, xyz: [2.76, 8.95, 0.06], rpy_deg: [0, 0, -90], size: [0.1, 0.1], thickness_m: 0.002}
+  - {kind: poster, name: cabinet_1_sticker_b, material: sticker_red, xyz: [3.25, 8.95, 0.68], rpy_deg: [0, 0, -90], size: [0.08, 0.06], thickness_m: 0.002}
+  - {kind: poster, name: cabinet_3_sticker, material: sticker_green, xyz: [4.36, 8.95, 0.64], rpy_deg: [0, 0, -90], size: [0.07, 0.07], thickness_m: 0.002}
+  - {kind: box, name: bin_paper, material: bin_blue, xyz: [2.32, 9.25, 0.325], size: [0.36, 0.36, 0.65]}
+  - {kind: poster, name: bin_paper_label, material: sign_recycle, xyz: [2.32, 9.07, 0.32], rpy_deg: [0, 0, -90], size: [0.22, 0.22], thickness_m: 0.002}
+  # The west room's fire point by the partition: a red board behind the two extinguishers (water and CO2).
+  - {kind: poster, name: fire_point_board, material: sign_fire_point, xyz: [9.9, 0.42, 0.15], rpy_deg: [0, 0, 180], size: [0.62, 0.85], thickness_m: 0.015}
+  - {kind: fire_extinguisher, name: extinguisher_w2, material: extinguisher_red, detail_material: plastic_dark, xy: [9.78, 0.56], rpy_deg: [0, 0, 180], height_m: 0.5, radius_m: 0.07}
+  # A low shelf of binders on the partition's west face between the doorways (0.24 m deep: the x = 8.5 aisle).
+  - {kind: shelf, name: shelf_p, material: desk_light, xy: [9.73, 5.2], rpy_deg: [0, 0, 180], size: [0.24, 0.9, 0.8], boards: 3,
+     book_materials: [binders_2, books_2, binders_1], book_fill: 0.8}
+  # Archive boxes under the west whiteboard, labelled on their ends.
+  - {kind: box, name: archive_box_1, material: archive_cardboard, xyz: [0.25, 1.55, 0.14], size: [0.38, 0.27, 0.28]}
+  - {kind: box, name: archive_box_2, material: archive_cardboard, xyz: [0.26, 1.57, 0.42], rpy_deg: [0, 0, 4], size: [0.38, 0.27, 0.28]}
+  - {kind: box, name: archive_box_3, material: archive_cardboard, xyz: [0.25, 1.88, 0.14], size: [0.38, 0.27, 0.28]}
+  - {kind: poster, name: archive_box_1_label, material: box_label, xyz: [0.44, 1.55, 0.09], size: [0.16, 0.1], thickness_m: 0.002}
+  - {kind: poster, name: archive_box_3_label, material: box_label_2, xyz: [0.44, 1.88, 0.09], size: [0.16, 0.1], thickness_m: 0.002}
