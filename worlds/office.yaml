@@ -6,7 +6,8 @@
 # cabinets, the sunset poster twice), which makes places look alike, as in real offices.
 # Fittings where the robot camera (0.33 m up) would otherwise see bare wall: panel radiators under the windows,
 # perimeter trunking with sockets and data outlets, light switches by the doors, notice boards, the east door's
-# leaf; the floor is quarter-turned carpet tiles.
+# leaf; the floor is quarter-turned carpet tiles. Clutter low on the walls (a sheet and stickers on a steel
+# cabinet, a recycling bin, a fire point, a low binder shelf, archive boxes) where the camera still saw bare metal.
 # The path office_tour is a closed loop through both doorways, office_query an open route the other way round
 # (image queries); both >= 0.8 m (plus half the robot) clear of everything below 1.5 m
 # (tests/sim/recording/image_db_test.cc).
