@@ -15,7 +15,7 @@ controller:
 pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 events:
-  - {at_s: 60, teleport: {x: 12.0, y: -27.0, yaw_deg: 0}}
+  - {at_s: 60, teleport: {x: 12.0, y: -27.0, yaw_deg: 0, ahrs: carried}}   # the AHRS turns with the robot (docs/active.md, Kidnap)
 localizer:
   map: {build: {kind: mls, source: geometry, cell_m: 0.1}}
   algorithm: {kind: active, gain: fast}   # 11 tilts -20 (up) .. +10 (down) deg in 3 deg steps

@@ -180,6 +180,7 @@ std::vector<ScenarioEvent> ParseEvents(const YamlReader& list, const Scenario& s
         const std::optional<double> z =
             t.Has("z") ? std::optional<double>(t.GetInRange("z", -kMaxHeightM, kMaxHeightM)) : t.Optional<double>("z");
         e.T_world_base_teleport = MakePose(x, y, z ? *z : hf.HeightAt(x, y), 0.0, 0.0, yaw);
+        e.teleport_ahrs_carried = t.GetEnum("ahrs", {"stale", "carried"}, "stale") == "carried";
         break;
       }
       case ScenarioEvent::Kind::kOdometryJump:

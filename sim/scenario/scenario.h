@@ -52,6 +52,10 @@ struct ScenarioEvent {
   double at_s = 0.0;        // in [0, duration_s); events are in non-decreasing time order
   double duration_s = 0.0;  // faults: the window's length (clipped to the run's end); 0 for instant events
   Eigen::Isometry3d T_world_base_teleport = Eigen::Isometry3d::Identity();
+  // teleport `ahrs: carried`: the IMU's attitude filter turns with the robot, as a unit carried to the new place
+  // would have seen it (its error stays what it was); default `stale`: it is not told, and converges to the new
+  // attitude at its own time constant (docs/formats.md).
+  bool teleport_ahrs_carried = false;
   Eigen::Isometry3d odometry_jump = Eigen::Isometry3d::Identity();  // planar: x, y, yaw
   bool laser_silent = false;              // laser_outage mode: silent (no scans) or dropouts (all invalid)
   double spurious_fraction = 0.3;         // laser_spurious: share of beams replaced by a short reading

@@ -372,7 +372,11 @@ bool ScenarioRunner::Step() {
          std::llround(m.scenario.events[m.next_event].at_s * m.scenario.physics_hz) <= m.tick;
        ++m.next_event) {
     const ScenarioEvent& e = m.scenario.events[m.next_event];
-    if (e.kind == ScenarioEvent::Kind::kTeleport) m.physics.Teleport(e.T_world_base_teleport);
+    if (e.kind == ScenarioEvent::Kind::kTeleport) {
+      const Eigen::Matrix3d R_world_base_before = m.physics.T_world_base().linear();
+      m.physics.Teleport(e.T_world_base_teleport);
+      if (e.teleport_ahrs_carried) m.imu.Carry(m.physics.T_world_base().linear() * R_world_base_before.transpose());
+    }
     if (e.kind == ScenarioEvent::Kind::kOdometryJump) m.T_odom_jump = e.odometry_jump * m.T_odom_jump;
   }
 

@@ -61,6 +61,12 @@ void ImuSensor::UpdateAttitude(const Eigen::Vector3d& gyro_rps, const Eigen::Vec
   }
 }
 
+void ImuSensor::Carry(const Eigen::Matrix3d& R_delta_world) {
+  if (!q_world_base_est_) return;
+  *q_world_base_est_ = Eigen::Quaterniond(R_delta_world) * *q_world_base_est_;
+  q_world_base_est_->normalize();
+}
+
 Imu ImuSensor::Sample(double stamp_s, const ImuTruth& truth, double dt_s) {
   const double sqrt_dt = std::sqrt(std::max(0.0, dt_s));
   gyro_bias_rps_ += Gaussian3(params_.gyro_bias_walk_rps_sqrt_s * sqrt_dt);

@@ -39,6 +39,11 @@ class ImuSensor {
   // which levels the filter from the accelerometer as an AHRS does at power-on).
   Imu Sample(double stamp_s, const ImuTruth& truth, double dt_s);
 
+  // The robot was moved by the world rotation R_delta (R_world_base_after = R_delta * R_world_base_before) in a way
+  // the samples did not see (a teleport): the attitude filter's estimate turns by the same rotation, as it would
+  // have had it integrated the carrying, so its error is what it was before. No effect before the first sample.
+  void Carry(const Eigen::Matrix3d& R_delta_world);
+
   const Eigen::Vector3d& gyro_bias_rps() const { return gyro_bias_rps_; }
   const Eigen::Vector3d& accel_bias_mps2() const { return accel_bias_mps2_; }
   // White-noise sigma of one sample: density * sqrt(rate_hz).

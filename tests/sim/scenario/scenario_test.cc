@@ -141,8 +141,10 @@ TEST(ScenarioTest, EventsTeleportTheRobotOnTheTerrain) {
                            "controller:\n  waypoints: {path: square}\n"
                            "events:\n"
                            "  - {at_s: 2.5, teleport: {x: 4, y: -3, yaw_deg: 180}}\n"
-                           "  - {at_s: 7, teleport: {x: -1, y: 2, z: 0.5}}\n");
+                           "  - {at_s: 7, teleport: {x: -1, y: 2, z: 0.5, ahrs: carried}}\n");
   ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_FALSE(s.events[0].teleport_ahrs_carried);  // default: the AHRS is not told (stale)
+  EXPECT_TRUE(s.events[1].teleport_ahrs_carried);
   EXPECT_EQ(s.events[0].kind, ScenarioEvent::Kind::kTeleport);
   EXPECT_EQ(s.events[0].at_s, 2.5);
   // z from the terrain (flat at 0) unless given; yaw in degrees; no roll or pitch.
@@ -172,6 +174,7 @@ TEST(ScenarioTest, BadEventsNameLineAndKey) {
       {"  - {at_s: 3, teleport: {x: 1, y: -30}}\n", "events[0].teleport.y", 6, "off the map"},
       {"  - {at_s: 3, teleport: {x: 1, y: 1, roll_deg: 5}}\n", "events[0].teleport.roll_deg", 6, ""},
       {"  - {at_s: 3, teleport: {x: 1}}\n", "events[0].teleport.y", 6, ""},
+      {"  - {at_s: 3, teleport: {x: 1, y: 1, ahrs: told}}\n", "events[0].teleport.ahrs", 6, ""},
       {"  - {at_s: 3}\n", "events[0].teleport", 6, ""},
       {"  - {at_s: 3, teleport: {x: 1, y: 1}, warp: 2}\n", "events[0].warp", 6, ""},
       {"  {at_s: 3}\n", "events", 6, "list of events"},

@@ -266,6 +266,34 @@ TEST(ImuSensorTest, SameSeedSameStreamOtherSeedOtherStream) {
   }
 }
 
+// A teleport moves the robot without a single sample seeing it. Not told, the attitude filter still holds the
+// old attitude and converges to the new one at its time constant (5.8 deg of pitch error after the campus kidnap
+// of docs/active.md); carried (ImuSensor::Carry with the teleport's rotation), its error is what it was.
+TEST(ImuSensorTest, ACarriedFilterKeepsItsAttitudeThroughATeleportAStaleOneLags) {
+  ImuParams p = Quiet();
+  p.attitude_time_constant_s = 10.0;
+  const Eigen::Isometry3d before = MakePose(0, 0, 0, 0.01, -0.09, 0.3);  // 5 deg nose up
+  const Eigen::Isometry3d after = MakePose(18, 0, 3, 0.0, 0.015, 0.3);  // ~1 deg nose down
+  ImuSensor stale(p, 1), carried(p, 1);
+  ImuTruth truth;
+  truth.T_world_base = before;
+  for (int i = 0; i < 2000; ++i) {
+    stale.Sample(i * kDt, truth, i == 0 ? 0.0 : kDt);
+    carried.Sample(i * kDt, truth, i == 0 ? 0.0 : kDt);
+  }
+  carried.Carry(after.linear() * before.linear().transpose());
+  truth.T_world_base = after;
+  const Imu s = stale.Sample(2000 * kDt, truth, kDt), c = carried.Sample(2000 * kDt, truth, kDt);
+  EXPECT_NEAR(c.pitch_rad, 0.015, 1e-6);
+  EXPECT_NEAR(c.roll_rad, 0.0, 1e-6);
+  EXPECT_GT(std::abs(s.pitch_rad - 0.015), 0.09);  // still about the old 5 deg nose up
+  // Before the first sample there is nothing to carry: the filter levels from the accelerometer as always.
+  ImuSensor fresh(p, 1);
+  fresh.Carry(after.linear());
+  truth.T_world_base = after;
+  EXPECT_NEAR(fresh.Sample(0, truth, 0).pitch_rad, 0.015, 1e-9);
+}
+
 TEST(ImuSensorTest, RejectsANonPositiveTimeConstantOrRate) {
   ImuParams p;
   p.attitude_time_constant_s = 0;
