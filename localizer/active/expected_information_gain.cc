@@ -2,10 +2,13 @@
 #include "localizer/active/expected_information_gain.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "localizer/common/input_error.h"
 #include "localizer/filter/parallel_loops.h"
@@ -195,6 +198,81 @@ std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, const Be
   return out;
 }
 
+// The distinct poses of a set (equal when all six coordinates have the same bits) and, per pose, its row among
+// them. A resampled filter cloud is mostly copies (a tracking update keeps a few dozen parents of 1,000), and a
+// copy casts the same rays and scores the same numbers, so each distinct pose is cast and scored once.
+struct DistinctPoses {
+  ParticleSet set;
+  std::vector<uint32_t> row;  // row[i]: pose i is set's row row[i]
+};
+
+DistinctPoses Distinct(const ParticleSet& poses) {
+  using Key = std::array<uint64_t, 6>;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      uint64_t h = 0x9e3779b97f4a7c15ULL;
+      for (uint64_t v : k) h = (h ^ v) * 0x100000001b3ULL, h ^= h >> 29;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  auto bits = [](double v) {
+    uint64_t u;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+  };
+  DistinctPoses d;
+  d.row.resize(poses.size());
+  std::unordered_map<Key, uint32_t, KeyHash> seen;
+  seen.reserve(poses.size());
+  std::vector<uint32_t> first;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Key key{bits(poses.x_m[i]), bits(poses.y_m[i]), bits(poses.z_m[i]),
+                  bits(poses.roll_rad[i]), bits(poses.pitch_rad[i]), bits(poses.yaw_rad[i])};
+    const auto [it, added] = seen.emplace(key, static_cast<uint32_t>(first.size()));
+    if (added) first.push_back(static_cast<uint32_t>(i));
+    d.row[i] = it->second;
+  }
+  d.set.Resize(first.size());
+  for (std::size_t r = 0; r < first.size(); ++r) d.set.Set(r, poses.Get(first[r]));
+  return d;
+}
+
+// log p(z^a_j | pose p) for every source j, action a and pose p of `poses` (layout of SourceLogLikelihoods),
+// casting and scoring each distinct pose once: the same numbers, to the bit, as casting every pose.
+std::vector<double> PoseLogLikelihoods(const MeasurementModel& model, const BeamSet& all,
+                                       std::span<const std::size_t> first_beam, std::span<const float> z_sources,
+                                       std::size_t sources, const ParticleSet& poses, bool distinct_once,
+                                       InformationGainResult& result) {
+  const std::size_t k = all.size(), actions = first_beam.size() - 1, P = poses.size();
+  auto t0 = Clock::now();
+  DistinctPoses d;
+  if (distinct_once) {
+    d = Distinct(poses);
+  } else {
+    d.set = poses;
+    d.row.resize(P);
+    for (std::size_t p = 0; p < P; ++p) d.row[p] = static_cast<uint32_t>(p);
+  }
+  const std::size_t U = d.set.size();
+  std::vector<float> predicted(U * k, 0.0f);
+  model.PredictRanges(all, d.set, predicted);
+  result.rays += static_cast<long long>(U * k);
+  result.distinct_casting_poses += static_cast<int>(U);
+  result.casting_ms += MsSince(t0);
+  t0 = Clock::now();
+  const std::vector<double> log_u = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, U);
+  std::vector<double> out;
+  if (U == P) {
+    out = log_u;
+  } else {
+    out.resize(sources * actions * P);
+    for (std::size_t ja = 0; ja < sources * actions; ++ja)
+      for (std::size_t p = 0; p < P; ++p) out[ja * P + p] = log_u[ja * U + d.row[p]];
+  }
+  result.scoring_ms += MsSince(t0);
+  return out;
+}
+
 ParticleSet ToSet(const std::vector<Particle>& poses) {
   ParticleSet s;
   s.Resize(poses.size());
@@ -250,14 +328,10 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     std::vector<double> log_w(weights.size());
     for (std::size_t i = 0; i < weights.size(); ++i) log_w[i] = weights[i] > 0.0 ? std::log(weights[i]) : -kInf;
     const std::size_t poses = particles.size();
-    t0 = Clock::now();
-    std::vector<float> predicted(poses * k, 0.0f);
-    model.PredictRanges(all, particles, predicted);
-    result.rays += static_cast<long long>(poses * k);
-    result.casting_ms += MsSince(t0);
     result.casting_poses = static_cast<int>(poses);
+    const std::vector<double> log_l = PoseLogLikelihoods(model, all, first_beam, z_sources, sources, particles,
+                                                         params.cast_distinct_poses_once, result);
     t0 = Clock::now();
-    const std::vector<double> log_l = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, poses);
     for (std::size_t j = 0; j < sources; ++j)
       for (std::size_t a = 0; a < actions; ++a) {
         const double* l = log_l.data() + (j * actions + a) * poses;
@@ -305,13 +379,10 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
       }
     }
     const std::size_t G = groups.size();
+    const std::vector<double> log_lg =
+        PoseLogLikelihoods(model, all, first_beam, z_sources, sources, ToSet(group_pose_list),
+                           params.cast_distinct_poses_once, result);
     t0 = Clock::now();
-    std::vector<float> predicted(G * k, 0.0f);
-    model.PredictRanges(all, ToSet(group_pose_list), predicted);
-    result.rays += static_cast<long long>(G * k);
-    result.casting_ms += MsSince(t0);
-    t0 = Clock::now();
-    const std::vector<double> log_lg = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, G);
     // log W_g once per group (the sums below take it sources x actions times).
     std::vector<double> log_W(G, -kInf);
     for (std::size_t g = 0; g < G; ++g)
@@ -355,14 +426,8 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     if (R > 0) {
       std::vector<Particle> list;
       for (uint32_t i : refined_particles) list.push_back(particles.Get(i));
-      t0 = Clock::now();
-      std::vector<float> predicted_r(R * k, 0.0f);
-      model.PredictRanges(all, ToSet(list), predicted_r);
-      result.rays += static_cast<long long>(R * k);
-      result.casting_ms += MsSince(t0);
-      t0 = Clock::now();
-      log_lr = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted_r, R);
-      result.scoring_ms += MsSince(t0);
+      log_lr = PoseLogLikelihoods(model, all, first_beam, z_sources, sources, ToSet(list),
+                                  params.cast_distinct_poses_once, result);
     }
     result.refined_particles = static_cast<int>(R);
     result.casting_poses = static_cast<int>(G + R);

@@ -64,6 +64,9 @@ struct InformationGainParams {
   int particle_casts = 96;       // kFast: groups (casting poses) over the particle side, about; >= 1
   double refine_mass = 0.01;      // kFast: groups of at least this source-weighted posterior mass are refined
   int refine_max_particles = 256; // kFast: particles cast one by one in the refinement, at most; >= 0
+  // Cast and score each distinct casting pose once (copies, as resampling makes them, share the rows): the same
+  // gains to the bit. false: every pose on its own (the old path, kept for the bench's in-process comparison).
+  bool cast_distinct_poses_once = true;
   void ValidateOrThrow() const;
 };
 
@@ -81,6 +84,7 @@ struct InformationGainResult {
   double covered_weight = 1.0;  // weight of the particles the sums run over (kFast may leave light clusters out)
   int casting_poses = 0;        // poses the particle side was cast from (kFast: groups + refined; kExact: N)
   int refined_particles = 0;    // kFast: particles of the refined groups
+  int distinct_casting_poses = 0;  // of the casting poses, the distinct ones (copies are cast and scored once)
   long long rays = 0;           // ray casts done
   double casting_ms = 0.0, scoring_ms = 0.0;
 };

@@ -49,6 +49,7 @@ void ActiveBenchParams::ValidateOrThrow() const {
     throw InputError("<command line>", 0, "--cloud-sigma-xy", "must be in [0, 10] m");
   if (!(cloud_sigma_yaw_rad >= 0.0 && cloud_sigma_yaw_rad <= 3.2))
     throw InputError("<command line>", 0, "--cloud-sigma-yaw-deg", "must be in [0, 180] deg");
+  if (distinct_particles < 0) throw InputError("<command line>", 0, "--distinct", "must be >= 0");
   if (!(attitude_sigma_rad >= 0.0 && attitude_sigma_rad <= 0.2))
     throw InputError("<command line>", 0, "--attitude-sigma-deg", "must be in [0, 11] deg");
   laser.ValidateOrThrow();
@@ -85,7 +86,15 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     c.particles = n;
     c.global = n > p.tracking_max_particles;
     std::vector<double> clustering, casting, scoring, total, exact_total, covered, clusters_n, abs_err, loss, cpu,
-        exact_cpu, refined, poses_cast;
+        exact_cpu, refined, poses_cast, distinct_cast, old_cpu, old_exact_cpu;
+    int identical = 0, identical_exact = 0;
+    // The entropy and every gain the same double in both paths.
+    auto same_gains = [](const InformationGainResult& x, const InformationGainResult& y) {
+      if (x.actions.size() != y.actions.size() || x.entropy_nats != y.entropy_nats) return false;
+      for (std::size_t a = 0; a < x.actions.size(); ++a)
+        if (x.actions[a].expected_gain_nats != y.actions[a].expected_gain_nats) return false;
+      return true;
+    };
     const std::size_t A = tilts.size();
     c.exact_choices.assign(A, 0);
     c.fast_choices.assign(A, 0);
@@ -106,6 +115,10 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       std::normal_distribution<double> nxy(0.0, std::max(p.cloud_sigma_xy_m, 1e-9)),
           nyaw(0.0, std::max(p.cloud_sigma_yaw_rad, 1e-9)), natt(0.0, std::max(p.attitude_sigma_rad, 1e-12));
       for (int i = 0; i < n; ++i) {
+        if (!c.global && p.distinct_particles > 0 && i >= p.distinct_particles) {
+          s.Set(i, s.Get(i % p.distinct_particles));  // a copy, as resampling makes them
+          continue;
+        }
         double x, y, z, yaw;
         if (c.global) {
           drivable(x, y, z);
@@ -132,11 +145,22 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       clusters_n.push_back(static_cast<double>(clusters.size()));
       InformationGainParams fast = p.gain;
       fast.mode = InformationGainParams::Mode::kFast;
+      double c0 = 0.0;
+      InformationGainResult old_f;
+      if (p.compare_old) {
+        InformationGainParams old = fast;
+        old.cast_distinct_poses_once = false;
+        c0 = CpuMs();
+        old_f = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, old);
+        old_cpu.push_back(CpuMs() - c0);
+      }
       t0 = Clock::now();
-      double c0 = CpuMs();
+      c0 = CpuMs();
       const auto rf = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, fast);
       const double decision_ms = MsSince(t0);
       cpu.push_back(CpuMs() - c0);
+      if (p.compare_old) identical += same_gains(old_f, rf);
+      distinct_cast.push_back(rf.distinct_casting_poses);
       refined.push_back(rf.refined_particles);
       poses_cast.push_back(rf.casting_poses);
       ++c.fast_choices[ArgMaxGain(rf.actions)];
@@ -172,11 +196,20 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       if (n <= p.exact_max_particles) {
         InformationGainParams exact = p.gain;
         exact.mode = InformationGainParams::Mode::kExact;
+        InformationGainResult old_e;
+        if (p.compare_old) {
+          InformationGainParams old = exact;
+          old.cast_distinct_poses_once = false;
+          c0 = CpuMs();
+          old_e = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, old);
+          old_exact_cpu.push_back(CpuMs() - c0);
+        }
         t0 = Clock::now();
         c0 = CpuMs();
         const auto re = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, exact);
         exact_total.push_back(clustering.back() + MsSince(t0));
         exact_cpu.push_back(CpuMs() - c0);
+        if (p.compare_old) identical_exact += same_gains(old_e, re);
         const int af = ArgMaxGain(rf.actions), ae = ArgMaxGain(re.actions);
         ++c.exact_choices[ae];
         for (std::size_t a = 0; a < A; ++a) c.exact_gain_mean[a] += re.actions[a].expected_gain_nats;
@@ -201,6 +234,17 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     for (std::size_t i = 0; i < refined.size(); ++i) rs += refined[i], ps += poses_cast[i];
     c.refined_particles_mean = rs / refined.size();
     c.casting_poses_mean = ps / poses_cast.size();
+    double ds = 0.0;
+    for (double d : distinct_cast) ds += d;
+    c.distinct_casting_poses_mean = ds / distinct_cast.size();
+    if (p.compare_old) {
+      c.old_cpu_ms = Median(old_cpu);
+      c.identical_decisions = identical;
+      if (!old_exact_cpu.empty()) {
+        c.old_exact_cpu_ms = Median(old_exact_cpu);
+        c.identical_exact_decisions = identical_exact;
+      }
+    }
     for (std::size_t a = 0; a < A; ++a) {
       if (compared > 0) c.exact_gain_mean[a] /= compared;
       if (beam_poses > 0) c.return_share[a] /= beam_poses, c.ground_share[a] /= beam_poses;

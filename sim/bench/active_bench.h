@@ -39,6 +39,12 @@ struct ActiveBenchParams {
   // Evaluate the gains on the cloud with every particle's roll and pitch replaced by the cloud's weighted mean
   // (WithSharedAttitude): what the active policy does with attitude: shared.
   bool shared_attitude = false;
+  // Tracking clouds: only this many distinct particles, the others copies of them in turn (a resampled filter
+  // cloud: a tracking update keeps a few dozen parents of 1,000); 0: every particle drawn on its own.
+  int distinct_particles = 0;
+  // Also run every decision the old way (InformationGainParams::cast_distinct_poses_once = false), in the same
+  // process, for the CPU ratio and a bit-for-bit comparison of the gains.
+  bool compare_old = false;
   uint64_t seed = 20240611;
   void ValidateOrThrow() const;    // InputError naming the option
 };
@@ -60,6 +66,11 @@ struct ActiveBenchCase {
   double chosen_gain_loss_mean = -1.0;  // exact gain of the exact choice minus exact gain of the fast choice
   double cpu_ms = 0.0, exact_cpu_ms = 0.0;  // medians of the process CPU time per decision (all threads) [ms]
   double refined_particles_mean = 0.0, casting_poses_mean = 0.0;  // of the fast mode
+  double distinct_casting_poses_mean = 0.0;  // of the fast mode: poses cast (copies once), sources excluded
+  // compare_old: the old path's median CPU per decision (fast; exact when run), and the decisions whose every gain
+  // was the same double in both paths (of `decisions`, and of exact_decisions for the exact mode).
+  double old_cpu_ms = -1.0, old_exact_cpu_ms = -1.0;
+  int identical_decisions = -1, identical_exact_decisions = -1;
   // Per action (the bench's tilts, in order): how often the exact / fast mode chose it, its mean exact gain
   // [nats], and from the cloud's true pose the share of its beams that return and that return from the ground
   // (a hit within ground_tolerance_m above a drivable surface of the map at the hit's x, y).

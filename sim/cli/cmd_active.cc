@@ -45,6 +45,8 @@ struct BenchActiveOptions {
   double attitude_sigma_deg = 0.0;
   bool terrain_attitude = false;
   bool shared_attitude = false;
+  int distinct = 0;
+  bool compare_old = false;
   bool json = false;
 };
 
@@ -66,6 +68,8 @@ void BenchActive(const BenchActiveOptions& o) {
   params.attitude_sigma_rad = o.attitude_sigma_deg * M_PI / 180.0;
   params.level_attitude = !o.terrain_attitude;
   params.shared_attitude = o.shared_attitude;
+  params.distinct_particles = o.distinct;
+  params.compare_old = o.compare_old;
   params.beam.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   params.laser.T_base_pantilt = robot.pan_tilt.T_base_pantilt;
   params.laser.T_pantilt_laser = robot.pan_tilt.T_pantilt_laser;
@@ -108,8 +112,16 @@ void BenchActive(const BenchActiveOptions& o) {
                 c.particles == 1000 ? (c.total_ms <= 20.0 ? "  [target <= 20 ms: met]" : "  [target <= 20 ms: MISSED]")
                                     : "");
     std::printf("           CPU %.2f ms/decision (all threads, without clustering); %.0f casting poses of which %.0f "
-                "refined particles\n",
-                c.cpu_ms, c.casting_poses_mean, c.refined_particles_mean);
+                "refined particles; %.0f distinct poses cast\n",
+                c.cpu_ms, c.casting_poses_mean, c.refined_particles_mean, c.distinct_casting_poses_mean);
+    if (c.identical_decisions >= 0)
+      std::printf("           old path (every pose cast): CPU %.2f ms/decision, new/old %.3f; gains bit-identical in %d "
+                  "of %d decisions\n",
+                  c.old_cpu_ms, c.cpu_ms / c.old_cpu_ms, c.identical_decisions, c.decisions);
+    if (c.identical_exact_decisions >= 0)
+      std::printf("           exact mode, old path: CPU %.2f ms, new/old %.3f; bit-identical in %d of %d\n",
+                  c.old_exact_cpu_ms, c.exact_cpu_ms / c.old_exact_cpu_ms, c.identical_exact_decisions,
+                  c.exact_decisions);
     if (c.exact_decisions > 0) {
       std::printf("           exact mode %.2f ms (CPU %.2f ms); fast picks the exact action in %.0f %% of %d decisions, "
                   "|gain error| mean %.4f max %.4f nats, exact gain lost by the fast choice %.4f nats\n",
@@ -135,7 +147,16 @@ void BenchActive(const BenchActiveOptions& o) {
                         {"casting_ms", c.casting_ms},        {"scoring_ms", c.scoring_ms},
                         {"covered_weight_mean", c.covered_weight_mean}, {"cpu_ms_per_decision", c.cpu_ms},
                         {"casting_poses_mean", c.casting_poses_mean},
-                        {"refined_particles_mean", c.refined_particles_mean}};
+                        {"refined_particles_mean", c.refined_particles_mean},
+                        {"distinct_casting_poses_mean", c.distinct_casting_poses_mean}};
+    if (c.identical_decisions >= 0) {
+      j["old_cpu_ms_per_decision"] = c.old_cpu_ms;
+      j["old_identical_decisions"] = c.identical_decisions;
+    }
+    if (c.identical_exact_decisions >= 0) {
+      j["old_exact_cpu_ms_per_decision"] = c.old_exact_cpu_ms;
+      j["old_identical_exact_decisions"] = c.identical_exact_decisions;
+    }
     if (c.exact_decisions > 0) {
       j["exact_median_ms_per_decision"] = c.exact_total_ms;
       j["fast_same_action_share"] = c.same_action_share;
@@ -202,6 +223,12 @@ void RegisterActiveCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ct
       ->capture_default_str();
   cmd->add_flag("--shared-attitude", opts->shared_attitude,
                 "evaluate the gains with every particle at the cloud's mean roll and pitch (the policy's attitude: shared)");
+  cmd->add_option("--distinct", opts->distinct,
+                  "tracking clouds: only this many distinct particles, the rest copies of them (a resampled filter "
+                  "cloud; 0: all distinct)")
+      ->capture_default_str();
+  cmd->add_flag("--compare-old", opts->compare_old,
+                "also run each decision casting every pose (the old path): CPU ratio and bit-identical gains");
   cmd->add_flag("--json", opts->json, "machine-readable output");
   cmd->callback([opts] {
     if (opts->attitude_sigma_deg > 0.0 && !opts->terrain_attitude)

@@ -245,6 +245,41 @@ TEST(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
   omp_set_num_threads(default_threads);
 }
 
+// A resampled cloud is mostly copies. Each distinct casting pose is cast and scored once and its rows shared:
+// every gain the same double as casting every pose, in both modes, with fewer poses cast.
+TEST(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp;
+  bp.threads = 1;
+  const BeamModel model(map, bp);
+  std::vector<double> w_parents;
+  const ParticleSet parents = TrackingCloud(w_parents, 41);
+  ParticleSet s;
+  s.Resize(600);
+  for (std::size_t i = 0; i < s.size(); ++i) s.Set(i, parents.Get(i % 40));  // 40 distinct, 15 copies each
+  const std::vector<double> w(s.size(), 1.0 / static_cast<double>(s.size()));
+  const auto clusters = ClusterParticles(s, w, ClusteringParams{0.5, 0.25});
+  ASSERT_GT(clusters.size(), 1u);
+  for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
+    InformationGainParams once, every;
+    once.mode = every.mode = mode;
+    every.cast_distinct_poses_once = false;
+    const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), once);
+    const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), every);
+    EXPECT_EQ(a.entropy_nats, b.entropy_nats);
+    ASSERT_EQ(a.actions.size(), b.actions.size());
+    for (std::size_t i = 0; i < a.actions.size(); ++i)
+      EXPECT_EQ(a.actions[i].expected_gain_nats, b.actions[i].expected_gain_nats) << "action " << i;
+    EXPECT_EQ(a.casting_poses, b.casting_poses);
+    EXPECT_EQ(b.distinct_casting_poses, b.casting_poses);
+    EXPECT_LT(a.distinct_casting_poses, b.distinct_casting_poses);
+    EXPECT_LT(a.rays, b.rays);
+    if (mode == InformationGainParams::Mode::kExact) {
+      EXPECT_EQ(a.distinct_casting_poses, 40);
+    }
+  }
+}
+
 TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   const BeamModel model(map, BeamModelParams{});
