@@ -24,4 +24,4 @@ localizer:
     anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
 expect:
   lost_after_event_s: {max: 20}
-  recovered_within_s: {max: 30}   # seeds 1-4 measured 1.4-7.9 s (docs/active.md)
+  recovered_within_s: {max: 30}   # seeds 1-9 measured 1.4-11.0 s (docs/active.md, Kidnap)
