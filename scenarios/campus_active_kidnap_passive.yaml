@@ -10,7 +10,7 @@ controller:
 pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 events:
-  - {at_s: 60, teleport: {x: 12.0, y: -27.0, yaw_deg: 0}}
+  - {at_s: 60, teleport: {x: 12.0, y: -27.0, yaw_deg: 0, ahrs: carried}}   # the AHRS turns with the robot (docs/active.md, Kidnap)
 localizer:
   map: {build: {kind: mls, source: geometry, cell_m: 0.1}}
   algorithm: {kind: passive, tilt_deg: 0}
@@ -24,4 +24,4 @@ localizer:
     anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
 expect:
   lost_after_event_s: {max: 20}
-  recovered_within_s: {max: 30}   # seeds 1-4 measured 1.4-7.9 s (docs/active.md)
+  recovered_within_s: {max: 30}   # seeds 1-9 measured 1.4-11.0 s (docs/active.md, Kidnap)
