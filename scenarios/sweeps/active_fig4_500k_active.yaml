@@ -1,9 +1,9 @@
-# The active runs of active_fig4_500k.yaml (campus_active_global, default gain settings; positive tilts the beam DOWN), the same seeds;
+# The active runs of active_fig4_500k.yaml (campus_active_global_500k: whole campus, 500,000 particles, default gain settings; positive tilts the beam DOWN), the same seeds;
 # scripts/experiments/active_fig4.sh scenarios/sweeps/active_fig4_500k.yaml runs both sweeps, then the Fig. 4 view.
 name: active_fig4_500k_active
-scenarios: [campus_active_global]
+scenarios: [campus_active_global_500k]
 configurations:
-  - {name: active, set: {localizer.particles: 500000}}
+  - {name: active, set: {}}
 seeds: 1-5
 timeout_s: 36000
 metrics:

@@ -348,6 +348,37 @@ def fig4(a):
            f"Wilcoxon signed-rank p = {wp:.3g}.",
            "", "Chosen tilts (active, all decisions of all seeds):", "",
            hist_md(summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])]
+    # The global phase alone: the decisions of the updates before each active run first reached R >= 0.9 (the
+    # histogram above also holds the tracking that follows), from per_update[].tilt_chosen_deg.
+    tilts = summary["active"]["tilts_deg"]
+    phase = [0] * len(tilts)
+    for _, m, _ in runs(out, "active"):
+        for u in m.get("per_update", []):
+            if u.get("convergence_rate", 0.0) >= 0.9:
+                break
+            t = u.get("tilt_chosen_deg")
+            if t is not None and t in tilts:
+                phase[tilts.index(t)] += 1
+    summary["active"]["chosen_counts_before_R_0.9"] = phase
+    md += ["", "Chosen tilts (active) during global localization only: the updates before each run first reached R >= 0.9:", "",
+           hist_md(tilts, phase)]
+    # Cost per run (run.json, timing.json): the wall time of the run, the slowest update (the first ones, at the
+    # full particle count) and the slowest active decision, and the particle count of the first updates.
+    md += ["", "| policy | seed | run wall [s] | slowest update wall / CPU [ms] | slowest decision [ms] | particles, updates 0-5 | exit code |",
+           "|---|---|---|---|---|---|---|"]
+    for c in ("passive", "active"):
+        for sd, m, rc in runs(out, c):
+            d = run_dir(out, c, sd)
+            r, t = {}, {}
+            try:
+                r = json.load(open(os.path.join(d, "run.json")))
+                t = json.load(open(os.path.join(d, "timing.json")))
+            except (OSError, ValueError):
+                pass
+            parts = " ".join(str(u.get("particles")) for u in m.get("per_update", [])[:6])
+            dec = t.get("active_decision_ms_max")
+            md.append(f"| {c} | {sd} | {r.get('wall_time_s', float('nan')):.0f} | {t.get('update_wall_time_max_ms', float('nan')):.0f} / "
+                      f"{t.get('update_cpu_time_max_ms', float('nan')):.0f} | {'-' if dec is None else f'{dec:.0f}'} | {parts} | {rc} |")
     with open(os.path.join(out, a.figure + "_summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(out, a.figure + "_summary.json"), "w") as f:
