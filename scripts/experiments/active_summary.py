@@ -406,8 +406,10 @@ set xrange [0:{x_max}]
 set key bottom right
 plot {', '.join(plots)}
 """)
-    plot_hist(os.path.join(out, "fig4_hist.png"), f"Tilts chosen by the active policy (global, {a.map})",
+    plot_hist(os.path.join(out, "fig4_hist.png"), f"Tilts chosen by the active policy (whole run, {a.map})",
               summary["active"]["tilts_deg"], summary["active"]["chosen_counts"])
+    plot_hist(os.path.join(out, "fig4_hist_global.png"), f"Tilts chosen before R >= 0.9 (global phase, {a.map})",
+              tilts, phase)
     print("\n".join(md))
 
 
