@@ -165,6 +165,7 @@ set output '{path}'
 set title '{title}'
 set xlabel 'tilt [deg] (positive: beam plane down)'
 set ylabel 'decisions'
+set yrange [0:*]
 set style fill solid 0.6
 set boxwidth 2
 plot '{data}' using 1:2 with boxes notitle
