@@ -12,10 +12,12 @@ outputs: {points_ply: false, scans: false}
 localizer:
   map: {build: {kind: elevation, source: aerial, cell_m: 0.25}}
   # beam_point: nearest (the paper's point): on seed 1 run_lowest left R at 0 here (docs/coag.md, "Global").
-  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO], beam_point: nearest}}
+  # overhang_run_is_nco, min_co_run_points: the stricter PCO and CO tests (docs/coag.md, "Undersides and grazing ground").
+  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO], beam_point: nearest,
+                                                                          overhang_run_is_nco: true, min_co_run_points: 2}}
   particles: 20000
   init: {global: {region: [-55, -35, -25, -15]}}
-  noise: {beam: {preset: coag}}
+  noise: {beam: {preset: coag, log_likelihood_scale: 0.1}}  # as the tracking runs; max_gain 10 = the paper's model
   anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 1000}
 expect:

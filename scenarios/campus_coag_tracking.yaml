@@ -17,7 +17,9 @@ pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 localizer:
   map: {build: {kind: elevation, source: aerial, cell_m: 0.25}}
-  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO]}}
+  # overhang_run_is_nco, min_co_run_points: the stricter PCO and CO tests (docs/coag.md, "Undersides and grazing ground").
+  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30},
+              coag: {classes: [CO, PCO], overhang_run_is_nco: true, min_co_run_points: 2}}
   particles: 1000
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
   noise: {beam: {preset: coag, log_likelihood_scale: 0.1}}  # tempering: docs/coag.md, "Closed-loop runs"

@@ -13,7 +13,9 @@ pan_tilt: {mode: localizer, tilt_deg: 0}
 outputs: {points_ply: false, scans: false}
 localizer:
   map: {build: {kind: mls, source: geometry, cell_m: 0.1}}
-  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30}, coag: {classes: [CO, PCO]}}
+  # overhang_run_is_nco, min_co_run_points: the stricter PCO and CO tests (docs/coag.md, "Undersides and grazing ground").
+  algorithm: {kind: coag, sweep: {from_deg: 0, to_deg: -45, rate_deg_s: 30},
+              coag: {classes: [CO, PCO], overhang_run_is_nco: true, min_co_run_points: 2}}
   particles: 500
   init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
   noise: {beam: {preset: coag}}

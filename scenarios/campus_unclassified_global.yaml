@@ -15,7 +15,7 @@ localizer:
   algorithm: {kind: passive, tilt_deg: 0}
   particles: 100000
   init: {global: {region: [-60, -40, 60, 40]}}
-  noise: {beam: {preset: coag, max_beams: 90}}
+  noise: {beam: {preset: coag, max_beams: 90, log_likelihood_scale: 0.1}}  # as campus_coag_global
   anneal: {min_gain: 0.1, max_gain: 10, ess_fraction: 0.3}
   kld: {min_particles: 2000}
 expect:

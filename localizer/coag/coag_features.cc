@@ -36,6 +36,8 @@ void CoagParams::ValidateOrThrow() const {
   bool any = false;
   for (bool u : use_class) any = any || u;
   if (!any) throw InputError("", 0, "coag.classes", "must name at least one of CO, PCO, NCO, UN");
+  if (!(min_co_run_points >= 1 && min_co_run_points <= 1000))
+    throw InputError("", 0, "coag.min_co_run_points", "must be in [1, 1000]");
 }
 
 LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateContext& context, double min_range_m) {
@@ -88,6 +90,7 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     CoagClass c = CoagClass::kUN;
     int run_low = -1;  // lowest point of the run of same-r points ending at np (lines 15-17 extend it)
     int run_n = 0;
+    bool run_overhang = false;  // the run began at a line 18-20 step
   };
   std::vector<State> state(num_partitions);
   // Algorithm 1 takes one sensing point per tilt and partition (lines 3-9); a scan with several beams in a
@@ -110,6 +113,7 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
       st.c = CoagClass::kUN;
       st.run_low = cand.point;
       st.run_n = 1;
+      st.run_overhang = false;
     } else if (r > st.r_np + eps) {  // lines 13-14
       st.c = CoagClass::kCO;
     } else if (std::abs(r - st.r_np) < eps) {  // lines 15-17
@@ -124,6 +128,7 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
       st.r_np = r;
       st.run_low = cand.point;
       st.run_n = 1;
+      st.run_overhang = true;
     }
   };
   const Eigen::Vector3d& o = sweep.polar_origin_level_m;
@@ -150,7 +155,10 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     f.point = st.np;
     f.beam_point = params.beam_point == CoagParams::BeamPoint::kRunLowest ? st.run_low : st.np;
     f.run_points = st.run_n;
+    f.overhang_run = st.run_overhang;
     f.cls = st.c;
+    if (params.overhang_run_is_nco && f.cls == CoagClass::kPCO && st.run_overhang) f.cls = CoagClass::kNCO;
+    if (f.cls == CoagClass::kCO && st.run_n < params.min_co_run_points) f.cls = CoagClass::kUN;
     f.partition = k;
     f.points_in_partition = st.n;
     const Eigen::Vector3d d = sweep.points[st.np].p_level_m - o;

@@ -52,6 +52,15 @@ struct CoagParams {
   // lower down the same surface it hits the column's face.
   enum class BeamPoint { kNearest, kRunLowest };
   BeamPoint beam_point = BeamPoint::kRunLowest;
+  // A stricter PCO test (ours, not the paper's; docs/coag.md, "Undersides and grazing ground"). A same-r run
+  // that began at a line 18-20 step (a nearer point above farther ones: the lower edge of an overhang, e.g. a
+  // tree canopy's rounded underside seen from beside it) is a surface hanging over free space, which an aerial
+  // map closes down to the ground; lines 15-17 would call it PCO like a wall. true: such a feature stays NCO.
+  bool overhang_run_is_nco = false;
+  // CO features whose nearest surface was hit by fewer than this many tilts (run_points) become UN: a surface
+  // seen by one tilt only is thinner than one tilt step at its range (a grazing hit on rising ground, a curb,
+  // a rail), which a DSM's vertical noise or resolution misses. 1: the paper (every CO kept).
+  int min_co_run_points = 1;
   void ValidateOrThrow() const;  // InputError
 };
 
@@ -81,6 +90,7 @@ struct CoagFeature {
   int point = 0;       // index into LevelSweep::points of the nearest point
   int beam_point = 0;  // the point the feature's beam goes to (CoagParams::beam_point)
   int run_points = 1;  // points of the same-surface run ending at the nearest point (1: the nearest alone)
+  bool overhang_run = false;  // that run began at a line 18-20 step (a nearer point above farther ones)
   CoagClass cls = CoagClass::kUN;
   int partition = 0;
   int points_in_partition = 0;  // n of Algorithm 1: scans that put a point into the partition

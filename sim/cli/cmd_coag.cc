@@ -30,6 +30,8 @@ struct CoagCommonOptions {
   double epsilon_m = CoagParams{}.epsilon_m;
   double partition_deg = 2.0;
   std::string beam_point = "run_lowest";  // run_lowest | nearest (CoagParams::beam_point)
+  bool overhang_run_is_nco = CoagParams{}.overhang_run_is_nco;
+  int min_co_run_points = CoagParams{}.min_co_run_points;
   uint64_t seed = 1;
   int threads = 0;
   bool json = false;
@@ -71,6 +73,10 @@ void AddCommonOptions(CLI::App* cmd, CoagCommonOptions& o) {
   cmd->add_option("--beam-point", o.beam_point, "point a feature's beam goes to: run_lowest (of its same-r run) or nearest")
       ->check(CLI::IsMember({"run_lowest", "nearest"}))
       ->capture_default_str();
+  cmd->add_option("--overhang-run-nco", o.overhang_run_is_nco, "a same-r run that began under an overhang stays NCO (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--min-co-run", o.min_co_run_points, "CO needs its nearest surface hit by this many tilts")
+      ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of the poses and the laser noise")->capture_default_str();
   cmd->add_option("--threads", o.threads, "threads (0: all)")->capture_default_str();
   cmd->add_flag("--json", o.json, "machine-readable output");
@@ -84,6 +90,8 @@ sim::CoagTableParams SweepParams(const CoagCommonOptions& o) {
   p.coag.epsilon_m = o.epsilon_m;
   p.coag.partition_rad = DegToRad(o.partition_deg);
   p.coag.beam_point = o.beam_point == "nearest" ? CoagParams::BeamPoint::kNearest : CoagParams::BeamPoint::kRunLowest;
+  p.coag.overhang_run_is_nco = o.overhang_run_is_nco;
+  p.coag.min_co_run_points = o.min_co_run_points;
   p.seed = o.seed;
   p.threads = o.threads;
   return p;
@@ -177,7 +185,8 @@ void CoagTable(const CoagTableOptions& o) {
                         {"seed", params.seed},
                         {"sweep", {{"tilt_from_deg", o.tilt_from_deg}, {"tilt_to_deg", o.tilt_to_deg},
                                    {"tilt_step_deg", o.tilt_step_deg}, {"max_range_m", params.max_range_m}}},
-                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}, {"beam_point", o.beam_point}}},
+                        {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}, {"beam_point", o.beam_point},
+                                  {"overhang_run_is_nco", o.overhang_run_is_nco}, {"min_co_run_points", o.min_co_run_points}}},
                         {"sweep_points", r.sweep_points},
                         {"table", {{"co_pco", StatsJson(r.co_pco, params.histogram_bin_m)},
                                    {"all", StatsJson(r.all, params.histogram_bin_m)},

@@ -77,7 +77,8 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
   r.Finish();
 }
 
-// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN], beam_point}.
+// algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN], beam_point,
+//                  overhang_run_is_nco, min_co_run_points}.
 void ParseCoag(const YamlReader& r, CoagParams& c) {
   c.partition_rad = DegToRad(r.GetInRange("partition_deg", 0.1, 180.0, RadToDeg(c.partition_rad)));
   c.epsilon_m = r.GetPositive("epsilon_m", c.epsilon_m);
@@ -85,6 +86,8 @@ void ParseCoag(const YamlReader& r, CoagParams& c) {
   c.beam_point = r.GetEnum("beam_point", {"run_lowest", "nearest"}, "run_lowest") == "nearest"
                      ? CoagParams::BeamPoint::kNearest
                      : CoagParams::BeamPoint::kRunLowest;
+  c.overhang_run_is_nco = r.Get<bool>("overhang_run_is_nco", c.overhang_run_is_nco);
+  c.min_co_run_points = r.GetIntInRange("min_co_run_points", 1, 1000, c.min_co_run_points);
   if (r.Has("classes")) {
     const YamlReader list = r.Child("classes");
     if (!list.IsSequence()) r.Fail("classes", "expected a list such as [CO, PCO]");

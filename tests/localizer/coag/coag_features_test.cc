@@ -191,6 +191,47 @@ TEST(CoagFeatures, TheBeamGoesToTheLowestPointOfTheNearestSurface) {
   EXPECT_EQ(nco[0].beam_point, nco[0].point);
 }
 
+TEST(CoagFeatures, ASurfaceHangingOverFreeSpaceStaysNcoWithTheStricterPcoTest) {
+  // A tree crown's side seen from beside it: a face at 5 m from 3 m to 8 m high with nothing under it, a tall
+  // building at 20 m beyond. The low tilts pass under the crown to the building; the first tilt that meets the
+  // crown is a line 18-20 step (NCO); the tilts above it stay at r = 5 m, so lines 15-17 make it PCO like a
+  // wall. An aerial map closes the crown down to the ground at its widest extent, not at this face.
+  SweepSpec s;
+  s.boxes = {{{5, -10, 3.0}, {9, 10, 8.0}}, {{20, -30, -1}, {25, 30, 40}}};
+  CoagParams paper;
+  const CoagFeature as_paper = OnlyFeature(s, paper);
+  EXPECT_EQ(as_paper.cls, CoagClass::kPCO);
+  EXPECT_TRUE(as_paper.overhang_run);
+  EXPECT_NEAR(as_paper.r_m, 5.0, 0.05);
+  CoagParams strict;
+  strict.overhang_run_is_nco = true;
+  EXPECT_EQ(OnlyFeature(s, strict).cls, CoagClass::kNCO);
+  // A wall standing on the ground is still PCO, and the low wall before a building still CO.
+  const CoagFeature wall = OnlyFeature(PcoScene(), strict);
+  EXPECT_EQ(wall.cls, CoagClass::kPCO);
+  EXPECT_FALSE(wall.overhang_run);
+  EXPECT_EQ(OnlyFeature(CoScene(), strict).cls, CoagClass::kCO);
+}
+
+TEST(CoagFeatures, ACoSurfaceSeenByOneTiltOnlyIsUnWithMinCoRunPoints) {
+  // Ground rising ahead (a grazing hit of the level beam at ~10 m), a building at 20 m: the ground point is the
+  // nearest and every tilt above it is farther, so the paper calls it CO with a run of one point.
+  SweepSpec s;
+  for (int k = 0; k < 20; ++k) s.boxes.push_back({{8.0 + 0.5 * k, -10, -1}, {20, 10, -0.1 + 0.06 * k}});
+  s.boxes.push_back({{20, -30, -1}, {25, 30, 40}});
+  CoagParams paper;
+  const CoagFeature ground = OnlyFeature(s, paper);
+  EXPECT_EQ(ground.cls, CoagClass::kCO);
+  EXPECT_EQ(ground.run_points, 1);
+  CoagParams strict;
+  strict.min_co_run_points = 2;
+  EXPECT_EQ(OnlyFeature(s, strict).cls, CoagClass::kUN);
+  // The 1.2 m wall at 5 m is hit by 9 tilts: still CO.
+  const CoagFeature low_wall = OnlyFeature(CoScene(), strict);
+  EXPECT_EQ(low_wall.cls, CoagClass::kCO);
+  EXPECT_GE(low_wall.run_points, 2);
+}
+
 TEST(CoagParams, BadValuesThrow) {
   CoagParams p;
   p.epsilon_m = 0.0;
@@ -200,6 +241,9 @@ TEST(CoagParams, BadValuesThrow) {
   EXPECT_THROW(p.ValidateOrThrow(), InputError);
   p = CoagParams{};
   p.use_class = {false, false, false, false};
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.min_co_run_points = 0;
   EXPECT_THROW(p.ValidateOrThrow(), InputError);
 }
 

@@ -151,7 +151,21 @@ TEST(LocalizerConfigTest, CoagAlgorithmUpdatesPerHalfSweepWithItsClasses) {
   EXPECT_EQ(ParseError("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
                        "algorithm: {kind: coag, sweep: {}, coag: {beam_point: top}}\n")
                 .key(),
-            "algorithm.coag.beam_point");
+            "algorithm.coag.beam_point");  const LocalizerConfig strict = Parse("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                                       "algorithm: {kind: coag, sweep: {}, coag: {overhang_run_is_nco: true, "
+                                       "min_co_run_points: 2}}\n");
+  EXPECT_TRUE(strict.coag.overhang_run_is_nco);
+  EXPECT_EQ(strict.coag.min_co_run_points, 2);
+  EXPECT_FALSE(c.coag.overhang_run_is_nco);
+  EXPECT_EQ(c.coag.min_co_run_points, 1);
+  EXPECT_EQ(ParseError("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                       "algorithm: {kind: coag, sweep: {}, coag: {min_co_run_points: 0}}\n")
+                .key(),
+            "algorithm.coag.min_co_run_points");
+  EXPECT_EQ(ParseError("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                       "algorithm: {kind: coag, sweep: {}, coag: {overhang_run_is_nco: maybe}}\n")
+                .key(),
+            "algorithm.coag.overhang_run_is_nco");
 }
 
 TEST(LocalizerConfigTest, AerialMapWidensTheDrivableTestByItsNoise) {
