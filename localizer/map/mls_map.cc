@@ -119,11 +119,20 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
   offsets_ = std::move(tiled_offsets);
   patches_ = std::move(tiled_patches);
   cast_cells_.resize(slots);
+  std::size_t multi_patches = 0;
+  for (std::size_t k = 0; k < slots; ++k) {
+    const uint32_t count = offsets_[k + 1] - offsets_[k];
+    if (count > 1) multi_patches += count;
+  }
+  cast_patches_.reserve(multi_patches);
   for (std::size_t k = 0; k < slots; ++k) {
     const uint32_t count = offsets_[k + 1] - offsets_[k];
     if (count == 0) cast_cells_[k] = {-std::numeric_limits<float>::infinity(), 0.0f};
     else if (count == 1) cast_cells_[k] = {patches_[offsets_[k]].z_m, patches_[offsets_[k]].depth_m};
-    else cast_cells_[k] = MultiPatchCell(offsets_[k], count);
+    else {
+      cast_cells_[k] = MultiPatchCell(static_cast<uint32_t>(cast_patches_.size()), count);
+      for (uint32_t p = offsets_[k]; p < offsets_[k + 1]; ++p) cast_patches_.push_back({patches_[p].z_m, patches_[p].depth_m});
+    }
   }
 }
 
@@ -168,7 +177,7 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
                                         double(pyramid_.global_min_bottom_m) - internal::kSkipSlackM,
                                         double(pyramid_.global_max_top_m) + internal::kSkipSlackM);
   if (!ray) return -1.0;
-  const MlsPatch* patches = patches_.data();
+  const internal::CastPatch* patches = cast_patches_.data();
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
   const CastCell* cast_cells = cast_cells_.data();
@@ -198,7 +207,19 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
     return best < std::numeric_limits<double>::infinity() ? best : -1.0;
   };
   if (walk == Walk::kClearance) return internal::WalkGridWithClearance(grid_, pyramid_, clearance_, *ray, cell_hit);
-  return internal::WalkGrid(grid_, pyramid_, *ray, walk == Walk::kPyramid, cell_hit);
+  // Reaching a level-1 block, start loading its cell records (its 4 x 4 tile: two cache lines) together with
+  // the block itself: a descent then finds them on the way (the records' cache misses were a fifth of the walk's
+  // samples, docs/benchmarks.md). The tile is the block when the pyramid's factor is kTile.
+  const bool tile_blocks = pyramid_.factor == kTile;
+  const std::size_t tiles_x = tiles_x_;
+  auto prefetch = [cast_cells, tile_blocks, tiles_x](int level, int i, int j) __attribute__((always_inline)) {
+    if (level != 1 || !tile_blocks) return;
+    const CastCell* tile = cast_cells + (static_cast<std::size_t>(j) * tiles_x + static_cast<std::size_t>(i)) *
+                                            (kTile * kTile);
+    __builtin_prefetch(tile);
+    __builtin_prefetch(tile + 8);
+  };
+  return internal::WalkGrid(grid_, pyramid_, *ray, walk == Walk::kPyramid, cell_hit, prefetch);
 }
 
 std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
@@ -217,7 +238,7 @@ internal::PacketCastMap MlsMap::PacketView() const {
   view.pyramid = &pyramid_;
   static_assert(sizeof(CastCell) == sizeof(uint64_t));
   view.cast_cells = reinterpret_cast<const uint64_t*>(cast_cells_.data());
-  view.patches = patches_.data();
+  view.patches = cast_patches_.data();
   view.tiles_x = tiles_x_;
   view.count_mask = kCountMask;
   return view;
@@ -286,7 +307,8 @@ std::size_t MlsMap::MultiLevelCells() const {
 
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
-         cast_cells_.capacity() * sizeof(CastCell) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
+         cast_cells_.capacity() * sizeof(CastCell) + cast_patches_.capacity() * sizeof(internal::CastPatch) +
+         pyramid_.MemoryBytes() + clearance_.MemoryBytes();
 }
 
 }  // namespace simloc

@@ -124,13 +124,18 @@ class MlsMap final : public Map {
   std::vector<MlsPatch, internal::HugePageAllocator<MlsPatch>> patches_;  // in slot order
   // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
   // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
-  // count and top the bits of the index of the first patch (so the walk reads no offsets).
+  // count and top the bits of the index of the first patch in cast_patches_ (so the walk reads no offsets).
   struct CastCell {
     float top_m, depth_m;
   };
   static constexpr uint32_t kCountMask = (1u << 22) - 1;  // the payload bits of a quiet float NaN
   static CastCell MultiPatchCell(uint32_t first_patch, uint32_t count);
   std::vector<CastCell, internal::HugePageAllocator<CastCell>> cast_cells_;
+  // Top and depth of the patches of multi-patch cells only, in slot order: the walk's second load for such a
+  // cell. Packed apart from the single-patch cells' patches (which the walk never reads: their record holds
+  // them), the multi-level cells a ray crosses lie in a few cache lines (a third of the campus walk's samples
+  // were these two loads missing the cache, docs/benchmarks.md).
+  std::vector<internal::CastPatch, internal::HugePageAllocator<internal::CastPatch>> cast_patches_;
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
   internal::PacketCastMap PacketView() const;

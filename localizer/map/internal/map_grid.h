@@ -253,20 +253,28 @@ template <typename CellHit>
   }
 }
 
+// The walk's memory hint: prefetch(level, i, j) is called as the walk reaches block (i, j) of pyramid level
+// `level` (>= 1), before it reads the block, so that a map can start loading what a descent there would read
+// next (MLS: the block's cell records) while the block itself is loaded. It must not change any result.
+struct NoPrefetch {
+  void operator()(int, int, int) const {}
+};
+
 // Walks the blocks of pyramid level `level` (>= 1) between parameters [ta, tb], restricted to the index box
 // [i_lo, i_hi] x [j_lo, j_hi] of that level, descending into the blocks whose height range the ray segment can
 // touch. Returns the first hit range (>= 0) or a negative value.
-template <typename CellHit>
+template <typename CellHit, typename Prefetch>
 double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, int level, int i_lo,
-                         int i_hi, int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit);
+                         int i_hi, int j_lo, int j_hi, double ta, double tb, const CellHit& cell_hit,
+                         const Prefetch& prefetch);
 
 // kLevel > 0 fixes the level at compile time, so that the levels of the usual shallow pyramids inline into one
 // function and keep the walk state in registers (a call would spill it: x86-64 saves no floating-point
 // registers across calls); kLevel == 0 takes the level at run time.
-template <int kLevel, typename CellHit>
+template <int kLevel, typename CellHit, typename Prefetch = NoPrefetch>
 [[gnu::always_inline]] inline double WalkBlocks(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
                                                 int runtime_level, int i_lo, int i_hi, int j_lo, int j_hi, double ta,
-                                                double tb, const CellHit& cell_hit) {
+                                                double tb, const CellHit& cell_hit, const Prefetch& prefetch = {}) {
   const int level = kLevel > 0 ? kLevel : runtime_level;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const ZRangePyramid::Level& blocks = pyramid.levels[level - 1];
@@ -289,6 +297,7 @@ template <int kLevel, typename CellHit>
 #ifdef SIMLOC_MAP_STATS
     ++g_walk_steps[level];
 #endif
+    prefetch(level, i, j);
     const double t_exit = std::min(tx, ty);
     const double t_end = std::min(t_exit, tb);
     const ZRangePyramid::Block& block = *block_ptr;
@@ -302,9 +311,11 @@ template <int kLevel, typename CellHit>
       double t;
       if constexpr (kLevel == 1) t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
       else if constexpr (kLevel > 1)
-        t = WalkBlocks<kLevel - 1>(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+        t = WalkBlocks<kLevel - 1>(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit,
+                                   prefetch);
       else if (level > 1)
-        t = WalkBlocksRuntime(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
+        t = WalkBlocksRuntime(grid, pyramid, r, level - 1, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit,
+                              prefetch);
       else
         t = WalkCells(grid, r, ci_lo, ci_hi, cj_lo, cj_hi, t_cur, t_end, cell_hit);
       if (t >= 0.0) return t;
@@ -327,35 +338,36 @@ template <int kLevel, typename CellHit>
   }
 }
 
-template <typename CellHit>
+template <typename CellHit, typename Prefetch>
 [[gnu::noinline]] double WalkBlocksRuntime(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
                                            int level, int i_lo, int i_hi, int j_lo, int j_hi, double ta, double tb,
-                                           const CellHit& cell_hit) {
-  return WalkBlocks<0>(grid, pyramid, r, level, i_lo, i_hi, j_lo, j_hi, ta, tb, cell_hit);
+                                           const CellHit& cell_hit, const Prefetch& prefetch) {
+  return WalkBlocks<0>(grid, pyramid, r, level, i_lo, i_hi, j_lo, j_hi, ta, tb, cell_hit, prefetch);
 }
 
 // Walks the cells the ray touches between parameters [ta, tb] (the cell holding the ray at ta up to the one it
 // leaves at or after tb), from the top pyramid level (use_pyramid) or cell by cell.
-template <typename CellHit>
+template <typename CellHit, typename Prefetch = NoPrefetch>
 [[gnu::always_inline]] inline double WalkSegment(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r,
-                                                 bool use_pyramid, double ta, double tb, const CellHit& cell_hit) {
+                                                 bool use_pyramid, double ta, double tb, const CellHit& cell_hit,
+                                                 const Prefetch& prefetch = {}) {
   const int level = use_pyramid ? static_cast<int>(pyramid.levels.size()) : 0;
   const int cols = level > 0 ? pyramid.levels[level - 1].cols : grid.cols;
   const int rows = level > 0 ? pyramid.levels[level - 1].rows : grid.rows;
   switch (level) {
     case 0: return WalkCells(grid, r, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
-    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
-    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
-    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
-    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit);
+    case 1: return WalkBlocks<1>(grid, pyramid, r, 1, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit, prefetch);
+    case 2: return WalkBlocks<2>(grid, pyramid, r, 2, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit, prefetch);
+    case 3: return WalkBlocks<3>(grid, pyramid, r, 3, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit, prefetch);
+    default: return WalkBlocksRuntime(grid, pyramid, r, level, 0, cols - 1, 0, rows - 1, ta, tb, cell_hit, prefetch);
   }
 }
 
 // Casts through the whole grid, from the top pyramid level (use_pyramid) or cell by cell.
-template <typename CellHit>
+template <typename CellHit, typename Prefetch = NoPrefetch>
 double WalkGrid(const MapGrid& grid, const ZRangePyramid& pyramid, const GridRay& r, bool use_pyramid,
-                const CellHit& cell_hit) {
-  return WalkSegment(grid, pyramid, r, use_pyramid, r.t_lo, r.t_hi, cell_hit);
+                const CellHit& cell_hit, const Prefetch& prefetch = {}) {
+  return WalkSegment(grid, pyramid, r, use_pyramid, r.t_lo, r.t_hi, cell_hit, prefetch);
 }
 
 // The parameter interval [t_in, t_out] of the ray inside the box [x_lo, x_hi] x [y_lo, y_hi] x [z_lo, z_hi]

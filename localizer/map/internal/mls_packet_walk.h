@@ -32,12 +32,18 @@ namespace simloc::internal {
   return std::min(t, t1);
 }
 
+// A patch as the walks read it: top and depth (no variance). MlsMap keeps only the patches of multi-patch cells
+// in this form, packed in slot order, so that a fan's multi-level cells share cache lines.
+struct CastPatch {
+  float z_m, depth_m;
+};
+
 // What the packet walk reads of an MlsMap (see mls_map.h for the cell records and the tiled slots).
 struct PacketCastMap {
   const MapGrid* grid = nullptr;
   const ZRangePyramid* pyramid = nullptr;
   const uint64_t* cast_cells = nullptr;  // per slot: float top (low 32 bits), float depth (high), NaN depth = multi
-  const MlsPatch* patches = nullptr;     // in slot order
+  const CastPatch* patches = nullptr;    // the multi-patch cells' patches, in slot order
   std::size_t tiles_x = 0;               // 4 x 4 tiles per row of the slot order
   uint32_t count_mask = 0;               // the patch count in a multi-patch record's depth bits
 };

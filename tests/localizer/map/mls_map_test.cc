@@ -381,6 +381,49 @@ TEST(MlsMapTest, RejectsACellWithMorePatchesThanTheCastRecordHolds) {
 
 // Many patches in one cell, behind cells of one and two patches: the cast record's first patch and count
 // select this cell's patches (not a neighbour's), and the ray finds the first one it enters.
+// The walk reads a multi-patch cell's patches from a packed array of the multi-patch cells only (the record holds
+// the index): cells of one, two and three patches interleaved over 4 x 4 tiles, each multi-patch cell with its own
+// shelf height, so a record pointing at a neighbour's patches (or the single cells' ones) gives another range.
+TEST(MlsMapTest, MultiPatchCellsAmongSingleOnesReadTheirOwnPatches) {
+  const MapGrid grid{0.1, 0, 0, 12, 9};
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.cols; ++i) {
+      auto& cell = cells[grid.Index(i, j)];
+      const int kind = (i * 7 + j * 3) % 4;
+      if (kind == 0) continue;  // empty
+      cell.push_back({-1.0f, 0.0f, 0.0f});
+      // Multi-patch cells: a shelf [h - 0.01, h] with h unique per cell, and for kind 3 a roof above it.
+      if (kind >= 2) cell.push_back({1.0f + 0.01f * static_cast<float>(grid.Index(i, j)), 0.01f, 0.0f});
+      if (kind == 3) cell.push_back({20.0f, 1.0f, 0.0f});
+    }
+  for (const int levels : {0, 3}) {
+    MlsMapParams params;
+    params.pyramid_levels = levels;
+    for (const bool packet : {false, true}) {
+      params.packet_walk = packet;
+      const MlsMap map = MlsMap::FromCells(grid, params, cells);
+      std::vector<Ray> rays;
+      std::vector<double> expected;
+      for (int j = 0; j < grid.rows; ++j)
+        for (int i = 0; i < grid.cols; ++i) {
+          const auto& cell = cells[grid.Index(i, j)];
+          const double x = (i + 0.5) * grid.cell_m, y = (j + 0.5) * grid.cell_m;
+          // Straight down from 10 m, under the roof: the shelf's top where there is one, else the ground at -1 m.
+          const double z0 = 10.0;
+          const double want = cell.empty() ? -1.0 : z0 - double(cell.size() >= 2 ? cell[1].z_m : cell[0].z_m);
+          rays.push_back({Eigen::Vector3f(float(x), float(y), float(z0)), Eigen::Vector3f(0, 0, -1)});
+          expected.push_back(want);
+          ASSERT_EQ(map.Cast({x, y, z0}, {0, 0, -1}, 30.0).value_or(-1.0), want) << i << " " << j;
+        }
+      std::vector<float> out(rays.size());
+      map.CastBatch(rays, 30.0, out, 2);
+      for (std::size_t k = 0; k < rays.size(); ++k)
+        EXPECT_NEAR(out[k], expected[k], 1e-5) << "levels " << levels << " packet " << packet << " ray " << k;
+    }
+  }
+}
+
 TEST(MlsMapTest, ManyPatchCellIsCastThroughItsOwnPatches) {
   const MapGrid grid{0.1, 0, 0, 3, 1};
   std::vector<std::vector<MlsPatch>> cells(3);
