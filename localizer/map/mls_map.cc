@@ -125,7 +125,9 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     if (count > 1) multi_patches += count;
   }
   cast_patches_.reserve(multi_patches);
+  tile_first_cast_patch_.assign(slots / (kTile * kTile) + 1, 0);
   for (std::size_t k = 0; k < slots; ++k) {
+    if (k % (kTile * kTile) == 0) tile_first_cast_patch_[k / (kTile * kTile)] = static_cast<uint32_t>(cast_patches_.size());
     const uint32_t count = offsets_[k + 1] - offsets_[k];
     if (count == 0) cast_cells_[k] = {-std::numeric_limits<float>::infinity(), 0.0f};
     else if (count == 1) cast_cells_[k] = {patches_[offsets_[k]].z_m, patches_[offsets_[k]].depth_m};
@@ -134,6 +136,7 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
       for (uint32_t p = offsets_[k]; p < offsets_[k + 1]; ++p) cast_patches_.push_back({patches_[p].z_m, patches_[p].depth_m});
     }
   }
+  tile_first_cast_patch_.back() = static_cast<uint32_t>(cast_patches_.size());
 }
 
 std::vector<uint32_t> MlsMap::cell_offsets() const {
@@ -212,12 +215,17 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   // samples, docs/benchmarks.md). The tile is the block when the pyramid's factor is kTile.
   const bool tile_blocks = pyramid_.factor == kTile;
   const std::size_t tiles_x = tiles_x_;
-  auto prefetch = [cast_cells, tile_blocks, tiles_x](int level, int i, int j) __attribute__((always_inline)) {
+  // And the first cache line of the tile's multi-patch cells' patches, if it has any.
+  const uint32_t* tile_first = tile_first_cast_patch_.data();
+  auto prefetch = [cast_cells, patches, tile_first, tile_blocks, tiles_x](int level, int i, int j)
+                      __attribute__((always_inline)) {
     if (level != 1 || !tile_blocks) return;
-    const CastCell* tile = cast_cells + (static_cast<std::size_t>(j) * tiles_x + static_cast<std::size_t>(i)) *
-                                            (kTile * kTile);
+    const std::size_t t = static_cast<std::size_t>(j) * tiles_x + static_cast<std::size_t>(i);
+    const CastCell* tile = cast_cells + t * (kTile * kTile);
     __builtin_prefetch(tile);
     __builtin_prefetch(tile + 8);
+    const uint32_t first = tile_first[t];
+    if (tile_first[t + 1] != first) __builtin_prefetch(patches + first);
   };
   return internal::WalkGrid(grid_, pyramid_, *ray, walk == Walk::kPyramid, cell_hit, prefetch);
 }
@@ -308,7 +316,7 @@ std::size_t MlsMap::MultiLevelCells() const {
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
          cast_cells_.capacity() * sizeof(CastCell) + cast_patches_.capacity() * sizeof(internal::CastPatch) +
-         pyramid_.MemoryBytes() + clearance_.MemoryBytes();
+         tile_first_cast_patch_.capacity() * sizeof(uint32_t) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
 }
 
 }  // namespace simloc

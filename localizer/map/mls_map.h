@@ -136,6 +136,9 @@ class MlsMap final : public Map {
   // them), the multi-level cells a ray crosses lie in a few cache lines (a third of the campus walk's samples
   // were these two loads missing the cache, docs/benchmarks.md).
   std::vector<internal::CastPatch, internal::HugePageAllocator<internal::CastPatch>> cast_patches_;
+  // Per 4 x 4 tile, the index in cast_patches_ of its first multi-patch cell's patches (tiles + 1 entries), so
+  // that the walk can prefetch a tile's patches with its cell records.
+  std::vector<uint32_t> tile_first_cast_patch_;
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
   internal::PacketCastMap PacketView() const;
