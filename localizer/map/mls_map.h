@@ -43,9 +43,10 @@ struct MlsMapParams {
   double clearance_slab_m = 0.25;
   // CastBatch walks eight rays at once in SIMD lanes (internal/mls_packet_walk.h) where the CPU has AVX-512;
   // same ranges bit for bit as the scalar walk, which is used otherwise (and when this is false). Off by default:
-  // x1.2-1.3 rays per CPU second on `bench raycast`'s fans, but the MCL tracking update (`bench mcl`) measured
-  // 1.4-1.6 x slower with it, cause not found (docs/benchmarks.md, "Issue 15, helper C (session 7)"). Not stored
-  // in map files.
+  // x1.2-1.3 rays per CPU second on `bench raycast`'s fans against the scalar walk of session 7, x1.00 against
+  // the scalar walk with its cell-record prefetch (session 8), and the MCL tracking update (`bench mcl`: coherent,
+  // cached rays, nothing to overlap) measured 1.4-1.6 x slower with it (docs/benchmarks.md, "Issue 15, helper C
+  // (session 7)" and "(session 8)"). Not stored in map files.
   bool packet_walk = false;
 };
 
