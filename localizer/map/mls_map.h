@@ -43,9 +43,10 @@ struct MlsMapParams {
   double clearance_slab_m = 0.25;
   // CastBatch walks eight rays at once in SIMD lanes (internal/mls_packet_walk.h) where the CPU has AVX-512;
   // same ranges bit for bit as the scalar walk, which is used otherwise (and when this is false). Off by default:
-  // x1.2-1.3 rays per CPU second on `bench raycast`'s fans, but the MCL tracking update (`bench mcl`) measured
-  // 1.4-1.6 x slower with it, cause not found (docs/benchmarks.md, "Issue 15, helper C (session 7)"). Not stored
-  // in map files.
+  // x1.2-1.3 rays per CPU second on `bench raycast`'s fans against the scalar walk of session 7, x1.00 against
+  // the scalar walk with its cell-record prefetch (session 8), and the MCL tracking update (`bench mcl`: coherent,
+  // cached rays, nothing to overlap) measured 1.4-1.6 x slower with it (docs/benchmarks.md, "Issue 15, helper C
+  // (session 7)" and "(session 8)"). Not stored in map files.
   bool packet_walk = false;
 };
 
@@ -124,13 +125,21 @@ class MlsMap final : public Map {
   std::vector<MlsPatch, internal::HugePageAllocator<MlsPatch>> patches_;  // in slot order
   // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
   // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
-  // count and top the bits of the index of the first patch (so the walk reads no offsets).
+  // count and top the bits of the index of the first patch in cast_patches_ (so the walk reads no offsets).
   struct CastCell {
     float top_m, depth_m;
   };
   static constexpr uint32_t kCountMask = (1u << 22) - 1;  // the payload bits of a quiet float NaN
   static CastCell MultiPatchCell(uint32_t first_patch, uint32_t count);
   std::vector<CastCell, internal::HugePageAllocator<CastCell>> cast_cells_;
+  // Top and depth of the patches of multi-patch cells only, in slot order: the walk's second load for such a
+  // cell. Packed apart from the single-patch cells' patches (which the walk never reads: their record holds
+  // them), the multi-level cells a ray crosses lie in a few cache lines (a third of the campus walk's samples
+  // were these two loads missing the cache, docs/benchmarks.md).
+  std::vector<internal::CastPatch, internal::HugePageAllocator<internal::CastPatch>> cast_patches_;
+  // Per 4 x 4 tile, the index in cast_patches_ of its first multi-patch cell's patches (tiles + 1 entries), so
+  // that the walk can prefetch a tile's patches with its cell records.
+  std::vector<uint32_t> tile_first_cast_patch_;
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
   internal::PacketCastMap PacketView() const;
