@@ -1,7 +1,9 @@
 // COAG sweep assembly and Algorithm 1 (see coag_features.h).
 #include "localizer/coag/coag_features.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "localizer/common/input_error.h"
@@ -46,7 +48,16 @@ LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateCont
   LevelSweep sweep;
   const Eigen::Matrix3d R_level_base_now = RollPitch(context.attitude_valid, context.roll_rad, context.pitch_rad);
   sweep.T_level_base.linear() = R_level_base_now;
-  for (std::size_t s = 0; s < scans.size(); ++s) {
+  // Algorithm 1 walks the tilts from level upwards ("for theta_tilt = 0 to theta_tilt,min"), whichever way
+  // the unit moved: a continuous sweep alternates up and down, and a downward half-sweep taken in time order
+  // would turn every comparison of lines 13-20 around (a low wall before a building would end PCO or NCO,
+  // a deck's underside CO). So the scans go in order of their boresight's elevation in the base frame (the
+  // tilt; the planar odometry motion does not change it), lowest first; equal tilts keep their time order.
+  std::vector<std::size_t> order(scans.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto elevation = [&](std::size_t s) { return scans[s].T_base_laser.linear()(2, 0); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return elevation(a) < elevation(b); });
+  for (const std::size_t s : order) {
     const LaserScan& scan = scans[s];
     // The scan's level frame is the update's moved by the planar odometry; its base is tilted in it by the
     // IMU attitude at the scan. Without a context the scan was taken at the update.
@@ -75,7 +86,7 @@ LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateCont
       p.beam = static_cast<int>(b);
       sweep.points.push_back(p);
     }
-    sweep.polar_origin_level_m = origin;
+    if (s + 1 == scans.size()) sweep.polar_origin_level_m = origin;  // the last scan in time
   }
   return sweep;
 }

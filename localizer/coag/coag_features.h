@@ -11,8 +11,10 @@
 // - The class is the one the last matching comparison set (the paper's loop overwrites C_np each time).
 // - Algorithm 1 takes one point per tilt and partition (its lines 3-9); where one scan puts several beams into
 //   a partition (1 deg beams, 2 deg partitions, and the beams' azimuth drifts with tilt under roll), the
-//   scan's nearest of them (smallest r) is that point. Scans are taken in sweep order. No-return beams and
-//   readings under min_range_m are not sensing points.
+//   scan's nearest of them (smallest r) is that point. Scans are taken in tilt order from the lowest
+//   elevation up, as the paper's loop runs from 0 deg to -45 deg (up), also for the downward half of a
+//   continuous sweep, which arrives in the opposite time order. No-return beams and readings under
+//   min_range_m are not sensing points.
 #pragma once
 
 #include <Eigen/Core>
@@ -75,10 +77,11 @@ struct SweepPoint {
 };
 
 struct LevelSweep {
-  std::vector<SweepPoint> points;  // sweep order
+  std::vector<SweepPoint> points;  // tilt order: by each scan's elevation in the base frame, lowest first
   // Base frame at the update in L: pure roll/pitch rotation (identity when the attitude is not known).
   Eigen::Isometry3d T_level_base = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d polar_origin_level_m = Eigen::Vector3d::Zero();  // origin of (r, phi, z): the last laser origin
+  // Origin of (r, phi, z): the laser origin of the last scan in time (the one nearest the update).
+  Eigen::Vector3d polar_origin_level_m = Eigen::Vector3d::Zero();
 };
 
 // The sensing points of `scans` (one update's, T_base_laser already moved into the update's base frame) in L.

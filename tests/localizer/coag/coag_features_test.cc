@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "localizer/common/input_error.h"
 #include "tests/localizer/test_support/coag_sweep_scene.h"
 
@@ -99,6 +101,33 @@ TEST_P(Fig8Cases, SingleReturnIsUN) {
   const CoagFeature f = OnlyFeature(With(UnScene()));
   EXPECT_EQ(f.cls, CoagClass::kUN);
   EXPECT_EQ(f.points_in_partition, 1);
+}
+
+// A continuous sweep alternates: every other half-sweep runs from 45 deg up down to level, so its scans arrive
+// in the opposite time order. Algorithm 1 walks the tilts from level upwards either way (the paper's loop
+// "for theta_tilt = 0 to theta_tilt,min"), so the downward half gives the same classes as the upward one.
+SweepSpec Downward(SweepSpec s) {
+  std::swap(s.tilt_from_deg, s.tilt_to_deg);
+  return s;
+}
+
+TEST_P(Fig8Cases, ADownwardHalfSweepClassifiesLikeTheUpwardOne) {
+  const CoagFeature co = AheadFeature(With(Downward(CoScene())));
+  EXPECT_EQ(co.cls, CoagClass::kCO);  // in time order: the building first, then the nearer wall: PCO/NCO
+  EXPECT_NEAR(co.r_m, 5.0, 0.05);
+  const CoagFeature pco = AheadFeature(With(Downward(PcoScene())));
+  EXPECT_EQ(pco.cls, CoagClass::kPCO);
+  EXPECT_GT(pco.z_m, 4.0);  // the nearest point is the top of the surface, as in the upward sweep
+  const CoagFeature nco = AheadFeature(With(Downward(NcoScene())));
+  EXPECT_EQ(nco.cls, CoagClass::kNCO);  // in time order: the deck's underside recedes downwards: CO
+  EXPECT_NEAR(nco.z_m, 4.5, 0.1);
+  // The stricter tests see the same runs: the low wall stays CO (its run began at the first point, not
+  // under an overhang) and the deck stays NCO.
+  CoagParams strict;
+  strict.overhang_run_is_nco = true;
+  strict.min_co_run_points = 2;
+  EXPECT_EQ(AheadFeature(With(Downward(CoScene())), strict).cls, CoagClass::kCO);
+  EXPECT_EQ(AheadFeature(With(Downward(NcoScene())), strict).cls, CoagClass::kNCO);
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelAndTilted, Fig8Cases,
