@@ -1,0 +1,20 @@
+# Exact-MLS control of campus_unclassified_tracking (docs/coag.md, Fig. 16, item 4 of issue 11): the
+# unclassified baseline with everything as in campus_unclassified_tracking.yaml (612 m route, 1,000 samples,
+# the same beam model and tempering) except the reference map, the exact MLS map from the world geometry
+# (0.1 m) instead of the aerial elevation map. Not a ctest (an experiment, like campus_unclassified_tracking).
+name: campus_unclassified_tracking_mls
+world: campus
+robot: pioneer2at
+seed: 1
+duration_s: 1020
+controller:
+  waypoints: {path: main_loop, speed_mps: 0.6, loop: true, laps: 3, lookahead_m: 1.2}
+pan_tilt: {mode: localizer, tilt_deg: 0}
+outputs: {points_ply: false, scans: false}
+localizer:
+  map: {build: {kind: mls, source: geometry, cell_m: 0.1}}  # the control: exact MLS map
+  algorithm: {kind: passive, tilt_deg: 0}
+  particles: 1000
+  init: {tracking: {sigma_xy_m: 0.3, sigma_yaw_deg: 5}}
+  noise: {beam: {preset: coag, max_beams: 90, log_likelihood_scale: 0.1}}  # as the COAG runs: docs/coag.md
+  use_imu_attitude: true
