@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include <omp.h>
+
 #include "localizer/common/input_error.h"
 #include "localizer/filter/parallel_loops.h"
 
@@ -105,47 +107,65 @@ struct Group {
 // tilted fan end, a degree of heading moves the end 9-17 cm, as much as 9-17 cm of position.
 constexpr double kYawScaleM = 8.0;
 
-// Splits `idx` (particles of one cluster, mean heading `mean_yaw`) into `groups` compact parts by recursive
-// weighted-median splits along the widest of x, y and heading * kYawScaleM. groups <= idx.size().
-void SplitIntoGroups(const ParticleSet& p, std::span<const double> w, std::vector<uint32_t> idx, int groups,
-                     double mean_yaw, std::vector<std::vector<uint32_t>>& out) {
-  if (groups <= 1 || idx.size() <= 1) {
-    out.push_back(std::move(idx));
+// A particle of a cluster being split: its index, weight and the three coordinates of the grouping metric.
+struct SplitItem {
+  uint32_t index;
+  double w;
+  std::array<double, 3> c;  // x, y, heading offset from the cluster's mean * kYawScaleM
+};
+
+// Splits `items` (particles of one cluster) into `groups` compact parts by recursive weighted-median splits
+// along the widest of x, y and heading * kYawScaleM (weighted; by count where the part has no weight); appends
+// each part's particle indices to `out`. groups <= items.size().
+void SplitItems(std::vector<SplitItem> items, int groups, std::vector<std::vector<uint32_t>>& out) {
+  if (groups <= 1 || items.size() <= 1) {
+    std::vector<uint32_t>& part = out.emplace_back();
+    part.reserve(items.size());
+    for (const SplitItem& it : items) part.push_back(it.index);
     return;
   }
   double total = 0.0;
-  for (uint32_t i : idx) total += w[i];
-  const bool weightless = !(total > 0.0);
-  auto wt = [&](uint32_t i) { return weightless ? 1.0 : w[i]; };
-  if (weightless) total = static_cast<double>(idx.size());
-  auto coord = [&](uint32_t i, int axis) {
-    return axis == 0 ? p.x_m[i]
-                     : axis == 1 ? p.y_m[i] : kYawScaleM * std::remainder(p.yaw_rad[i] - mean_yaw, 2.0 * std::numbers::pi);
-  };
+  for (const SplitItem& it : items) total += it.w;
+  const bool weightless = !(total > 0.0);  // split by count
+  auto wt = [&](const SplitItem& it) { return weightless ? 1.0 : it.w; };
+  if (weightless) total = static_cast<double>(items.size());
   int axis = 0;
   double widest = -1.0;
   for (int a = 0; a < 3; ++a) {
     double m = 0.0, m2 = 0.0;
-    for (uint32_t i : idx) {
-      const double c = coord(i, a);
-      m += wt(i) * c;
-      m2 += wt(i) * c * c;
+    for (const SplitItem& it : items) {
+      const double c = it.c[a];
+      m += wt(it) * c;
+      m2 += wt(it) * c * c;
     }
     m /= total;
     const double var = m2 / total - m * m;
     if (var > widest) widest = var, axis = a;
   }
-  std::stable_sort(idx.begin(), idx.end(), [&](uint32_t a, uint32_t b) { return coord(a, axis) < coord(b, axis); });
+  std::stable_sort(items.begin(), items.end(),
+                   [axis](const SplitItem& a, const SplitItem& b) { return a.c[axis] < b.c[axis]; });
   const int g1 = groups / 2, g2 = groups - g1;
   const double target = total * g1 / groups;
   std::size_t split = 0;
   double cum = 0.0;
-  while (split < idx.size() && cum + 0.5 * wt(idx[split]) < target) cum += wt(idx[split++]);
-  split = std::clamp<std::size_t>(split, static_cast<std::size_t>(g1), idx.size() - static_cast<std::size_t>(g2));
-  std::vector<uint32_t> right(idx.begin() + static_cast<std::ptrdiff_t>(split), idx.end());
-  idx.resize(split);
-  SplitIntoGroups(p, w, std::move(idx), g1, mean_yaw, out);
-  SplitIntoGroups(p, w, std::move(right), g2, mean_yaw, out);
+  while (split < items.size() && cum + 0.5 * wt(items[split]) < target) cum += wt(items[split++]);
+  split = std::clamp<std::size_t>(split, static_cast<std::size_t>(g1), items.size() - static_cast<std::size_t>(g2));
+  std::vector<SplitItem> right(items.begin() + static_cast<std::ptrdiff_t>(split), items.end());
+  items.resize(split);
+  SplitItems(std::move(items), g1, out);
+  SplitItems(std::move(right), g2, out);
+}
+
+// Splits `idx` (particles of one cluster, mean heading `mean_yaw`) into `groups` compact parts (SplitItems).
+// groups <= idx.size().
+void SplitIntoGroups(const ParticleSet& p, std::span<const double> w, std::span<const uint32_t> idx, int groups,
+                     double mean_yaw, std::vector<std::vector<uint32_t>>& out) {
+  std::vector<SplitItem> items;
+  items.reserve(idx.size());
+  for (uint32_t i : idx)
+    items.push_back({i, w[i],
+                     {p.x_m[i], p.y_m[i], kYawScaleM * std::remainder(p.yaw_rad[i] - mean_yaw, 2.0 * std::numbers::pi)}});
+  SplitItems(std::move(items), groups, out);
 }
 
 // Every action's beams in one set (action a is scan a), so the casts of a decision are a few batched calls (one
@@ -173,28 +193,41 @@ BeamSet AllActionBeams(const LaserGeometry& laser, std::span<const double> tilts
   return all;
 }
 
-// log p(z^a_j | pose p) for every source j, action a and pose p: out[(j * actions + a) * poses + p].
-std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, const BeamSet& all,
-                                         std::span<const std::size_t> first_beam, std::span<const float> z_sources,
-                                         std::size_t sources, std::span<const float> predicted, std::size_t poses) {
-  const std::size_t k = all.size(), actions = first_beam.size() - 1;
+// log p(z^a_j | pose p) for every source j, action a and pose p: out[(j * actions + a) * poses + p]. measured[j]:
+// the action beams with source j's ranges. The work is split into (source, block of poses) items taken by the
+// threads as they come (a dynamic schedule: the sources' costs differ, and a few long items on two threads left
+// one idle); every item writes only its own block of `out`, so the numbers are the same for every thread count.
+std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, std::span<const BeamSet> measured,
+                                         std::span<const std::size_t> first_beam, std::span<const float> predicted,
+                                         std::size_t poses, bool fused) {
+  const std::size_t sources = measured.size(), actions = first_beam.size() - 1, k = first_beam.back();
   std::vector<double> out(sources * actions * poses, 0.0);
-  // One source per iteration, each with its own scratch and its own block of `out`: the same numbers for every
-  // thread count (ScoreBeams is const and writes only its output).
-  ParallelFor(
-      sources, 0,
-      [&](std::size_t j) {
-        std::vector<double> scratch(poses * k);
-        const BeamSet measured = Measured(all, z_sources.subspan(j * k, k));
-        model.ScoreBeams(measured, predicted, scratch);
-        for (std::size_t a = 0; a < actions; ++a)
-          for (std::size_t p = 0; p < poses; ++p) {
-            double sum_l = 0.0;
-            for (std::size_t b = first_beam[a]; b < first_beam[a + 1]; ++b) sum_l += scratch[p * k + b];
-            out[(j * actions + a) * poses + p] = sum_l;
-          }
-      },
-      2);
+  if (sources == 0 || poses == 0) return out;
+  // About 8 items per thread, none under kMinBlockPoses poses (each model call prepares its beams once).
+  constexpr std::size_t kMinBlockPoses = 32;
+  const int threads = std::max(1, omp_get_max_threads());
+  const std::size_t want = (8 * static_cast<std::size_t>(threads) + sources - 1) / sources;
+  const std::size_t blocks = std::clamp<std::size_t>(want, 1, std::max<std::size_t>(1, poses / kMinBlockPoses));
+  const std::size_t block = (poses + blocks - 1) / blocks;
+  const auto items = static_cast<std::ptrdiff_t>(sources * blocks);
+#pragma omp parallel num_threads(items > 1 ? threads : 1)
+  {
+    std::vector<double> sums;  // sums[(p - p0) * actions + a]
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t item = 0; item < items; ++item) {
+      const std::size_t j = static_cast<std::size_t>(item) / blocks, b = static_cast<std::size_t>(item) % blocks;
+      const std::size_t p0 = b * block, p1 = std::min(poses, p0 + block);
+      if (p0 >= p1) continue;
+      sums.resize((p1 - p0) * actions);
+      const auto block_predicted = predicted.subspan(p0 * k, (p1 - p0) * k);
+      if (fused)
+        model.ScoreBeamGroups(measured[j], block_predicted, first_beam, sums);
+      else
+        model.MeasurementModel::ScoreBeamGroups(measured[j], block_predicted, first_beam, sums);
+      for (std::size_t a = 0; a < actions; ++a)
+        for (std::size_t p = p0; p < p1; ++p) out[(j * actions + a) * poses + p] = sums[(p - p0) * actions + a];
+    }
+  }
   return out;
 }
 
@@ -240,13 +273,13 @@ DistinctPoses Distinct(const ParticleSet& poses) {
 // log p(z^a_j | pose p) for every source j, action a and pose p of `poses` (layout of SourceLogLikelihoods),
 // casting and scoring each distinct pose once: the same numbers, to the bit, as casting every pose.
 std::vector<double> PoseLogLikelihoods(const MeasurementModel& model, const BeamSet& all,
-                                       std::span<const std::size_t> first_beam, std::span<const float> z_sources,
-                                       std::size_t sources, const ParticleSet& poses, bool distinct_once,
+                                       std::span<const std::size_t> first_beam, std::span<const BeamSet> measured,
+                                       const ParticleSet& poses, const InformationGainParams& params,
                                        InformationGainResult& result) {
-  const std::size_t k = all.size(), actions = first_beam.size() - 1, P = poses.size();
+  const std::size_t k = all.size(), actions = first_beam.size() - 1, P = poses.size(), sources = measured.size();
   auto t0 = Clock::now();
   DistinctPoses d;
-  if (distinct_once) {
+  if (params.cast_distinct_poses_once) {
     d = Distinct(poses);
   } else {
     d.set = poses;
@@ -260,7 +293,7 @@ std::vector<double> PoseLogLikelihoods(const MeasurementModel& model, const Beam
   result.distinct_casting_poses += static_cast<int>(U);
   result.casting_ms += MsSince(t0);
   t0 = Clock::now();
-  const std::vector<double> log_u = SourceLogLikelihoods(model, all, first_beam, z_sources, sources, predicted, U);
+  const std::vector<double> log_u = SourceLogLikelihoods(model, measured, first_beam, predicted, U, params.fused_action_scoring);
   std::vector<double> out;
   if (U == P) {
     out = log_u;
@@ -271,6 +304,15 @@ std::vector<double> PoseLogLikelihoods(const MeasurementModel& model, const Beam
   }
   result.scoring_ms += MsSince(t0);
   return out;
+}
+
+// expected_entropy[a] += w(I_j) * row_entropy[j * actions + a], source by source in order (the serial sum's
+// rounding, whatever thread computed each row).
+void AddRowEntropies(std::span<const double> row_entropy, std::span<const double> source_w,
+                     std::vector<double>& expected_entropy) {
+  const std::size_t actions = expected_entropy.size();
+  for (std::size_t j = 0; j < source_w.size(); ++j)
+    for (std::size_t a = 0; a < actions; ++a) expected_entropy[a] += source_w[j] * row_entropy[j * actions + a];
 }
 
 ParticleSet ToSet(const std::vector<Particle>& poses) {
@@ -321,6 +363,8 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
   model.PredictRanges(all, source_poses, z_sources);
   result.rays += static_cast<long long>(sources * k);
   result.casting_ms += MsSince(t0);
+  std::vector<BeamSet> measured;
+  for (std::size_t j = 0; j < sources; ++j) measured.push_back(Measured(all, std::span<const float>(z_sources).subspan(j * k, k)));
   std::vector<double> expected_entropy(actions, 0.0);
 
   if (!fast) {
@@ -329,24 +373,29 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     for (std::size_t i = 0; i < weights.size(); ++i) log_w[i] = weights[i] > 0.0 ? std::log(weights[i]) : -kInf;
     const std::size_t poses = particles.size();
     result.casting_poses = static_cast<int>(poses);
-    const std::vector<double> log_l = PoseLogLikelihoods(model, all, first_beam, z_sources, sources, particles,
-                                                         params.cast_distinct_poses_once, result);
+    const std::vector<double> log_l = PoseLogLikelihoods(model, all, first_beam, measured, particles, params,
+                                                         result);
     t0 = Clock::now();
-    for (std::size_t j = 0; j < sources; ++j)
-      for (std::size_t a = 0; a < actions; ++a) {
-        const double* l = log_l.data() + (j * actions + a) * poses;
-        double top = -kInf;
-        for (std::size_t i = 0; i < poses; ++i) top = std::max(top, l[i] + log_w[i]);
-        double sum = 0.0;
-        for (std::size_t i = 0; i < poses; ++i) sum += std::exp(l[i] + log_w[i] - top);
-        const double log_z = top + std::log(sum);
-        double h = 0.0;  // -sum pi log pi, log pi = l + log w - log_z
-        for (std::size_t i = 0; i < poses; ++i) {
-          const double lp = l[i] + log_w[i] - log_z;
-          if (std::isfinite(lp)) h -= std::exp(lp) * lp;
-        }
-        expected_entropy[a] += source_w[j] * h;
-      }
+    // One (source, action) row per iteration, each writing its own entropy; summed below in the serial order.
+    std::vector<double> row_entropy(sources * actions, 0.0);
+    ParallelFor(
+        sources * actions, 0,
+        [&](std::size_t row) {
+          const double* l = log_l.data() + row * poses;
+          double top = -kInf;
+          for (std::size_t i = 0; i < poses; ++i) top = std::max(top, l[i] + log_w[i]);
+          double sum = 0.0;
+          for (std::size_t i = 0; i < poses; ++i) sum += std::exp(l[i] + log_w[i] - top);
+          const double log_z = top + std::log(sum);
+          double h = 0.0;  // -sum pi log pi, log pi = l + log w - log_z
+          for (std::size_t i = 0; i < poses; ++i) {
+            const double lp = l[i] + log_w[i] - log_z;
+            if (std::isfinite(lp)) h -= std::exp(lp) * lp;
+          }
+          row_entropy[row] = h;
+        },
+        2);
+    AddRowEntropies(row_entropy, source_w, expected_entropy);
     result.scoring_ms += MsSince(t0);
   } else {
     // Groups: each covered cluster gets about particle_casts * w(I_k) of them (at least one), compact in position
@@ -380,8 +429,7 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     }
     const std::size_t G = groups.size();
     const std::vector<double> log_lg =
-        PoseLogLikelihoods(model, all, first_beam, z_sources, sources, ToSet(group_pose_list),
-                           params.cast_distinct_poses_once, result);
+        PoseLogLikelihoods(model, all, first_beam, measured, ToSet(group_pose_list), params, result);
     t0 = Clock::now();
     // log W_g once per group (the sums below take it sources x actions times).
     std::vector<double> log_W(G, -kInf);
@@ -391,20 +439,30 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     // whose mass reaches refine_mass somewhere is where sharing one likelihood among its members would flatten
     // a sharp posterior most (the entropy error of a group is at most its mass times log of its size).
     std::vector<double> importance(G, 0.0);
-    for (std::size_t j = 0; j < sources; ++j)
-      for (std::size_t a = 0; a < actions; ++a) {
-        const double* l = log_lg.data() + (j * actions + a) * G;
-        double top = -kInf;
-        for (std::size_t g = 0; g < G; ++g)
-          if (groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
-        double sum = 0.0;
-        for (std::size_t g = 0; g < G; ++g)
-          if (groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
-        const double log_z = top + std::log(sum);
-        for (std::size_t g = 0; g < G; ++g)
-          if (groups[g].W > 0.0 && groups[g].members.size() > 1)
-            importance[g] = std::max(importance[g], source_w[j] * std::exp(l[g] + log_W[g] - log_z));
-      }
+    {
+      // One (source, action) row per iteration, each writing its own masses; the max over the rows is exact, so
+      // the importances are the serial loop's whatever the split.
+      std::vector<double> mass(sources * actions * G, 0.0);
+      ParallelFor(
+          sources * actions, 0,
+          [&](std::size_t row) {
+            const double* l = log_lg.data() + row * G;
+            double top = -kInf;
+            for (std::size_t g = 0; g < G; ++g)
+              if (groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
+            double sum = 0.0;
+            for (std::size_t g = 0; g < G; ++g)
+              if (groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
+            const double log_z = top + std::log(sum);
+            const double sw = source_w[row / actions];
+            for (std::size_t g = 0; g < G; ++g)
+              if (groups[g].W > 0.0 && groups[g].members.size() > 1)
+                mass[row * G + g] = sw * std::exp(l[g] + log_W[g] - log_z);
+          },
+          2);
+      for (std::size_t row = 0; row < sources * actions; ++row)
+        for (std::size_t g = 0; g < G; ++g) importance[g] = std::max(importance[g], mass[row * G + g]);
+    }
     result.scoring_ms += MsSince(t0);
     // Refinement: the most important groups (down to refine_mass, up to refine_max_particles particles in all)
     // are cast from every member, so that their posterior is exact.
@@ -426,8 +484,7 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
     if (R > 0) {
       std::vector<Particle> list;
       for (uint32_t i : refined_particles) list.push_back(particles.Get(i));
-      log_lr = PoseLogLikelihoods(model, all, first_beam, z_sources, sources, ToSet(list),
-                                  params.cast_distinct_poses_once, result);
+      log_lr = PoseLogLikelihoods(model, all, first_beam, measured, ToSet(list), params, result);
     }
     result.refined_particles = static_cast<int>(R);
     result.casting_poses = static_cast<int>(G + R);
@@ -437,33 +494,37 @@ InformationGainResult ExpectedInformationGains(const ParticleSet& particles, std
       const double w = weights[refined_particles[r]] / covered;
       log_wr[r] = w > 0.0 ? std::log(w) : -kInf;
     }
-    for (std::size_t j = 0; j < sources; ++j)
-      for (std::size_t a = 0; a < actions; ++a) {
-        const double* l = log_lg.data() + (j * actions + a) * G;
-        const double* lr = R > 0 ? log_lr.data() + (j * actions + a) * R : nullptr;
-        // log p(z | a) = log (sum over unrefined groups W_g p(z | r_g) + sum over refined particles w_i p(z | x_i)).
-        double top = -kInf;
-        for (std::size_t g = 0; g < G; ++g)
-          if (!refined[g] && groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
-        for (std::size_t r = 0; r < R; ++r) top = std::max(top, lr[r] + log_wr[r]);
-        double sum = 0.0;
-        for (std::size_t g = 0; g < G; ++g)
-          if (!refined[g] && groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
-        for (std::size_t r = 0; r < R; ++r) sum += std::exp(lr[r] + log_wr[r] - top);
-        const double log_z = top + std::log(sum);
-        double h = 0.0;
-        // An unrefined group: sum_{i in g} pi_i log pi_i = e^(a_g) (W_g a_g + S_g), a_g = log p(z | r_g) - log_z.
-        for (std::size_t g = 0; g < G; ++g) {
-          if (refined[g] || !(groups[g].W > 0.0)) continue;
-          const double e = l[g] - log_z;
-          h -= std::exp(e) * (groups[g].W * e + groups[g].S);
-        }
-        for (std::size_t r = 0; r < R; ++r) {
-          const double lp = lr[r] + log_wr[r] - log_z;
-          if (std::isfinite(lp)) h -= std::exp(lp) * lp;
-        }
-        expected_entropy[a] += source_w[j] * h;
-      }
+    std::vector<double> row_entropy(sources * actions, 0.0);
+    ParallelFor(
+        sources * actions, 0,
+        [&](std::size_t row) {
+          const double* l = log_lg.data() + row * G;
+          const double* lr = R > 0 ? log_lr.data() + row * R : nullptr;
+          // log p(z | a) = log (sum over unrefined groups W_g p(z | r_g) + sum over refined particles w_i p(z | x_i)).
+          double top = -kInf;
+          for (std::size_t g = 0; g < G; ++g)
+            if (!refined[g] && groups[g].W > 0.0) top = std::max(top, l[g] + log_W[g]);
+          for (std::size_t r = 0; r < R; ++r) top = std::max(top, lr[r] + log_wr[r]);
+          double sum = 0.0;
+          for (std::size_t g = 0; g < G; ++g)
+            if (!refined[g] && groups[g].W > 0.0) sum += std::exp(l[g] + log_W[g] - top);
+          for (std::size_t r = 0; r < R; ++r) sum += std::exp(lr[r] + log_wr[r] - top);
+          const double log_z = top + std::log(sum);
+          double h = 0.0;
+          // An unrefined group: sum_{i in g} pi_i log pi_i = e^(a_g) (W_g a_g + S_g), a_g = log p(z | r_g) - log_z.
+          for (std::size_t g = 0; g < G; ++g) {
+            if (refined[g] || !(groups[g].W > 0.0)) continue;
+            const double e = l[g] - log_z;
+            h -= std::exp(e) * (groups[g].W * e + groups[g].S);
+          }
+          for (std::size_t r = 0; r < R; ++r) {
+            const double lp = lr[r] + log_wr[r] - log_z;
+            if (std::isfinite(lp)) h -= std::exp(lp) * lp;
+          }
+          row_entropy[row] = h;
+        },
+        2);
+    AddRowEntropies(row_entropy, source_w, expected_entropy);
     result.scoring_ms += MsSince(t0);
   }
   for (std::size_t a = 0; a < actions; ++a)

@@ -67,6 +67,11 @@ struct InformationGainParams {
   // Cast and score each distinct casting pose once (copies, as resampling makes them, share the rows): the same
   // gains to the bit. false: every pose on its own (the old path, kept for the bench's in-process comparison).
   bool cast_distinct_poses_once = true;
+  // Score each action's beams with the model's ScoreBeamGroups (the beam model: one log per action, the beams'
+  // mixture values multiplied in linear space; gains within ~1e-12 relative of the per-beam sums). false: the
+  // per-beam logs of ScoreBeams summed per action (MeasurementModel's default, the scoring before session 9;
+  // kept for the bench's in-process comparison).
+  bool fused_action_scoring = true;
   void ValidateOrThrow() const;
 };
 

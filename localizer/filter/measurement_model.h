@@ -71,6 +71,13 @@ class MeasurementModel {
   // beams.size() values per pose, as PredictRanges writes them. Beams with a NaN range score 0.
   virtual void ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
                           std::span<double> beam_log_likelihood_out) const = 0;
+  // Per-pose sums of ScoreBeams over contiguous groups of beams (an active-sensing decision's actions):
+  // group_log_likelihood_out[p * groups + g] = sum of beam_log_likelihood over beams [group_first[g],
+  // group_first[g + 1]) of pose p; groups = group_first.size() - 1, group_first from 0 to beams.size(). Default:
+  // ScoreBeams and the sums in beam order; a model may fuse them (to within the rounding of those sums).
+  virtual void ScoreBeamGroups(const BeamSet& beams, std::span<const float> predicted_m,
+                               std::span<const std::size_t> group_first,
+                               std::span<double> group_log_likelihood_out) const;
   // log p(beams | particle i) -> log_likelihood_out[i]; log_likelihood_out.size() == particles.size().
   // Default: PredictRanges, ScoreBeams and the sum per particle. Implementations must give the same numbers
   // whatever the thread count.
@@ -90,5 +97,10 @@ class MeasurementModel {
   }
   virtual std::string Name() const = 0;
 };
+
+// Throws std::invalid_argument unless ScoreBeamGroups' sizes agree: group_first rises from 0 to `beams`,
+// `predictions` is a whole number of poses, `outputs` one per pose and group.
+void CheckBeamGroups(std::size_t beams, std::size_t predictions, std::span<const std::size_t> group_first,
+                     std::size_t outputs);
 
 }  // namespace simloc

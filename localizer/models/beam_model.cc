@@ -438,4 +438,35 @@ void BeamModel::LogLikelihoods(const BeamSet& beams, const ParticleSet& particle
   });
 }
 
+void BeamModel::ScoreBeamGroups(const BeamSet& beams, std::span<const float> predicted_m,
+                                std::span<const std::size_t> group_first,
+                                std::span<double> group_log_likelihood_out) const {
+  const std::size_t k = beams.size();
+  CheckBeamGroups(k, predicted_m.size(), group_first, group_log_likelihood_out.size());
+  if (k == 0) return;
+  const Prepared prep = Prepare(beams);
+  const BeamTerms terms(params_, prep.z_max);
+  const std::size_t groups = group_first.size() - 1, poses = predicted_m.size() / k;
+  for (std::size_t p = 0; p < poses; ++p) {
+    const float* predicted = predicted_m.data() + p * k;
+    for (std::size_t g = 0; g < groups; ++g) {
+      // The group's product, folded into the log sum before it leaves [1e-150, 1e150]; values outside
+      // BeamTerms' linear range go through Log.
+      double log_sum = 0.0, product = 1.0;
+      for (std::size_t j = group_first[g]; j < group_first[g + 1]; ++j) {
+        if (prep.unmeasured[j]) continue;
+        const double z = prep.measured[j], z_star = static_cast<double>(predicted[j]);
+        const double v = terms.Linear(z, prep.measured_max[j], z_star, prep.short_part[j]);
+        if (!(v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear)) {
+          log_sum += terms.Log(z, prep.measured_max[j], z_star);
+          continue;
+        }
+        product *= v;
+        if (product < 1e-150 || product > 1e150) log_sum += std::log(product), product = 1.0;
+      }
+      group_log_likelihood_out[p * groups + g] = params_.log_likelihood_scale * (log_sum + std::log(product));
+    }
+  }
+}
+
 }  // namespace simloc

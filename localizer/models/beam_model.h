@@ -80,6 +80,11 @@ class BeamModel final : public MeasurementModel {
                      std::span<float> predicted_m_out) const override;
   void ScoreBeams(const BeamSet& beams, std::span<const float> predicted_m,
                   std::span<double> beam_log_likelihood_out) const override;
+  // One log per group: the mixture values of a group's beams multiplied in linear space (as LogLikelihoods
+  // does), so an action of 30 beams costs one log instead of 30. Equal to the sums of ScoreBeams to ~1e-12
+  // (tests/localizer/models/beam_model_test.cc).
+  void ScoreBeamGroups(const BeamSet& beams, std::span<const float> predicted_m, std::span<const std::size_t> group_first,
+                       std::span<double> group_log_likelihood_out) const override;
   // The fused hot path: casts in particle chunks, scores in linear space with one log per ~30 beams. Equal to
   // the sums of ScoreBeams over PredictRanges to ~1e-12 (tests/localizer/models/beam_model_test.cc).
   void LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
 #include <ctime>
+#include <optional>
+#include <random>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -37,6 +38,39 @@ std::vector<double> DefaultTilts() {
   for (int deg = -20; deg <= 10; deg += 3) t.push_back(deg * M_PI / 180.0);
   return t;
 }
+
+// compare_old: the old path of a decision (see ActiveBenchParams::compare_old).
+InformationGainParams OldPath(InformationGainParams gp) {
+  gp.fused_action_scoring = false;
+  return gp;
+}
+
+// compare_old: the old path's CPU times and how its decisions compare with the new path's.
+class OldPathMeter {
+ public:
+  void Add(const InformationGainResult& old_r, double old_cpu_ms, const InformationGainResult& new_r) {
+    cpu_ms_.push_back(old_cpu_ms);
+    bool identical = old_r.entropy_nats == new_r.entropy_nats && old_r.actions.size() == new_r.actions.size();
+    for (std::size_t a = 0; identical && a < old_r.actions.size(); ++a)
+      identical = old_r.actions[a].expected_gain_nats == new_r.actions[a].expected_gain_nats;
+    for (std::size_t a = 0; a < std::min(old_r.actions.size(), new_r.actions.size()); ++a) {
+      const double o = old_r.actions[a].expected_gain_nats, n = new_r.actions[a].expected_gain_nats;
+      if (o != n) c_.gain_rel_diff_max = std::max(c_.gain_rel_diff_max, std::abs(n - o) / std::max(std::abs(o), 1e-300));
+    }
+    c_.identical += identical;
+    c_.same_choice += ArgMaxGain(old_r.actions) == ArgMaxGain(new_r.actions);
+    ++c_.decisions;
+  }
+  OldPathComparison Finish() const {
+    OldPathComparison c = c_;
+    if (c.decisions > 0) c.old_cpu_ms = Median(cpu_ms_);
+    return c;
+  }
+
+ private:
+  std::vector<double> cpu_ms_;
+  OldPathComparison c_;
+};
 
 }  // namespace
 
@@ -86,15 +120,8 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     c.particles = n;
     c.global = n > p.tracking_max_particles;
     std::vector<double> clustering, casting, scoring, total, exact_total, covered, clusters_n, abs_err, loss, cpu,
-        exact_cpu, refined, poses_cast, distinct_cast, old_cpu, old_exact_cpu;
-    int identical = 0, identical_exact = 0;
-    // The entropy and every gain the same double in both paths.
-    auto same_gains = [](const InformationGainResult& x, const InformationGainResult& y) {
-      if (x.actions.size() != y.actions.size() || x.entropy_nats != y.entropy_nats) return false;
-      for (std::size_t a = 0; a < x.actions.size(); ++a)
-        if (x.actions[a].expected_gain_nats != y.actions[a].expected_gain_nats) return false;
-      return true;
-    };
+        exact_cpu, refined, poses_cast, distinct_cast;
+    OldPathMeter old_fast, old_exact;
     const std::size_t A = tilts.size();
     c.exact_choices.assign(A, 0);
     c.fast_choices.assign(A, 0);
@@ -145,21 +172,31 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       clusters_n.push_back(static_cast<double>(clusters.size()));
       InformationGainParams fast = p.gain;
       fast.mode = InformationGainParams::Mode::kFast;
-      double c0 = 0.0;
-      InformationGainResult old_f;
-      if (p.compare_old) {
-        InformationGainParams old = fast;
-        old.cast_distinct_poses_once = false;
-        c0 = CpuMs();
-        old_f = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, old);
-        old_cpu.push_back(CpuMs() - c0);
-      }
-      t0 = Clock::now();
-      c0 = CpuMs();
-      const auto rf = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, fast);
-      const double decision_ms = MsSince(t0);
-      cpu.push_back(CpuMs() - c0);
-      if (p.compare_old) identical += same_gains(old_f, rf);
+      // One decision with `gp`: its result, CPU time and wall time.
+      struct Decision {
+        InformationGainResult r;
+        double cpu_ms = 0.0, wall_ms = 0.0;
+      };
+      auto decide = [&](const InformationGainParams& gp) {
+        const auto w0 = Clock::now();
+        const double c0 = CpuMs();
+        Decision d{ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, gp)};
+        d.cpu_ms = CpuMs() - c0;
+        d.wall_ms = MsSince(w0);
+        return d;
+      };
+      // compare_old: the same decision the old way first, then compared with the new one.
+      auto decide_compared = [&](const InformationGainParams& gp, OldPathMeter& meter) {
+        std::optional<Decision> old_d;
+        if (p.compare_old) old_d = decide(OldPath(gp));
+        Decision d = decide(gp);
+        if (old_d) meter.Add(old_d->r, old_d->cpu_ms, d.r);
+        return d;
+      };
+      const Decision df = decide_compared(fast, old_fast);
+      const InformationGainResult& rf = df.r;
+      const double decision_ms = df.wall_ms;
+      cpu.push_back(df.cpu_ms);
       distinct_cast.push_back(rf.distinct_casting_poses);
       refined.push_back(rf.refined_particles);
       poses_cast.push_back(rf.casting_poses);
@@ -196,20 +233,10 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
       if (n <= p.exact_max_particles) {
         InformationGainParams exact = p.gain;
         exact.mode = InformationGainParams::Mode::kExact;
-        InformationGainResult old_e;
-        if (p.compare_old) {
-          InformationGainParams old = exact;
-          old.cast_distinct_poses_once = false;
-          c0 = CpuMs();
-          old_e = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, old);
-          old_exact_cpu.push_back(CpuMs() - c0);
-        }
-        t0 = Clock::now();
-        c0 = CpuMs();
-        const auto re = ExpectedInformationGains(s, w, clusters, *map, model, p.laser, tilts, exact);
-        exact_total.push_back(clustering.back() + MsSince(t0));
-        exact_cpu.push_back(CpuMs() - c0);
-        if (p.compare_old) identical_exact += same_gains(old_e, re);
+        const Decision de = decide_compared(exact, old_exact);
+        const InformationGainResult& re = de.r;
+        exact_total.push_back(clustering.back() + de.wall_ms);
+        exact_cpu.push_back(de.cpu_ms);
         const int af = ArgMaxGain(rf.actions), ae = ArgMaxGain(re.actions);
         ++c.exact_choices[ae];
         for (std::size_t a = 0; a < A; ++a) c.exact_gain_mean[a] += re.actions[a].expected_gain_nats;
@@ -237,14 +264,8 @@ ActiveBenchResult RunActiveBench(std::shared_ptr<const Map> map, const ActiveBen
     double ds = 0.0;
     for (double d : distinct_cast) ds += d;
     c.distinct_casting_poses_mean = ds / distinct_cast.size();
-    if (p.compare_old) {
-      c.old_cpu_ms = Median(old_cpu);
-      c.identical_decisions = identical;
-      if (!old_exact_cpu.empty()) {
-        c.old_exact_cpu_ms = Median(old_exact_cpu);
-        c.identical_exact_decisions = identical_exact;
-      }
-    }
+    c.fast_vs_old = old_fast.Finish();
+    c.exact_vs_old = old_exact.Finish();
     for (std::size_t a = 0; a < A; ++a) {
       if (compared > 0) c.exact_gain_mean[a] /= compared;
       if (beam_poses > 0) c.return_share[a] /= beam_poses, c.ground_share[a] /= beam_poses;

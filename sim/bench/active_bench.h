@@ -42,11 +42,20 @@ struct ActiveBenchParams {
   // Tracking clouds: only this many distinct particles, the others copies of them in turn (a resampled filter
   // cloud: a tracking update keeps a few dozen parents of 1,000); 0: every particle drawn on its own.
   int distinct_particles = 0;
-  // Also run every decision the old way (InformationGainParams::cast_distinct_poses_once = false), in the same
-  // process, for the CPU ratio and a bit-for-bit comparison of the gains.
+  // Also run every decision the old way, in the same process, for the CPU ratio and a comparison of the gains:
+  // the scoring before session 9 (InformationGainParams::fused_action_scoring = false: per-beam logs summed).
   bool compare_old = false;
   uint64_t seed = 20240611;
   void ValidateOrThrow() const;    // InputError naming the option
+};
+
+// compare_old, per mode: of `decisions`, those whose every gain was the same double in both paths and those where
+// both picked the same action; the largest |new - old| / |old| over the gains; the old path's median CPU [ms].
+struct OldPathComparison {
+  int decisions = 0;  // 0: not run
+  int identical = 0, same_choice = 0;
+  double gain_rel_diff_max = 0.0;
+  double old_cpu_ms = -1.0;
 };
 
 struct ActiveBenchCase {
@@ -67,10 +76,7 @@ struct ActiveBenchCase {
   double cpu_ms = 0.0, exact_cpu_ms = 0.0;  // medians of the process CPU time per decision (all threads) [ms]
   double refined_particles_mean = 0.0, casting_poses_mean = 0.0;  // of the fast mode
   double distinct_casting_poses_mean = 0.0;  // of the fast mode: poses cast (copies once), sources excluded
-  // compare_old: the old path's median CPU per decision (fast; exact when run), and the decisions whose every gain
-  // was the same double in both paths (of `decisions`, and of exact_decisions for the exact mode).
-  double old_cpu_ms = -1.0, old_exact_cpu_ms = -1.0;
-  int identical_decisions = -1, identical_exact_decisions = -1;
+  OldPathComparison fast_vs_old, exact_vs_old;  // compare_old
   // Per action (the bench's tilts, in order): how often the exact / fast mode chose it, its mean exact gain
   // [nats], and from the cloud's true pose the share of its beams that return and that return from the ground
   // (a hit within ground_tolerance_m above a drivable surface of the map at the hit's x, y).

@@ -50,6 +50,23 @@ struct BenchActiveOptions {
   bool json = false;
 };
 
+// --compare-old, one mode: the old path's CPU against the new one's (new_cpu_ms) and how the gains compare.
+void PrintOldPath(const char* mode, const sim::OldPathComparison& c, double new_cpu_ms) {
+  if (c.decisions == 0) return;
+  std::printf("           %s mode, old path (per-beam logs summed): CPU %.2f ms/decision, new/old %.3f; gains "
+              "bit-identical in %d, same action in %d of %d decisions, max relative gain difference %.2g\n",
+              mode, c.old_cpu_ms, new_cpu_ms / c.old_cpu_ms, c.identical, c.same_choice, c.decisions,
+              c.gain_rel_diff_max);
+}
+
+nlohmann::json OldPathJson(const sim::OldPathComparison& c) {
+  return {{"decisions", c.decisions},
+          {"old_cpu_ms_per_decision", c.old_cpu_ms},
+          {"identical_decisions", c.identical},
+          {"same_action_decisions", c.same_choice},
+          {"gain_rel_diff_max", c.gain_rel_diff_max}};
+}
+
 void BenchActive(const BenchActiveOptions& o) {
   const std::filesystem::path cwd = std::filesystem::current_path();
   const sim::RobotDescription robot = sim::LoadRobot(sim::ResolveDataFile(o.robot, "robots", cwd));
@@ -114,14 +131,8 @@ void BenchActive(const BenchActiveOptions& o) {
     std::printf("           CPU %.2f ms/decision (all threads, without clustering); %.0f casting poses of which %.0f "
                 "refined particles; %.0f distinct poses cast\n",
                 c.cpu_ms, c.casting_poses_mean, c.refined_particles_mean, c.distinct_casting_poses_mean);
-    if (c.identical_decisions >= 0)
-      std::printf("           old path (every pose cast): CPU %.2f ms/decision, new/old %.3f; gains bit-identical in %d "
-                  "of %d decisions\n",
-                  c.old_cpu_ms, c.cpu_ms / c.old_cpu_ms, c.identical_decisions, c.decisions);
-    if (c.identical_exact_decisions >= 0)
-      std::printf("           exact mode, old path: CPU %.2f ms, new/old %.3f; bit-identical in %d of %d\n",
-                  c.old_exact_cpu_ms, c.exact_cpu_ms / c.old_exact_cpu_ms, c.identical_exact_decisions,
-                  c.exact_decisions);
+    PrintOldPath("fast", c.fast_vs_old, c.cpu_ms);
+    PrintOldPath("exact", c.exact_vs_old, c.exact_cpu_ms);
     if (c.exact_decisions > 0) {
       std::printf("           exact mode %.2f ms (CPU %.2f ms); fast picks the exact action in %.0f %% of %d decisions, "
                   "|gain error| mean %.4f max %.4f nats, exact gain lost by the fast choice %.4f nats\n",
@@ -149,14 +160,8 @@ void BenchActive(const BenchActiveOptions& o) {
                         {"casting_poses_mean", c.casting_poses_mean},
                         {"refined_particles_mean", c.refined_particles_mean},
                         {"distinct_casting_poses_mean", c.distinct_casting_poses_mean}};
-    if (c.identical_decisions >= 0) {
-      j["old_cpu_ms_per_decision"] = c.old_cpu_ms;
-      j["old_identical_decisions"] = c.identical_decisions;
-    }
-    if (c.identical_exact_decisions >= 0) {
-      j["old_exact_cpu_ms_per_decision"] = c.old_exact_cpu_ms;
-      j["old_identical_exact_decisions"] = c.identical_exact_decisions;
-    }
+    if (c.fast_vs_old.decisions > 0) j["fast_vs_old"] = OldPathJson(c.fast_vs_old);
+    if (c.exact_vs_old.decisions > 0) j["exact_vs_old"] = OldPathJson(c.exact_vs_old);
     if (c.exact_decisions > 0) {
       j["exact_median_ms_per_decision"] = c.exact_total_ms;
       j["fast_same_action_share"] = c.same_action_share;
@@ -228,7 +233,8 @@ void RegisterActiveCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ct
                   "cloud; 0: all distinct)")
       ->capture_default_str();
   cmd->add_flag("--compare-old", opts->compare_old,
-                "also run each decision casting every pose (the old path): CPU ratio and bit-identical gains");
+                "also run each decision the old way (per-beam logs summed per action): CPU ratio, same action, "
+                "gain difference");
   cmd->add_flag("--json", opts->json, "machine-readable output");
   cmd->callback([opts] {
     if (opts->attitude_sigma_deg > 0.0 && !opts->terrain_attitude)

@@ -85,12 +85,27 @@ std::vector<double> BruteForceGains(const ParticleSet& s, const std::vector<doub
   return gains;
 }
 
-TEST(ExpectedInformationGainTest, ExactModeMatchesBruteForceOnATinyMap) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.sigma_m = 0.5;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+// The test room and the beam model (one thread, default parameters) that most tests evaluate the gains with.
+class ExpectedInformationGainTest : public ::testing::Test {
+ protected:
+  static BeamModelParams OneThread() {
+    BeamModelParams bp;
+    bp.threads = 1;
+    return bp;
+  }
+  InformationGainResult Gains(const ParticleSet& s, const std::vector<double>& w,
+                              const std::vector<ParticleCluster>& clusters, const InformationGainParams& gp) const {
+    return ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+  }
+  std::shared_ptr<testing::BoxWorldMap> map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  BeamModelParams bp = OneThread();
+  BeamModel model{map, bp};
+};
+
+TEST_F(ExpectedInformationGainTest, ExactModeMatchesBruteForceOnATinyMap) {
+  BeamModelParams wide = OneThread();
+  wide.sigma_m = 0.5;
+  const BeamModel wide_model(map, wide);
   // Three groups: two close particles (one cluster), one near them, two far away with other headings.
   const ParticleSet s = MakeSet({{6.0, 7.0, 0, 0, 0, 0.0, 0}, {6.2, 7.1, 0, 0, 0, 0.05, 0}, {7.5, 7.0, 0, 0, 0, 0.0, 0},
                                  {11.0, 4.0, 0, 0, 0, 1.5, 0}, {11.1, 4.2, 0, 0, 0, 1.6, 0}, {2.0, 11.0, 0, 0, 0, -2.0, 0}});
@@ -101,8 +116,8 @@ TEST(ExpectedInformationGainTest, ExactModeMatchesBruteForceOnATinyMap) {
   gp.mode = InformationGainParams::Mode::kExact;
   gp.beams_per_action = 7;
   const LaserGeometry laser = PioneerLaser();
-  const auto result = ExpectedInformationGains(s, w, clusters, *map, model, laser, Tilts(), gp);
-  const auto brute = BruteForceGains(s, w, clusters, *map, bp, laser, gp.beams_per_action);
+  const auto result = ExpectedInformationGains(s, w, clusters, *map, wide_model, laser, Tilts(), gp);
+  const auto brute = BruteForceGains(s, w, clusters, *map, wide, laser, gp.beams_per_action);
   ASSERT_EQ(result.actions.size(), brute.size());
   double prior = 0.0;
   for (double v : w) prior -= v * std::log(v);
@@ -116,11 +131,7 @@ TEST(ExpectedInformationGainTest, ExactModeMatchesBruteForceOnATinyMap) {
   EXPECT_GT(std::abs(brute.front() - brute.back()), 1e-3);
 }
 
-TEST(ExpectedInformationGainTest, FastModeEqualsExactWhenEveryParticleIsItsOwnCluster) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+TEST_F(ExpectedInformationGainTest, FastModeEqualsExactWhenEveryParticleIsItsOwnCluster) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> x(2, 18), y(2, 12), yaw(-3, 3);
   std::vector<Particle> ps;
@@ -135,8 +146,8 @@ TEST(ExpectedInformationGainTest, FastModeEqualsExactWhenEveryParticleIsItsOwnCl
   InformationGainParams fast, exact;
   fast.max_source_clusters = exact.max_source_clusters = 40;
   exact.mode = InformationGainParams::Mode::kExact;
-  const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), fast);
-  const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+  const auto a = Gains(s, w, clusters, fast);
+  const auto b = Gains(s, w, clusters, exact);
   EXPECT_NEAR(a.entropy_nats, b.entropy_nats, 1e-12);
   EXPECT_DOUBLE_EQ(a.covered_weight, 1.0);
   for (std::size_t i = 0; i < a.actions.size(); ++i)
@@ -166,11 +177,7 @@ double MaxAbsGainError(const InformationGainResult& a, const InformationGainResu
   return e;
 }
 
-TEST(ExpectedInformationGainTest, FastModeRefiningEveryGroupIsExact) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+TEST_F(ExpectedInformationGainTest, FastModeRefiningEveryGroupIsExact) {
   std::vector<double> w;
   const ParticleSet s = TrackingCloud(w, 11);
   const auto clusters = ClusterParticles(s, w, ClusteringParams{0.5, 0.25});
@@ -180,20 +187,16 @@ TEST(ExpectedInformationGainTest, FastModeRefiningEveryGroupIsExact) {
   fast.refine_mass = 0.0;
   fast.refine_max_particles = 1000;
   exact.mode = InformationGainParams::Mode::kExact;
-  const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), fast);
-  const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+  const auto a = Gains(s, w, clusters, fast);
+  const auto b = Gains(s, w, clusters, exact);
   EXPECT_GT(a.refined_particles, 250);
   EXPECT_NEAR(a.entropy_nats, b.entropy_nats, 1e-9);
   EXPECT_LT(MaxAbsGainError(a, b), 1e-6);
 }
 
-TEST(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
+TEST_F(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
   // The sharp tracking model (sigma 0.2 m, 30 beams): sharing one likelihood among a group's particles flattens
   // the posterior; refining the groups that carry the posterior mass removes most of that error.
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
   for (uint64_t seed : {21, 22, 23}) {
     std::vector<double> w;
     const ParticleSet s = TrackingCloud(w, seed);
@@ -203,9 +206,9 @@ TEST(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
     shared.refine_max_particles = 0;
     refined.refine_max_particles = 120;
     exact.mode = InformationGainParams::Mode::kExact;
-    const auto rs = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), shared);
-    const auto rr = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), refined);
-    const auto re = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), exact);
+    const auto rs = Gains(s, w, clusters, shared);
+    const auto rr = Gains(s, w, clusters, refined);
+    const auto re = Gains(s, w, clusters, exact);
     EXPECT_EQ(rs.refined_particles, 0);
     EXPECT_GT(rr.refined_particles, 0);
     EXPECT_LE(rr.refined_particles, 120);
@@ -219,11 +222,7 @@ TEST(ExpectedInformationGainTest, RefinementBringsTheFastModeCloseToExact) {
 
 // The sources are scored in parallel (one per thread at a time): every gain is the same to the bit on one, two
 // and three threads, in both modes.
-TEST(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+TEST_F(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
   std::vector<double> w;
   const ParticleSet s = TrackingCloud(w, 31);
   const auto clusters = ClusterParticles(s, w, ClusteringParams{});
@@ -235,7 +234,7 @@ TEST(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
     std::vector<std::vector<double>> gains;
     for (int threads : {1, 2, 3}) {
       omp_set_num_threads(threads);
-      const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+      const auto r = Gains(s, w, clusters, gp);
       gains.emplace_back();
       for (const ActionGain& a : r.actions) gains.back().push_back(a.expected_gain_nats);
     }
@@ -247,11 +246,7 @@ TEST(ExpectedInformationGainTest, GainsAreBitIdenticalForEveryThreadCount) {
 
 // A resampled cloud is mostly copies. Each distinct casting pose is cast and scored once and its rows shared:
 // every gain the same double as casting every pose, in both modes, with fewer poses cast.
-TEST(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+TEST_F(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
   std::vector<double> w_parents;
   const ParticleSet parents = TrackingCloud(w_parents, 41);
   ParticleSet s;
@@ -264,8 +259,8 @@ TEST(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
     InformationGainParams once, every;
     once.mode = every.mode = mode;
     every.cast_distinct_poses_once = false;
-    const auto a = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), once);
-    const auto b = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), every);
+    const auto a = Gains(s, w, clusters, once);
+    const auto b = Gains(s, w, clusters, every);
     EXPECT_EQ(a.entropy_nats, b.entropy_nats);
     ASSERT_EQ(a.actions.size(), b.actions.size());
     for (std::size_t i = 0; i < a.actions.size(); ++i)
@@ -280,16 +275,43 @@ TEST(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
   }
 }
 
-TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  const BeamModel model(map, BeamModelParams{});
+// The beam model's ScoreBeamGroups (one log per action, linear-space products) against the per-beam logs summed
+// (the scoring before it): every gain within kRelativeTolerance, the same refined groups and the same choice,
+// in both modes, on three tracking clouds.
+TEST_F(ExpectedInformationGainTest, FusedActionScoringKeepsTheGainsAndTheChoice) {
+  constexpr double kRelativeTolerance = 1e-9;
+  for (uint64_t seed : {51, 52, 53}) {
+    std::vector<double> w;
+    const ParticleSet s = TrackingCloud(w, seed);
+    const auto clusters = ClusterParticles(s, w, ClusteringParams{});
+    for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
+      InformationGainParams fused, per_beam;
+      fused.mode = per_beam.mode = mode;
+      per_beam.fused_action_scoring = false;
+      const auto a = Gains(s, w, clusters, fused);
+      const auto b = Gains(s, w, clusters, per_beam);
+      SCOPED_TRACE("seed " + std::to_string(seed) + (mode == InformationGainParams::Mode::kFast ? " fast" : " exact"));
+      EXPECT_EQ(a.entropy_nats, b.entropy_nats);
+      EXPECT_EQ(a.refined_particles, b.refined_particles);
+      ASSERT_EQ(a.actions.size(), b.actions.size());
+      for (std::size_t i = 0; i < a.actions.size(); ++i)
+        EXPECT_NEAR(a.actions[i].expected_gain_nats, b.actions[i].expected_gain_nats,
+                    kRelativeTolerance * std::abs(b.actions[i].expected_gain_nats))
+            << "action " << i;
+      EXPECT_EQ(ArgMaxGain(a.actions), ArgMaxGain(b.actions));
+      EXPECT_GT(b.actions[ArgMaxGain(b.actions)].expected_gain_nats, 0.1);  // not a trivially equal zero
+    }
+  }
+}
+
+TEST_F(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
   const ParticleSet s = MakeSet(std::vector<Particle>(200, Particle{6.0, 7.0, 0, 0, 0, 0.3, 0}));
   const std::vector<double> w(200, 1.0 / 200);
   const auto clusters = ClusterParticles(s, w, ClusteringParams{});
   for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
     InformationGainParams gp;
     gp.mode = mode;
-    const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+    const auto r = Gains(s, w, clusters, gp);
     EXPECT_NEAR(r.entropy_nats, std::log(200.0), 1e-12);
     for (const ActionGain& g : r.actions) EXPECT_NEAR(g.expected_gain_nats, 0.0, 1e-9);
   }
@@ -298,11 +320,7 @@ TEST(ExpectedInformationGainTest, GainIsZeroWhenAllParticlesCoincide) {
 // Particles that differ only in their (IMU-noise) roll and pitch: a downward fan's floor returns tell them apart,
 // so the gain of looking down is positive and larger than looking up; on the shared attitude every particle is
 // the same pose and every gain is zero. This is the bias the active policy's `attitude: shared` removes.
-TEST(ExpectedInformationGainTest, SharedAttitudeRemovesTheGainOfTellingAttitudeNoiseApart) {
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.threads = 1;
-  const BeamModel model(map, bp);
+TEST_F(ExpectedInformationGainTest, SharedAttitudeRemovesTheGainOfTellingAttitudeNoiseApart) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 0.005);  // TerrainFollowParams::attitude_sigma_rad
   std::vector<Particle> ps;
@@ -331,12 +349,11 @@ TEST(ExpectedInformationGainTest, SharedAttitudeRemovesTheGainOfTellingAttitudeN
   EXPECT_THROW(WithSharedAttitude(s, std::vector<double>(3, 1.0 / 3)), std::invalid_argument);
 }
 
-TEST(ExpectedInformationGainTest, LogSpaceKeepsGainsFiniteForManyParticlesAndBeams) {
+TEST_F(ExpectedInformationGainTest, LogSpaceKeepsGainsFiniteForManyParticlesAndBeams) {
   // 100,000 spread particles, 181 beams per action, the sharp tracking model: the likelihoods are e^-thousands.
-  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
-  BeamModelParams bp;
-  bp.sigma_m = 0.05;
-  const BeamModel model(map, bp);
+  BeamModelParams sharp;
+  sharp.sigma_m = 0.05;
+  const BeamModel sharp_model(map, sharp);
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> x(1, 19), y(1, 13), yaw(-3, 3);
   const int n = 100000;
@@ -348,14 +365,14 @@ TEST(ExpectedInformationGainTest, LogSpaceKeepsGainsFiniteForManyParticlesAndBea
   InformationGainParams gp;
   gp.beams_per_action = 181;
   const std::vector<double> tilts = {0.0};
-  const auto r = ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), tilts, gp);
+  const auto r = ExpectedInformationGains(s, w, clusters, *map, sharp_model, PioneerLaser(), tilts, gp);
   ASSERT_EQ(r.actions.size(), 1u);
   EXPECT_TRUE(std::isfinite(r.actions[0].expected_gain_nats));
   EXPECT_GT(r.actions[0].expected_gain_nats, 1.0);  // a scan in a room says a lot
   EXPECT_LE(r.actions[0].expected_gain_nats, r.entropy_nats + 1e-9);
 }
 
-TEST(ExpectedInformationGainTest, PositiveTiltTurnsTheBeamPlaneDown) {
+TEST_F(ExpectedInformationGainTest, PositiveTiltTurnsTheBeamPlaneDown) {
   const LaserGeometry g = PioneerLaser();
   const BeamSet down = ActionBeams(g, 10 * kDeg, 3), up = ActionBeams(g, -10 * kDeg, 3);
   EXPECT_LT(down.direction_base[1].z(), -0.1);  // the middle beam looks forward and down
@@ -364,7 +381,7 @@ TEST(ExpectedInformationGainTest, PositiveTiltTurnsTheBeamPlaneDown) {
   EXPECT_NEAR(down.origin_base_m[1].z(), 0.43 + 0.06 * std::cos(10 * kDeg), 1e-12);
 }
 
-TEST(ExpectedInformationGainTest, RejectsBadParams) {
+TEST_F(ExpectedInformationGainTest, RejectsBadParams) {
   InformationGainParams gp;
   gp.beams_per_action = 0;
   EXPECT_THROW(gp.ValidateOrThrow(), InputError);

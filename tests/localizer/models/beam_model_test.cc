@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "localizer/common/pose.h"
@@ -383,6 +384,44 @@ TEST(BeamModelTest, ScoreBeamsEqualsTheSingleBeamFormulaToTheBit) {
                                        << predicted[i] << " sigma " << sigma;
       }
     }
+  }
+}
+
+// The active decision's scoring: one log per group of beams (products in linear space) against the sums of the
+// per-beam logs, which MeasurementModel's default ScoreBeamGroups gives to the bit.
+TEST(BeamModelTest, ScoreBeamGroupsEqualsTheSumsOfScoreBeams) {
+  auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
+  const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
+  const std::vector<LaserScan> scans = {SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0)),
+                                        SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0))};
+  const ParticleSet cloud = OffsetCloud(truth, 40);
+  constexpr double kRelativeTolerance = 1e-12;
+  for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams(), BeamModelParams{}}) {
+    p.threads = 1;
+    p.log_likelihood_scale = 0.7;
+    const BeamModel model(map, p);
+    const BeamSet beams = model.SelectBeams(scans);
+    const std::size_t k = beams.size();
+    ASSERT_GE(k, 40u);
+    const std::vector<std::size_t> first = {0, 7, 30, 31, 31, k};  // uneven, one of one beam, one empty
+    std::vector<float> predicted(cloud.size() * k);
+    model.PredictRanges(beams, cloud, predicted);
+    std::vector<double> scores(predicted.size()), fused(cloud.size() * 5), summed(fused.size());
+    model.ScoreBeams(beams, predicted, scores);
+    model.ScoreBeamGroups(beams, predicted, first, fused);
+    model.MeasurementModel::ScoreBeamGroups(beams, predicted, first, summed);
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      for (std::size_t g = 0; g + 1 < first.size(); ++g) {
+        double sum = 0.0;
+        for (std::size_t j = first[g]; j < first[g + 1]; ++j) sum += scores[i * k + j];
+        const std::size_t o = i * 5 + g;
+        ASSERT_EQ(summed[o], sum) << "particle " << i << " group " << g;
+        ASSERT_NEAR(fused[o], sum, kRelativeTolerance * std::max(1.0, std::abs(sum))) << "particle " << i << " group " << g;
+      }
+    std::vector<double> wrong(cloud.size() * 4);
+    EXPECT_THROW(model.ScoreBeamGroups(beams, predicted, first, wrong), std::invalid_argument);
+    const std::vector<std::size_t> short_first = {0, 7};
+    EXPECT_THROW(model.ScoreBeamGroups(beams, predicted, short_first, fused), std::invalid_argument);
   }
 }
 
