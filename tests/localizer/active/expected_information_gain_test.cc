@@ -8,9 +8,11 @@
 #include <omp.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
@@ -96,6 +98,16 @@ class ExpectedInformationGainTest : public ::testing::Test {
   InformationGainResult Gains(const ParticleSet& s, const std::vector<double>& w,
                               const std::vector<ParticleCluster>& clusters, const InformationGainParams& gp) const {
     return ExpectedInformationGains(s, w, clusters, *map, model, PioneerLaser(), Tilts(), gp);
+  }
+  // The gains in `mode` with the default params, and with `change` applied to them.
+  std::pair<InformationGainResult, InformationGainResult> DefaultAndChanged(
+      const ParticleSet& s, const std::vector<double>& w, const std::vector<ParticleCluster>& clusters,
+      InformationGainParams::Mode mode, const std::function<void(InformationGainParams&)>& change) const {
+    InformationGainParams gp;
+    gp.mode = mode;
+    InformationGainParams changed = gp;
+    change(changed);
+    return {Gains(s, w, clusters, gp), Gains(s, w, clusters, changed)};
   }
   std::shared_ptr<testing::BoxWorldMap> map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   BeamModelParams bp = OneThread();
@@ -256,11 +268,7 @@ TEST_F(ExpectedInformationGainTest, CopiesAreCastOnceWithBitIdenticalGains) {
   const auto clusters = ClusterParticles(s, w, ClusteringParams{0.5, 0.25});
   ASSERT_GT(clusters.size(), 1u);
   for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
-    InformationGainParams once, every;
-    once.mode = every.mode = mode;
-    every.cast_distinct_poses_once = false;
-    const auto a = Gains(s, w, clusters, once);
-    const auto b = Gains(s, w, clusters, every);
+    const auto [a, b] = DefaultAndChanged(s, w, clusters, mode, [](auto& gp) { gp.cast_distinct_poses_once = false; });
     EXPECT_EQ(a.entropy_nats, b.entropy_nats);
     ASSERT_EQ(a.actions.size(), b.actions.size());
     for (std::size_t i = 0; i < a.actions.size(); ++i)
@@ -285,11 +293,7 @@ TEST_F(ExpectedInformationGainTest, FusedActionScoringKeepsTheGainsAndTheChoice)
     const ParticleSet s = TrackingCloud(w, seed);
     const auto clusters = ClusterParticles(s, w, ClusteringParams{});
     for (auto mode : {InformationGainParams::Mode::kFast, InformationGainParams::Mode::kExact}) {
-      InformationGainParams fused, per_beam;
-      fused.mode = per_beam.mode = mode;
-      per_beam.fused_action_scoring = false;
-      const auto a = Gains(s, w, clusters, fused);
-      const auto b = Gains(s, w, clusters, per_beam);
+      const auto [a, b] = DefaultAndChanged(s, w, clusters, mode, [](auto& gp) { gp.fused_action_scoring = false; });
       SCOPED_TRACE("seed " + std::to_string(seed) + (mode == InformationGainParams::Mode::kFast ? " fast" : " exact"));
       EXPECT_EQ(a.entropy_nats, b.entropy_nats);
       EXPECT_EQ(a.refined_particles, b.refined_particles);

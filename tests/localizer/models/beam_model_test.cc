@@ -233,13 +233,18 @@ TEST(BeamModelTest, TruePoseScoresHighestAndThreadsDoNotMatter) {
 namespace simloc {
 namespace {
 
+// Two scans of one update from `truth`: the laser level and tilted 8 deg down.
+std::vector<LaserScan> LevelAndTiltedScans(const Map& map, const Eigen::Isometry3d& truth) {
+  return {SimulateScan(map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0)),
+          SimulateScan(map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0))};
+}
+
 // The three steps of the seam agree with the fused hot path: the per-particle sums of ScoreBeams over
 // PredictRanges equal LogLikelihoods, with truncation, a beam budget over two scans and several thread counts.
 TEST(BeamModelTest, PredictAndScoreSumToTheFusedLogLikelihoods) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
-  const std::vector<LaserScan> scans = {SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0)),
-                                        SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0))};
+  const std::vector<LaserScan> scans = LevelAndTiltedScans(*map, truth);
   const ParticleSet cloud = OffsetCloud(truth, 70);
   for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams()}) {
     for (int threads : {1, 2}) {
@@ -392,8 +397,7 @@ TEST(BeamModelTest, ScoreBeamsEqualsTheSingleBeamFormulaToTheBit) {
 TEST(BeamModelTest, ScoreBeamGroupsEqualsTheSumsOfScoreBeams) {
   auto map = std::make_shared<testing::BoxWorldMap>(testing::BoxWorldMap::Room());
   const Eigen::Isometry3d truth = MakePose(9, 6, 0, 0, 0, 0.3);
-  const std::vector<LaserScan> scans = {SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, 0, 0)),
-                                        SimulateScan(*map, truth, MakePose(0.1, 0, 0.5, 0, DegToRad(8), 0))};
+  const std::vector<LaserScan> scans = LevelAndTiltedScans(*map, truth);
   const ParticleSet cloud = OffsetCloud(truth, 40);
   constexpr double kRelativeTolerance = 1e-12;
   for (BeamModelParams p : {FourPartParams(), CoagBeamModelParams(), BeamModelParams{}}) {
