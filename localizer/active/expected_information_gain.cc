@@ -10,8 +10,6 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include <omp.h>
-
 #include "localizer/common/input_error.h"
 #include "localizer/filter/parallel_loops.h"
 
@@ -205,7 +203,7 @@ std::vector<double> SourceLogLikelihoods(const MeasurementModel& model, std::spa
   if (sources == 0 || poses == 0) return out;
   // About 8 items per thread, none under kMinBlockPoses poses (each model call prepares its beams once).
   constexpr std::size_t kMinBlockPoses = 32;
-  const int threads = std::max(1, omp_get_max_threads());
+  const int threads = LoopThreads(sources * poses, 0, 2);  // OpenMP's default (1 when it offers one)
   const std::size_t want = (8 * static_cast<std::size_t>(threads) + sources - 1) / sources;
   const std::size_t blocks = std::clamp<std::size_t>(want, 1, std::max<std::size_t>(1, poses / kMinBlockPoses));
   const std::size_t block = (poses + blocks - 1) / blocks;
