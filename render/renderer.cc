@@ -14,6 +14,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -306,8 +307,80 @@ struct DrawRange {
   bool sunless = false;    // baked, and no sunlight reaches it (internal::MeshesReachedBySun)
   std::vector<LodRange> lods;
   Eigen::AlignedBox3d bounds_world;
+  // The LOD is chosen by the distance to this box: the whole mesh's bounds, shared by all the pieces a mesh is
+  // split into (RendererParams::split_cell_m), so that they all switch level together.
+  Eigen::AlignedBox3d lod_bounds_world;
   int node = -1;  // RenderMesh::node: a movable draw, left out of the (static) shadow map
 };
+
+// A static mesh's triangles split into pieces by space (RendererParams::split_cell_m): every group of triangles
+// connected through shared vertices goes whole, with its LOD triangles, to the cell (of edge cell_m) holding its
+// bounding box's centre, so a box's faces and a chart of the lightmap never straddle two pieces. Pieces in
+// order of their cell; triangles keep their order within a piece.
+struct MeshPiece {
+  std::vector<uint32_t> indices;
+  std::vector<std::vector<uint32_t>> lods;  // per RenderMesh::lods entry
+};
+
+std::vector<MeshPiece> SplitMeshByCell(const RenderMesh& m, double cell_m) {
+  const std::size_t n = m.positions_world_m.size();
+  std::vector<uint32_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<uint32_t>(i);
+  auto find = [&](uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  auto unite = [&](const std::vector<uint32_t>& idx) {
+    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+      const uint32_t a = find(idx[t]);
+      for (int k = 1; k < 3; ++k) {
+        const uint32_t b = find(idx[t + k]);
+        if (a != b) parent[b] = a;
+      }
+    }
+  };
+  unite(m.indices);
+  for (const MeshLod& lod : m.lods) unite(lod.indices);
+  std::vector<Eigen::AlignedBox3f> box(n);
+  auto extend = [&](const std::vector<uint32_t>& idx) {
+    for (uint32_t v : idx) box[find(v)].extend(m.positions_world_m[v]);
+  };
+  extend(m.indices);
+  for (const MeshLod& lod : m.lods) extend(lod.indices);
+  std::map<std::array<long, 3>, int> cell_piece;
+  std::vector<int> piece_of_root(n, -1);
+  // Cells first, in key order, so the pieces' order does not depend on the triangles' order.
+  auto cell_of = [&](uint32_t root) {
+    const Eigen::Vector3f c = box[root].center();
+    return std::array<long, 3>{static_cast<long>(std::floor(c.x() / cell_m)), static_cast<long>(std::floor(c.y() / cell_m)),
+                               static_cast<long>(std::floor(c.z() / cell_m))};
+  };
+  auto visit = [&](const std::vector<uint32_t>& idx) {
+    for (uint32_t v : idx) cell_piece.emplace(cell_of(find(v)), 0);
+  };
+  visit(m.indices);
+  for (const MeshLod& lod : m.lods) visit(lod.indices);
+  int k = 0;
+  for (auto& [key, piece] : cell_piece) piece = k++;
+  std::vector<MeshPiece> pieces(cell_piece.size());
+  for (MeshPiece& p : pieces) p.lods.resize(m.lods.size());
+  auto piece_of = [&](uint32_t v) {
+    const uint32_t r = find(v);
+    if (piece_of_root[r] < 0) piece_of_root[r] = cell_piece.at(cell_of(r));
+    return piece_of_root[r];
+  };
+  auto deal = [&](const std::vector<uint32_t>& idx, auto&& out) {
+    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+      std::vector<uint32_t>& dst = out(piece_of(idx[t]));
+      dst.insert(dst.end(), idx.begin() + static_cast<std::ptrdiff_t>(t), idx.begin() + static_cast<std::ptrdiff_t>(t + 3));
+    }
+  };
+  deal(m.indices, [&](int p) -> std::vector<uint32_t>& { return pieces[p].indices; });
+  for (std::size_t l = 0; l < m.lods.size(); ++l) {
+    deal(m.lods[l].indices, [&](int p) -> std::vector<uint32_t>& { return pieces[p].lods[l]; });
+  }
+  return pieces;
+}
 
 // A movable mesh's vertices in its node's frame, and where they sit in the vertex buffer.
 struct NodeMesh {
@@ -429,6 +502,37 @@ class OsmesaRenderer final : public Renderer {
         vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
         range.bounds_world.extend(p.cast<double>());
       }
+      range.lod_bounds_world = range.bounds_world;
+      if (range.node < 0) scene_bounds_.extend(range.bounds_world);  // the shadow map's extent: static draws
+      const Eigen::Vector3d extent = range.bounds_world.sizes();
+      const double cell = params_.split_cell_m;
+      if (cell > 0 && m.node < 0 && !m.decal && m.indices.size() / 3 >= static_cast<std::size_t>(params_.split_min_triangles) &&
+          std::max(extent.x(), std::max(extent.y(), extent.z())) > 1.5 * cell) {
+        for (const MeshPiece& piece : SplitMeshByCell(m, cell)) {
+          DrawRange pr = range;
+          pr.bounds_world.setEmpty();
+          pr.lods.clear();
+          pr.index_offset_bytes = indices.size() * sizeof(uint32_t);
+          pr.index_count = static_cast<GLsizei>(piece.indices.size());
+          for (uint32_t idx : piece.indices) {
+            indices.push_back(base + idx);
+            pr.bounds_world.extend(m.positions_world_m[idx].cast<double>());
+          }
+          for (std::size_t l = 0; l < m.lods.size(); ++l) {
+            LodRange lr;
+            lr.min_distance_m = m.lods[l].min_distance_m;
+            lr.index_offset_bytes = indices.size() * sizeof(uint32_t);
+            lr.index_count = static_cast<GLsizei>(piece.lods[l].size());
+            for (uint32_t idx : piece.lods[l]) {
+              indices.push_back(base + idx);
+              pr.bounds_world.extend(m.positions_world_m[idx].cast<double>());
+            }
+            pr.lods.push_back(lr);
+          }
+          draws_.push_back(pr);
+        }
+        continue;
+      }
       for (uint32_t idx : m.indices) indices.push_back(base + idx);
       for (const MeshLod& lod : m.lods) {
         LodRange lr;
@@ -438,7 +542,6 @@ class OsmesaRenderer final : public Renderer {
         for (uint32_t idx : lod.indices) indices.push_back(base + idx);
         range.lods.push_back(lr);
       }
-      if (range.node < 0) scene_bounds_.extend(range.bounds_world);  // the shadow map's extent: static draws
       draws_.push_back(range);
     }
 
@@ -547,6 +650,7 @@ class OsmesaRenderer final : public Renderer {
     // Visible draws front to back, so early depth rejection skips most hidden fragments.
     visible_.clear();
     const Eigen::Vector3d eye = T_world_camera.translation();
+    eye_world_ = eye;
     for (std::size_t i = 0; i < draws_.size(); ++i) {
       const DrawRange& d = draws_[i];
       if (!BoxInFrustum(d.bounds_world, clip_from_world)) continue;
@@ -796,7 +900,7 @@ class OsmesaRenderer final : public Renderer {
 
   // Sets the draw's face culling and decal offset (cached in cull_state / decal_state) and draws its
   // triangles, or its coarser LOD when the camera is far enough (squared distance dist2, perspective only).
-  void Draw(const DrawRange& d, double dist2, bool ortho, int& cull_state, int& decal_state) const {
+  void Draw(const DrawRange& d, double /*dist2*/, bool ortho, int& cull_state, int& decal_state) const {
     const int want_cull = d.double_sided ? 0 : 1;
     if (want_cull != cull_state) {
       want_cull ? gl_.Enable(GL_CULL_FACE) : gl_.Disable(GL_CULL_FACE);
@@ -814,9 +918,10 @@ class OsmesaRenderer final : public Renderer {
     }
     GLsizei count = d.index_count;
     std::size_t offset = d.index_offset_bytes;
-    if (!ortho) {
+    if (!ortho && !d.lods.empty()) {
+      const double lod_dist2 = d.lod_bounds_world.squaredExteriorDistance(eye_world_);
       for (const LodRange& lod : d.lods) {
-        if (dist2 < lod.min_distance_m * lod.min_distance_m) break;
+        if (lod_dist2 < lod.min_distance_m * lod.min_distance_m) break;
         count = lod.index_count;
         offset = lod.index_offset_bytes;
       }
@@ -1093,6 +1198,7 @@ class OsmesaRenderer final : public Renderer {
         out[6] = uv.x(), out[7] = uv.y();
         bounds.extend(p.cast<double>());
       }
+      draws_[nm.draw].lod_bounds_world = bounds;
       gl_.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(nm.first_float * sizeof(float)),
                         static_cast<GLsizeiptr>(scratch.size() * sizeof(float)), scratch.data());
     }
@@ -1362,6 +1468,7 @@ class OsmesaRenderer final : public Renderer {
   std::vector<Eigen::Isometry3d> node_poses_;   // T_world_node
   bool nodes_dirty_ = false;                    // node_poses_ changed since the last upload
   Eigen::AlignedBox3d scene_bounds_;
+  Eigen::Vector3d eye_world_ = Eigen::Vector3d::Zero();  // the frame's camera position (Draw: LOD distances)
   Lighting lighting_;
   std::vector<uint8_t> rgba_scratch_;
   std::vector<std::pair<double, int>> visible_;

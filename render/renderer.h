@@ -39,6 +39,12 @@ struct RendererParams {
   // Off by default: under load it cost about 3-5 % more CPU time per frame, and its wall-time gain (it lets the
   // idle core work) cannot be measured under load: `simloc bench render --baseline flush-N` on a quiet machine.
   int flush_triangles = 0;
+  // Static meshes larger than 1.5 cells and of at least split_min_triangles triangles are drawn as pieces of
+  // about this size (groups of connected triangles by their centre), so that the view frustum culls the pieces
+  // it does not see: fewer vertices shaded and clipped on the GL thread, and lamps and sunlight assigned per
+  // piece. 0: one draw per mesh (`simloc bench render --baseline no-split`).
+  double split_cell_m = 4.0;
+  int split_min_triangles = 64;
 };
 
 // An RGB8 image, row-major, top row first.

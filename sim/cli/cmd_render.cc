@@ -285,6 +285,8 @@ render::RendererParams BaselineRendererParams(const std::string& name) {
     p.bake_sun_light = false;
   } else if (name == "per-pixel") {
     p.bake_lamp_light = false;
+  } else if (name == "no-split") {
+    p.split_cell_m = 0.0;
   } else if (name.rfind("flush-", 0) == 0 && name.size() > 6 &&
              name.find_first_not_of("0123456789", 6) == std::string::npos && name.size() < 16) {
     p.flush_triangles = std::stoi(name.substr(6));  // not an older path: the flushing option, to compare
@@ -443,7 +445,8 @@ void RegisterRenderCommands(CLI::App& app, CLI::App& bench, CliContext& ctx) {
   auto bench_baseline = std::make_shared<std::string>();
   bench_render->add_option("--baseline", *bench_baseline,
                            "Also time this older path, frame by frame alternately in the same run (per-pixel-sun: "
-                           "the shadow map looked up per pixel; per-pixel: no lightmap at all; flush-N: the default "
+                           "the shadow map looked up per pixel; per-pixel: no lightmap at all; no-split: one draw per mesh; "
+                           "flush-N: the default "
                            "path with RendererParams::flush_triangles = N, to measure that option)");
   bench_render->callback([=, &ctx] {
     RunBench(*bench_json, *bench_frames, *bench_world, *bench_baseline);

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <stdexcept>
 #include <cstring>
+#include <numbers>
+#include <string>
+#include <vector>
 
 namespace simloc::render {
 namespace {
@@ -237,6 +240,81 @@ TEST(RendererFlushTest, FlushingInPiecesGivesTheSameImages) {
   const RenderOutput pieces = render(12);  // a flush after every box
   EXPECT_EQ(whole.rgb, pieces.rgb);
   EXPECT_EQ(whole.depth_m, pieces.depth_m);
+}
+
+// RendererParams::split_cell_m draws a large mesh as pieces that the frustum culls one by one. One mesh of 40
+// boxes spread over 16 m (with a coarser LOD list beyond 36 m that leaves every other box out) and a floor, under
+// two lamps and the sun: from every view, near and far (at 34 m from the mesh all pieces keep the fine list, though
+// some are beyond 36 m; at 44 m all take the coarse one), split and unsplit give the same
+// depth to the bit and the same colour within the lightmap's re-packing (the charts are the same, their place in
+// the atlas is not).
+TEST(RendererSplitTest, PiecesGiveTheImagesOfTheWholeMesh) {
+  Scene scene;
+  scene.materials.push_back({Eigen::Vector3f(0.6f, 0.6f, 0.6f), -1, 1.0f, 0.0f});
+  scene.materials.push_back({Eigen::Vector3f(0.5f, 0.4f, 0.3f), -1, 0.3f, 0.6f});  // glossy: lamp highlights
+  scene.meshes.push_back(MakeBox({0.0f, 0.0f, -0.5f}, {12.0f, 12.0f, 0.5f}, 0));
+  RenderMesh boxes;
+  boxes.material = 1;
+  MeshLod coarse{36.0, {}};
+  for (int i = 0; i < 40; ++i) {
+    const RenderMesh b = MakeBox({-6.0f + 0.4f * i, -2.0f + 0.1f * static_cast<float>(i % 7), 0.3f + 0.02f * i},
+                                 {0.15f, 0.2f, 0.3f}, 1);
+    const uint32_t base = static_cast<uint32_t>(boxes.positions_world_m.size());
+    boxes.positions_world_m.insert(boxes.positions_world_m.end(), b.positions_world_m.begin(), b.positions_world_m.end());
+    boxes.normals_world.insert(boxes.normals_world.end(), b.normals_world.begin(), b.normals_world.end());
+    boxes.uvs.insert(boxes.uvs.end(), b.uvs.begin(), b.uvs.end());
+    for (uint32_t k : b.indices) boxes.indices.push_back(base + k);
+    if (i % 2 == 0) {
+      for (uint32_t k : b.indices) coarse.indices.push_back(base + k);
+    }
+  }
+  boxes.lods.push_back(coarse);
+  scene.meshes.push_back(boxes);
+  Lighting l;
+  l.sun_direction_world = {-0.3f, 0.2f, -0.9f};
+  l.haze_per_m = 0.0f;
+  for (const Eigen::Vector3f& p : {Eigen::Vector3f(-3.0f, 0.0f, 2.5f), Eigen::Vector3f(4.0f, -1.0f, 2.5f)}) {
+    PointLight lamp;
+    lamp.position_world_m = p;
+    lamp.color = {0.9f, 0.85f, 0.8f};
+    lamp.range_m = 5.0f;
+    l.lights.push_back(lamp);
+  }
+  auto render = [&](double cell_m) {
+    RendererParams p{kWidth, kHeight, 2, 1024};
+    p.split_cell_m = cell_m;
+    p.split_min_triangles = 1;
+    auto r = MakeOsmesaRenderer(p);
+    r->SetScene(scene);
+    r->SetLighting(l);
+    std::vector<RenderOutput> out;
+    for (const Eigen::Vector3d& eye : {Eigen::Vector3d(-9, -1, 1.2), Eigen::Vector3d(0, -1.5, 1.0), Eigen::Vector3d(-40, -1, 2.0), Eigen::Vector3d(-50, -1, 2.0)}) {
+      out.push_back(r->Render(TestCamera(), CameraLookingAlongX(eye)));
+    }
+    Eigen::Isometry3d side = CameraLookingAlongX({0, -6, 1.5});
+    side.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * side.linear();
+    out.push_back(r->Render(TestCamera(), side));
+    return out;
+  };
+  const std::vector<RenderOutput> whole = render(0.0), pieces = render(2.0);
+  for (std::size_t v = 0; v < whole.size(); ++v) {
+    SCOPED_TRACE("view " + std::to_string(v));
+    ASSERT_EQ(whole[v].depth_m.size(), pieces[v].depth_m.size());
+    EXPECT_EQ(0, std::memcmp(whole[v].depth_m.data(), pieces[v].depth_m.data(), whole[v].depth_m.size() * sizeof(float)));
+    std::size_t drawn = 0;
+    for (float z : whole[v].depth_m) drawn += z > 0.0f ? 1 : 0;
+    EXPECT_GT(drawn, 200u);  // the view sees the scene
+    ASSERT_EQ(whole[v].rgb.size(), pieces[v].rgb.size());
+    double sum = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < whole[v].rgb.size(); ++i) {
+      const int d = std::abs(static_cast<int>(whole[v].rgb[i]) - static_cast<int>(pieces[v].rgb[i]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    EXPECT_LT(sum / static_cast<double>(whole[v].rgb.size()), 0.05);  // grey levels
+    EXPECT_LE(worst, 2);
+  }
 }
 
 TEST_F(RendererTest, BackFacesAreCulledFrontFacesDrawn) {
