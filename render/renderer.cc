@@ -313,10 +313,13 @@ struct DrawRange {
   int node = -1;  // RenderMesh::node: a movable draw, left out of the (static) shadow map
 };
 
-// A static mesh's triangles split into pieces by space (RendererParams::split_cell_m): every group of triangles
-// connected through shared vertices goes whole, with its LOD triangles, to the cell (of edge cell_m) holding its
-// bounding box's centre, so a box's faces and a chart of the lightmap never straddle two pieces. Pieces in
-// order of their cell; triangles keep their order within a piece.
+// A static mesh's triangles split into pieces by space (RendererParams::split_cell_m), keeping their order: the
+// index list is cut into consecutive runs, each ended where the next group of triangles connected through shared
+// vertices would make the run's bounding box longer than cell_m on a side (a group is never cut, so a box's faces
+// and a chart of the lightmap stay in one piece). Each LOD list is cut the same way; piece k draws the k-th run of
+// each list (an empty one when a list has fewer). Pieces that share a program are drawn in piece order, so they
+// give their triangles in the order of the whole mesh and ties between coplanar faces resolve as before; each
+// piece gets the lamps that reach its own bounds and is sunless on its own (AssignLamps, BakeSun).
 struct MeshPiece {
   std::vector<uint32_t> indices;
   std::vector<std::vector<uint32_t>> lods;  // per RenderMesh::lods entry
@@ -347,37 +350,42 @@ std::vector<MeshPiece> SplitMeshByCell(const RenderMesh& m, double cell_m) {
   };
   extend(m.indices);
   for (const MeshLod& lod : m.lods) extend(lod.indices);
-  std::map<std::array<long, 3>, int> cell_piece;
-  std::vector<int> piece_of_root(n, -1);
-  // Cells first, in key order, so the pieces' order does not depend on the triangles' order.
-  auto cell_of = [&](uint32_t root) {
-    const Eigen::Vector3f c = box[root].center();
-    return std::array<long, 3>{static_cast<long>(std::floor(c.x() / cell_m)), static_cast<long>(std::floor(c.y() / cell_m)),
-                               static_cast<long>(std::floor(c.z() / cell_m))};
-  };
-  auto visit = [&](const std::vector<uint32_t>& idx) {
-    for (uint32_t v : idx) cell_piece.emplace(cell_of(find(v)), 0);
-  };
-  visit(m.indices);
-  for (const MeshLod& lod : m.lods) visit(lod.indices);
-  int k = 0;
-  for (auto& [key, piece] : cell_piece) piece = k++;
-  std::vector<MeshPiece> pieces(cell_piece.size());
-  for (MeshPiece& p : pieces) p.lods.resize(m.lods.size());
-  auto piece_of = [&](uint32_t v) {
-    const uint32_t r = find(v);
-    if (piece_of_root[r] < 0) piece_of_root[r] = cell_piece.at(cell_of(r));
-    return piece_of_root[r];
-  };
-  auto deal = [&](const std::vector<uint32_t>& idx, auto&& out) {
+  const float cell = static_cast<float>(cell_m);
+  auto runs = [&](const std::vector<uint32_t>& idx) {
+    std::vector<std::vector<uint32_t>> out;
+    Eigen::AlignedBox3f run;
+    uint32_t last_group = ~0u;
     for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
-      std::vector<uint32_t>& dst = out(piece_of(idx[t]));
-      dst.insert(dst.end(), idx.begin() + static_cast<std::ptrdiff_t>(t), idx.begin() + static_cast<std::ptrdiff_t>(t + 3));
+      const uint32_t g = find(idx[t]);
+      if (g != last_group) {
+        const Eigen::AlignedBox3f merged = run.merged(box[g]);
+        if (out.empty() || merged.sizes().maxCoeff() > cell) {
+          out.emplace_back();
+          run = box[g];
+        } else {
+          run = merged;
+        }
+        last_group = g;
+      }
+      out.back().insert(out.back().end(), idx.begin() + static_cast<std::ptrdiff_t>(t),
+                        idx.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }
+    return out;
   };
-  deal(m.indices, [&](int p) -> std::vector<uint32_t>& { return pieces[p].indices; });
-  for (std::size_t l = 0; l < m.lods.size(); ++l) {
-    deal(m.lods[l].indices, [&](int p) -> std::vector<uint32_t>& { return pieces[p].lods[l]; });
+  const std::vector<std::vector<uint32_t>> fine = runs(m.indices);
+  std::vector<std::vector<std::vector<uint32_t>>> lods;
+  std::size_t count = fine.size();
+  for (const MeshLod& lod : m.lods) {
+    lods.push_back(runs(lod.indices));
+    count = std::max(count, lods.back().size());
+  }
+  std::vector<MeshPiece> pieces(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (k < fine.size()) pieces[k].indices = fine[k];
+    pieces[k].lods.resize(m.lods.size());
+    for (std::size_t l = 0; l < lods.size(); ++l) {
+      if (k < lods[l].size()) pieces[k].lods[l] = lods[l][k];
+    }
   }
   return pieces;
 }

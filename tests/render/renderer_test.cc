@@ -246,8 +246,8 @@ TEST(RendererFlushTest, FlushingInPiecesGivesTheSameImages) {
 // boxes spread over 16 m (with a coarser LOD list beyond 36 m that leaves every other box out) and a floor, under
 // two lamps and the sun: from every view, near and far (at 34 m from the mesh all pieces keep the fine list, though
 // some are beyond 36 m; at 44 m all take the coarse one), split and unsplit give the same
-// depth to the bit and the same colour within the lightmap's re-packing (the charts are the same, their place in
-// the atlas is not).
+// depth to the bit and the same colour within 2 grey levels (the lightmap charts are the same, their place in the
+// atlas is not, and a piece may be shaded with fewer lamps than the whole mesh: the left-out ones add exactly 0).
 TEST(RendererSplitTest, PiecesGiveTheImagesOfTheWholeMesh) {
   Scene scene;
   scene.materials.push_back({Eigen::Vector3f(0.6f, 0.6f, 0.6f), -1, 1.0f, 0.0f});
