@@ -6,7 +6,8 @@
 // only the lamps that can reach it. The lamps' diffuse light is baked once per lamp setup into a lightmap
 // (internal/lightmap.h) and the sun's shadow-map visibility into its alpha once per sun direction, so per pixel
 // only the sun's n.l, glossy highlights and two texture fetches remain on lightmapped draws, and draws the sun
-// never reaches skip the sun's terms (see docs/benchmarks.md for what each step saved).
+// never reaches skip the sun's terms. Large static meshes are drawn as pieces (SplitMeshByCell) that the view
+// frustum culls one by one (see docs/benchmarks.md for what each step saved).
 #include "render/renderer.h"
 
 #include <algorithm>

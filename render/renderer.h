@@ -39,10 +39,11 @@ struct RendererParams {
   // Off by default: under load it cost about 3-5 % more CPU time per frame, and its wall-time gain (it lets the
   // idle core work) cannot be measured under load: `simloc bench render --baseline flush-N` on a quiet machine.
   int flush_triangles = 0;
-  // Static meshes larger than 1.5 cells and of at least split_min_triangles triangles are drawn as pieces of
-  // about this size (groups of connected triangles by their centre), so that the view frustum culls the pieces
-  // it does not see: fewer vertices shaded and clipped on the GL thread, and lamps and sunlight assigned per
-  // piece. 0: one draw per mesh (`simloc bench render --baseline no-split`).
+  // Static meshes larger than 1.5 cells and of at least split_min_triangles triangles are drawn as pieces at most
+  // this long on a side (consecutive runs of their connected triangles, in their order), so that the view frustum
+  // culls the pieces it does not see: fewer vertices shaded and clipped on the GL thread, and lamps and sunlight
+  // assigned per piece. Same depth; colour within 2 grey levels. 0: one draw per mesh
+  // (`simloc bench render --baseline no-split`).
   double split_cell_m = 4.0;
   int split_min_triangles = 64;
 };
@@ -67,8 +68,8 @@ struct RenderMaterial {
 };
 
 // One indexed triangle list in the world frame. Triangles wind counter-clockwise seen from the side the
-// normals point to. Each mesh is one draw call, culled against the view frustum by its bounds, so split
-// large surfaces (terrain) into chunks.
+// normals point to. Each mesh is one draw call (a large static one is drawn in pieces: RendererParams::split_cell_m),
+// culled against the view frustum by its bounds, so split large connected surfaces (terrain) into chunks.
 // A coarser index list over the same vertices, used when the camera is at least min_distance_m from the
 // mesh's bounding box (perspective views only; overviews and the shadow map use the full mesh).
 struct MeshLod {
