@@ -659,7 +659,6 @@ class OsmesaRenderer final : public Renderer {
     // Visible draws front to back, so early depth rejection skips most hidden fragments.
     visible_.clear();
     const Eigen::Vector3d eye = T_world_camera.translation();
-    eye_world_ = eye;
     for (std::size_t i = 0; i < draws_.size(); ++i) {
       const DrawRange& d = draws_[i];
       if (!BoxInFrustum(d.bounds_world, clip_from_world)) continue;
@@ -684,7 +683,7 @@ class OsmesaRenderer final : public Renderer {
       gl_.UniformMatrix4fv(Loc(depth_program_, "u_clip_from_world"), 1, GL_FALSE, clip_from_world_f.data());
       gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       for (const auto& [dist, index] : visible_) {
-        if (!draws_[index].decal) Draw(draws_[index], dist, ortho, cull_state, decal_state);
+        if (!draws_[index].decal) Draw(draws_[index], eye, ortho, cull_state, decal_state);
       }
       gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       gl_.DepthFunc(GL_LEQUAL);
@@ -775,7 +774,7 @@ class OsmesaRenderer final : public Renderer {
         gl_.DepthMask(GL_TRUE);
         decal_depth_state = true;
       }
-      Draw(d, dist, ortho, cull_state, decal_state);
+      Draw(d, eye, ortho, cull_state, decal_state);
     }
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
     BindVao(0);
@@ -908,8 +907,9 @@ class OsmesaRenderer final : public Renderer {
   }
 
   // Sets the draw's face culling and decal offset (cached in cull_state / decal_state) and draws its
-  // triangles, or its coarser LOD when the camera is far enough (squared distance dist2, perspective only).
-  void Draw(const DrawRange& d, double /*dist2*/, bool ortho, int& cull_state, int& decal_state) const {
+  // triangles, or its coarser LOD when the camera (at eye_world) is far enough from the draw's LOD box
+  // (perspective only).
+  void Draw(const DrawRange& d, const Eigen::Vector3d& eye_world, bool ortho, int& cull_state, int& decal_state) const {
     const int want_cull = d.double_sided ? 0 : 1;
     if (want_cull != cull_state) {
       want_cull ? gl_.Enable(GL_CULL_FACE) : gl_.Disable(GL_CULL_FACE);
@@ -928,7 +928,7 @@ class OsmesaRenderer final : public Renderer {
     GLsizei count = d.index_count;
     std::size_t offset = d.index_offset_bytes;
     if (!ortho && !d.lods.empty()) {
-      const double lod_dist2 = d.lod_bounds_world.squaredExteriorDistance(eye_world_);
+      const double lod_dist2 = d.lod_bounds_world.squaredExteriorDistance(eye_world);
       for (const LodRange& lod : d.lods) {
         if (lod_dist2 < lod.min_distance_m * lod.min_distance_m) break;
         count = lod.index_count;
@@ -1477,7 +1477,6 @@ class OsmesaRenderer final : public Renderer {
   std::vector<Eigen::Isometry3d> node_poses_;   // T_world_node
   bool nodes_dirty_ = false;                    // node_poses_ changed since the last upload
   Eigen::AlignedBox3d scene_bounds_;
-  Eigen::Vector3d eye_world_ = Eigen::Vector3d::Zero();  // the frame's camera position (Draw: LOD distances)
   Lighting lighting_;
   std::vector<uint8_t> rgba_scratch_;
   std::vector<std::pair<double, int>> visible_;
