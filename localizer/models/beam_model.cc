@@ -109,6 +109,30 @@ struct BeamTerms {
   }
 };
 
+// The sum of log p(z_j | z*_j) over the beams [first, last), the unmeasured ones left out, with z*_j =
+// z_star_at(j): products of the beams' linear values, folded into the log sum before they leave [1e-150, 1e150],
+// so one log per ~30 beams instead of one per beam; values outside BeamTerms' linear range go through Log.
+template <class Prep, class PredictedAt>
+double FusedLogSum(const Prep& prep, const BeamTerms& terms, std::size_t first, std::size_t last,
+                   PredictedAt z_star_at) {
+  double log_sum = 0.0, product = 1.0;
+  for (std::size_t j = first; j < last; ++j) {
+    if (prep.unmeasured[j]) continue;
+    const double z_star = z_star_at(j);
+    const double v = terms.Linear(prep.measured[j], prep.measured_max[j], z_star, prep.short_part[j]);
+    if (v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear) {
+      product *= v;
+      if (product < 1e-150 || product > 1e150) {
+        log_sum += std::log(product);
+        product = 1.0;
+      }
+    } else {
+      log_sum += terms.Log(prep.measured[j], prep.measured_max[j], z_star);
+    }
+  }
+  return log_sum + std::log(product);
+}
+
 }  // namespace
 
 double BeamLogLikelihood(const BeamModelParams& params, double measured_m, bool measured_max, double predicted_m,
@@ -415,24 +439,9 @@ void BeamModel::LogLikelihoods(const BeamSet& beams, const ParticleSet& particle
   ForEachChunk(beams, prep, particles, [&](int first, int count, const std::vector<float>& ranges) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int p = 0; p < count; ++p) {
-      // Products of a few beams' linear values, folded into the log sum before they leave [1e-150, 1e150]: one
-      // log per ~30 beams instead of one per beam.
-      double log_sum = 0.0, product = 1.0;
-      for (int j = 0; j < k; ++j) {
-        if (prep.unmeasured[j]) continue;
-        const double z_star = ranges[static_cast<std::size_t>(j) * count + p];
-        const double v = terms.Linear(prep.measured[j], prep.measured_max[j], z_star, prep.short_part[j]);
-        if (v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear) {
-          product *= v;
-          if (product < 1e-150 || product > 1e150) {
-            log_sum += std::log(product);
-            product = 1.0;
-          }
-        } else {
-          log_sum += terms.Log(prep.measured[j], prep.measured_max[j], z_star);
-        }
-      }
-      log_sum += std::log(product);
+      const double log_sum = FusedLogSum(prep, terms, 0, static_cast<std::size_t>(k), [&](std::size_t j) {
+        return static_cast<double>(ranges[j * static_cast<std::size_t>(count) + static_cast<std::size_t>(p)]);
+      });
       log_likelihood_out[first + p] = params_.log_likelihood_scale * log_sum;
     }
   });
@@ -450,21 +459,9 @@ void BeamModel::ScoreBeamGroups(const BeamSet& beams, std::span<const float> pre
   for (std::size_t p = 0; p < poses; ++p) {
     const float* predicted = predicted_m.data() + p * k;
     for (std::size_t g = 0; g < groups; ++g) {
-      // The group's product, folded into the log sum before it leaves [1e-150, 1e150]; values outside
-      // BeamTerms' linear range go through Log.
-      double log_sum = 0.0, product = 1.0;
-      for (std::size_t j = group_first[g]; j < group_first[g + 1]; ++j) {
-        if (prep.unmeasured[j]) continue;
-        const double z = prep.measured[j], z_star = static_cast<double>(predicted[j]);
-        const double v = terms.Linear(z, prep.measured_max[j], z_star, prep.short_part[j]);
-        if (!(v >= BeamTerms::kMinLinear && v <= BeamTerms::kMaxLinear)) {
-          log_sum += terms.Log(z, prep.measured_max[j], z_star);
-          continue;
-        }
-        product *= v;
-        if (product < 1e-150 || product > 1e150) log_sum += std::log(product), product = 1.0;
-      }
-      group_log_likelihood_out[p * groups + g] = params_.log_likelihood_scale * (log_sum + std::log(product));
+      const double log_sum = FusedLogSum(prep, terms, group_first[g], group_first[g + 1],
+                                         [&](std::size_t j) { return static_cast<double>(predicted[j]); });
+      group_log_likelihood_out[p * groups + g] = params_.log_likelihood_scale * log_sum;
     }
   }
 }
