@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -17,6 +18,75 @@ Eigen::Matrix3d RollPitch(bool valid, double roll_rad, double pitch_rad) {
   return (Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
+
+// The highest sweep point per cell of a level 2-D grid around the laser (CoagParams::under_surface_*).
+class OverheadGrid {
+ public:
+  OverheadGrid(const LevelSweep& sweep, const CoagParams& p)
+      : cell_(p.under_surface_cell_m),
+        n_(static_cast<int>(std::ceil(2.0 * p.under_surface_radius_m / p.under_surface_cell_m))),
+        x0_(sweep.polar_origin_level_m.x() - 0.5 * n_ * cell_),
+        y0_(sweep.polar_origin_level_m.y() - 0.5 * n_ * cell_),
+        top_(static_cast<std::size_t>(n_) * n_, -std::numeric_limits<float>::infinity()) {
+    for (const SweepPoint& pt : sweep.points) {
+      const int c = Cell(pt.p_level_m.x(), pt.p_level_m.y());
+      if (c >= 0) top_[c] = std::max(top_[c], static_cast<float>(pt.p_level_m.z()));
+    }
+    // Spread each cell's top over its neighbours within k cells (a square max filter, one pass per axis).
+    spread_cells_ = static_cast<int>(std::ceil(p.under_surface_spread_m / cell_ - 1e-9));
+    const int k = spread_cells_;
+    if (k > 0) {
+      std::vector<float> tmp(top_.size());
+      for (int axis = 0; axis < 2; ++axis) {
+        for (int j = 0; j < n_; ++j)
+          for (int i = 0; i < n_; ++i) {
+            float m = -std::numeric_limits<float>::infinity();
+            for (int d = std::max(0, i - k); d <= std::min(n_ - 1, i + k); ++d)
+              m = std::max(m, top_[axis == 0 ? j * n_ + d : d * n_ + j]);
+            tmp[axis == 0 ? j * n_ + i : i * n_ + j] = m;
+          }
+        top_.swap(tmp);
+      }
+    }
+  }
+  // True when a cell on the horizontal path from `from` to `to` whose every contributing point is farther than
+  // end_margin from `to` (so never `to`'s own column) holds a point higher than the beam there (the beam's highest within
+  // one cell along the path) plus clearance.
+  bool PassesUnder(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double clearance_m, double end_margin_m) const {
+    const double len = std::hypot(to.x() - from.x(), to.y() - from.y());
+    if (len <= 0.0) return false;
+    const double step = 0.5 * cell_;
+    const double slope = (to.z() - from.z()) / len;
+    // Cell centre to the point: margin + the spread's and half a cell's diagonal, so no point that counts for the cell is
+    // within end_margin of the beam's point.
+    const double keep_out = end_margin_m + (spread_cells_ * M_SQRT2 + M_SQRT1_2) * cell_;
+    int last = -1;
+    for (double s = 0.0; s <= len; s += step) {
+      const double t = s / len;
+      const double x = from.x() + t * (to.x() - from.x()), y = from.y() + t * (to.y() - from.y());
+      const int c = Cell(x, y);
+      if (c < 0 || c == last) continue;
+      last = c;
+      const double cx = x0_ + (c % n_ + 0.5) * cell_, cy = y0_ + (c / n_ + 0.5) * cell_;
+      if (std::hypot(cx - to.x(), cy - to.y()) < keep_out) continue;
+      const double beam_z = from.z() + slope * std::clamp(slope > 0.0 ? s + cell_ : s - cell_, 0.0, len);
+      if (top_[c] > beam_z + clearance_m) return true;
+    }
+    return false;
+  }
+
+ private:
+  int Cell(double x, double y) const {
+    const int i = static_cast<int>(std::floor((x - x0_) / cell_)), j = static_cast<int>(std::floor((y - y0_) / cell_));
+    if (i < 0 || j < 0 || i >= n_ || j >= n_) return -1;
+    return j * n_ + i;
+  }
+  double cell_;
+  int n_;
+  int spread_cells_ = 0;
+  double x0_, y0_;
+  std::vector<float> top_;
+};
 
 }  // namespace
 
@@ -40,6 +110,18 @@ void CoagParams::ValidateOrThrow() const {
   if (!any) throw InputError("", 0, "coag.classes", "must name at least one of CO, PCO, NCO, UN");
   if (!(min_co_run_points >= 1 && min_co_run_points <= 1000))
     throw InputError("", 0, "coag.min_co_run_points", "must be in [1, 1000]");
+  if (!(under_surface_cell_m >= 0.05 && under_surface_cell_m <= 10.0))
+    throw InputError("", 0, "coag.under_surface_cell_m", "must be in [0.05, 10] m");
+  if (!(under_surface_clearance_m >= 0.0 && std::isfinite(under_surface_clearance_m)))
+    throw InputError("", 0, "coag.under_surface_clearance_m", "must be a finite number >= 0");
+  if (!(under_surface_end_margin_m >= 0.0 && std::isfinite(under_surface_end_margin_m)))
+    throw InputError("", 0, "coag.under_surface_end_margin_m", "must be a finite number >= 0");
+  if (!(under_surface_radius_m >= under_surface_cell_m && under_surface_radius_m <= 200.0))
+    throw InputError("", 0, "coag.under_surface_radius_m", "must be in [cell, 200] m");
+  if (!(under_surface_spread_m >= 0.0 && under_surface_spread_m <= 10.0))
+    throw InputError("", 0, "coag.under_surface_spread_m", "must be in [0, 10] m");
+  if (!(min_pco_rise_deg >= 0.0 && min_pco_rise_deg <= 90.0))
+    throw InputError("", 0, "coag.min_pco_rise_deg", "must be in [0, 90] deg");
 }
 
 LevelSweep AssembleLevelSweep(std::span<const LaserScan> scans, const UpdateContext& context, double min_range_m) {
@@ -100,6 +182,7 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     double r_np = 0;
     CoagClass c = CoagClass::kUN;
     int run_low = -1;  // lowest point of the run of same-r points ending at np (lines 15-17 extend it)
+    int run_high = -1;  // highest point of that run
     int run_n = 0;
     bool run_overhang = false;  // the run began at a line 18-20 step
   };
@@ -122,7 +205,7 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
       st.np = cand.point;
       st.r_np = r;
       st.c = CoagClass::kUN;
-      st.run_low = cand.point;
+      st.run_low = st.run_high = cand.point;
       st.run_n = 1;
       st.run_overhang = false;
     } else if (r > st.r_np + eps) {  // lines 13-14
@@ -132,12 +215,13 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
       st.np = cand.point;
       st.r_np = r;
       if (z_of(cand.point) < z_of(st.run_low)) st.run_low = cand.point;
+      if (z_of(cand.point) > z_of(st.run_high)) st.run_high = cand.point;
       ++st.run_n;
     } else if (r < st.r_np - eps) {  // lines 18-20
       st.c = CoagClass::kNCO;
       st.np = cand.point;
       st.r_np = r;
-      st.run_low = cand.point;
+      st.run_low = st.run_high = cand.point;
       st.run_n = 1;
       st.run_overhang = true;
     }
@@ -170,6 +254,16 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     f.cls = st.c;
     if (params.overhang_run_is_nco && f.cls == CoagClass::kPCO && st.run_overhang) f.cls = CoagClass::kNCO;
     if (f.cls == CoagClass::kCO && st.run_n < params.min_co_run_points) f.cls = CoagClass::kUN;
+    {
+      const auto elev = [&](int point) {
+        const Eigen::Vector3d d = sweep.points[point].p_level_m - o;
+        return std::atan2(d.z(), std::hypot(d.x(), d.y()));
+      };
+      f.run_rise_deg = (elev(st.run_high) - elev(st.run_low)) * 180.0 / M_PI;
+    }
+    // (off at 0: the rise of a run whose points have the same height can come out a hair below 0)
+    if (params.min_pco_rise_deg > 0.0 && f.cls == CoagClass::kPCO && f.run_rise_deg < params.min_pco_rise_deg)
+      f.cls = CoagClass::kUN;
     f.partition = k;
     f.points_in_partition = st.n;
     const Eigen::Vector3d d = sweep.points[st.np].p_level_m - o;
@@ -177,6 +271,16 @@ std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const Coag
     f.phi_rad = std::atan2(d.y(), d.x());
     f.z_m = d.z();
     features.push_back(f);
+  }
+  if (params.under_surface_is_nco) {
+    const OverheadGrid grid(sweep, params);
+    for (CoagFeature& f : features) {
+      if (f.cls != CoagClass::kCO && f.cls != CoagClass::kPCO) continue;
+      const SweepPoint& b = sweep.points[f.beam_point];
+      f.under_surface =
+          grid.PassesUnder(b.origin_level_m, b.p_level_m, params.under_surface_clearance_m, params.under_surface_end_margin_m);
+      if (f.under_surface) f.cls = CoagClass::kNCO;
+    }
   }
   return features;
 }

@@ -63,6 +63,29 @@ struct CoagParams {
   // seen by one tilt only is thinner than one tilt step at its range (a grazing hit on rising ground, a curb,
   // a rail), which a DSM's vertical noise or resolution misses. 1: the paper (every CO kept).
   int min_co_run_points = 1;
+  // A test of the beam's path (ours, not the paper's; docs/coag.md, "Beams under a surface the sweep saw",
+  // session 10). A top-surface (aerial) map holds in each cell at least the highest thing there, so a beam
+  // that passes under a surface the sweep itself saw above its path (a canopy, an eave, a deck) ends in that
+  // column on the map, short of its point. The sweep's points go into a level 2-D grid (cell under_surface_cell_m,
+  // within under_surface_radius_m of the laser) of the highest point per cell; a CO or PCO feature becomes NCO
+  // when some cell on its beam's horizontal path, all of whose points are farther than
+  // under_surface_end_margin_m from the beam's own point (so never that point's column: the surface it hits
+  // rises above it there), holds a point higher than the beam at that cell (its highest within one cell along
+  // the path) plus under_surface_clearance_m. Uses the whole sweep's points: the beams at 90 deg to the heading
+  // cannot see above themselves, but other partitions' tilts may see the canopy over their path.
+  bool under_surface_is_nco = false;
+  double under_surface_cell_m = 0.5;
+  double under_surface_clearance_m = 0.5;
+  double under_surface_end_margin_m = 0.5;
+  double under_surface_radius_m = 20.0;
+  // Each cell's highest point also counts for the cells within this distance (a square max filter): the
+  // sweep sees a canopy's underside only a few metres ahead and behind, not over the beams at 90 deg to the
+  // heading, and the survey's edge blur and misregistration widen the map's column. 0: the cell's own points.
+  double under_surface_spread_m = 0.0;
+  // A PCO feature whose same-r run rises by less than this elevation angle seen from the laser [deg] becomes UN
+  // (ours, session 10): in the partitions at 90 deg to the heading every tilt re-measures the same horizontal
+  // ray, so a run there is no evidence of a vertical surface. 0: off (the paper).
+  double min_pco_rise_deg = 0.0;
   void ValidateOrThrow() const;  // InputError
 };
 
@@ -94,6 +117,8 @@ struct CoagFeature {
   int beam_point = 0;  // the point the feature's beam goes to (CoagParams::beam_point)
   int run_points = 1;  // points of the same-surface run ending at the nearest point (1: the nearest alone)
   bool overhang_run = false;  // that run began at a line 18-20 step (a nearer point above farther ones)
+  bool under_surface = false;  // its beam passes under a surface the sweep saw (CoagParams::under_surface_is_nco)
+  double run_rise_deg = 0.0;   // elevation angle from the run's lowest to its highest point, seen from the laser
   CoagClass cls = CoagClass::kUN;
   int partition = 0;
   int points_in_partition = 0;  // n of Algorithm 1: scans that put a point into the partition
@@ -101,7 +126,8 @@ struct CoagFeature {
 };
 
 // Algorithm 1 over all partitions in one pass over the points (O(n) time, O(2 pi / alpha) memory); one
-// feature per non-empty partition, in partition order.
+// feature per non-empty partition, in partition order. With under_surface_is_nco, plus one pass over the points
+// into the grid and a walk of each CO/PCO beam's path through it (O(n + cells + features * path cells)).
 std::vector<CoagFeature> ExtractCoagFeatures(const LevelSweep& sweep, const CoagParams& params);
 
 }  // namespace simloc

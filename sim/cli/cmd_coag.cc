@@ -32,6 +32,12 @@ struct CoagCommonOptions {
   std::string beam_point = "run_lowest";  // run_lowest | nearest (CoagParams::beam_point)
   bool overhang_run_is_nco = CoagParams{}.overhang_run_is_nco;
   int min_co_run_points = CoagParams{}.min_co_run_points;
+  bool under_surface_is_nco = CoagParams{}.under_surface_is_nco;
+  double under_surface_cell_m = CoagParams{}.under_surface_cell_m;
+  double under_surface_clearance_m = CoagParams{}.under_surface_clearance_m;
+  double under_surface_end_margin_m = CoagParams{}.under_surface_end_margin_m;
+  double under_surface_spread_m = CoagParams{}.under_surface_spread_m;
+  double min_pco_rise_deg = CoagParams{}.min_pco_rise_deg;
   uint64_t seed = 1;
   int threads = 0;
   bool json = false;
@@ -77,6 +83,18 @@ void AddCommonOptions(CLI::App* cmd, CoagCommonOptions& o) {
       ->capture_default_str();
   cmd->add_option("--min-co-run", o.min_co_run_points, "CO needs its nearest surface hit by this many tilts")
       ->capture_default_str();
+  cmd->add_option("--under-surface-nco", o.under_surface_is_nco,
+                  "a CO/PCO beam that passes under a surface the sweep saw above its path becomes NCO (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--under-surface-cell", o.under_surface_cell_m, "cell of that test's overhead grid [m]")->capture_default_str();
+  cmd->add_option("--under-surface-clearance", o.under_surface_clearance_m, "a point this far above the beam blocks it [m]")
+      ->capture_default_str();
+  cmd->add_option("--under-surface-end-margin", o.under_surface_end_margin_m, "the last part of the path not tested [m]")
+      ->capture_default_str();
+  cmd->add_option("--under-surface-spread", o.under_surface_spread_m, "a cell's highest point also counts this far around [m]")
+      ->capture_default_str();
+  cmd->add_option("--min-pco-rise", o.min_pco_rise_deg, "a PCO run rising by less than this [deg] becomes UN (0: off)")
+      ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of the poses and the laser noise")->capture_default_str();
   cmd->add_option("--threads", o.threads, "threads (0: all)")->capture_default_str();
   cmd->add_flag("--json", o.json, "machine-readable output");
@@ -92,6 +110,12 @@ sim::CoagTableParams SweepParams(const CoagCommonOptions& o) {
   p.coag.beam_point = o.beam_point == "nearest" ? CoagParams::BeamPoint::kNearest : CoagParams::BeamPoint::kRunLowest;
   p.coag.overhang_run_is_nco = o.overhang_run_is_nco;
   p.coag.min_co_run_points = o.min_co_run_points;
+  p.coag.under_surface_is_nco = o.under_surface_is_nco;
+  p.coag.under_surface_cell_m = o.under_surface_cell_m;
+  p.coag.under_surface_clearance_m = o.under_surface_clearance_m;
+  p.coag.under_surface_end_margin_m = o.under_surface_end_margin_m;
+  p.coag.under_surface_spread_m = o.under_surface_spread_m;
+  p.coag.min_pco_rise_deg = o.min_pco_rise_deg;
   p.seed = o.seed;
   p.threads = o.threads;
   return p;
@@ -186,7 +210,13 @@ void CoagTable(const CoagTableOptions& o) {
                         {"sweep", {{"tilt_from_deg", o.tilt_from_deg}, {"tilt_to_deg", o.tilt_to_deg},
                                    {"tilt_step_deg", o.tilt_step_deg}, {"max_range_m", params.max_range_m}}},
                         {"coag", {{"partition_deg", o.partition_deg}, {"epsilon_m", o.epsilon_m}, {"beam_point", o.beam_point},
-                                  {"overhang_run_is_nco", o.overhang_run_is_nco}, {"min_co_run_points", o.min_co_run_points}}},
+                                  {"overhang_run_is_nco", o.overhang_run_is_nco}, {"min_co_run_points", o.min_co_run_points},
+                                  {"under_surface_is_nco", o.under_surface_is_nco},
+                                  {"under_surface_cell_m", o.under_surface_cell_m},
+                                  {"under_surface_clearance_m", o.under_surface_clearance_m},
+                                  {"under_surface_end_margin_m", o.under_surface_end_margin_m},
+                                  {"under_surface_spread_m", o.under_surface_spread_m},
+                                  {"min_pco_rise_deg", o.min_pco_rise_deg}}},
                         {"sweep_points", r.sweep_points},
                         {"table", {{"co_pco", StatsJson(r.co_pco, params.histogram_bin_m)},
                                    {"all", StatsJson(r.all, params.histogram_bin_m)},

@@ -78,7 +78,9 @@ void ParseMap(const YamlReader& r, const Scenario& scenario, MapSpec& spec) {
 }
 
 // algorithm.coag: {partition_deg, epsilon_m, min_range_m, classes: [CO, PCO, NCO, UN], beam_point,
-//                  overhang_run_is_nco, min_co_run_points}.
+//                  overhang_run_is_nco, min_co_run_points, under_surface_is_nco, under_surface_cell_m,
+//                  under_surface_clearance_m, under_surface_end_margin_m, under_surface_radius_m, under_surface_spread_m,
+//                  min_pco_rise_deg}.
 void ParseCoag(const YamlReader& r, CoagParams& c) {
   c.partition_rad = DegToRad(r.GetInRange("partition_deg", 0.1, 180.0, RadToDeg(c.partition_rad)));
   c.epsilon_m = r.GetPositive("epsilon_m", c.epsilon_m);
@@ -88,6 +90,13 @@ void ParseCoag(const YamlReader& r, CoagParams& c) {
                      : CoagParams::BeamPoint::kRunLowest;
   c.overhang_run_is_nco = r.Get<bool>("overhang_run_is_nco", c.overhang_run_is_nco);
   c.min_co_run_points = r.GetIntInRange("min_co_run_points", 1, 1000, c.min_co_run_points);
+  c.under_surface_is_nco = r.Get<bool>("under_surface_is_nco", c.under_surface_is_nco);
+  c.under_surface_cell_m = r.GetInRange("under_surface_cell_m", 0.05, 10.0, c.under_surface_cell_m);
+  c.under_surface_clearance_m = r.GetNonNegative("under_surface_clearance_m", c.under_surface_clearance_m);
+  c.under_surface_end_margin_m = r.GetNonNegative("under_surface_end_margin_m", c.under_surface_end_margin_m);
+  c.under_surface_radius_m = r.GetInRange("under_surface_radius_m", 0.05, 200.0, c.under_surface_radius_m);
+  c.under_surface_spread_m = r.GetInRange("under_surface_spread_m", 0.0, 10.0, c.under_surface_spread_m);
+  c.min_pco_rise_deg = r.GetInRange("min_pco_rise_deg", 0.0, 90.0, c.min_pco_rise_deg);
   if (r.Has("classes")) {
     const YamlReader list = r.Child("classes");
     if (!list.IsSequence()) r.Fail("classes", "expected a list such as [CO, PCO]");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <utility>
 
 #include "localizer/common/input_error.h"
@@ -261,6 +262,114 @@ TEST(CoagFeatures, ACoSurfaceSeenByOneTiltOnlyIsUnWithMinCoRunPoints) {
   EXPECT_GE(low_wall.run_points, 2);
 }
 
+// The beam-path test (session 10). A wall 20 m high at 8.2 m ahead (PCO; its beam goes to the tilt-0 point at
+// the laser's height) and, beside the beams of the partition straight ahead, a canopy from 3 to 5 m high over
+// x 2-6.5 m, y 0.2-3 m: the partition's own beams (0 and 1 deg) pass under it without touching it, the beams
+// 5 deg and more to the left meet its underside. An aerial map closes the canopy down to the ground, so the
+// wall beam would end in its column.
+SweepSpec WallBeyondCanopy(bool canopy) {
+  SweepSpec s;
+  s.boxes = {{{8.2, -10, -1}, {9, 10, 20}}};
+  if (canopy) s.boxes.push_back({{2, 0.2, 3.0}, {6.5, 3, 5.0}});
+  return s;
+}
+CoagParams PathTest() {
+  CoagParams p;
+  p.under_surface_is_nco = true;
+  p.under_surface_cell_m = 1.0;  // the path (y 0-0.15 m) and the canopy's edge (y 0.2-0.6 m) share cells
+  return p;
+}
+
+TEST(CoagFeatures, ABeamUnderACanopyTheSweepSawBecomesNcoWithThePathTest) {
+  const CoagFeature paper = AheadFeature(WallBeyondCanopy(true));
+  EXPECT_EQ(paper.cls, CoagClass::kPCO);  // Algorithm 1 judges the point: the wall
+  EXPECT_FALSE(paper.under_surface);
+  const CoagFeature tested = AheadFeature(WallBeyondCanopy(true), PathTest());
+  EXPECT_EQ(tested.cls, CoagClass::kNCO);
+  EXPECT_TRUE(tested.under_surface);
+  // A clearance above the highest canopy point over the path (its side face to 5 m, 4.5 m over the beam) keeps it.
+  CoagParams high = PathTest();
+  high.under_surface_clearance_m = 4.6;
+  EXPECT_EQ(AheadFeature(WallBeyondCanopy(true), high).cls, CoagClass::kPCO);
+  // A grid that ends before the canopy knows nothing of it.
+  CoagParams small = PathTest();
+  small.under_surface_radius_m = 1.5;
+  EXPECT_EQ(AheadFeature(WallBeyondCanopy(true), small).cls, CoagClass::kPCO);
+}
+
+TEST(CoagFeatures, TheSameBeamWithoutACanopyIsKeptByThePathTest) {
+  const CoagFeature f = AheadFeature(WallBeyondCanopy(false), PathTest());
+  EXPECT_EQ(f.cls, CoagClass::kPCO);
+  EXPECT_FALSE(f.under_surface);
+  // The wall's own upper points (up to 8 m above its beam) are in the beam point's column: they do not count.
+  EXPECT_EQ(OnlyFeature(PcoScene(), PathTest()).cls, CoagClass::kPCO);
+  EXPECT_EQ(OnlyFeature(CoScene(), PathTest()).cls, CoagClass::kCO);
+}
+
+TEST(CoagFeatures, ABeamToAPointOnTheCanopyIsKeptByThePathTest) {
+  // A low crown ahead: its face at 5.2 m from 1 m to 6 m high, nothing under it, a building at 20 m beyond.
+  // The beam goes to the face itself (PCO, the paper's tests); nothing was seen above its path before the face.
+  SweepSpec s;
+  s.boxes = {{{5.2, -3, 1.0}, {9, 3, 6.0}}, {{20, -30, -1}, {25, 30, 40}}};
+  const CoagFeature paper = AheadFeature(s);
+  ASSERT_EQ(paper.cls, CoagClass::kPCO);
+  const CoagFeature tested = AheadFeature(s, PathTest());
+  EXPECT_EQ(tested.cls, CoagClass::kPCO);
+  EXPECT_FALSE(tested.under_surface);
+  EXPECT_NEAR(tested.r_m, 5.2, 0.05);
+}
+
+TEST(CoagFeatures, TheSpreadCarriesACanopySeenAheadOverTheSideBeamsPath) {
+  // A 2 m wall 7 m to the left and a canopy from 3 to 5 m high over x 1.5-5 m, y 1-6 m. The beam along the
+  // tilt axis (90 deg) passes under the canopy to the wall but cannot see above itself; the forward beams see
+  // the canopy's underside from x ~2.6 m on, not over the side beam's path (x = 0).
+  SweepSpec s;
+  s.boxes = {{{-10, 7, -1}, {10, 7.5, 2}}, {{1.5, 1, 3.0}, {5, 6, 5.0}}};
+  s.beam_angles_deg.clear();
+  for (int a = 0; a <= 90; ++a) s.beam_angles_deg.push_back(a);
+  auto side = [&](const CoagParams& params) {
+    const coag_test::Sweep sweep = MakeSweep(s);
+    const LevelSweep level = AssembleLevelSweep(sweep.scans, sweep.context, params.min_range_m);
+    for (const CoagFeature& f : ExtractCoagFeatures(level, params))
+      if (std::abs(f.phi_rad - M_PI / 2) < 0.01) return f;
+    ADD_FAILURE() << "no feature at 90 deg";
+    return CoagFeature{};
+  };
+  CoagParams own_cells;
+  own_cells.under_surface_is_nco = true;
+  const CoagFeature kept = side(own_cells);
+  EXPECT_EQ(kept.cls, CoagClass::kPCO);
+  EXPECT_NEAR(kept.r_m, 7.0, 0.05);
+  CoagParams spread = own_cells;
+  spread.under_surface_spread_m = 2.5;
+  const CoagFeature dropped = side(spread);
+  EXPECT_EQ(dropped.cls, CoagClass::kNCO);
+  EXPECT_TRUE(dropped.under_surface);
+  // The spread never brings the wall's own top over its beam's path: the wall alone keeps its beam.
+  s.boxes.pop_back();
+  EXPECT_EQ(side(spread).cls, CoagClass::kPCO);
+}
+
+TEST(CoagFeatures, APcoRunThatDoesNotRiseIsUnWithMinPcoRise) {
+  // A 2 m wall 7 m to the left, seen by the beam along the tilt axis (90 deg): every tilt re-measures the same
+  // horizontal ray, so lines 15-17 make it PCO with a run of 46 points that does not rise.
+  SweepSpec side;
+  side.boxes = {{{-10, 7, -1}, {10, 7.5, 2}}};
+  side.beam_angles_deg = {90.0};
+  CoagParams paper;
+  const CoagFeature f = OnlyFeature(side, paper);
+  EXPECT_EQ(f.cls, CoagClass::kPCO);
+  EXPECT_EQ(f.run_points, 46);
+  EXPECT_NEAR(f.run_rise_deg, 0.0, 1e-4);
+  CoagParams rise;
+  rise.min_pco_rise_deg = 0.5;
+  EXPECT_EQ(OnlyFeature(side, rise).cls, CoagClass::kUN);
+  // The wall ahead rises with the tilt (45 deg): still PCO.
+  const CoagFeature ahead = OnlyFeature(PcoScene(), rise);
+  EXPECT_EQ(ahead.cls, CoagClass::kPCO);
+  EXPECT_GT(ahead.run_rise_deg, 40.0);
+}
+
 TEST(CoagParams, BadValuesThrow) {
   CoagParams p;
   p.epsilon_m = 0.0;
@@ -273,6 +382,24 @@ TEST(CoagParams, BadValuesThrow) {
   EXPECT_THROW(p.ValidateOrThrow(), InputError);
   p = CoagParams{};
   p.min_co_run_points = 0;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.under_surface_cell_m = 0.0;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.under_surface_clearance_m = -0.1;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.under_surface_end_margin_m = std::nan("");
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.under_surface_radius_m = 0.1;  // smaller than a cell
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.min_pco_rise_deg = 91.0;
+  EXPECT_THROW(p.ValidateOrThrow(), InputError);
+  p = CoagParams{};
+  p.under_surface_spread_m = -1.0;
   EXPECT_THROW(p.ValidateOrThrow(), InputError);
 }
 

@@ -166,6 +166,36 @@ TEST(LocalizerConfigTest, CoagAlgorithmUpdatesPerHalfSweepWithItsClasses) {
                        "algorithm: {kind: coag, sweep: {}, coag: {overhang_run_is_nco: maybe}}\n")
                 .key(),
             "algorithm.coag.overhang_run_is_nco");
+  // The beam-path and PCO-rise tests (session 10): off by default, keys parsed, bad values and unknown keys refused.
+  EXPECT_FALSE(c.coag.under_surface_is_nco);
+  EXPECT_DOUBLE_EQ(c.coag.min_pco_rise_deg, 0.0);
+  const LocalizerConfig path = Parse("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                                     "algorithm: {kind: coag, sweep: {}, coag: {under_surface_is_nco: true, "
+                                     "under_surface_cell_m: 0.25, under_surface_clearance_m: 0.3, "
+                                     "under_surface_end_margin_m: 1.0, under_surface_radius_m: 12, under_surface_spread_m: 1, "
+                                     "min_pco_rise_deg: 0.5}}\n");
+  EXPECT_TRUE(path.coag.under_surface_is_nco);
+  EXPECT_DOUBLE_EQ(path.coag.under_surface_cell_m, 0.25);
+  EXPECT_DOUBLE_EQ(path.coag.under_surface_clearance_m, 0.3);
+  EXPECT_DOUBLE_EQ(path.coag.under_surface_end_margin_m, 1.0);
+  EXPECT_DOUBLE_EQ(path.coag.under_surface_radius_m, 12.0);
+  EXPECT_DOUBLE_EQ(path.coag.under_surface_spread_m, 1.0);
+  EXPECT_DOUBLE_EQ(path.coag.min_pco_rise_deg, 0.5);
+  for (const char* bad : {"under_surface_cell_m: 0", "under_surface_clearance_m: -1", "under_surface_end_margin_m: -0.5",
+                          "under_surface_radius_m: 500", "under_surface_spread_m: 11", "min_pco_rise_deg: -1",
+                          "under_surface_is_nco: perhaps"}) {
+    const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_EQ(ParseError(std::string("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                                     "algorithm: {kind: coag, sweep: {}, coag: {") +
+                         bad + "}}\n")
+                  .key(),
+              "algorithm.coag." + key)
+        << bad;
+  }
+  EXPECT_EQ(ParseError("map: {build: {kind: elevation}}\ninit: {tracking: {}}\n"
+                       "algorithm: {kind: coag, sweep: {}, coag: {under_surface_nco: true}}\n")
+                .key(),
+            "algorithm.coag.under_surface_nco");
 }
 
 TEST(LocalizerConfigTest, AerialMapWidensTheDrivableTestByItsNoise) {
