@@ -2,21 +2,28 @@
 # COAG Fig. 14 (docs/coag.md): global localization success rate (R = 1.0 within 15 resampling steps) against
 # the sample count, COAG against unclassified, every seed reported with its Wilson 95 % interval; and the
 # convergence rate R per update at the largest count (Fig. 14a).
-# Full size (the issue): COUNTS="1000 10000 30000 100000" SEEDS="1-20" SCENARIO=campus_coag_global.
-# Usage: COUNTS=... SEEDS=... MAP=aerial|mls SCENARIO=campus_coag_global scripts/experiments/coag_fig14.sh [OUT]
+# Seed 1 is the tuning seed, so the measured seeds are 2-21 (the default).
+# Full size (the issue): COUNTS="1000 10000 30000 100000" SEEDS="2-21" SCENARIO=campus_coag_global.
+# METHODS="coag" or "unclassified" runs one method only (the summary then lists what exists); RUN=0 only
+# summarizes an existing OUT. Lanes that share OUT may run side by side (the variant files are written atomically).
+# Each run is started at nice -n 10 here, so start the script itself at nice 0 (nesting nice gives 19).
+# Usage: COUNTS=... SEEDS=... MAP=aerial|mls METHODS=... SCENARIO=campus_coag_global scripts/experiments/coag_fig14.sh [OUT]
 source "$(dirname "$0")/coag_common.sh"
 OUT="${1:-runs/coag_fig14}"
 COUNTS="${COUNTS:-1000 10000 30000 100000}"
-SEEDS="${SEEDS:-1-20}"
+SEEDS="${SEEDS:-2-21}"
+METHODS="${METHODS:-coag unclassified}"
+RUN="${RUN:-1}"
 MAP="${MAP:-aerial}"
 SCENARIO="${SCENARIO:-campus_coag_global}"
 IFS=- read -r S0 S1 <<<"$SEEDS"
 mkdir -p "$OUT"
-for method in coag unclassified; do
+for method in $METHODS; do
+  [[ "$RUN" == 1 ]] || break
   scenario="${SCENARIO/coag/$method}"
   for n in $COUNTS; do
     yaml="$OUT/${scenario}_${n}_$MAP.yaml"
-    variant "$scenario" "$yaml" "$n" "$MAP"
+    variant "$scenario" "$yaml.$$" "$n" "$MAP" && mv -f "$yaml.$$" "$yaml"
     for (( s = S0; s <= ${S1:-$S0}; ++s )); do
       run="$OUT/$method/$MAP/n$n/seed$s"
       nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$run" --quiet --force > /dev/null 2>&1 || true
@@ -42,6 +49,7 @@ for method in ("coag", "unclassified"):
             if m["global_success"] and m["success_update"] is not None and 0 <= m["success_update"] < 15: ok += 1
             else: failed.append(s)
         k = s1 - s0 + 1 - len(missing)
+        if k == 0: continue
         lo, hi = wilson(ok, k)
         print(f"{method:13s} {n:>7s}  {ok:3d}/{k:<3d} {ok / max(k, 1):5.2f}  [{lo:.2f}, {hi:.2f}]  {failed}{' missing ' + str(missing) if missing else ''}")
 n = counts[-1]
