@@ -6,6 +6,7 @@
 # Full size (the issue): COUNTS="1000 10000 30000 100000" SEEDS="2-21" SCENARIO=campus_coag_global.
 # METHODS="coag" or "unclassified" runs one method only (the summary then lists what exists); RUN=0 only
 # summarizes an existing OUT. Lanes that share OUT may run side by side (the variant files are written atomically).
+# SET="key=value ..." passes each as `--set key=value` to every run (a variant of the scenarios; use its own OUT).
 # Each run is started at nice -n 10 here, so start the script itself at nice 0 (nesting nice gives 19).
 # Usage: COUNTS=... SEEDS=... MAP=aerial|mls METHODS=... SCENARIO=campus_coag_global scripts/experiments/coag_fig14.sh [OUT]
 source "$(dirname "$0")/coag_common.sh"
@@ -14,6 +15,8 @@ COUNTS="${COUNTS:-1000 10000 30000 100000}"
 SEEDS="${SEEDS:-2-21}"
 METHODS="${METHODS:-coag unclassified}"
 RUN="${RUN:-1}"
+SET_ARGS=()
+for kv in ${SET:-}; do SET_ARGS+=(--set "$kv"); done
 MAP="${MAP:-aerial}"
 SCENARIO="${SCENARIO:-campus_coag_global}"
 IFS=- read -r S0 S1 <<<"$SEEDS"
@@ -26,7 +29,7 @@ for method in $METHODS; do
     variant "$scenario" "$yaml.$$" "$n" "$MAP" && mv -f "$yaml.$$" "$yaml"
     for (( s = S0; s <= ${S1:-$S0}; ++s )); do
       run="$OUT/$method/$MAP/n$n/seed$s"
-      nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$run" --quiet --force > /dev/null 2>&1 || true
+      nice -n 10 "$SIMLOC" run "$yaml" --seed "$s" --out "$run" --quiet --force ${SET_ARGS[@]+"${SET_ARGS[@]}"} > /dev/null 2>&1 || true
     done
   done
 done
