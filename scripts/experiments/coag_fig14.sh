@@ -39,7 +39,7 @@ out, mp, counts, s0, s1 = sys.argv[1], sys.argv[2], sys.argv[3].split(), int(sys
 def wilson(k, n, z=1.96):
     if n == 0: return (0, 0)
     p = k / n; d = 1 + z * z / n; c = p + z * z / (2 * n); h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return ((c - h) / d, (c + h) / d)
+    return (max(0.0, (c - h) / d), min(1.0, (c + h) / d))
 print("method        samples  success  rate   Wilson 95%     failed seeds")
 for method in ("coag", "unclassified"):
     for n in counts:
