@@ -57,6 +57,14 @@ void MclParams::ValidateOrThrow() const {
   beam.ValidateOrThrow();
   if (converged) converged->ValidateOrThrow();
   if (field_start) field_start->ValidateOrThrow();
+  if (field) {
+    field->ValidateOrThrow();
+    // A model switch builds a BeamModel: with the field model for the whole run it would silently leave it.
+    if (field_start) throw InputError("", 0, "field", "the field model for the whole run excludes field_start");
+    if (converged) throw InputError("", 0, "field", "the field model for the whole run excludes converged");
+    if (recovery && recovery->beam)
+      throw InputError("", 0, "field", "the field model for the whole run excludes a recovery.beam model");
+  }
   health.ValidateOrThrow();
   if (!(init_sigma_xy_m >= 0.0)) throw InputError("", 0, "init.sigma_xy_m", "must be >= 0");
   if (!(init_sigma_yaw_rad >= 0.0)) throw InputError("", 0, "init.sigma_yaw_deg", "must be >= 0");
@@ -80,6 +88,10 @@ MclLocalizer::MclLocalizer(std::shared_ptr<const Map> map, const MclParams& para
       filter_(map_, params.filter),
       health_(params.health) {
   params_.ValidateOrThrow();
+  if (!model_ && params_.field) {
+    // Not own_model_: no switch (field start, converged, recovery) replaces it.
+    model_ = std::make_unique<LikelihoodFieldModel>(map_, *params_.field);
+  }
   if (!model_ && params_.field_start && params_.init == MclParams::InitMode::kGlobal) {
     model_ = std::make_unique<LikelihoodFieldModel>(map_, params_.field_start->model);
     own_model_ = true;

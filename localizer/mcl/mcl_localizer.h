@@ -82,6 +82,10 @@ struct MclParams {
 
   std::optional<ConvergedSwitch> converged;  // nullopt: the model of `beam` throughout
   std::optional<FieldStart> field_start;      // nullopt: the model of `beam` from the first update
+  // The likelihood-field model (likelihood_field_model.h) for the whole run, tracking included, instead of
+  // the beam model of `beam` (amcl's default model kind). No model switch acts on it: it excludes field_start,
+  // converged and a recovery with its own `beam` (ValidateOrThrow). nullopt (default): the beam model.
+  std::optional<LikelihoodFieldModelParams> field;
   HealthParams health;  // PoseEstimate::status (estimate_health.h); an output only, never changes the estimate
                         // unless `recovery` acts on it
   std::optional<KidnapRecovery> recovery;  // nullopt (default): no re-initialisation

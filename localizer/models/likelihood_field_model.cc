@@ -184,17 +184,46 @@ void LikelihoodFieldModel::ScoreBeams(const BeamSet& beams, std::span<const floa
   }
 }
 
+double ExpectedEndpointLogLikelihood(const LikelihoodFieldModelParams& p, double z_max_m, double truncation_m) {
+  // The model's own story of a reading: with weight alpha_hit / (alpha_hit + alpha_rand) the endpoint lies off
+  // the surface by |N(0, sigma^2)| along its normal, else anywhere up to the truncation (uniform); distances
+  // beyond the truncation read it. Midpoint rule, 400 steps over each part.
+  const double w_hit = p.alpha_hit / (p.alpha_hit + p.alpha_rand);
+  constexpr int kSteps = 400;
+  double hit = 0.0, mass = 0.0;
+  const double hit_end = std::min(6.0 * p.sigma_m, truncation_m), hit_step = hit_end / kSteps;
+  for (int i = 0; i < kSteps; ++i) {
+    const double d = (i + 0.5) * hit_step;
+    const double density = std::exp(-0.5 * d * d / (p.sigma_m * p.sigma_m));
+    hit += density * EndpointLogLikelihood(p, d, z_max_m);
+    mass += density;
+  }
+  hit /= mass;
+  double uniform = 0.0;
+  for (int i = 0; i < kSteps; ++i) uniform += EndpointLogLikelihood(p, (i + 0.5) * truncation_m / kSteps, z_max_m);
+  uniform /= kSteps;
+  return w_hit * hit + (1.0 - w_hit) * uniform;
+}
+
 BeamFit LikelihoodFieldModel::Fit(const BeamSet& beams, std::span<const float> predicted_m) const {
   BeamFit fit;
   if (predicted_m.size() != beams.size()) throw std::invalid_argument("LikelihoodFieldModel::Fit: one value per beam");
   const double z_max = ZMax(beams);
+  const double c_hit = params_.alpha_hit / (params_.sigma_m * std::sqrt(2 * std::numbers::pi));
+  const double c_rand = params_.alpha_rand / z_max;
   double sum = 0.0;
+  int hits = 0;
   for (std::size_t j = 0; j < beams.size(); ++j) {
     if (!Scored(beams, j)) continue;
-    sum += EndpointLogLikelihood(params_, predicted_m[j], z_max);
+    const double d = predicted_m[j];
+    sum += EndpointLogLikelihood(params_, d, z_max);
+    hits += c_hit * std::exp(-0.5 * d * d / (params_.sigma_m * params_.sigma_m)) > c_rand;
     ++fit.beams;
   }
-  if (fit.beams > 0) fit.mean_log_likelihood = sum / fit.beams;
+  if (fit.beams == 0) return fit;
+  fit.mean_log_likelihood = sum / fit.beams;
+  fit.expected_mean_log_likelihood = ExpectedEndpointLogLikelihood(params_, z_max, field_->truncation_m());
+  fit.hit_share = static_cast<double>(hits) / fit.beams;
   return fit;
 }
 

@@ -5,8 +5,9 @@
 // in log space, times log_likelihood_scale. No ray is walked: one transform and one lookup per beam, so a
 // wide-open global cloud of 500,000 particles is weighed in a fraction of the beam model's time. It does not
 // know what lies between the laser and the endpoint (a beam through a wall scores as well as one through free
-// space), and no-return beams carry no information in it (they score 0), so it is meant for the first, wide
-// updates of a global start (MclParams::field_start), after which the localizer switches to the beam model.
+// space), and no-return beams carry no information in it (they score 0). It serves the first, wide updates of
+// a global start (MclParams::field_start, then the beam model), or a whole run (MclParams::field), tracking
+// included, as amcl's likelihood_field model does in 2-D.
 #pragma once
 
 #include <array>
@@ -35,6 +36,9 @@ struct LikelihoodFieldModelParams {
 
 // log(alpha_hit N(d; 0, sigma^2) + alpha_rand / z_max), unscaled. Exposed for tests.
 double EndpointLogLikelihood(const LikelihoodFieldModelParams& params, double distance_m, double z_max_m);
+// E[EndpointLogLikelihood] per beam when the reading follows the model: with weight alpha_hit / (alpha_hit +
+// alpha_rand) the endpoint is |N(0, sigma^2)| off the surface, else uniform in [0, truncation_m] (unscaled).
+double ExpectedEndpointLogLikelihood(const LikelihoodFieldModelParams& params, double z_max_m, double truncation_m);
 
 class LikelihoodFieldModel final : public MeasurementModel {
  public:
@@ -58,7 +62,9 @@ class LikelihoodFieldModel final : public MeasurementModel {
   // PredictRanges up to the 8-bit quantisation of the stored distance, and identical for every thread count.
   void LogLikelihoods(const BeamSet& beams, const ParticleSet& particles,
                       std::span<double> log_likelihood_out) const override;
-  // The mean over the scored beams only (no expectation, no hit share).
+  // Over the scored beams: the mean log-likelihood, its expectation under the model
+  // (ExpectedEndpointLogLikelihood) and the hit share (beams whose Gaussian part exceeds the uniform part), so
+  // EstimateHealth can judge a run on this model as on the beam model.
   BeamFit Fit(const BeamSet& beams, std::span<const float> predicted_m) const override;
   std::string Name() const override { return "likelihood_field"; }
 

@@ -60,6 +60,17 @@ BeamModelParams MclBenchParams::DefaultGlobalModel() {
   return p;
 }
 
+LikelihoodFieldModelParams MclBenchParams::DefaultTrackingFieldModel() {
+  // campus_tracking_field's model (docs/localizer.md, "The likelihood-field model for a whole run").
+  LikelihoodFieldModelParams p;
+  p.sigma_m = kTrackingFieldSigmaM;
+  p.alpha_hit = kTrackingFieldAlphaHit;
+  p.alpha_rand = kTrackingFieldAlphaRand;
+  p.log_likelihood_scale = kTrackingFieldScale;
+  p.max_beams = 181;
+  return p;
+}
+
 LikelihoodFieldModelParams MclBenchParams::DefaultFieldModel() {
   LikelihoodFieldModelParams p;
   p.max_beams = 40;
@@ -92,6 +103,12 @@ void MclBenchParams::ValidateOrThrow() const {
   for (const std::string& m : global_models)
     if (m != "beam" && m != "likelihood_field")
       throw InputError("<command line>", 0, "--global-models", "unknown model '" + m + "' (beam, likelihood_field)");
+  for (const std::string& m : tracking_models)
+    if (m != "beam" && m != "likelihood_field")
+      throw InputError("<command line>", 0, "--models", "unknown model '" + m + "' (beam, likelihood_field)");
+  if (!particles.empty() && tracking_models.empty())
+    throw InputError("<command line>", 0, "--models", "give at least one model for the tracking clouds");
+  tracking_field_model.ValidateOrThrow();
   if (!global_particles.empty() && global_models.empty())
     throw InputError("<command line>", 0, "--global-models", "give at least one model for the global clouds");
   field_model.ValidateOrThrow();
@@ -132,96 +149,125 @@ MclBenchResult RunMclBench(std::shared_ptr<const Map> map, const MclBenchParams&
   result.global_poses = any_inside ? static_cast<int>(global_truths.size()) : 0;
   const ImuAttitude imu{true, 0.0, 0.0};
 
-  // The distance field, built once (timed) when a global case uses it.
-  std::shared_ptr<const DistanceField> field;
-  const bool any_field = !p.global_particles.empty() &&
-                         std::find(p.global_models.begin(), p.global_models.end(), "likelihood_field") != p.global_models.end();
-  if (any_field) {
+  // The distance fields, built once (timed) when a case uses them; one field when the tracking and the global
+  // models ask for the same one.
+  auto uses = [](const std::vector<std::string>& models) {
+    return std::find(models.begin(), models.end(), "likelihood_field") != models.end();
+  };
+  auto build_field = [&](const DistanceFieldParams& fp) {
     const double c0 = ProcessCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
-    field = std::make_shared<const DistanceField>(DistanceField::FromMap(*map, p.field_model.field, p.threads));
-    result.field_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    result.field_build_cpu_s = ProcessCpuSeconds() - c0;
-    result.field_bytes = field->MemoryBytes();
+    auto f = std::make_shared<const DistanceField>(DistanceField::FromMap(*map, fp, p.threads));
+    result.field_build_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.field_build_cpu_s += ProcessCpuSeconds() - c0;
+    result.field_bytes += f->MemoryBytes();
+    return f;
+  };
+  std::shared_ptr<const DistanceField> field, tracking_field;
+  if (!p.global_particles.empty() && uses(p.global_models)) field = build_field(p.field_model.field);
+  if (!p.particles.empty() && uses(p.tracking_models)) {
+    const DistanceFieldParams& a = p.tracking_field_model.field;
+    const DistanceFieldParams& g = p.field_model.field;
+    tracking_field = field && a.resolution_m == g.resolution_m && a.truncation_m == g.truncation_m
+                         ? field
+                         : build_field(a);
   }
 
-  auto run_case = [&](const std::string& cloud, int n, const std::string& model_name) {
+  // The cases of one cloud and particle count, one per model, timed update by update in turn (model A's
+  // update k, model B's update k, ...), so a machine whose load changes during the run slows them alike. Each
+  // model has its own filter with the same seed: the same cloud for the same scan in every model.
+  auto run_cases = [&](const std::string& cloud, int n, const std::vector<std::string>& model_names) {
     const bool global = cloud == "global";
-    ParticleFilterParams fp;
-    fp.num_particles = n;
-    fp.seed = 7;
-    fp.terrain.use_imu_attitude = true;
-    if (global) fp.anneal = {true, 0.1, 10.0, 0.3};  // campus_global's annealing
-    BeamModelParams bp = global ? p.global_model : BeamModelParams{};
-    if (!global) bp.max_beams = p.beams;
-    bp.max_range_m = p.max_range_m;
-    bp.threads = p.threads;
-    std::unique_ptr<MeasurementModel> model_ptr;
-    if (model_name == "likelihood_field") {
-      LikelihoodFieldModelParams fm = p.field_model;
-      fm.max_range_m = p.max_range_m;
-      fm.threads = p.threads;
-      model_ptr = std::make_unique<LikelihoodFieldModel>(field, fm);
-    } else {
-      model_ptr = std::make_unique<BeamModel>(map, bp);
+    struct Run {
+      std::unique_ptr<MeasurementModel> model;
+      std::unique_ptr<ParticleFilter> filter;
+      double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_total_ms = 0;
+      std::vector<double> wall_ms, cpu_ms;
+      long beams_total = 0;  // over the updates (the field model scores only returns: it varies by scan)
+    };
+    std::vector<Run> runs;
+    for (const std::string& model_name : model_names) {
+      ParticleFilterParams fp;
+      fp.num_particles = n;
+      fp.seed = 7;
+      fp.terrain.use_imu_attitude = true;
+      if (global) fp.anneal = {true, 0.1, 10.0, 0.3};  // campus_global's annealing
+      Run run;
+      if (model_name == "likelihood_field") {
+        LikelihoodFieldModelParams fm = global ? p.field_model : p.tracking_field_model;
+        if (!global) fm.max_beams = p.beams;
+        fm.max_range_m = p.max_range_m;
+        fm.threads = p.threads;
+        run.model = std::make_unique<LikelihoodFieldModel>(global ? field : tracking_field, fm);
+      } else {
+        BeamModelParams bp = global ? p.global_model : BeamModelParams{};
+        if (!global) bp.max_beams = p.beams;
+        bp.max_range_m = p.max_range_m;
+        bp.threads = p.threads;
+        run.model = std::make_unique<BeamModel>(map, bp);
+      }
+      run.filter = std::make_unique<ParticleFilter>(map, fp);
+      runs.push_back(std::move(run));
     }
-    const MeasurementModel& model = *model_ptr;
-    ParticleFilter filter(map, fp);
-    double total_ms = 0, predict_ms = 0, max_ms = 0, cpu_total_ms = 0;
-    std::vector<double> wall_ms, cpu_ms;
-    int updates = 0, beams_used = 0;
+    int updates = 0;
     const auto bench_start = std::chrono::steady_clock::now();
     auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count(); };
-    while (updates < p.min_updates || (elapsed_s() < p.seconds_per_size && updates < p.max_updates)) {
+    const double budget_s = p.seconds_per_size * static_cast<double>(runs.size());
+    while (updates < p.min_updates || (elapsed_s() < budget_s && updates < p.max_updates)) {
       // The cloud of this update's scan, drawn afresh (untimed): a corrected and resampled cloud kept for the
       // next scan would be weighed against a scan taken elsewhere.
       const std::size_t k = global ? global_truths[static_cast<std::size_t>(updates) % global_truths.size()]
                                    : static_cast<std::size_t>(updates) % truths.size();
-      if (global) filter.InitUniform(region, imu);
-      else filter.InitGaussian(truths[k], p.tracking_sigma_xy_m, p.tracking_sigma_yaw_rad, imu);
-      const BeamSet beams = model.SelectBeams(std::span<const LaserScan>(&scans[k], 1));
-      beams_used = static_cast<int>(beams.size());
-      const double c0 = ProcessCpuSeconds();
-      const auto t0 = std::chrono::steady_clock::now();
-      filter.Predict(OdometryIncrement{0.0, 0.0, 0.0}, imu);
-      const auto t1 = std::chrono::steady_clock::now();
-      filter.Correct(model, beams);
-      const auto t2 = std::chrono::steady_clock::now();
-      const double cpu = 1000.0 * (ProcessCpuSeconds() - c0);
-      cpu_total_ms += cpu;
-      cpu_ms.push_back(cpu);
-      const double ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
-      total_ms += ms;
-      wall_ms.push_back(ms);
-      predict_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-      max_ms = std::max(max_ms, ms);
+      for (Run& run : runs) {
+        ParticleFilter& filter = *run.filter;
+        if (global) filter.InitUniform(region, imu);
+        else filter.InitGaussian(truths[k], p.tracking_sigma_xy_m, p.tracking_sigma_yaw_rad, imu);
+        const BeamSet beams = run.model->SelectBeams(std::span<const LaserScan>(&scans[k], 1));
+        run.beams_total += static_cast<long>(beams.size());
+        const double c0 = ProcessCpuSeconds();
+        const auto t0 = std::chrono::steady_clock::now();
+        filter.Predict(OdometryIncrement{0.0, 0.0, 0.0}, imu);
+        const auto t1 = std::chrono::steady_clock::now();
+        filter.Correct(*run.model, beams);
+        const auto t2 = std::chrono::steady_clock::now();
+        const double cpu = 1000.0 * (ProcessCpuSeconds() - c0);
+        run.cpu_total_ms += cpu;
+        run.cpu_ms.push_back(cpu);
+        const double ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
+        run.total_ms += ms;
+        run.wall_ms.push_back(ms);
+        run.predict_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+        run.max_ms = std::max(run.max_ms, ms);
+      }
       ++updates;
     }
-    MclBenchCase c;
-    c.cloud = cloud;
-    c.model = model_name;
-    c.particles = n;
-    c.beams = beams_used;
-    c.updates = updates;
-    c.mean_ms = total_ms / updates;
-    c.median_ms = Median(wall_ms);
-    c.max_ms = max_ms;
-    c.cpu_ms = cpu_total_ms / updates;
-    c.cpu_median_ms = Median(cpu_ms);
-    c.predict_ms = predict_ms / updates;
-    const double rays = static_cast<double>(n) * beams_used;
-    c.correct_rays_per_s = c.mean_ms > c.predict_ms ? rays / ((c.mean_ms - c.predict_ms) / 1000.0) : 0.0;
-    for (const MclBenchCase& first : result.cases)
-      if (first.cloud == cloud && first.model == model_name) {
-        c.time_per_particle_vs_first = (c.mean_ms / first.mean_ms) / (static_cast<double>(n) / first.particles);
-        break;
-      }
-    result.cases.push_back(c);
-    if (on_case) on_case(c);
+    for (std::size_t m = 0; m < runs.size(); ++m) {
+      const Run& run = runs[m];
+      MclBenchCase c;
+      c.cloud = cloud;
+      c.model = model_names[m];
+      c.particles = n;
+      c.beams = static_cast<int>(std::lround(static_cast<double>(run.beams_total) / updates));
+      c.updates = updates;
+      c.mean_ms = run.total_ms / updates;
+      c.median_ms = Median(run.wall_ms);
+      c.max_ms = run.max_ms;
+      c.cpu_ms = run.cpu_total_ms / updates;
+      c.cpu_median_ms = Median(run.cpu_ms);
+      c.predict_ms = run.predict_ms / updates;
+      const double rays = static_cast<double>(n) * static_cast<double>(run.beams_total) / updates;
+      c.correct_rays_per_s = c.mean_ms > c.predict_ms ? rays / ((c.mean_ms - c.predict_ms) / 1000.0) : 0.0;
+      for (const MclBenchCase& first : result.cases)
+        if (first.cloud == cloud && first.model == c.model) {
+          c.time_per_particle_vs_first = (c.mean_ms / first.mean_ms) / (static_cast<double>(n) / first.particles);
+          break;
+        }
+      result.cases.push_back(c);
+      if (on_case) on_case(c);
+    }
   };
-  for (int n : p.particles) run_case("tracking", n, "beam");
-  for (const std::string& m : p.global_models)
-    for (int n : p.global_particles) run_case("global", n, m);
+  for (int n : p.particles) run_cases("tracking", n, p.tracking_models);
+  for (int n : p.global_particles) run_cases("global", n, p.global_models);
   result.load = meter.Finish();
   return result;
 }

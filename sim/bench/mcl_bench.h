@@ -21,6 +21,12 @@
 
 namespace simloc::sim {
 
+// campus_tracking_field's likelihood-field model (scenarios/campus_tracking_field.yaml, tuned on seed 1).
+inline constexpr double kTrackingFieldSigmaM = 0.2;
+inline constexpr double kTrackingFieldAlphaHit = 0.9;
+inline constexpr double kTrackingFieldAlphaRand = 0.1;
+inline constexpr double kTrackingFieldScale = 1.0;
+
 struct MclBenchParams {
   std::vector<int> particles = {1000};  // tracking clouds; each > 0
   int beams = 181;                      // beam budget of a tracking update (the beam model's max_beams); > 0
@@ -38,6 +44,10 @@ struct MclBenchParams {
   // "likelihood_field" (field_model: the endpoint model of a FieldStart, same sigma, scale and budget).
   std::vector<std::string> global_models = {"beam", "likelihood_field"};
   LikelihoodFieldModelParams field_model = DefaultFieldModel();
+  // The models the tracking clouds are weighed with, timed in turn on the same clouds and scans: "beam" (the
+  // default BeamModelParams, budget `beams`) and "likelihood_field" (tracking_field_model, budget `beams`).
+  std::vector<std::string> tracking_models = {"beam"};
+  LikelihoodFieldModelParams tracking_field_model = DefaultTrackingFieldModel();
   int threads = 1;                                                 // of the models; > 0
   Eigen::Isometry3d T_base_laser = Eigen::Isometry3d::Identity();  // the robot's laser at tilt 0
   double max_range_m = 40.0;
@@ -52,13 +62,17 @@ struct MclBenchParams {
   static BeamModelParams DefaultGlobalModel();
   // campus_global_field's start model: sigma 0.5 m, log-likelihood x 0.1, 40 beams, field 0.2 m / 2 m.
   static LikelihoodFieldModelParams DefaultFieldModel();
+  // campus_tracking_field's model (sigma, alpha_hit, alpha_rand, scale of the constants below; field 0.2 m / 2 m).
+  static LikelihoodFieldModelParams DefaultTrackingFieldModel();
 };
 
 struct MclBenchCase {
   std::string cloud;  // "tracking" or "global"
   std::string model = "beam";  // "beam" or "likelihood_field"
   int particles = 0;
-  int beams = 0;  // beams weighed per update (the budget, or fewer when the scan has fewer)
+  // Beams weighed per update, the mean over the updates (the budget, or fewer when the scan has fewer; the
+  // likelihood-field model scores only returns, so fewer on scans into open space).
+  int beams = 0;
   int updates = 0;
   double median_ms = 0.0;  // per update, wall clock: a shared machine's stalls move the mean, not the median
   double mean_ms = 0.0, max_ms = 0.0;
@@ -73,7 +87,7 @@ struct MclBenchResult {
   int poses = 0;         // drivable true poses found
   int global_poses = 0;  // of them inside the global region (the global cases' truths)
   std::vector<MclBenchCase> cases;  // tracking cases in the order of params.particles, then the global ones
-  double field_build_s = 0.0;      // wall time of the distance field's build (0 when not used)
+  double field_build_s = 0.0;      // wall time of the distance fields' builds (0 when not used)
   double field_build_cpu_s = 0.0;  // its process CPU time
   std::size_t field_bytes = 0;     // its memory
   MachineLoad load;

@@ -42,6 +42,7 @@ struct BenchMclOptions {
   double tracking_sigma_yaw_deg = 1.5;
   std::vector<double> global_region = {-60, -40, 60, 40};
   std::vector<std::string> global_models = {"beam", "likelihood_field"};
+  std::vector<std::string> models = {"beam"};  // of the tracking clouds
   int threads = 0;
   double seconds_per_size = 2.0;
   bool json = false;
@@ -59,6 +60,7 @@ void BenchMcl(const BenchMclOptions& o) {
   params.global_model.max_beams = o.global_beams;
   params.field_model.max_beams = o.global_beams;
   params.global_models = o.global_models;
+  params.tracking_models = o.models;
   params.tracking_sigma_xy_m = o.tracking_sigma_m;
   params.tracking_sigma_yaw_rad = o.tracking_sigma_yaw_deg * 3.14159265358979323846 / 180.0;
   if (o.global_region.size() != 4) throw InputError("<command line>", 0, "--global-region", "give min_x min_y max_x max_y");
@@ -112,7 +114,8 @@ void BenchMcl(const BenchMclOptions& o) {
                     bound_ms <= target_ms ? "met" : "MISSED", c.median_ms, params.threads, idle_ms);
       verdict = buf;
     };
-    if (c.cloud == "tracking" && c.particles == 1000 && c.beams == 181) judge(7.0, "<= 7 ms");
+    // Must-show 1 is the beam model's figure; the likelihood-field model is another model, not a faster walk.
+    if (c.cloud == "tracking" && c.model == "beam" && c.particles == 1000 && c.beams == 181) judge(7.0, "<= 7 ms");
     if (c.cloud == "global" && c.particles == 500000) judge(1000.0, "<= 1 s");
     std::printf("  %-8s %-16s %7d particles x %3d beams: median %9.2f ms/update wall (mean %.2f, max %.2f, motion+terrain "
                 "%.2f), CPU median %9.2f ms (mean %.2f; %.2f ms on %d idle cores), %6.2f M rays/s in the correction, "
@@ -123,6 +126,20 @@ void BenchMcl(const BenchMclOptions& o) {
     std::fflush(stdout);
   };
   const sim::MclBenchResult r = sim::RunMclBench(map, params, print_case);
+  // Per tracking particle count timed with both models (in turn, same clouds and scans): beam over field.
+  nlohmann::json ratios = nlohmann::json::array();
+  for (const sim::MclBenchCase& b : r.cases)
+    for (const sim::MclBenchCase& f : r.cases)
+      if (b.cloud == "tracking" && f.cloud == "tracking" && b.particles == f.particles && b.model == "beam" &&
+          f.model == "likelihood_field" && f.median_ms > 0 && f.cpu_median_ms > 0) {
+        ratios.push_back({{"particles", b.particles}, {"beam_over_field_wall", b.median_ms / f.median_ms},
+                          {"beam_over_field_cpu", b.cpu_median_ms / f.cpu_median_ms}});
+        if (!o.json)
+          std::printf("  tracking %d particles: beam / likelihood_field = x%.2f wall median (%.2f / %.2f ms), x%.2f CPU "
+                      "median (%.2f / %.2f ms), timed in turn on the same clouds and scans\n",
+                      b.particles, b.median_ms / f.median_ms, b.median_ms, f.median_ms, b.cpu_median_ms / f.cpu_median_ms,
+                      b.cpu_median_ms, f.cpu_median_ms);
+      }
   if (!o.json) {
     if (r.field_bytes > 0)
       std::printf("  distance field of the likelihood-field model: built in %.2f s wall, %.2f s CPU, %.1f MB\n",
@@ -144,7 +161,8 @@ void BenchMcl(const BenchMclOptions& o) {
                       {"tracking_sigma_m", o.tracking_sigma_m}, {"tracking_sigma_yaw_deg", o.tracking_sigma_yaw_deg},
                       {"global_region", o.global_region},           {"results", results},
                       {"field_build_s", r.field_build_s}, {"field_build_cpu_s", r.field_build_cpu_s},
-                      {"field_bytes", r.field_bytes}};
+                      {"field_bytes", r.field_bytes}, {"tracking_models", o.models},
+                      {"tracking_model_ratios", ratios}};
   AddMachineLoadJson(j, r.load);
   std::cout << j.dump(2) << "\n";
 }
@@ -173,6 +191,11 @@ void RegisterMclCommands(CLI::App& /*app*/, CLI::App& bench, CliContext& /*ctx*/
       ->capture_default_str();
   cmd->add_option("--global-models", opts->global_models,
                   "models of the global clouds: beam (campus_global's), likelihood_field (campus_global_field's start)")
+      ->capture_default_str();
+  cmd->add_option("--models", opts->models,
+                  "models of the tracking clouds, timed in turn on the same clouds and scans: beam, likelihood_field "
+                  "(campus_tracking_field's model); e.g. --models beam,likelihood_field")
+      ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads (0: all)")->capture_default_str();
   cmd->add_option("--seconds", opts->seconds_per_size, "time budget per particle count [s]")->capture_default_str();

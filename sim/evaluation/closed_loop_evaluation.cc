@@ -118,8 +118,10 @@ std::vector<ExpectationResult> ClosedLoopEvaluation::Finish(const std::filesyste
   info.events = event_metrics;
   info.nonfinite_estimates = nonfinite_estimates_;
   WriteFileAtomically(out_dir / "metrics.json", MetricsJsonText(metrics_, diagnostics_, info, results));
+  // The run's model's budget: the likelihood-field model's with noise.field, else the beam model's.
+  const int beams_per_update = config.mcl.field ? config.mcl.field->max_beams : config.mcl.beam.max_beams;
   WriteFileAtomically(out_dir / "timing.json",
-                      TimingJsonText(metrics_, config.mcl.filter.num_particles, config.mcl.beam.max_beams, &diagnostics_,
+                      TimingJsonText(metrics_, config.mcl.filter.num_particles, beams_per_update, &diagnostics_,
                                      &memory_));
   if (params_.plots) {
     try {

@@ -274,6 +274,19 @@ void ParseBeam(const YamlReader& r, BeamModelParams& b, std::string& preset) {
   r.Finish();
 }
 
+// The likelihood-field model's keys, shared by `field_start:` and `noise.field:` (the caller finishes `r`).
+void ParseFieldModel(const YamlReader& r, LikelihoodFieldModelParams& m) {
+  m.sigma_m = r.GetPositive("sigma_m", m.sigma_m);
+  m.alpha_hit = r.GetNonNegative("alpha_hit", m.alpha_hit);
+  m.alpha_rand = r.GetPositive("alpha_rand", m.alpha_rand);
+  m.max_beams = r.Get<int>("max_beams", m.max_beams);
+  m.max_range_m = r.GetPositive("max_range_m", m.max_range_m);
+  m.min_range_m = r.GetNonNegative("min_range_m", m.min_range_m);
+  m.log_likelihood_scale = r.GetPositive("log_likelihood_scale", m.log_likelihood_scale);
+  m.field.resolution_m = r.GetPositive("resolution_m", m.field.resolution_m);
+  m.field.truncation_m = r.GetPositive("truncation_m", m.field.truncation_m);
+}
+
 // `recovery:` (KidnapRecovery, docs/formats.md): on unless `enabled: false`.
 void ParseRecovery(const YamlReader& r, MclParams& p) {
   const bool enabled = r.Get<bool>("enabled", true);
@@ -340,6 +353,17 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   if (auto noise = section.OptionalChild("noise")) {
     if (auto m = noise->OptionalChild("motion")) ParseMotion(*m, p.filter.motion);
     if (auto b = noise->OptionalChild("beam")) ParseBeam(*b, p.beam, c.beam_preset);
+    if (auto f = noise->OptionalChild("field")) {
+      // The likelihood-field model for the whole run (MclParams::field) instead of the beam model.
+      if (noise->Has("beam")) noise->Fail("field", "give either `beam` or `field` (the run's model), not both");
+      if (c.algorithm != "mcl")
+        noise->Fail("field", "the likelihood-field model is for `algorithm: {kind: passive}` (its model is built in)");
+      LikelihoodFieldModelParams m;
+      ParseFieldModel(*f, m);
+      ValidateAt(*f, [&] { m.ValidateOrThrow(); });
+      f->Finish();
+      p.field = m;
+    }
     noise->Finish();
   }
   p.filter.terrain.use_imu_attitude = section.Get<bool>("use_imu_attitude", true);
@@ -358,9 +382,11 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     if (sweep && p.max_scans_per_update < 2)
       u->Fail("max_scans", "must be >= 2 with `trigger: sweep`, or the sweep is cut to one scan");
     p.min_beams_per_update = u->Get<int>("min_beams", p.min_beams_per_update);
-    const int budget = p.beam.max_beams > 0 ? p.beam.max_beams : 100000;
+    const int max_beams = p.field ? p.field->max_beams : p.beam.max_beams;
+    const int budget = max_beams > 0 ? max_beams : 100000;
     if (p.min_beams_per_update < 0 || p.min_beams_per_update > budget)
-      u->Fail("min_beams", "must be an integer in [0, noise.beam.max_beams = " + std::to_string(budget) + "], got " +
+      u->Fail("min_beams", std::string("must be an integer in [0, noise.") + (p.field ? "field" : "beam") +
+                               ".max_beams = " + std::to_string(budget) + "], got " +
                                std::to_string(p.min_beams_per_update));
     u->Finish();
   }
@@ -385,6 +411,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     a->Finish();
   }
   if (auto cv = section.OptionalChild("converged")) {
+    if (p.field) cv->FailHere("converged switches to a beam model; with `noise.field` the field model runs throughout");
     ConvergedSwitch sw;
     sw.max_spread_m = cv->GetPositive("max_spread_m", sw.max_spread_m);
     std::string preset;
@@ -393,23 +420,19 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
     cv->Finish();
     p.converged = sw;
   }
-  if (auto rc = section.OptionalChild("recovery")) ParseRecovery(*rc, p);
+  if (auto rc = section.OptionalChild("recovery")) {
+    if (p.field && rc->Has("beam")) rc->Fail("beam", "with `noise.field` the search uses the run's field model");
+    ParseRecovery(*rc, p);
+  }
   if (auto fs = section.OptionalChild("field_start")) {
     // The likelihood-field model for the first updates of a global start (MclParams::field_start).
     if (p.init != MclParams::InitMode::kGlobal) fs->FailHere("field_start needs `init: {global: ...}`");
+    if (p.field) fs->FailHere("field_start is for a beam-model run; `noise.field` weighs every update already");
     FieldStart f;
     LikelihoodFieldModelParams& m = f.model;
     f.max_spread_m = fs->GetPositive("max_spread_m", f.max_spread_m);
     f.max_updates = fs->Get<int>("max_updates", f.max_updates);
-    m.sigma_m = fs->GetPositive("sigma_m", m.sigma_m);
-    m.alpha_hit = fs->GetNonNegative("alpha_hit", m.alpha_hit);
-    m.alpha_rand = fs->GetPositive("alpha_rand", m.alpha_rand);
-    m.max_beams = fs->Get<int>("max_beams", m.max_beams);
-    m.max_range_m = fs->GetPositive("max_range_m", m.max_range_m);
-    m.min_range_m = fs->GetNonNegative("min_range_m", m.min_range_m);
-    m.log_likelihood_scale = fs->GetPositive("log_likelihood_scale", m.log_likelihood_scale);
-    m.field.resolution_m = fs->GetPositive("resolution_m", m.field.resolution_m);
-    m.field.truncation_m = fs->GetPositive("truncation_m", m.field.truncation_m);
+    ParseFieldModel(*fs, m);
     ValidateAt(*fs, [&] { f.ValidateOrThrow(); });
     fs->Finish();
     p.field_start = f;
@@ -418,6 +441,7 @@ LocalizerConfig ParseLocalizerConfig(const YamlReader& section, const Scenario& 
   if (p.converged) p.converged->beam.threads = p.beam.threads;
   if (p.recovery && p.recovery->beam) p.recovery->beam->threads = p.beam.threads;
   if (p.field_start) p.field_start->model.threads = p.beam.threads;
+  if (p.field) p.field->threads = p.beam.threads;
   section.Finish();
 
   p.filter.seed = DeriveSeed(scenario.seed, "localizer");

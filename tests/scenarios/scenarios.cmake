@@ -6,6 +6,7 @@ simloc_add_scenario_test(campus_tracking_fast campus_tracking_fast.yaml)
 simloc_add_scenario_test(office_tracking_fast office_tracking_fast.yaml)
 simloc_add_scenario_test(campus_global_fast campus_global_fast.yaml)
 simloc_add_scenario_test(campus_global_field_fast campus_global_field_fast.yaml)
+simloc_add_scenario_test(campus_tracking_field_fast campus_tracking_field_fast.yaml)
 simloc_add_scenario_test(office_global_fast office_global_fast.yaml)
 # Fast: the success-rate mechanism itself, a sweep of two seeds of a fast scenario (a few seconds per seed).
 simloc_add_sweep_test(office_global_fast_rate)
@@ -19,3 +20,6 @@ simloc_add_sweep_test(office_tracking_rate LONG JOBS 2)
 simloc_add_sweep_test(office_global_rate LONG JOBS 2)
 simloc_add_sweep_test(campus_global_rate LONG JOBS 2)
 simloc_add_sweep_test(campus_global_field_rate LONG JOBS 2)
+# Long: beam against likelihood-field model over campus_tracking's seeds 2-11 (docs/benchmarks.md, session 10);
+# it has no min_successes bound: it runs the comparison, and fails only on a crashed or broken run.
+simloc_add_sweep_test(campus_tracking_field_vs_beam LONG JOBS 2)

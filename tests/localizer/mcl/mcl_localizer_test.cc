@@ -17,7 +17,9 @@
 
 #include "localizer/common/input_error.h"
 #include "localizer/common/pose.h"
+#include "localizer/map/mls_map.h"
 #include "localizer/models/beam_model.h"
+#include "localizer/models/likelihood_field_model.h"
 #include "tests/localizer/test_support/mcl_test_map.h"
 
 namespace simloc {
@@ -321,6 +323,82 @@ TEST(MclLocalizerTest, AModelSetFromOutsideIsNeverSwitched) {
   // Drive() drained the diagnostics: look at the ones it collected, one per update.
   ASSERT_EQ(r.diagnostics.size(), calls.size());
   for (const auto& d : r.diagnostics) EXPECT_FALSE(d.converged_model);
+}
+
+// The BoxWorldMap room's shape as an MLS map at 0.1 m (the distance field needs an MLS or elevation map): a
+// 10 x 8 m floor at z = 0, 2.5 m walls 0.2 m thick, and a block that breaks the symmetry.
+std::shared_ptr<const MlsMap> MlsRoom() {
+  MapGrid grid;
+  grid.cell_m = 0.1;
+  grid.cols = 100;
+  grid.rows = 80;
+  std::vector<std::vector<MlsPatch>> cells(grid.NumCells());
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.cols; ++i) {
+      float top = 0.0f;
+      if (i < 2 || j < 2 || i >= 98 || j >= 78) top = 2.5f;
+      if (i >= 75 && i < 85 && j >= 55 && j < 65) top = 1.5f;
+      cells[grid.Index(i, j)] = {MlsPatch{top, top, 0.0f}};
+    }
+  return std::make_shared<const MlsMap>(MlsMap::FromCells(grid, MlsMapParams{}, cells));
+}
+
+TEST(MclLocalizerTest, TracksTheLoopWithTheLikelihoodFieldModelForTheWholeRun) {
+  const auto map = MlsRoom();
+  const Eigen::Isometry3d start = MakePose(3, 2, 0, 0, 0, 0);
+  MclParams p = TrackingParams(start);
+  LikelihoodFieldModelParams f;
+  f.sigma_m = 0.2;
+  f.log_likelihood_scale = 1.0;
+  f.max_beams = 30;
+  f.field.resolution_m = 0.1;
+  f.field.truncation_m = 1.0;
+  p.field = f;
+  MclLocalizer mcl(map, p);
+  const DriveResult r = Drive(mcl, *map, 200, start);
+  ASSERT_GT(r.diagnostics.size(), 60u);
+  // The field model weighed every update: its expectation, not the beam model's, is what the health read.
+  const double expected = ExpectedEndpointLogLikelihood(f, 40.0, f.field.truncation_m);
+  for (std::size_t i = 2; i < r.diagnostics.size(); ++i) {
+    const UpdateDiagnostics& d = r.diagnostics[i];
+    EXPECT_NEAR(d.expected_beam_log_likelihood, expected, 1e-9) << "update " << i;
+    EXPECT_EQ(d.status, EstimateStatus::kTracking) << "update " << i << " hit share " << d.hit_share;
+    EXPECT_GT(d.hit_share, 0.8) << "update " << i;
+  }
+  ASSERT_TRUE(r.estimate.valid);
+  EXPECT_LT((r.estimate.T_world_base.translation() - r.truth.translation()).norm(), 0.2);
+  const double yaw_err = WrapAngle(RpyFromRotation(r.estimate.T_world_base.linear()).yaw_rad -
+                                   RpyFromRotation(r.truth.linear()).yaw_rad);
+  EXPECT_LT(std::abs(yaw_err), DegToRad(3));
+}
+
+TEST(MclLocalizerTest, TheWholeRunFieldModelExcludesModelSwitches) {
+  auto key_of = [](const MclParams& p) {
+    try {
+      p.ValidateOrThrow();
+    } catch (const InputError& e) {
+      return e.key() + ": " + e.reason();
+    }
+    return std::string("none");
+  };
+  MclParams p = TrackingParams(MakePose(3, 2, 0, 0, 0, 0));
+  p.field = LikelihoodFieldModelParams{};
+  EXPECT_EQ(key_of(p), "none");
+  MclParams q = p;
+  q.converged = ConvergedSwitch{};
+  EXPECT_NE(key_of(q).find("converged"), std::string::npos);
+  q = p;
+  q.init = MclParams::InitMode::kGlobal;
+  q.field_start = FieldStart{};
+  EXPECT_NE(key_of(q).find("field_start"), std::string::npos);
+  q = p;
+  q.recovery = KidnapRecovery{};
+  EXPECT_EQ(key_of(q), "none");  // the search then uses the field model
+  q.recovery->beam = BeamModelParams{};
+  EXPECT_NE(key_of(q).find("recovery.beam"), std::string::npos);
+  q = p;
+  q.field->sigma_m = 0.0;
+  EXPECT_NE(key_of(q).find("sigma_m"), std::string::npos);
 }
 
 }  // namespace

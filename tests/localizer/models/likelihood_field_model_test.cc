@@ -148,6 +148,43 @@ TEST(LikelihoodFieldModelTest, SelectsOnlyReturnsWithinRange) {
   }
 }
 
+TEST(LikelihoodFieldModelTest, ExpectationOfAPureHitModelIsTheGaussiansEntropy) {
+  // With a negligible random part the expectation over |N(0, sigma^2)| of log(alpha_hit N(d)) is
+  // log(alpha_hit / (sigma sqrt(2 pi))) - 1/2; a random part lowers it towards the uniform part's mean.
+  LikelihoodFieldModelParams p = SharpParams();
+  p.alpha_hit = 1.0;
+  p.alpha_rand = 1e-12;
+  EXPECT_NEAR(ExpectedEndpointLogLikelihood(p, 40.0, 2.0),
+              std::log(1.0 / (p.sigma_m * std::sqrt(2 * std::numbers::pi))) - 0.5, 1e-3);
+  const LikelihoodFieldModelParams mixed = SharpParams();
+  const double e = ExpectedEndpointLogLikelihood(mixed, 40.0, 2.0);
+  EXPECT_LT(e, EndpointLogLikelihood(mixed, 0.0, 40.0));
+  EXPECT_GT(e, EndpointLogLikelihood(mixed, 2.0, 40.0));
+}
+
+TEST(LikelihoodFieldModelTest, FitAtTheTruePoseIsGoodAndFarOffIsBad) {
+  // What EstimateHealth reads: at the true pose nearly every beam is a hit and the mean is near its
+  // expectation; a pose 1.5 m and 90 deg off explains far fewer beams and its mean is far below.
+  const auto map = Room();
+  const LikelihoodFieldModel model(map, SharpParams());
+  const LaserScan scan = testing::SimulateScan(*map, MakePose(2.2, 5.5, 0.0, 0, 0, -0.4), LaserMount());
+  const BeamSet beams = model.SelectBeams(std::span<const LaserScan>(&scan, 1));
+  auto fit_at = [&](const Particle& q) {
+    std::vector<float> d(beams.size());
+    model.PredictRanges(beams, Poses({q}), d);
+    return model.Fit(beams, d);
+  };
+  const BeamFit good = fit_at({2.2, 5.5, 0.0, 0, 0, -0.4, 0.0});
+  const BeamFit bad = fit_at({3.7, 4.0, 0.0, 0, 0, -0.4 + std::numbers::pi / 2, 0.0});
+  EXPECT_EQ(good.beams, static_cast<int>(beams.size()));
+  EXPECT_GT(good.hit_share, 0.95);
+  EXPECT_GT(good.mean_log_likelihood, good.expected_mean_log_likelihood - 0.5);
+  // A hit is any endpoint within ~0.7 m of a surface here (where the Gaussian part drops under the uniform
+  // part), which a small room offers many wrong endpoints: the deficit, not the hit share, carries the verdict.
+  EXPECT_LT(bad.hit_share, good.hit_share - 0.3);
+  EXPECT_LT(bad.mean_log_likelihood, bad.expected_mean_log_likelihood - 1.5);
+}
+
 TEST(LikelihoodFieldModelTest, BadParamsAreInputErrors) {
   auto key_of = [](const LikelihoodFieldModelParams& p) {
     try {

@@ -233,6 +233,54 @@ threads: 1
   }
 }
 
+TEST(LocalizerConfigTest, FieldModelForTheWholeRun) {
+  const LocalizerConfig c = Parse(R"(
+map: {build: {kind: mls}}
+init: {tracking: {}}
+noise: {field: {sigma_m: 0.25, alpha_hit: 0.8, alpha_rand: 0.2, max_beams: 90, log_likelihood_scale: 0.5,
+                resolution_m: 0.25, truncation_m: 1.5}}
+update: {min_beams: 80}
+threads: 1
+)");
+  ASSERT_TRUE(c.mcl.field.has_value());
+  EXPECT_DOUBLE_EQ(c.mcl.field->sigma_m, 0.25);
+  EXPECT_DOUBLE_EQ(c.mcl.field->alpha_hit, 0.8);
+  EXPECT_DOUBLE_EQ(c.mcl.field->alpha_rand, 0.2);
+  EXPECT_EQ(c.mcl.field->max_beams, 90);
+  EXPECT_DOUBLE_EQ(c.mcl.field->log_likelihood_scale, 0.5);
+  EXPECT_DOUBLE_EQ(c.mcl.field->field.resolution_m, 0.25);
+  EXPECT_DOUBLE_EQ(c.mcl.field->field.truncation_m, 1.5);
+  EXPECT_EQ(c.mcl.field->threads, 1);
+  EXPECT_EQ(c.mcl.min_beams_per_update, 80);  // within the field model's budget, above the beam model's 60
+  EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {tracking: {}}\n").mcl.field.has_value());
+  EXPECT_TRUE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\nnoise: {field: {}}\nrecovery: {}\n").mcl.field);
+  struct Case {
+    std::string yaml, key_part;
+    int line;
+  };
+  const std::string head = "map: {build: {kind: mls}}\ninit: {tracking: {}}\n";
+  const std::string global = "map: {build: {kind: mls}}\ninit: {global: {}}\n";
+  const Case cases[] = {
+      {head + "noise: {field: {sigma_m: 0}}\n", "sigma_m", 3},
+      {head + "noise: {field: {alpha_rand: 0}}\n", "alpha_rand", 3},
+      {head + "noise: {field: {max_beams: -1}}\n", "max_beams", 3},
+      {head + "noise: {field: {min_range_m: 50, max_range_m: 40}}\n", "min_range_m", 3},
+      {head + "noise: {field: {resolution_m: 0.2, truncation_m: 0.1}}\n", "truncation_m", 3},
+      {head + "noise: {field: {sigma: 0.2}}\n", "sigma", 3},
+      {head + "noise: {beam: {}, field: {}}\n", "field", 3},
+      {"map: {build: {kind: mls}}\nalgorithm: {kind: active}\ninit: {tracking: {}}\nnoise: {field: {}}\n", "field", 4},
+      {head + "noise: {field: {max_beams: 20}}\nupdate: {min_beams: 30}\n", "min_beams", 4},
+      {global + "noise: {field: {}}\nfield_start: {}\n", "field_start", 4},
+      {global + "noise: {field: {}}\nconverged: {}\n", "converged", 4},
+      {global + "noise: {field: {}}\nrecovery: {beam: {}}\n", "beam", 4},
+  };
+  for (const Case& k : cases) {
+    const InputError e = ParseError(k.yaml);
+    EXPECT_EQ(e.line(), k.line) << k.yaml << e.what();
+    EXPECT_NE(e.key().find(k.key_part), std::string::npos) << k.yaml << " -> " << e.what();
+  }
+}
+
 TEST(LocalizerConfigTest, AnnealSection) {
   EXPECT_FALSE(Parse("map: {build: {kind: mls}}\ninit: {global: {}}\n").mcl.filter.anneal.enabled);
   const LocalizerConfig c = Parse(R"(
