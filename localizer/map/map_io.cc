@@ -23,6 +23,7 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "map files are little-endian; add byte swapping");
 static_assert(sizeof(MlsPatch) == 12, "MLS patches are stored as three packed floats");
+static_assert(sizeof(MlsFaceBox) == 12, "MLS face boxes are stored as u32 cell, 4 x u8, f32");
 
 constexpr char kMagic[6] = {'S', 'L', 'M', 'A', 'P', '\0'};
 constexpr char kKindMls = 'M';
@@ -62,6 +63,9 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   std::size_t bytes_a = 0;
   const unsigned char* payload_b = nullptr;
   std::size_t bytes_b = 0;
+  const unsigned char* payload_c = nullptr;
+  std::size_t bytes_c = 0;
+  uint32_t num_face_boxes = 0;
   uint64_t num_patches = 0;
   float gap = 0, clearance = 0, max_ground_depth = 0;
   std::vector<uint32_t> mls_offsets;  // row-major copies of an MLS map's storage
@@ -79,6 +83,9 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
     gap = static_cast<float>(mls->params().gap_threshold_m);
     clearance = static_cast<float>(mls->params().clearance_m);
     max_ground_depth = static_cast<float>(mls->params().max_ground_depth_m);
+    payload_c = reinterpret_cast<const unsigned char*>(mls->face_boxes().data());
+    num_face_boxes = static_cast<uint32_t>(mls->face_boxes().size());
+    bytes_c = mls->face_boxes().size() * sizeof(MlsFaceBox);
   } else if (const auto* elevation = dynamic_cast<const ElevationMap*>(&map)) {
     header[6] = kKindElevation;
     grid = &elevation->grid();
@@ -87,7 +94,7 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   } else {
     Fail(path, "kind", "cannot save a map of kind '" + map.Kind() + "'");
   }
-  Put<uint32_t>(header, 8, kMapFileVersion);
+  Put<uint32_t>(header, 8, num_face_boxes > 0 ? kMapFileVersion : kMapFileVersionNoFaceBoxes);
   Put<uint32_t>(header, 12, static_cast<uint32_t>(kMapFileHeaderBytes));
   Put<double>(header, 16, grid->cell_m);
   Put<double>(header, 24, grid->origin_x_m);
@@ -99,11 +106,13 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   Put<float>(header, 64, gap);
   Put<float>(header, 68, clearance);
   Put<float>(header, 72, max_ground_depth);
-  Put<uint64_t>(header, 80, bytes_a + bytes_b);
+  Put<uint32_t>(header, 76, num_face_boxes);
+  Put<uint64_t>(header, 80, bytes_a + bytes_b + bytes_c);
   uLong crc = crc32(0L, Z_NULL, 0);
   crc = crc32_z(crc, header.data(), kCrcOffset);
   if (bytes_a) crc = crc32_z(crc, payload_a, bytes_a);
   if (bytes_b) crc = crc32_z(crc, payload_b, bytes_b);
+  if (bytes_c) crc = crc32_z(crc, payload_c, bytes_c);
   Put<uint32_t>(header, kCrcOffset, static_cast<uint32_t>(crc));
 
   // A temporary unique to this writer, so two processes filling the same cache entry do not interleave.
@@ -111,6 +120,7 @@ void SaveMap(const Map& map, const std::filesystem::path& path) {
   out.Write(header.data(), header.size());
   if (bytes_a) out.Write(payload_a, bytes_a);
   if (bytes_b) out.Write(payload_b, bytes_b);
+  if (bytes_c) out.Write(payload_c, bytes_c);
   out.Commit();
 }
 
@@ -143,9 +153,10 @@ LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::fi
   info.kind = kind == kKindMls ? "mls" : "elevation";
   info.file_bytes = file_bytes;
   info.version = Get<uint32_t>(data, 8);
-  if (info.version != kMapFileVersion)
+  if (info.version != kMapFileVersion && info.version != kMapFileVersionNoFaceBoxes)
     Fail(path, "version", "unsupported map file version " + std::to_string(info.version) + " (this build reads " +
-                              std::to_string(kMapFileVersion) + ")");
+                              std::to_string(kMapFileVersionNoFaceBoxes) + " and " + std::to_string(kMapFileVersion) +
+                              ")");
   if (Get<uint32_t>(data, 12) != kMapFileHeaderBytes) Fail(path, "header", "unexpected header size");
   info.cell_m = Get<double>(data, 16);
   info.origin_x_m = Get<double>(data, 24);
@@ -156,8 +167,12 @@ LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::fi
   info.num_patches = Get<uint64_t>(data, 56);
   info.payload_bytes = Get<uint64_t>(data, 80);
   info.crc32 = Get<uint32_t>(data, kCrcOffset);
-  if (Get<uint32_t>(data, 76) != 0 || Get<uint32_t>(data, 88) != 0)
-    Fail(path, "reserved", "reserved header bytes 76..79 or 88..91 are not 0 (a newer or damaged file)");
+  const uint32_t num_face_boxes = Get<uint32_t>(data, 76);
+  info.num_face_boxes = num_face_boxes;
+  if (Get<uint32_t>(data, 88) != 0 || (info.version == kMapFileVersionNoFaceBoxes && num_face_boxes != 0))
+    Fail(path, "reserved", "reserved header bytes 76..79 (version 1) or 88..91 are not 0 (a newer or damaged file)");
+  if (kind == kKindElevation && num_face_boxes != 0)
+    Fail(path, "num_face_boxes", "elevation maps hold no MLS face boxes");
   if (info.cols <= 0 || info.rows <= 0 || static_cast<uint64_t>(info.cols) * info.rows > (1ull << 31))
     Fail(path, "dims", "bad grid size " + std::to_string(info.cols) + " x " + std::to_string(info.rows));
   if (const auto error = GridRangeError(
@@ -175,7 +190,8 @@ LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::fi
     Fail(path, "num_cells", "cell count disagrees with the grid size");
   if (kind == kKindElevation && info.num_patches != 0) Fail(path, "num_patches", "elevation maps hold no patches");
   if (info.num_patches >= (1ull << 32)) Fail(path, "num_patches", "too many patches");
-  const uint64_t expected_payload = kind == kKindMls ? (info.num_cells + 1) * sizeof(uint32_t) + info.num_patches * sizeof(MlsPatch)
+  const uint64_t expected_payload = kind == kKindMls ? (info.num_cells + 1) * sizeof(uint32_t) + info.num_patches * sizeof(MlsPatch) +
+                                                           uint64_t(num_face_boxes) * sizeof(MlsFaceBox)
                                                      : info.num_cells * sizeof(float);
   if (info.payload_bytes != expected_payload)
     Fail(path, "payload_bytes", "payload size " + std::to_string(info.payload_bytes) + " disagrees with the header (" +
@@ -199,11 +215,17 @@ LoadedMap LoadMapFromBytes(const std::vector<unsigned char>& data, const std::fi
       std::vector<MlsPatch> patches(info.num_patches);
       if (!patches.empty())
         std::memcpy(patches.data(), payload + offsets.size() * sizeof(uint32_t), patches.size() * sizeof(MlsPatch));
+      std::vector<MlsFaceBox> face_boxes(num_face_boxes);
+      if (!face_boxes.empty())
+        std::memcpy(face_boxes.data(),
+                    payload + offsets.size() * sizeof(uint32_t) + patches.size() * sizeof(MlsPatch),
+                    face_boxes.size() * sizeof(MlsFaceBox));
       MlsMapParams params;
       params.gap_threshold_m = Get<float>(data, 64);
       params.clearance_m = Get<float>(data, 68);
       params.max_ground_depth_m = Get<float>(data, 72);
-      loaded.map = std::make_unique<MlsMap>(grid, params, std::move(offsets), std::move(patches));
+      loaded.map = std::make_unique<MlsMap>(grid, params, std::move(offsets), std::move(patches),
+                                            std::move(face_boxes));
     } else {
       std::vector<float> heights(info.num_cells);
       std::memcpy(heights.data(), payload, heights.size() * sizeof(float));

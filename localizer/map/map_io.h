@@ -14,7 +14,10 @@
 
 namespace simloc {
 
-inline constexpr uint32_t kMapFileVersion = 1;
+// 2 (issue 15, MLS builder v5): bytes 76..79 count the MLS face boxes that follow the patches. Files without face
+// boxes are still written as version 1, and both versions load.
+inline constexpr uint32_t kMapFileVersion = 2;
+inline constexpr uint32_t kMapFileVersionNoFaceBoxes = 1;
 inline constexpr std::size_t kMapFileHeaderBytes = 96;
 
 // What the header of a loaded file said.
@@ -26,6 +29,7 @@ struct MapFileInfo {
   int cols = 0, rows = 0;
   uint64_t num_cells = 0;
   uint64_t num_patches = 0;  // MLS only
+  uint32_t num_face_boxes = 0;  // MLS only (version 2)
   uint64_t payload_bytes = 0;
   uint64_t file_bytes = 0;
   uint32_t crc32 = 0;  // verified when the load succeeded

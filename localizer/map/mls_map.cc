@@ -49,8 +49,12 @@ MlsMap::CastCell MlsMap::MultiPatchCell(uint32_t first_patch, uint32_t count) {
 }
 
 MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
-               std::vector<MlsPatch> patches)
-    : grid_(grid), params_(params), offsets_(std::move(cell_offsets)), patches_(patches.begin(), patches.end()) {
+               std::vector<MlsPatch> patches, std::vector<MlsFaceBox> face_boxes)
+    : grid_(grid),
+      params_(params),
+      offsets_(std::move(cell_offsets)),
+      patches_(patches.begin(), patches.end()),
+      face_boxes_(std::move(face_boxes)) {
   if (const auto error = GridRangeError(grid_)) throw InputError("", 0, error->first, error->second);
   if (grid_.cols <= 0 || grid_.rows <= 0) throw InputError("", 0, "dims", "MLS map has no cells");
   const std::size_t n = grid_.NumCells();
@@ -60,6 +64,19 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
   for (std::size_t c = 0; c < n; ++c) {
     if (offsets_[c + 1] < offsets_[c]) throw InputError("", 0, "offsets", "MLS cell offsets are not ascending");
   }
+  for (std::size_t k = 0; k < face_boxes_.size(); ++k) {
+    const MlsFaceBox& f = face_boxes_[k];
+    const std::string which = "MLS face box " + std::to_string(k) + " (cell " + std::to_string(f.cell) + ")";
+    if (f.cell >= n || (k > 0 && f.cell <= face_boxes_[k - 1].cell))
+      throw InputError("", 0, "face_boxes", which + ": cells must be inside the grid and strictly ascending");
+    if (offsets_[f.cell + 1] == offsets_[f.cell]) throw InputError("", 0, "face_boxes", which + " is on an empty cell");
+    if (f.x0 > f.x1 || f.y0 > f.y1) throw InputError("", 0, "face_boxes", which + " has an empty sub-box");
+    if (!(std::abs(f.z_full_m) <= kMaxMapAbsHeightM))
+      throw InputError("", 0, "face_boxes", which + " has a non-finite or out-of-range z_full_m");
+  }
+  if (params_.packet_walk && !face_boxes_.empty())
+    throw InputError("", 0, "packet_walk",
+                     "the packet walk does not support MLS face boxes (builder v5 maps); set packet_walk to false");
   std::vector<float> bottom(n, std::numeric_limits<float>::infinity());
   std::vector<float> top(n, -std::numeric_limits<float>::infinity());
   // Free band of a cell: between its lowest patch and the next one (everything when empty).
@@ -137,6 +154,16 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     }
   }
   tile_first_cast_patch_.back() = static_cast<uint32_t>(cast_patches_.size());
+  if (!face_boxes_.empty()) {
+    face_cells_.assign(slots, FaceCell{0, 255, 0, 255, 0.0f});
+    for (const MlsFaceBox& f : face_boxes_) {
+      const int i = static_cast<int>(f.cell % static_cast<uint32_t>(grid_.cols));
+      const int j = static_cast<int>(f.cell / static_cast<uint32_t>(grid_.cols));
+      const std::size_t k = Slot(i, j);
+      face_cells_[k] = {f.x0, f.x1, f.y0, f.y1, f.z_full_m};
+      cast_cells_[k].depth_m = std::bit_cast<float>(std::bit_cast<uint32_t>(cast_cells_[k].depth_m) | 0x80000000u);
+    }
+  }
 }
 
 std::vector<uint32_t> MlsMap::cell_offsets() const {
@@ -189,19 +216,23 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
     return internal::IntervalHit(oz, dz, inv_dz, bottom, top, t0, t1, z_lo, z_hi, origin_in_cell);
   };
   // Inlined into the walk: a call would spill the walk's state (x86-64 saves no floating-point registers).
-  auto cell_hit = [=, this](int i, int j, double t0, double t1, bool origin_in_cell) __attribute__((always_inline)) -> double {
+  auto cell_hit = [=, &o, &d, this](int i, int j, double t0, double t1, bool origin_in_cell) __attribute__((always_inline)) -> double {
     const std::size_t c = Slot(i, j);
     const CastCell cell = cast_cells[c];
     const double z0 = oz + dz * t0, z1 = oz + dz * t1;
     const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
     double best = std::numeric_limits<double>::infinity();
+    const uint32_t depth_bits = std::bit_cast<uint32_t>(cell.depth_m);
+    // A face box (sign bit of depth) is rare: its test is out of line.
+    if (depth_bits >> 31) [[unlikely]]
+      return FaceCellHit(c, i, j, o, d, t0, t1, origin_in_cell);
     if (!std::isnan(cell.depth_m)) {
       const double top = cell.top_m;
       best = interval_hit(top - double(cell.depth_m), top, t0, t1, z_lo, z_hi, origin_in_cell);
     } else {
       // The cell record itself says where its patches are: no dependent load of the offsets.
       const uint32_t first = std::bit_cast<uint32_t>(cell.top_m);
-      const uint32_t end = first + (std::bit_cast<uint32_t>(cell.depth_m) & kCountMask);
+      const uint32_t end = first + (depth_bits & kCountMask);
       for (uint32_t p = first; p < end; ++p) {
         const double top = patches[p].z_m, bottom = top - double(patches[p].depth_m);
         best = std::min(best, interval_hit(bottom, top, t0, t1, z_lo, z_hi, origin_in_cell));
@@ -230,6 +261,60 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   return internal::WalkGrid(grid_, pyramid_, *ray, walk == Walk::kPyramid, cell_hit, prefetch);
 }
 
+double MlsMap::FaceCellHit(std::size_t slot, int i, int j, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                           double t0, double t1, bool origin_in_cell) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const FaceCell& f = face_cells_[slot];
+  const double oz = o.z(), dz = d.z();
+  const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
+  // The ray's parameters inside the sub-box's footprint, within the cell's [t0, t1].
+  const double q = grid_.cell_m / 255.0;
+  const double cx = grid_.origin_x_m + i * grid_.cell_m, cy = grid_.origin_y_m + j * grid_.cell_m;
+  double u0 = t0, u1 = t1;
+  bool origin_in_box = origin_in_cell;
+  // Only the sub-box's sides inside the cell clip: a side on the cell border is the cell's, whose [t0, t1] the
+  // walk already gives (recomputing the border here could round a ray along it out of the cell).
+  auto clip = [&](double origin, double dir, double side, bool is_lo) {
+    if (is_lo ? origin < side : origin > side) origin_in_box = false;
+    if (dir == 0.0) {
+      if (is_lo ? origin < side : origin > side) u0 = kInf, u1 = -kInf;
+      return;
+    }
+    const double t = (side - origin) / dir;
+    if ((dir > 0) == is_lo) u0 = std::max(u0, t);
+    else u1 = std::min(u1, t);
+  };
+  if (f.x0 > 0) clip(o.x(), d.x(), cx + f.x0 * q, true);
+  if (f.x1 < 255) clip(o.x(), d.x(), cx + f.x1 * q, false);
+  if (f.y0 > 0) clip(o.y(), d.y(), cy + f.y0 * q, true);
+  if (f.y1 < 255) clip(o.y(), d.y(), cy + f.y1 * q, false);
+  const double z0 = oz + dz * t0, z1 = oz + dz * t1;
+  const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
+  const double w0 = oz + dz * u0, w1 = oz + dz * u1;
+  const double zb_lo = std::min(w0, w1), zb_hi = std::max(w0, w1);
+  const double z_full = f.z_full_m;
+  double best = kInf;
+  auto test = [&](double bottom, double top) {
+    // At and below z_full the patch fills the cell, above it the sub-box only.
+    if (bottom <= z_full)
+      best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, bottom, std::min(top, z_full), t0, t1, z_lo, z_hi,
+                                                  origin_in_cell));
+    if (top > z_full && u0 <= u1)
+      best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, std::max(bottom, z_full), top, u0, u1, zb_lo, zb_hi,
+                                                  origin_in_box));
+  };
+  const CastCell cell = cast_cells_[slot];
+  const float depth = std::bit_cast<float>(std::bit_cast<uint32_t>(cell.depth_m) & 0x7fffffffu);
+  if (!std::isnan(depth)) {
+    test(double(cell.top_m) - double(depth), cell.top_m);
+  } else {
+    const uint32_t first = std::bit_cast<uint32_t>(cell.top_m);
+    const uint32_t end = first + (std::bit_cast<uint32_t>(depth) & kCountMask);
+    for (uint32_t p = first; p < end; ++p) test(double(cast_patches_[p].z_m) - double(cast_patches_[p].depth_m), cast_patches_[p].z_m);
+  }
+  return best < kInf ? best : -1.0;
+}
+
 std::optional<double> MlsMap::Cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction,
                                    double max_range_m) const {
   return internal::RangeOrNone(CastImpl(origin_m, direction, max_range_m, FastestWalk()));
@@ -253,7 +338,7 @@ internal::PacketCastMap MlsMap::PacketView() const {
 }
 
 bool MlsMap::UsesPacketWalk() const {
-  return params_.packet_walk && FastestWalk() == Walk::kPyramid &&
+  return params_.packet_walk && face_boxes_.empty() && FastestWalk() == Walk::kPyramid &&
          internal::PacketWalkUsable(PacketView());
 }
 
@@ -316,7 +401,8 @@ std::size_t MlsMap::MultiLevelCells() const {
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
          cast_cells_.capacity() * sizeof(CastCell) + cast_patches_.capacity() * sizeof(internal::CastPatch) +
-         tile_first_cast_patch_.capacity() * sizeof(uint32_t) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
+         tile_first_cast_patch_.capacity() * sizeof(uint32_t) + face_cells_.capacity() * sizeof(FaceCell) +
+         face_boxes_.capacity() * sizeof(MlsFaceBox) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
 }
 
 }  // namespace simloc

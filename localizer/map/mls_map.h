@@ -50,6 +50,16 @@ struct MlsMapParams {
   bool packet_walk = false;
 };
 
+// Where the solid of a cell that holds a vertical face lies inside the cell (builder v5, issue 15): above z_full_m
+// the cell's patches occupy only the sub-box [x0, x1] x [y0, y1] of the cell, in 1/255 of the cell from its
+// corner (0.4 mm at 0.1 m cells); at and below z_full_m (the ground the face stands on) the whole cell. So a wall
+// face 3.7 cm into a cell, or a 6 cm pole, lies where it is instead of at a cell border. 12 bytes, as in map files.
+struct MlsFaceBox {
+  uint32_t cell = 0;  // row-major cell index (j * cols + i)
+  uint8_t x0 = 0, x1 = 255, y0 = 0, y1 = 255;
+  float z_full_m = 0.0f;
+};
+
 // One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).
 struct ZInterval {
   double bottom_m = 0.0;
@@ -65,9 +75,10 @@ std::vector<MlsPatch> PatchesFromIntervals(std::vector<ZInterval> intervals, dou
 class MlsMap final : public Map {
  public:
   // cell_offsets: NumCells() + 1 ascending offsets, patches of cell c are patches[offsets[c] .. offsets[c+1]),
-  // ascending and non-overlapping. Throws InputError when inconsistent.
+  // ascending and non-overlapping. face_boxes: strictly ascending cells, each holding patches. Throws InputError
+  // when inconsistent, and when params.packet_walk is set with face boxes (the packet walk does not know them).
   MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint32_t> cell_offsets,
-         std::vector<MlsPatch> patches);
+         std::vector<MlsPatch> patches, std::vector<MlsFaceBox> face_boxes = {});
   // Convenience for code and tests that build per-cell lists (grid order).
   static MlsMap FromCells(const MapGrid& grid, const MlsMapParams& params,
                           const std::vector<std::vector<MlsPatch>>& cells);
@@ -96,6 +107,8 @@ class MlsMap final : public Map {
   // The storage in row-major CSR (as the constructor takes it and map files hold it); copies.
   std::vector<uint32_t> cell_offsets() const;
   std::vector<MlsPatch> patches() const;
+  // The face boxes, ascending by cell (as the constructor takes them and map files hold them).
+  const std::vector<MlsFaceBox>& face_boxes() const { return face_boxes_; }
   std::size_t NumPatches() const { return patches_.size(); }
   std::size_t OccupiedCells() const;
   std::size_t MultiLevelCells() const;  // cells with more than one patch
@@ -107,6 +120,9 @@ class MlsMap final : public Map {
   enum class Walk { kPlain, kPyramid, kClearance };
   double CastImpl(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& direction, double max_range_m,
                   Walk walk) const;
+  // The ray test of a cell flagged as holding a face box (out of the walk's common path).
+  [[gnu::noinline]] double FaceCellHit(std::size_t slot, int i, int j, const Eigen::Vector3d& o,
+                                       const Eigen::Vector3d& d, double t0, double t1, bool origin_in_cell) const;
   Walk FastestWalk() const { return clearance_.empty() ? Walk::kPyramid : Walk::kClearance; }
 
   // In memory the cells are stored in 4 x 4 tiles (slot = tile * 16 + cell in tile), so the cells a fan of
@@ -126,6 +142,8 @@ class MlsMap final : public Map {
   // Per slot, what the ray test needs in one 8-byte load: the single patch's top and depth (most cells), top
   // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
   // count and top the bits of the index of the first patch in cast_patches_ (so the walk reads no offsets).
+  // The sign bit of depth flags a cell with a face box (-depth, or a NaN with the sign set): the walk then takes
+  // FaceCellHit, which reads face_cells_[slot].
   struct CastCell {
     float top_m, depth_m;
   };
@@ -140,6 +158,13 @@ class MlsMap final : public Map {
   // Per 4 x 4 tile, the index in cast_patches_ of its first multi-patch cell's patches (tiles + 1 entries), so
   // that the walk can prefetch a tile's patches with its cell records.
   std::vector<uint32_t> tile_first_cast_patch_;
+  // Per slot when the map has face boxes (else empty): the sub-box in 1/255 of the cell and z_full_m.
+  struct FaceCell {
+    uint8_t x0, x1, y0, y1;
+    float z_full_m;
+  };
+  std::vector<FaceCell> face_cells_;
+  std::vector<MlsFaceBox> face_boxes_;  // as given, for saving
   internal::ZRangePyramid pyramid_;
   internal::ClearanceGrid clearance_;  // empty when params_.clearance_skip is false or nothing is occupied
   internal::PacketCastMap PacketView() const;

@@ -289,8 +289,8 @@ nlohmann::json CompareMlsWalks(const MlsMap& loaded, const std::vector<Ray>& ray
   on.clearance_block_cells = block_cells;
   on.clearance_slab_m = slab_m;
   off.clearance_skip = false;
-  const MlsMap map(loaded.grid(), on, loaded.cell_offsets(), loaded.patches());
-  const MlsMap pyramid_only(loaded.grid(), off, loaded.cell_offsets(), loaded.patches());
+  const MlsMap map(loaded.grid(), on, loaded.cell_offsets(), loaded.patches(), loaded.face_boxes());
+  const MlsMap pyramid_only(loaded.grid(), off, loaded.cell_offsets(), loaded.patches(), loaded.face_boxes());
   nlohmann::json rounds = nlohmann::json::array();
   bool identical = true;
   std::vector<double> ratios;
@@ -326,8 +326,8 @@ nlohmann::json ComparePacketWalk(const MlsMap& loaded, const std::vector<Ray>& r
   MlsMapParams on = loaded.params(), off = loaded.params();
   on.packet_walk = true;
   off.packet_walk = false;
-  const MlsMap packet(loaded.grid(), on, loaded.cell_offsets(), loaded.patches());
-  const MlsMap scalar(loaded.grid(), off, loaded.cell_offsets(), loaded.patches());
+  const MlsMap packet(loaded.grid(), on, loaded.cell_offsets(), loaded.patches(), loaded.face_boxes());
+  const MlsMap scalar(loaded.grid(), off, loaded.cell_offsets(), loaded.patches(), loaded.face_boxes());
   nlohmann::json rounds = nlohmann::json::array();
   bool identical = true;
   std::vector<double> ratios;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "localizer/common/input_error.h"
 
@@ -152,6 +153,8 @@ void GeometryMlsParams::Validate() const {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
   if (samples_per_axis < 1 || samples_per_axis > 15) Bad("samples_per_axis", "must be in 1..15");
   if (!(terrain_depth_m >= 0)) Bad("terrain_depth_m", "must be >= 0");
+  if (face_samples_per_axis != 0 && (face_samples_per_axis < 2 || face_samples_per_axis > 64))
+    Bad("face_samples_per_axis", "must be 0 (no face boxes) or in 2..64");
   if (!(map.gap_threshold_m >= 0) || !(map.clearance_m >= 0) || !(map.max_ground_depth_m >= 0))
     Bad("map", "MLS thresholds must be >= 0");
 }
@@ -354,6 +357,29 @@ void VoteCell(const std::vector<const ProbeColumn*>& probes, double terrain_dept
   }
 }
 
+// Top of the probe's lowest solid run: the terrain and every shape interval that touches it from above (or, with
+// no terrain, the shapes reaching down to the probe's bottom); -inf when the probe has none.
+double LowestRunTop(const ProbeColumn& p, double z_floor_m, std::vector<ZInterval>& scratch) {
+  scratch.assign(p.thick.begin(), p.thick.end());
+  scratch.insert(scratch.end(), p.thin.begin(), p.thin.end());
+  std::sort(scratch.begin(), scratch.end(), [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m; });
+  double top = std::isnan(p.terrain_m) ? -kInf : p.terrain_m;
+  for (const ZInterval& iv : scratch) {
+    if ((top == -kInf && iv.bottom_m <= z_floor_m + 1e-6) || iv.bottom_m <= top + 1e-6) top = std::max(top, iv.top_m);
+    else if (top > -kInf) break;
+  }
+  return top;
+}
+
+// Whether a shape stands above the height ground_m at this probe (by more than 1 mm).
+bool ShapeAbove(const ProbeColumn& p, double ground_m) {
+  for (const ZInterval& iv : p.thick)
+    if (iv.top_m > ground_m + 1e-3) return true;
+  for (const ZInterval& iv : p.thin)
+    if (iv.top_m > ground_m + 1e-3) return true;
+  return false;
+}
+
 }  // namespace
 
 MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParams& params, int threads) {
@@ -372,8 +398,7 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   const int n = params.samples_per_axis;
   const double spacing = grid.cell_m / n;
   const ShapeCoverage coverage(world, spacing);
-  auto probe = [&](int a, int b, ProbeColumn& out) {
-    const double x = grid.origin_x_m + (a + 0.5) * spacing, y = grid.origin_y_m + (b + 0.5) * spacing;
+  auto probe_at = [&](double x, double y, ProbeColumn& out) {
     if (coverage.Covered(x, y)) {
       ProbeShapes(caster, thin, x, y, z_top, z_bottom, out);
     } else {
@@ -382,6 +407,10 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
       out.terrain_m = TerrainHeight(world.terrain, x, y).value_or(std::numeric_limits<double>::quiet_NaN());
     }
   };
+  auto probe = [&](int a, int b, ProbeColumn& out) {
+    probe_at(grid.origin_x_m + (a + 0.5) * spacing, grid.origin_y_m + (b + 0.5) * spacing, out);
+  };
+  const int m = params.face_samples_per_axis;
 
   // One parallel loop over chunks of cell rows (a parallel region per row spins idle threads).
   constexpr int kChunkRows = 8;
@@ -389,25 +418,82 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   struct Chunk {
     std::vector<uint32_t> counts;
     std::vector<MlsPatch> patches;
+    std::vector<MlsFaceBox> face_boxes;
   };
   std::vector<Chunk> chunks(num_chunks);
   const int probe_cols = grid.cols * n;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads)
   for (int chunk = 0; chunk < num_chunks; ++chunk) {
     Chunk& out = chunks[chunk];
-    std::vector<std::vector<ProbeColumn>> band(n, std::vector<ProbeColumn>(probe_cols));
+    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
+    // The probe rows of the chunk's cell rows and, for the face boxes, of the cell rows next to them.
+    const int jb_lo = m > 0 ? std::max(0, j_begin - 1) : j_begin, jb_hi = m > 0 ? std::min(grid.rows, j_end + 1) : j_end;
+    std::vector<std::vector<ProbeColumn>> band((jb_hi - jb_lo) * n, std::vector<ProbeColumn>(probe_cols));
     std::vector<const ProbeColumn*> cell_probes(n * n);
     std::vector<std::pair<double, int>> events;
-    std::vector<ZInterval> intervals;
-    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
-    for (int j = j_begin; j < j_end; ++j) {
+    std::vector<ZInterval> intervals, scratch;
+    std::vector<ProbeColumn> fine(m > 0 ? m * m : 0);
+    std::vector<uint8_t> fine_solid(fine.size());
+    for (int jb = jb_lo; jb < jb_hi; ++jb)
       for (int r = 0; r < n; ++r)
-        for (int a = 0; a < probe_cols; ++a) probe(a, j * n + r, band[r][a]);
+        for (int a = 0; a < probe_cols; ++a) probe(a, jb * n + r, band[(jb - jb_lo) * n + r][a]);
+    for (int j = j_begin; j < j_end; ++j) {
+      const std::vector<ProbeColumn>* rows = &band[(j - jb_lo) * n];
       for (int i = 0; i < grid.cols; ++i) {
         for (int r = 0; r < n; ++r)
-          for (int a = 0; a < n; ++a) cell_probes[r * n + a] = &band[r][i * n + a];
+          for (int a = 0; a < n; ++a) cell_probes[r * n + a] = &rows[r][i * n + a];
         VoteCell(cell_probes, params.terrain_depth_m, z_bottom, events, intervals);
+        std::optional<MlsFaceBox> face;
+        if (m > 0) {
+          // A face cell: the probes of this cell and its 8 neighbours disagree on whether a shape stands above
+          // their lowest ground.
+          double ground = kInf;
+          const int i_lo = std::max(0, i - 1) * n, i_hi = std::min(grid.cols, i + 2) * n;
+          const int r_lo = (std::max(jb_lo, j - 1) - jb_lo) * n, r_hi = (std::min(jb_hi, j + 2) - jb_lo) * n;
+          for (int r = r_lo; r < r_hi; ++r)
+            for (int a = i_lo; a < i_hi; ++a) ground = std::min(ground, LowestRunTop(band[r][a], z_bottom, scratch));
+          bool any = false, all = true;
+          for (int r = r_lo; r < r_hi; ++r)
+            for (int a = i_lo; a < i_hi; ++a) {
+              const bool above = ShapeAbove(band[r][a], ground);
+              any = any || above;
+              all = all && above;
+            }
+          if (any && !all) {
+            const double fs = grid.cell_m / m;
+            const double cx = grid.origin_x_m + i * grid.cell_m, cy = grid.origin_y_m + j * grid.cell_m;
+            int a0 = m, a1 = -1, b0 = m, b1 = -1, solid = 0;
+            double z_full = ground;
+            for (int b = 0; b < m; ++b)
+              for (int a = 0; a < m; ++a) {
+                ProbeColumn& f = fine[b * m + a];
+                probe_at(cx + (a + 0.5) * fs, cy + (b + 0.5) * fs, f);
+                fine_solid[b * m + a] = ShapeAbove(f, ground) ? 1 : 0;
+                if (fine_solid[b * m + a]) {
+                  ++solid;
+                  a0 = std::min(a0, a), a1 = std::max(a1, a), b0 = std::min(b0, b), b1 = std::max(b1, b);
+                } else {
+                  z_full = std::max(z_full, LowestRunTop(f, z_bottom, scratch));
+                }
+              }
+            if (solid > 0 && solid < m * m) {
+              for (std::size_t k = 0; k < fine.size(); ++k)
+                if (fine_solid[k]) {
+                  intervals.insert(intervals.end(), fine[k].thick.begin(), fine[k].thick.end());
+                  intervals.insert(intervals.end(), fine[k].thin.begin(), fine[k].thin.end());
+                }
+              // The face between the last solid probe and the first free one: half way (5 mm at most off).
+              auto q = [m](int k) { return static_cast<uint8_t>(std::lround(255.0 * k / m)); };
+              MlsFaceBox box;
+              box.cell = static_cast<uint32_t>(grid.Index(i, j));
+              box.x0 = q(a0), box.x1 = q(a1 + 1), box.y0 = q(b0), box.y1 = q(b1 + 1);
+              box.z_full_m = static_cast<float>(std::clamp(z_full, -0.5 * kMaxMapAbsHeightM, 0.5 * kMaxMapAbsHeightM));
+              face = box;
+            }
+          }
+        }
         const auto cell = PatchesFromIntervals(intervals, params.map.gap_threshold_m);
+        if (face && !cell.empty()) out.face_boxes.push_back(*face);
         out.counts.push_back(static_cast<uint32_t>(cell.size()));
         out.patches.insert(out.patches.end(), cell.begin(), cell.end());
       }
@@ -421,12 +507,14 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   for (const Chunk& c : chunks) total += c.patches.size();
   std::vector<MlsPatch> patches;
   patches.reserve(total);
+  std::vector<MlsFaceBox> face_boxes;
   for (Chunk& c : chunks) {
     for (uint32_t k : c.counts) offsets.push_back(offsets.back() + k);
     patches.insert(patches.end(), c.patches.begin(), c.patches.end());
+    face_boxes.insert(face_boxes.end(), c.face_boxes.begin(), c.face_boxes.end());
     c = Chunk{};
   }
-  return MlsMap(grid, params.map, std::move(offsets), std::move(patches));
+  return MlsMap(grid, params.map, std::move(offsets), std::move(patches), std::move(face_boxes));
 }
 
 MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points, const PointsMlsParams& params) {

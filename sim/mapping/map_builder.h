@@ -49,13 +49,20 @@ ElevationMap BuildAerialElevationMap(const WorldRaycaster& world, const AerialSu
 // Exact multi-level truth from vertical probes with all crossings. A height of a cell is solid where more than
 // half of its probes are inside a shape or under the terrain, so vertical faces lie at the nearest cell border
 // (unbiased) rather than a cell out; shapes narrower than 2 cells (poles) keep the any-probe rule, or a majority
-// would lose them. Every level (decks, eaves, canopies over trunks) is kept.
+// would lose them. Every level (decks, eaves, canopies over trunks) is kept. Cells where a shape's solid ends
+// get a face box (face_samples_per_axis): the solid there is the union of the fine probes' and lies inside
+// their bounding box above the ground.
 struct GeometryMlsParams {
   double cell_m = 0.1;
   // Probes per cell side, at the sub-cell centres (odd: one sits at the cell centre and a straight face's
   // majority flips exactly at the centre).
   int samples_per_axis = 3;
   double terrain_depth_m = 0.1;  // the terrain is a surface: its interval is [h - terrain_depth_m, h]
+  // Face boxes (builder v5, MlsFaceBox): in a cell where a shape's solid ends (its probes, or those of the 8
+  // cells around it, disagree on whether a shape stands above the ground) this many probes per side find the
+  // solid's horizontal extent inside the cell, so that the face lies where it is (to half a probe spacing, 5 mm
+  // at 0.1 m cells) and a thin pole gets its width. 0: none (builder v4's maps).
+  int face_samples_per_axis = 10;
   MlsMapParams map;
   void Validate() const;
 };

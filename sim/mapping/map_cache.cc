@@ -21,7 +21,9 @@ namespace simloc::sim {
 namespace {
 
 // Bump when a builder changes what it produces, so old cache files are not reused.
-constexpr int kBuilderVersion = 4;  // 3: aerial survey with smoothed edges, 0.15 m noise; 4: MLS by majority of sub-cell probes
+// 3: aerial survey with smoothed edges, 0.15 m noise; 4: MLS by majority of sub-cell probes; 5: MLS face boxes
+// (the key of every map kind changes; the elevation maps are built as in 4).
+constexpr int kBuilderVersion = 5;
 
 uint64_t Fnv1a64(const std::string& bytes, uint64_t h = 0xcbf29ce484222325ull) {
   for (unsigned char c : bytes) {

@@ -266,6 +266,55 @@ TEST(MapIoTest, ValuesOutsideTheDocumentedRangesAreRejectedDespiteAValidChecksum
   }
 }
 
+// Format version 2 (MLS face boxes, builder v5): the boxes round-trip and the casts with them; a map without
+// them is still written as version 1, which loads as before; a version-1 header with a face-box count, a
+// version 3 and a face box outside the grid are InputErrors naming the file and the key.
+TEST(MapIoTest, FaceBoxesRoundTripInVersion2AndVersion1FilesStillLoad) {
+  const MlsMap small = SmallMls();
+  const std::vector<MlsFaceBox> boxes{{2, 100, 200, 30, 255, -0.05f}, {20, 100, 255, 0, 255, -1.0f}};
+  const MlsMap map(small.grid(), small.params(), small.cell_offsets(), small.patches(), boxes);
+  const fs::path path = TempPath("faces.slmap");
+  SaveMap(map, path);
+  const LoadedMap loaded = LoadMapWithInfo(path);
+  EXPECT_EQ(loaded.info.version, 2u);
+  EXPECT_EQ(loaded.info.num_face_boxes, 2u);
+  const auto& back = dynamic_cast<const MlsMap&>(*loaded.map);
+  ASSERT_EQ(back.face_boxes().size(), boxes.size());
+  EXPECT_EQ(std::memcmp(back.face_boxes().data(), boxes.data(), boxes.size() * sizeof(MlsFaceBox)), 0);
+  const Eigen::Vector3d o(-3.3, 4.05, 0.015), d(1, 0, 0);  // along row 0, into cell 2's sub-box
+  EXPECT_EQ(back.Cast(o, d, 10.0), map.Cast(o, d, 10.0));
+  EXPECT_NE(map.Cast(o, d, 10.0), small.Cast(o, d, 10.0));
+
+  const fs::path old_path = TempPath("no_faces.slmap");
+  SaveMap(small, old_path);
+  EXPECT_EQ(LoadMapWithInfo(old_path).info.version, 1u);
+
+  const std::vector<char> bytes = ReadBytes(path);
+  const fs::path bad = TempPath("bad_faces.slmap");
+  std::vector<char> b = bytes;
+  const uint32_t v1 = 1;
+  std::memcpy(b.data() + 8, &v1, sizeof(v1));
+  FixCrc(b);
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "reserved");
+  b = bytes;
+  const uint32_t v3 = 3;
+  std::memcpy(b.data() + 8, &v3, sizeof(v3));
+  FixCrc(b);
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "version 3");
+  b = bytes;
+  const uint32_t outside = 100000;
+  std::memcpy(b.data() + b.size() - 12, &outside, sizeof(outside));  // the last box's cell
+  FixCrc(b);
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "key 'face_boxes'");
+  b = bytes;
+  b.resize(b.size() - 12);  // a box missing
+  WriteBytes(bad, b);
+  ExpectBadFile(bad, "payload");
+}
+
 TEST(MapIoTest, PreviewMarksMultiLevelCells) {
   const MlsMap map = SmallMls();
   const fs::path png = TempPath("preview.png");

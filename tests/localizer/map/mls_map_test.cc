@@ -443,5 +443,167 @@ TEST(MlsMapTest, ManyPatchCellIsCastThroughItsOwnPatches) {
   EXPECT_NEAR(*down, 10.0 - 3.95, 1e-6);
 }
 
+
+// Face boxes (MlsFaceBox, builder v5): a random map with sub-boxes on a fifth of its occupied cells, against a
+// brute force over the pieces each patch then is (the whole cell up to z_full, the sub-box above it).
+struct FaceBoxMap {
+  MlsMap map;
+  std::vector<MlsFaceBox> boxes;
+};
+
+FaceBoxMap RandomFaceBoxMap(int cols, int rows, double cell_m, uint32_t seed, MlsMapParams params = {}) {
+  const MlsMap base = RandomMap(cols, rows, cell_m, seed);
+  std::mt19937 rng(seed + 100);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::uniform_int_distribution<int> q(0, 255);
+  std::vector<MlsFaceBox> boxes;
+  const MapGrid& g = base.grid();
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      const auto patches = base.Patches(i, j);
+      if (patches.empty() || u(rng) > 0.2f) continue;
+      MlsFaceBox box;
+      box.cell = static_cast<uint32_t>(g.Index(i, j));
+      int a = q(rng), b = q(rng), c = q(rng), d = q(rng);
+      box.x0 = static_cast<uint8_t>(std::min(a, b)), box.x1 = static_cast<uint8_t>(std::max(a, b));
+      box.y0 = static_cast<uint8_t>(std::min(c, d)), box.y1 = static_cast<uint8_t>(std::max(c, d));
+      // z_full at the lowest patch's top (a wall or trunk on the ground), or below everything.
+      box.z_full_m = u(rng) < 0.7f ? patches.front().z_m : patches.front().bottom_m() - 1.0f;
+      boxes.push_back(box);
+    }
+  return {MlsMap(g, params, base.cell_offsets(), base.patches(), boxes), boxes};
+}
+
+std::optional<double> BruteForceWithFaceBoxes(const FaceBoxMap& m, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                              double max_range) {
+  const MapGrid& g = m.map.grid();
+  double best = std::numeric_limits<double>::infinity();
+  auto piece = [&](const double lo[3], const double hi[3]) {
+    if (lo[2] > hi[2]) return;
+    if (o.x() >= lo[0] && o.x() <= hi[0] && o.y() >= lo[1] && o.y() <= hi[1] && o.z() > lo[2] && o.z() < hi[2]) return;
+    if (const auto t = map_test::RayBoxEntry(o, d, lo, hi, max_range)) best = std::min(best, *t);
+  };
+  std::size_t next_box = 0;
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      const MlsFaceBox* box = nullptr;
+      if (next_box < m.boxes.size() && m.boxes[next_box].cell == g.Index(i, j)) box = &m.boxes[next_box++];
+      const double x0 = g.origin_x_m + i * g.cell_m, y0 = g.origin_y_m + j * g.cell_m, qm = g.cell_m / 255.0;
+      for (const MlsPatch& p : m.map.Patches(i, j)) {
+        const double bottom = double(p.z_m) - p.depth_m, top = p.z_m;
+        const double z_full = box ? double(box->z_full_m) : std::numeric_limits<double>::infinity();
+        if (bottom <= z_full) {
+          const double lo[3] = {x0, y0, bottom}, hi[3] = {x0 + g.cell_m, y0 + g.cell_m, std::min(top, z_full)};
+          piece(lo, hi);
+        }
+        if (box && top > z_full) {
+          const double lo[3] = {x0 + box->x0 * qm, y0 + box->y0 * qm, std::max(bottom, z_full)};
+          const double hi[3] = {x0 + box->x1 * qm, y0 + box->y1 * qm, top};
+          piece(lo, hi);
+        }
+      }
+    }
+  if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
+  return best;
+}
+
+TEST(MlsMapFaceBoxTest, CastMatchesBruteForceOverTheSubBoxes) {
+  const FaceBoxMap m = RandomFaceBoxMap(40, 36, 0.25, 4);
+  ASSERT_GT(m.boxes.size(), 200u);
+  std::mt19937 rng(8);
+  const MapBounds b = m.map.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m - 2, b.max_x_m + 2), uy(b.min_y_m - 2, b.max_y_m + 2),
+      uz(-0.5, 6.0);
+  int hits = 0, differ_from_full_cells = 0;
+  const MlsMap full(m.map.grid(), m.map.params(), m.map.cell_offsets(), m.map.patches());
+  for (int k = 0; k < 3000; ++k) {
+    const Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+    const Eigen::Vector3d d = RandomDirection(rng, 1.5);
+    const auto expected = BruteForceWithFaceBoxes(m, o, d, 15.0);
+    const auto got = m.map.Cast(o, d, 15.0);
+    ASSERT_EQ(expected.has_value(), got.has_value()) << "ray " << k;
+    if (expected) {
+      EXPECT_NEAR(*expected, *got, kTolerance) << "ray " << k;
+      ++hits;
+    }
+    if (full.Cast(o, d, 15.0) != got) ++differ_from_full_cells;
+  }
+  EXPECT_GT(hits, 800);
+  EXPECT_GT(differ_from_full_cells, 100);  // the sub-boxes matter
+}
+
+TEST(MlsMapFaceBoxTest, PyramidPlainAndBatchAgreeExactlyForAnyThreadCount) {
+  const FaceBoxMap m = RandomFaceBoxMap(300, 260, 0.1, 12);
+  std::mt19937 rng(6);
+  const MapBounds b = m.map.Bounds();
+  std::uniform_real_distribution<double> ux(b.min_x_m, b.max_x_m), uy(b.min_y_m, b.max_y_m), uz(0.0, 6.0);
+  std::vector<Ray> rays(20000);
+  int hits = 0;
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    const Eigen::Vector3d o(ux(rng), uy(rng), uz(rng));
+    const Eigen::Vector3d d = RandomDirection(rng, 0.8);
+    rays[k].origin_m = o.cast<float>();
+    rays[k].direction = d.cast<float>();
+    const auto plain = m.map.CastPlain(o, d, 30.0);
+    const auto fast = m.map.Cast(o, d, 30.0);
+    ASSERT_EQ(plain.has_value(), fast.has_value()) << "ray " << k;
+    if (plain) {
+      ASSERT_EQ(*plain, *fast) << "ray " << k;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 5000);
+  std::vector<float> one(rays.size()), two(rays.size());
+  m.map.CastBatch(rays, 30.0, one, 1);
+  m.map.CastBatch(rays, 30.0, two, 2);
+  EXPECT_EQ(one, two);
+}
+
+TEST(MlsMapFaceBoxTest, AHandBuiltWallFaceInsideItsCellIsHitThere) {
+  // Cell (1, 0) of 0.1 m cells from x = 0: ground at 0, a wall from x = 0.137 (sub-box x0 = 0.37 * 255) up to 2 m.
+  const MapGrid grid{0.1, 0.0, 0.0, 4, 1};
+  std::vector<std::vector<MlsPatch>> cells(4, {{0.0f, 0.1f, 0.0f}});
+  cells[1] = {{2.0f, 2.1f, 0.0f}};
+  cells[2] = {{2.0f, 2.1f, 0.0f}};
+  const MlsMap plain = MlsMap::FromCells(grid, {}, cells);
+  MlsFaceBox box;
+  box.cell = 1;
+  box.x0 = static_cast<uint8_t>(std::lround(0.37 * 255));
+  box.z_full_m = 0.0f;
+  const MlsMap faced(grid, {}, plain.cell_offsets(), plain.patches(), {box});
+  const double face_x = 0.1 + box.x0 * 0.1 / 255;
+  const Eigen::Vector3d o(0.02, 0.05, 0.5), d(1, 0, 0);
+  EXPECT_NEAR(*plain.Cast(o, d, 5.0), 0.1 - 0.02, 1e-9);  // without the box: at the cell border
+  EXPECT_NEAR(*faced.Cast(o, d, 5.0), face_x - 0.02, 1e-9);
+  // Down onto the ground in front of the face (inside the cell, outside the sub-box): the ground, not the wall.
+  const Eigen::Vector3d down(0.12, 0.05, 1.0);
+  EXPECT_NEAR(*faced.Cast(down, {0, 0, -1}, 5.0), 1.0, 1e-6);
+  EXPECT_FALSE(plain.Cast(down, {0, 0, -1}, 5.0));  // without it the origin is inside the wall's cell
+}
+
+TEST(MlsMapFaceBoxTest, RejectsBadFaceBoxesAndThePacketWalk) {
+  const MapGrid grid{0.1, 0.0, 0.0, 3, 1};
+  const std::vector<uint32_t> offsets{0, 1, 1, 2};
+  const std::vector<MlsPatch> patches{{1.0f, 1.0f, 0.0f}, {1.0f, 1.0f, 0.0f}};
+  auto make = [&](std::vector<MlsFaceBox> boxes, MlsMapParams params = {}) {
+    return MlsMap(grid, params, offsets, patches, std::move(boxes));
+  };
+  EXPECT_NO_THROW(make({MlsFaceBox{0, 10, 200, 0, 255, 0.0f}, MlsFaceBox{2, 0, 255, 3, 4, 0.0f}}));
+  EXPECT_THROW(make({MlsFaceBox{1, 0, 255, 0, 255, 0.0f}}), InputError);  // empty cell
+  EXPECT_THROW(make({MlsFaceBox{3, 0, 255, 0, 255, 0.0f}}), InputError);  // outside the grid
+  EXPECT_THROW(make({MlsFaceBox{2, 0, 255, 0, 255, 0.0f}, MlsFaceBox{0, 0, 255, 0, 255, 0.0f}}), InputError);  // order
+  EXPECT_THROW(make({MlsFaceBox{0, 9, 8, 0, 255, 0.0f}}), InputError);  // empty sub-box
+  EXPECT_THROW(make({MlsFaceBox{0, 0, 255, 0, 255, std::numeric_limits<float>::quiet_NaN()}}), InputError);
+  MlsMapParams packet;
+  packet.packet_walk = true;
+  try {
+    make({MlsFaceBox{0, 10, 200, 0, 255, 0.0f}}, packet);
+    ADD_FAILURE() << "the packet walk took a map with face boxes";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "packet_walk");
+  }
+  EXPECT_NO_THROW(make({}, packet));  // without face boxes it is allowed as before
+}
+
 }  // namespace
 }  // namespace simloc

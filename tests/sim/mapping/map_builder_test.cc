@@ -267,6 +267,101 @@ objects:
   EXPECT_EQ(beams, 50);
 }
 
+// Face boxes (builder v5): a wall whose faces lie 3.7 cm and 3.3 cm into their cells (x = 3.037 and 3.337, grid
+// origin -10 m) gives every beam, square, oblique or tilted, from either side, within 1 cm; without face boxes
+// (builder v4's rule) the faces sit at the nearest cell borders, 3-4 cm off.
+TEST(MapBuilderSurfaceTest, AWallOffTheCellBordersGivesRangesWithinOneCentimetre) {
+  const WorldDescription world = LoadWorldFromString(R"(
+name: wall_test
+materials:
+  - {name: concrete}
+terrain:
+  flat: {size: [20, 20], cell_m: 1.0}
+objects:
+  - {kind: box, xyz: [3.187, 0.0, 1.0], size: [0.3, 8.0, 2.0], material: concrete}
+)", "wall_test.yaml");
+  const WorldRaycaster caster(world);
+  const MlsMap mls = BuildMlsFromGeometry(caster, GeometryMlsParams{});
+  GeometryMlsParams v4;
+  v4.face_samples_per_axis = 0;
+  const MlsMap old = BuildMlsFromGeometry(caster, v4);
+  ASSERT_NEAR(mls.grid().origin_x_m, -10.0, 1e-9);
+  EXPECT_GT(mls.face_boxes().size(), 100u);
+  EXPECT_TRUE(old.face_boxes().empty());
+  constexpr double kTolerance = 0.01;
+  int beams = 0;
+  double worst = 0, worst_old = 0;
+  for (int step = -12; step <= 12; ++step)
+    for (const double pitch : {0.0, -0.2, 0.25})
+      for (const double x0 : {0.0, 6.0}) {
+        const double yaw = 0.05 * step;
+        const double sx = x0 == 0.0 ? 1.0 : -1.0;
+        const Eigen::Vector3d d =
+            Eigen::Vector3d(sx * std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
+        const Eigen::Vector3d o(x0, 0.3 + 0.01 * step, 0.8);
+        const auto truth = caster.CastFirst(o, d, 30.0);
+        ASSERT_TRUE(truth);
+        const auto cast = mls.Cast(o, d, 30.0);
+        ASSERT_TRUE(cast);
+        EXPECT_NEAR(*cast, truth->range_m, kTolerance) << "from x " << x0 << " yaw " << yaw << " pitch " << pitch;
+        worst = std::max(worst, std::abs(*cast - truth->range_m));
+        if (const auto o4 = old.Cast(o, d, 30.0)) worst_old = std::max(worst_old, std::abs(*o4 - truth->range_m));
+        ++beams;
+      }
+  EXPECT_EQ(beams, 150);
+  EXPECT_LT(worst, 0.006);     // half a probe spacing (5 mm) and the 0.4 mm quantization
+  EXPECT_GT(worst_old, 0.03);  // the test can tell the two apart
+  // The ground in front of the wall is still ground, up to the face: a beam down onto it 1 cm before the face.
+  const auto ground = mls.Cast({3.027, 0.3, 1.0}, {0, 0, -1}, 5.0);
+  ASSERT_TRUE(ground);
+  EXPECT_NEAR(*ground, 1.0, 1e-3);
+}
+
+// A pole of radius 6 cm (thinner than two 0.1 m cells) at (2.013, 1.027): beams aimed along x and y at its centre
+// and 2 cm beside it hit within 1 cm of the exact cylinder (its face boxes are the bounding boxes of its part in
+// each cell, which for these beams differ from the circle by r - sqrt(r^2 - b^2) <= 3.4 mm, plus half a probe
+// spacing); builder v4 gave it whole cells.
+TEST(MapBuilderSurfaceTest, AThinPoleGetsItsTrueWidth) {
+  const WorldDescription world = LoadWorldFromString(R"(
+name: pole_test
+materials:
+  - {name: concrete}
+terrain:
+  flat: {size: [10, 10], cell_m: 1.0}
+objects:
+  - {kind: pole, xy: [2.013, 1.027], radius_m: 0.06, height_m: 3, material: concrete}
+)", "pole_test.yaml");
+  const WorldRaycaster caster(world);
+  const MlsMap mls = BuildMlsFromGeometry(caster, GeometryMlsParams{});
+  GeometryMlsParams v4;
+  v4.face_samples_per_axis = 0;
+  const MlsMap old = BuildMlsFromGeometry(caster, v4);
+  const Eigen::Vector2d centre(2.013, 1.027);
+  double worst = 0, worst_old = 0;
+  int beams = 0;
+  for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)})
+    for (const double offset : {-0.02, 0.0, 0.02})
+      for (const double z : {0.3, 1.5}) {
+        const Eigen::Vector2d side(-dir.y(), dir.x());
+        const Eigen::Vector2d start = centre - 2.0 * dir + offset * side;
+        const Eigen::Vector3d o(start.x(), start.y(), z), d(dir.x(), dir.y(), 0.0);
+        const auto truth = caster.CastFirst(o, d, 10.0);
+        ASSERT_TRUE(truth);
+        const auto cast = mls.Cast(o, d, 10.0);
+        ASSERT_TRUE(cast);
+        EXPECT_NEAR(*cast, truth->range_m, 0.01) << "dir " << dir.transpose() << " offset " << offset;
+        worst = std::max(worst, std::abs(*cast - truth->range_m));
+        if (const auto o4 = old.Cast(o, d, 10.0)) worst_old = std::max(worst_old, std::abs(*o4 - truth->range_m));
+        ++beams;
+      }
+  EXPECT_EQ(beams, 24);
+  EXPECT_GT(worst_old, 0.02);
+  // The ground beside the pole stays ground.
+  const auto ground = mls.Cast({2.013 + 0.075, 1.027, 1.0}, {0, 0, -1}, 5.0);
+  ASSERT_TRUE(ground);
+  EXPECT_NEAR(*ground, 1.0, 1e-3);
+}
+
 TEST(MapBuilderPointsTest, PointsClusterIntoLevelsByTheGapThreshold) {
   std::vector<Eigen::Vector3f> points;
   for (int k = 0; k < 100; ++k) {
