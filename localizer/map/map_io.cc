@@ -23,7 +23,7 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "map files are little-endian; add byte swapping");
 static_assert(sizeof(MlsPatch) == 12, "MLS patches are stored as three packed floats");
-static_assert(sizeof(MlsFaceBox) == 12, "MLS face boxes are stored as u32 cell, 4 x u8, f32");
+static_assert(sizeof(MlsFaceBox) == 16, "MLS face boxes are stored as u32 cell, 4 x u8, 2 x f32");
 
 constexpr char kMagic[6] = {'S', 'L', 'M', 'A', 'P', '\0'};
 constexpr char kKindMls = 'M';

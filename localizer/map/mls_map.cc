@@ -71,8 +71,10 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
       throw InputError("", 0, "face_boxes", which + ": cells must be inside the grid and strictly ascending");
     if (offsets_[f.cell + 1] == offsets_[f.cell]) throw InputError("", 0, "face_boxes", which + " is on an empty cell");
     if (f.x0 > f.x1 || f.y0 > f.y1) throw InputError("", 0, "face_boxes", which + " has an empty sub-box");
-    if (!(std::abs(f.z_full_m) <= kMaxMapAbsHeightM))
-      throw InputError("", 0, "face_boxes", which + " has a non-finite or out-of-range z_full_m");
+    if (!(std::abs(f.z_full_m) <= kMaxMapAbsHeightM) || !(std::abs(f.z_top_m) <= kMaxMapAbsHeightM) ||
+        !(f.z_full_m <= f.z_top_m))
+      throw InputError("", 0, "face_boxes",
+                       which + " has a non-finite or out-of-range z_full_m or z_top_m, or z_full_m above z_top_m");
   }
   if (params_.packet_walk && !face_boxes_.empty())
     throw InputError("", 0, "packet_walk",
@@ -154,15 +156,19 @@ MlsMap::MlsMap(const MapGrid& grid, const MlsMapParams& params, std::vector<uint
     }
   }
   tile_first_cast_patch_.back() = static_cast<uint32_t>(cast_patches_.size());
-  if (!face_boxes_.empty()) {
-    face_cells_.assign(slots, FaceCell{0, 255, 0, 255, 0.0f});
-    for (const MlsFaceBox& f : face_boxes_) {
-      const int i = static_cast<int>(f.cell % static_cast<uint32_t>(grid_.cols));
-      const int j = static_cast<int>(f.cell / static_cast<uint32_t>(grid_.cols));
-      const std::size_t k = Slot(i, j);
-      face_cells_[k] = {f.x0, f.x1, f.y0, f.y1, f.z_full_m};
-      cast_cells_[k].depth_m = std::bit_cast<float>(std::bit_cast<uint32_t>(cast_cells_[k].depth_m) | 0x80000000u);
-    }
+  std::vector<std::pair<std::size_t, FaceCell>> faces;
+  faces.reserve(face_boxes_.size());
+  for (const MlsFaceBox& f : face_boxes_) {
+    const int i = static_cast<int>(f.cell % static_cast<uint32_t>(grid_.cols));
+    const int j = static_cast<int>(f.cell / static_cast<uint32_t>(grid_.cols));
+    const std::size_t k = Slot(i, j);
+    faces.push_back({k, FaceCell{f.x0, f.x1, f.y0, f.y1, f.z_full_m, f.z_top_m}});
+    cast_cells_[k].depth_m = std::bit_cast<float>(std::bit_cast<uint32_t>(cast_cells_[k].depth_m) | 0x80000000u);
+  }
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [k, f] : faces) {
+    face_slots_.push_back(k);
+    face_cells_.push_back(f);
   }
 }
 
@@ -264,7 +270,8 @@ double MlsMap::CastImpl(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
 double MlsMap::FaceCellHit(std::size_t slot, int i, int j, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                            double t0, double t1, bool origin_in_cell) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const FaceCell& f = face_cells_[slot];
+  const FaceCell& f =
+      face_cells_[std::lower_bound(face_slots_.begin(), face_slots_.end(), slot) - face_slots_.begin()];
   const double oz = o.z(), dz = d.z();
   const double inv_dz = dz != 0.0 ? 1.0 / dz : 0.0;
   // The ray's parameters inside the sub-box's footprint, within the cell's [t0, t1].
@@ -292,16 +299,19 @@ double MlsMap::FaceCellHit(std::size_t slot, int i, int j, const Eigen::Vector3d
   const double z_lo = std::min(z0, z1), z_hi = std::max(z0, z1);
   const double w0 = oz + dz * u0, w1 = oz + dz * u1;
   const double zb_lo = std::min(w0, w1), zb_hi = std::max(w0, w1);
-  const double z_full = f.z_full_m;
+  const double z_full = f.z_full_m, z_top = f.z_top_m;
   double best = kInf;
   auto test = [&](double bottom, double top) {
-    // At and below z_full the patch fills the cell, above it the sub-box only.
+    // At and below z_full and at and above z_top the patch fills the cell, between them the sub-box only.
     if (bottom <= z_full)
       best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, bottom, std::min(top, z_full), t0, t1, z_lo, z_hi,
                                                   origin_in_cell));
-    if (top > z_full && u0 <= u1)
-      best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, std::max(bottom, z_full), top, u0, u1, zb_lo, zb_hi,
-                                                  origin_in_box));
+    if (top > z_full && bottom < z_top && u0 <= u1)
+      best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, std::max(bottom, z_full), std::min(top, z_top), u0,
+                                                  u1, zb_lo, zb_hi, origin_in_box));
+    if (top > z_top)
+      best = std::min(best, internal::IntervalHit(oz, dz, inv_dz, std::max(bottom, z_top), top, t0, t1, z_lo, z_hi,
+                                                  origin_in_cell));
   };
   const CastCell cell = cast_cells_[slot];
   const float depth = std::bit_cast<float>(std::bit_cast<uint32_t>(cell.depth_m) & 0x7fffffffu);
@@ -401,7 +411,7 @@ std::size_t MlsMap::MultiLevelCells() const {
 std::size_t MlsMap::MemoryBytes() const {
   return sizeof(*this) + offsets_.capacity() * sizeof(uint32_t) + patches_.capacity() * sizeof(MlsPatch) +
          cast_cells_.capacity() * sizeof(CastCell) + cast_patches_.capacity() * sizeof(internal::CastPatch) +
-         tile_first_cast_patch_.capacity() * sizeof(uint32_t) + face_cells_.capacity() * sizeof(FaceCell) +
+         tile_first_cast_patch_.capacity() * sizeof(uint32_t) + face_cells_.capacity() * sizeof(FaceCell) + face_slots_.capacity() * sizeof(std::size_t) +
          face_boxes_.capacity() * sizeof(MlsFaceBox) + pyramid_.MemoryBytes() + clearance_.MemoryBytes();
 }
 

@@ -50,14 +50,16 @@ struct MlsMapParams {
   bool packet_walk = false;
 };
 
-// Where the solid of a cell that holds a vertical face lies inside the cell (builder v5, issue 15): above z_full_m
-// the cell's patches occupy only the sub-box [x0, x1] x [y0, y1] of the cell, in 1/255 of the cell from its
-// corner (0.4 mm at 0.1 m cells); at and below z_full_m (the ground the face stands on) the whole cell. So a wall
-// face 3.7 cm into a cell, or a 6 cm pole, lies where it is instead of at a cell border. 12 bytes, as in map files.
+// Where the solid of a cell that holds a vertical face lies inside the cell (builder v5, issue 15): between
+// z_full_m and z_top_m the cell's patches occupy only the sub-box [x0, x1] x [y0, y1] of the cell, in 1/255 of
+// the cell from its corner (0.4 mm at 0.1 m cells); at and below z_full_m (the ground the face stands on) and at
+// and above z_top_m (a ceiling or canopy over it) the whole cell. So a wall face 3.7 cm into a cell, or a 6 cm
+// pole, lies where it is instead of at a cell border. 16 bytes, as in map files.
 struct MlsFaceBox {
   uint32_t cell = 0;  // row-major cell index (j * cols + i)
   uint8_t x0 = 0, x1 = 255, y0 = 0, y1 = 255;
   float z_full_m = 0.0f;
+  float z_top_m = 5e4f;  // nothing over the face: far above any surface
 };
 
 // One occupied vertical interval found by a probe (a vertical ray's solid, a cluster of points).
@@ -143,7 +145,7 @@ class MlsMap final : public Map {
   // -inf for empty cells, or, for cells with several patches, depth a quiet NaN whose payload holds the patch
   // count and top the bits of the index of the first patch in cast_patches_ (so the walk reads no offsets).
   // The sign bit of depth flags a cell with a face box (-depth, or a NaN with the sign set): the walk then takes
-  // FaceCellHit, which reads face_cells_[slot].
+  // FaceCellHit, which finds the slot's face cell.
   struct CastCell {
     float top_m, depth_m;
   };
@@ -158,11 +160,13 @@ class MlsMap final : public Map {
   // Per 4 x 4 tile, the index in cast_patches_ of its first multi-patch cell's patches (tiles + 1 entries), so
   // that the walk can prefetch a tile's patches with its cell records.
   std::vector<uint32_t> tile_first_cast_patch_;
-  // Per slot when the map has face boxes (else empty): the sub-box in 1/255 of the cell and z_full_m.
+  // The flagged slots, ascending, and for each its sub-box in 1/255 of the cell and z_full_m (a few ten thousand
+  // cells on the campus: a binary search on a hit-or-near-hit cell costs less than a per-slot array's memory).
   struct FaceCell {
     uint8_t x0, x1, y0, y1;
-    float z_full_m;
+    float z_full_m, z_top_m;
   };
+  std::vector<std::size_t> face_slots_;
   std::vector<FaceCell> face_cells_;
   std::vector<MlsFaceBox> face_boxes_;  // as given, for saving
   internal::ZRangePyramid pyramid_;

@@ -371,13 +371,47 @@ double LowestRunTop(const ProbeColumn& p, double z_floor_m, std::vector<ZInterva
   return top;
 }
 
+// The solid probes of a face box must agree on their intervals above the ground within this.
+constexpr double kPrismToleranceM = 0.02;
+
 // Whether a shape stands above the height ground_m at this probe (by more than 1 mm).
-bool ShapeAbove(const ProbeColumn& p, double ground_m) {
-  for (const ZInterval& iv : p.thick)
-    if (iv.top_m > ground_m + 1e-3) return true;
-  for (const ZInterval& iv : p.thin)
-    if (iv.top_m > ground_m + 1e-3) return true;
+bool ShapeBetween(const ProbeColumn& p, double ground_m, double cap_m) {
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.top_m > ground_m + 1e-3 && iv.bottom_m < cap_m - 1e-3) return true;
   return false;
+}
+
+// The probe's shape solids between ground_m and cap_m, clipped to them and united.
+void ShapesBetween(const ProbeColumn& p, double ground_m, double cap_m, std::vector<ZInterval>& out) {
+  out.clear();
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.top_m > ground_m + 1e-3 && iv.bottom_m < cap_m - 1e-3)
+        out.push_back({std::max(iv.bottom_m, ground_m), std::min(iv.top_m, cap_m)});
+  UniteIntervals(out);
+}
+
+// a = a intersected with b (both ascending, disjoint).
+void IntersectIntervals(std::vector<ZInterval>& a, const std::vector<ZInterval>& b, std::vector<ZInterval>& scratch) {
+  scratch.clear();
+  std::size_t i = 0, k = 0;
+  while (i < a.size() && k < b.size()) {
+    const double lo = std::max(a[i].bottom_m, b[k].bottom_m), hi = std::min(a[i].top_m, b[k].top_m);
+    if (lo < hi) scratch.push_back({lo, hi});
+    if (a[i].top_m < b[k].top_m) ++i;
+    else ++k;
+  }
+  a.swap(scratch);
+}
+
+// The lowest bottom of a shape solid that hangs over the ground (an overhang: a ceiling, a canopy, a desk top).
+double LowestOverhang(const ProbeColumn& p, double ground_m) {
+  double lowest = kInf;
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.bottom_m > ground_m + 1e-3) lowest = std::min(lowest, iv.bottom_m);
+  return lowest;
 }
 
 }  // namespace
@@ -434,6 +468,8 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
     std::vector<ZInterval> intervals, scratch;
     std::vector<ProbeColumn> fine(m > 0 ? m * m : 0);
     std::vector<uint8_t> fine_solid(fine.size());
+    std::vector<std::vector<ZInterval>> fine_above(fine.size());
+    std::vector<ZInterval> common, mine_set;
     for (int jb = jb_lo; jb < jb_hi; ++jb)
       for (int r = 0; r < n; ++r)
         for (int a = 0; a < probe_cols; ++a) probe(a, jb * n + r, band[(jb - jb_lo) * n + r][a]);
@@ -452,10 +488,26 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
           const int r_lo = (std::max(jb_lo, j - 1) - jb_lo) * n, r_hi = (std::min(jb_hi, j + 2) - jb_lo) * n;
           for (int r = r_lo; r < r_hi; ++r)
             for (int a = i_lo; a < i_hi; ++a) ground = std::min(ground, LowestRunTop(band[r][a], z_bottom, scratch));
+          // Under something every probe has over it (a ceiling, a canopy over a trunk) the face ends where the
+          // lowest overhang begins: from there up the cell is whole (z_top). Only with face_boxes_under_overhangs;
+          // else such cells have a shape above the ground at every probe and get no box (builder v5's default).
+          double cap = kInf;
+          {
+            bool first_probe = true;
+            double lowest_overhang = kInf;
+            for (int r = r_lo; r < r_hi; ++r)
+              for (int a = i_lo; a < i_hi; ++a) {
+                ShapesBetween(band[r][a], ground, kInf, first_probe ? common : mine_set);
+                if (!first_probe) IntersectIntervals(common, mine_set, scratch);
+                first_probe = false;
+                lowest_overhang = std::min(lowest_overhang, LowestOverhang(band[r][a], ground));
+              }
+            if (params.face_boxes_under_overhangs && !common.empty()) cap = std::min(common.front().bottom_m, lowest_overhang);
+          }
           bool any = false, all = true;
           for (int r = r_lo; r < r_hi; ++r)
             for (int a = i_lo; a < i_hi; ++a) {
-              const bool above = ShapeAbove(band[r][a], ground);
+              const bool above = ShapeBetween(band[r][a], ground, cap);
               any = any || above;
               all = all && above;
             }
@@ -468,7 +520,7 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
               for (int a = 0; a < m; ++a) {
                 ProbeColumn& f = fine[b * m + a];
                 probe_at(cx + (a + 0.5) * fs, cy + (b + 0.5) * fs, f);
-                fine_solid[b * m + a] = ShapeAbove(f, ground) ? 1 : 0;
+                fine_solid[b * m + a] = ShapeBetween(f, ground, cap) ? 1 : 0;
                 if (fine_solid[b * m + a]) {
                   ++solid;
                   a0 = std::min(a0, a), a1 = std::max(a1, a), b0 = std::min(b0, b), b1 = std::max(b1, b);
@@ -476,7 +528,27 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
                   z_full = std::max(z_full, LowestRunTop(f, z_bottom, scratch));
                 }
               }
+            // Only prisms get a box: the solid probes must see the same intervals above the ground (a wall, a
+            // pole, a trunk). A rounded rim (a canopy) or a sloped edge would come out as a block sticking out, so
+            // it keeps the majority vote.
+            bool prism = true;
             if (solid > 0 && solid < m * m) {
+              std::vector<ZInterval>* first = nullptr;
+              for (std::size_t k = 0; k < fine.size() && prism; ++k) {
+                if (!fine_solid[k]) continue;
+                std::vector<ZInterval>& mine = fine_above[k];
+                ShapesBetween(fine[k], ground, cap, mine);
+                if (!first) {
+                  first = &mine;
+                  continue;
+                }
+                if (mine.size() != first->size()) prism = false;
+                for (std::size_t v = 0; prism && v < mine.size(); ++v)
+                  prism = std::abs(mine[v].top_m - (*first)[v].top_m) <= kPrismToleranceM &&
+                          std::abs(mine[v].bottom_m - (*first)[v].bottom_m) <= kPrismToleranceM;
+              }
+            }
+            if (prism && solid > 0 && solid < m * m) {
               for (std::size_t k = 0; k < fine.size(); ++k)
                 if (fine_solid[k]) {
                   intervals.insert(intervals.end(), fine[k].thick.begin(), fine[k].thick.end());
@@ -487,7 +559,8 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
               MlsFaceBox box;
               box.cell = static_cast<uint32_t>(grid.Index(i, j));
               box.x0 = q(a0), box.x1 = q(a1 + 1), box.y0 = q(b0), box.y1 = q(b1 + 1);
-              box.z_full_m = static_cast<float>(std::clamp(z_full, -0.5 * kMaxMapAbsHeightM, 0.5 * kMaxMapAbsHeightM));
+              box.z_full_m = static_cast<float>(std::clamp(std::min(z_full, cap), -0.5 * kMaxMapAbsHeightM, 0.5 * kMaxMapAbsHeightM));
+              box.z_top_m = static_cast<float>(std::clamp(cap, double(box.z_full_m), 0.5 * kMaxMapAbsHeightM));
               face = box;
             }
           }

@@ -63,6 +63,11 @@ struct GeometryMlsParams {
   // solid's horizontal extent inside the cell, so that the face lies where it is (to half a probe spacing, 5 mm
   // at 0.1 m cells) and a thin pole gets its width. 0: none (builder v4's maps).
   int face_samples_per_axis = 10;
+  // Also give faces under an overhang that all the probes around them lie under (a wall under a ceiling, a trunk
+  // under its canopy) a box, up to the overhang (MlsFaceBox::z_top_m). Off: on the campus it moved the building
+  // walls' share within 0.1 m from 97.1 % to 95.1 % (not understood yet), on the office it helped the chairs and
+  // coat stand and hurt the posters and the printer (docs/maps.md, "Agreement with the simulator's exact laser").
+  bool face_boxes_under_overhangs = false;
   MlsMapParams map;
   void Validate() const;
 };

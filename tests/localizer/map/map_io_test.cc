@@ -305,12 +305,12 @@ TEST(MapIoTest, FaceBoxesRoundTripInVersion2AndVersion1FilesStillLoad) {
   ExpectBadFile(bad, "version 3");
   b = bytes;
   const uint32_t outside = 100000;
-  std::memcpy(b.data() + b.size() - 12, &outside, sizeof(outside));  // the last box's cell
+  std::memcpy(b.data() + b.size() - 16, &outside, sizeof(outside));  // the last box's cell
   FixCrc(b);
   WriteBytes(bad, b);
   ExpectBadFile(bad, "key 'face_boxes'");
   b = bytes;
-  b.resize(b.size() - 12);  // a box missing
+  b.resize(b.size() - 16);  // a box missing
   WriteBytes(bad, b);
   ExpectBadFile(bad, "payload");
 }

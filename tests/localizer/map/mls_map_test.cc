@@ -469,6 +469,8 @@ FaceBoxMap RandomFaceBoxMap(int cols, int rows, double cell_m, uint32_t seed, Ml
       box.y0 = static_cast<uint8_t>(std::min(c, d)), box.y1 = static_cast<uint8_t>(std::max(c, d));
       // z_full at the lowest patch's top (a wall or trunk on the ground), or below everything.
       box.z_full_m = u(rng) < 0.7f ? patches.front().z_m : patches.front().bottom_m() - 1.0f;
+      // Half of them under a ceiling or canopy: whole again from z_top up.
+      if (u(rng) < 0.5f) box.z_top_m = box.z_full_m + 0.2f + 3.0f * u(rng);
       boxes.push_back(box);
     }
   return {MlsMap(g, params, base.cell_offsets(), base.patches(), boxes), boxes};
@@ -492,13 +494,18 @@ std::optional<double> BruteForceWithFaceBoxes(const FaceBoxMap& m, const Eigen::
       for (const MlsPatch& p : m.map.Patches(i, j)) {
         const double bottom = double(p.z_m) - p.depth_m, top = p.z_m;
         const double z_full = box ? double(box->z_full_m) : std::numeric_limits<double>::infinity();
+        const double z_top = box ? double(box->z_top_m) : std::numeric_limits<double>::infinity();
         if (bottom <= z_full) {
           const double lo[3] = {x0, y0, bottom}, hi[3] = {x0 + g.cell_m, y0 + g.cell_m, std::min(top, z_full)};
           piece(lo, hi);
         }
-        if (box && top > z_full) {
+        if (box && top > z_full && bottom < z_top) {
           const double lo[3] = {x0 + box->x0 * qm, y0 + box->y0 * qm, std::max(bottom, z_full)};
-          const double hi[3] = {x0 + box->x1 * qm, y0 + box->y1 * qm, top};
+          const double hi[3] = {x0 + box->x1 * qm, y0 + box->y1 * qm, std::min(top, z_top)};
+          piece(lo, hi);
+        }
+        if (box && top > z_top) {
+          const double lo[3] = {x0, y0, std::max(bottom, z_top)}, hi[3] = {x0 + g.cell_m, y0 + g.cell_m, top};
           piece(lo, hi);
         }
       }
@@ -529,7 +536,7 @@ TEST(MlsMapFaceBoxTest, CastMatchesBruteForceOverTheSubBoxes) {
     if (full.Cast(o, d, 15.0) != got) ++differ_from_full_cells;
   }
   EXPECT_GT(hits, 800);
-  EXPECT_GT(differ_from_full_cells, 100);  // the sub-boxes matter
+  EXPECT_GT(differ_from_full_cells, 50);  // the sub-boxes matter
 }
 
 TEST(MlsMapFaceBoxTest, PyramidPlainAndBatchAgreeExactlyForAnyThreadCount) {
@@ -594,6 +601,7 @@ TEST(MlsMapFaceBoxTest, RejectsBadFaceBoxesAndThePacketWalk) {
   EXPECT_THROW(make({MlsFaceBox{2, 0, 255, 0, 255, 0.0f}, MlsFaceBox{0, 0, 255, 0, 255, 0.0f}}), InputError);  // order
   EXPECT_THROW(make({MlsFaceBox{0, 9, 8, 0, 255, 0.0f}}), InputError);  // empty sub-box
   EXPECT_THROW(make({MlsFaceBox{0, 0, 255, 0, 255, std::numeric_limits<float>::quiet_NaN()}}), InputError);
+  EXPECT_THROW(make({MlsFaceBox{0, 0, 255, 0, 255, 1.0f, 0.5f}}), InputError);  // z_full above z_top
   MlsMapParams packet;
   packet.packet_walk = true;
   try {
