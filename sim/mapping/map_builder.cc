@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "localizer/common/input_error.h"
 
@@ -152,6 +153,8 @@ void GeometryMlsParams::Validate() const {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) Bad("cell_m", "cell size must be > 0");
   if (samples_per_axis < 1 || samples_per_axis > 15) Bad("samples_per_axis", "must be in 1..15");
   if (!(terrain_depth_m >= 0)) Bad("terrain_depth_m", "must be >= 0");
+  if (face_samples_per_axis != 0 && (face_samples_per_axis < 2 || face_samples_per_axis > 64))
+    Bad("face_samples_per_axis", "must be 0 (no face boxes) or in 2..64");
   if (!(map.gap_threshold_m >= 0) || !(map.clearance_m >= 0) || !(map.max_ground_depth_m >= 0))
     Bad("map", "MLS thresholds must be >= 0");
 }
@@ -354,6 +357,63 @@ void VoteCell(const std::vector<const ProbeColumn*>& probes, double terrain_dept
   }
 }
 
+// Top of the probe's lowest solid run: the terrain and every shape interval that touches it from above (or, with
+// no terrain, the shapes reaching down to the probe's bottom); -inf when the probe has none.
+double LowestRunTop(const ProbeColumn& p, double z_floor_m, std::vector<ZInterval>& scratch) {
+  scratch.assign(p.thick.begin(), p.thick.end());
+  scratch.insert(scratch.end(), p.thin.begin(), p.thin.end());
+  std::sort(scratch.begin(), scratch.end(), [](const ZInterval& a, const ZInterval& b) { return a.bottom_m < b.bottom_m; });
+  double top = std::isnan(p.terrain_m) ? -kInf : p.terrain_m;
+  for (const ZInterval& iv : scratch) {
+    if ((top == -kInf && iv.bottom_m <= z_floor_m + 1e-6) || iv.bottom_m <= top + 1e-6) top = std::max(top, iv.top_m);
+    else if (top > -kInf) break;
+  }
+  return top;
+}
+
+// The solid probes of a face box must agree on their intervals above the ground within this.
+constexpr double kPrismToleranceM = 0.02;
+
+// Whether a shape stands above the height ground_m at this probe (by more than 1 mm).
+bool ShapeBetween(const ProbeColumn& p, double ground_m, double cap_m) {
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.top_m > ground_m + 1e-3 && iv.bottom_m < cap_m - 1e-3) return true;
+  return false;
+}
+
+// The probe's shape solids between ground_m and cap_m, clipped to them and united.
+void ShapesBetween(const ProbeColumn& p, double ground_m, double cap_m, std::vector<ZInterval>& out) {
+  out.clear();
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.top_m > ground_m + 1e-3 && iv.bottom_m < cap_m - 1e-3)
+        out.push_back({std::max(iv.bottom_m, ground_m), std::min(iv.top_m, cap_m)});
+  UniteIntervals(out);
+}
+
+// a = a intersected with b (both ascending, disjoint).
+void IntersectIntervals(std::vector<ZInterval>& a, const std::vector<ZInterval>& b, std::vector<ZInterval>& scratch) {
+  scratch.clear();
+  std::size_t i = 0, k = 0;
+  while (i < a.size() && k < b.size()) {
+    const double lo = std::max(a[i].bottom_m, b[k].bottom_m), hi = std::min(a[i].top_m, b[k].top_m);
+    if (lo < hi) scratch.push_back({lo, hi});
+    if (a[i].top_m < b[k].top_m) ++i;
+    else ++k;
+  }
+  a.swap(scratch);
+}
+
+// The lowest bottom of a shape solid that hangs over the ground (an overhang: a ceiling, a canopy, a desk top).
+double LowestOverhang(const ProbeColumn& p, double ground_m) {
+  double lowest = kInf;
+  for (const auto* list : {&p.thick, &p.thin})
+    for (const ZInterval& iv : *list)
+      if (iv.bottom_m > ground_m + 1e-3) lowest = std::min(lowest, iv.bottom_m);
+  return lowest;
+}
+
 }  // namespace
 
 MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParams& params, int threads) {
@@ -372,8 +432,7 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   const int n = params.samples_per_axis;
   const double spacing = grid.cell_m / n;
   const ShapeCoverage coverage(world, spacing);
-  auto probe = [&](int a, int b, ProbeColumn& out) {
-    const double x = grid.origin_x_m + (a + 0.5) * spacing, y = grid.origin_y_m + (b + 0.5) * spacing;
+  auto probe_at = [&](double x, double y, ProbeColumn& out) {
     if (coverage.Covered(x, y)) {
       ProbeShapes(caster, thin, x, y, z_top, z_bottom, out);
     } else {
@@ -382,6 +441,10 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
       out.terrain_m = TerrainHeight(world.terrain, x, y).value_or(std::numeric_limits<double>::quiet_NaN());
     }
   };
+  auto probe = [&](int a, int b, ProbeColumn& out) {
+    probe_at(grid.origin_x_m + (a + 0.5) * spacing, grid.origin_y_m + (b + 0.5) * spacing, out);
+  };
+  const int m = params.face_samples_per_axis;
 
   // One parallel loop over chunks of cell rows (a parallel region per row spins idle threads).
   constexpr int kChunkRows = 8;
@@ -389,25 +452,121 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   struct Chunk {
     std::vector<uint32_t> counts;
     std::vector<MlsPatch> patches;
+    std::vector<MlsFaceBox> face_boxes;
   };
   std::vector<Chunk> chunks(num_chunks);
   const int probe_cols = grid.cols * n;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads)
   for (int chunk = 0; chunk < num_chunks; ++chunk) {
     Chunk& out = chunks[chunk];
-    std::vector<std::vector<ProbeColumn>> band(n, std::vector<ProbeColumn>(probe_cols));
+    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
+    // The probe rows of the chunk's cell rows and, for the face boxes, of the cell rows next to them.
+    const int jb_lo = m > 0 ? std::max(0, j_begin - 1) : j_begin, jb_hi = m > 0 ? std::min(grid.rows, j_end + 1) : j_end;
+    std::vector<std::vector<ProbeColumn>> band((jb_hi - jb_lo) * n, std::vector<ProbeColumn>(probe_cols));
     std::vector<const ProbeColumn*> cell_probes(n * n);
     std::vector<std::pair<double, int>> events;
-    std::vector<ZInterval> intervals;
-    const int j_begin = chunk * kChunkRows, j_end = std::min(grid.rows, j_begin + kChunkRows);
-    for (int j = j_begin; j < j_end; ++j) {
+    std::vector<ZInterval> intervals, scratch;
+    std::vector<ProbeColumn> fine(m > 0 ? m * m : 0);
+    std::vector<uint8_t> fine_solid(fine.size());
+    std::vector<std::vector<ZInterval>> fine_above(fine.size());
+    std::vector<ZInterval> common, mine_set;
+    for (int jb = jb_lo; jb < jb_hi; ++jb)
       for (int r = 0; r < n; ++r)
-        for (int a = 0; a < probe_cols; ++a) probe(a, j * n + r, band[r][a]);
+        for (int a = 0; a < probe_cols; ++a) probe(a, jb * n + r, band[(jb - jb_lo) * n + r][a]);
+    for (int j = j_begin; j < j_end; ++j) {
+      const std::vector<ProbeColumn>* rows = &band[(j - jb_lo) * n];
       for (int i = 0; i < grid.cols; ++i) {
         for (int r = 0; r < n; ++r)
-          for (int a = 0; a < n; ++a) cell_probes[r * n + a] = &band[r][i * n + a];
+          for (int a = 0; a < n; ++a) cell_probes[r * n + a] = &rows[r][i * n + a];
         VoteCell(cell_probes, params.terrain_depth_m, z_bottom, events, intervals);
+        std::optional<MlsFaceBox> face;
+        if (m > 0) {
+          // A face cell: the probes of this cell and its 8 neighbours disagree on whether a shape stands above
+          // their lowest ground.
+          double ground = kInf;
+          const int i_lo = std::max(0, i - 1) * n, i_hi = std::min(grid.cols, i + 2) * n;
+          const int r_lo = (std::max(jb_lo, j - 1) - jb_lo) * n, r_hi = (std::min(jb_hi, j + 2) - jb_lo) * n;
+          for (int r = r_lo; r < r_hi; ++r)
+            for (int a = i_lo; a < i_hi; ++a) ground = std::min(ground, LowestRunTop(band[r][a], z_bottom, scratch));
+          // Under something every probe has over it (a ceiling, a canopy over a trunk) the face ends where the
+          // lowest overhang begins: from there up the cell is whole (z_top). Only with face_boxes_under_overhangs;
+          // else such cells have a shape above the ground at every probe and get no box (builder v5's default).
+          double cap = kInf;
+          {
+            bool first_probe = true;
+            double lowest_overhang = kInf;
+            for (int r = r_lo; r < r_hi; ++r)
+              for (int a = i_lo; a < i_hi; ++a) {
+                ShapesBetween(band[r][a], ground, kInf, first_probe ? common : mine_set);
+                if (!first_probe) IntersectIntervals(common, mine_set, scratch);
+                first_probe = false;
+                lowest_overhang = std::min(lowest_overhang, LowestOverhang(band[r][a], ground));
+              }
+            if (params.face_boxes_under_overhangs && !common.empty()) cap = std::min(common.front().bottom_m, lowest_overhang);
+          }
+          bool any = false, all = true;
+          for (int r = r_lo; r < r_hi; ++r)
+            for (int a = i_lo; a < i_hi; ++a) {
+              const bool above = ShapeBetween(band[r][a], ground, cap);
+              any = any || above;
+              all = all && above;
+            }
+          if (any && !all) {
+            const double fs = grid.cell_m / m;
+            const double cx = grid.origin_x_m + i * grid.cell_m, cy = grid.origin_y_m + j * grid.cell_m;
+            int a0 = m, a1 = -1, b0 = m, b1 = -1, solid = 0;
+            double z_full = ground;
+            for (int b = 0; b < m; ++b)
+              for (int a = 0; a < m; ++a) {
+                ProbeColumn& f = fine[b * m + a];
+                probe_at(cx + (a + 0.5) * fs, cy + (b + 0.5) * fs, f);
+                fine_solid[b * m + a] = ShapeBetween(f, ground, cap) ? 1 : 0;
+                if (fine_solid[b * m + a]) {
+                  ++solid;
+                  a0 = std::min(a0, a), a1 = std::max(a1, a), b0 = std::min(b0, b), b1 = std::max(b1, b);
+                } else {
+                  z_full = std::max(z_full, LowestRunTop(f, z_bottom, scratch));
+                }
+              }
+            // Only prisms get a box: the solid probes must see the same intervals above the ground (a wall, a
+            // pole, a trunk). A rounded rim (a canopy) or a sloped edge would come out as a block sticking out, so
+            // it keeps the majority vote.
+            bool prism = true;
+            if (solid > 0 && solid < m * m) {
+              std::vector<ZInterval>* first = nullptr;
+              for (std::size_t k = 0; k < fine.size() && prism; ++k) {
+                if (!fine_solid[k]) continue;
+                std::vector<ZInterval>& mine = fine_above[k];
+                ShapesBetween(fine[k], ground, cap, mine);
+                if (!first) {
+                  first = &mine;
+                  continue;
+                }
+                if (mine.size() != first->size()) prism = false;
+                for (std::size_t v = 0; prism && v < mine.size(); ++v)
+                  prism = std::abs(mine[v].top_m - (*first)[v].top_m) <= kPrismToleranceM &&
+                          std::abs(mine[v].bottom_m - (*first)[v].bottom_m) <= kPrismToleranceM;
+              }
+            }
+            if (prism && solid > 0 && solid < m * m) {
+              for (std::size_t k = 0; k < fine.size(); ++k)
+                if (fine_solid[k]) {
+                  intervals.insert(intervals.end(), fine[k].thick.begin(), fine[k].thick.end());
+                  intervals.insert(intervals.end(), fine[k].thin.begin(), fine[k].thin.end());
+                }
+              // The face between the last solid probe and the first free one: half way (5 mm at most off).
+              auto q = [m](int k) { return static_cast<uint8_t>(std::lround(255.0 * k / m)); };
+              MlsFaceBox box;
+              box.cell = static_cast<uint32_t>(grid.Index(i, j));
+              box.x0 = q(a0), box.x1 = q(a1 + 1), box.y0 = q(b0), box.y1 = q(b1 + 1);
+              box.z_full_m = static_cast<float>(std::clamp(std::min(z_full, cap), -0.5 * kMaxMapAbsHeightM, 0.5 * kMaxMapAbsHeightM));
+              box.z_top_m = static_cast<float>(std::clamp(cap, double(box.z_full_m), 0.5 * kMaxMapAbsHeightM));
+              face = box;
+            }
+          }
+        }
         const auto cell = PatchesFromIntervals(intervals, params.map.gap_threshold_m);
+        if (face && !cell.empty()) out.face_boxes.push_back(*face);
         out.counts.push_back(static_cast<uint32_t>(cell.size()));
         out.patches.insert(out.patches.end(), cell.begin(), cell.end());
       }
@@ -421,12 +580,14 @@ MlsMap BuildMlsFromGeometry(const WorldRaycaster& caster, const GeometryMlsParam
   for (const Chunk& c : chunks) total += c.patches.size();
   std::vector<MlsPatch> patches;
   patches.reserve(total);
+  std::vector<MlsFaceBox> face_boxes;
   for (Chunk& c : chunks) {
     for (uint32_t k : c.counts) offsets.push_back(offsets.back() + k);
     patches.insert(patches.end(), c.patches.begin(), c.patches.end());
+    face_boxes.insert(face_boxes.end(), c.face_boxes.begin(), c.face_boxes.end());
     c = Chunk{};
   }
-  return MlsMap(grid, params.map, std::move(offsets), std::move(patches));
+  return MlsMap(grid, params.map, std::move(offsets), std::move(patches), std::move(face_boxes));
 }
 
 MlsMap BuildMlsFromPoints(const std::vector<Eigen::Vector3f>& points, const PointsMlsParams& params) {
