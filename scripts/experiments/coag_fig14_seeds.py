@@ -2,6 +2,7 @@
 """Per-seed table of a coag_fig14.sh output folder (docs/coag.md, Fig. 14): for every method, count and seed the
 first update with R = 1.0 (every particle within 1 m), the final R and the final position error.
 Usage: scripts/experiments/coag_fig14_seeds.py OUT [MAP]"""
+from scipy.stats import binomtest
 import glob
 import json
 import os
@@ -33,14 +34,12 @@ for method in ("coag", "unclassified"):
 import math
 
 
-def wilson(k, n, z=1.96):
+def wilson(k, n):
+    """Wilson 95 % interval of k successes in n runs (SciPy's, not hand-written)."""
     if n == 0:
         return (0.0, 0.0)
-    p = k / n
-    d = 1 + z * z / n
-    c = p + z * z / (2 * n)
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return (max(0.0, (c - h) / d), min(1.0, (c + h) / d))
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return (ci.low, ci.high)
 
 
 print("\n| method | samples | runs | success R = 1.0 by update 15 (Wilson 95 %) | final error <= 2.5 m (Wilson 95 %) | median final error | mean of max R, updates 1-15 |")

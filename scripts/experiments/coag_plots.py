@@ -10,6 +10,7 @@
       RUN: simloc run folders of the Fig. 16 scenarios (the method and map are read from run.json's scenario
       name). Position error against the distance driven, one thin line per seed, the 5 m "lost" line.
 Every run found is drawn; a missing metrics.json is reported on stderr, never silently skipped."""
+from scipy.stats import binomtest
 import argparse
 import glob
 import json
@@ -20,14 +21,12 @@ import sys
 import tempfile
 
 
-def wilson(k, n, z=1.96):
+def wilson(k, n):
+    """Wilson 95 % interval of k successes in n runs (SciPy's, not hand-written)."""
     if n == 0:
         return (0.0, 0.0)
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (max(0.0, c - h), min(1.0, c + h))
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return (ci.low, ci.high)
 
 
 def gnuplot(script):

@@ -9,7 +9,8 @@ and over the seeds: the success rate with its Wilson 95 % interval, the median i
 permutation test (10,000 seeded permutations) of the mean iterations (censored runs count as the run's update
 count) between each method and the plain PF, and a time grid of the mean and standard deviation of the error
 (series.dat, for the gnuplot figure). With --event T (kidnap): the time from T until the error stays < 0.5 m.
-Standard library only. Usage: place_summary.py OUT_DIR [--event T] [--methods pf,mixture,c2f]"""
+Standard library and SciPy (the Wilson interval). Usage: place_summary.py OUT_DIR [--event T] [--methods pf,mixture,c2f]"""
+from scipy.stats import binomtest
 import json, math, os, random, sys
 
 def load(run):
@@ -38,14 +39,13 @@ def stay_index(errs, ups, t0=0.0, tol=0.5):
             return k, u["stamp_s"]
     return None
 
-def wilson(k, n, z=1.959964):
+def wilson(k, n):
+    """Wilson 95 % interval of k successes in n runs (SciPy's, not hand-written)."""
     if n == 0:
-        return (0, 0)
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (max(0, c - h), min(1, c + h))
+        return (0.0, 0.0)
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return (ci.low, ci.high)
+
 
 def perm_test(a, b, n=10000, seed=1):
     rng = random.Random(seed)
